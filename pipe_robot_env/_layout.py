@@ -1,0 +1,47 @@
+"""Column layout of the batched arrays shared by the Python shell and the Numba kernel.
+
+Numba reads these module-level integers as compile-time constants. Per-joint quantities take
+two consecutive columns: ``COL + 0`` (axial) and ``COL + 1`` (arm).
+"""
+
+# P: per-env parameters, shape (N, P_SIZE)
+P_M_BODY, P_M_ARM, P_INERTIA, P_L_COM, P_GRAVITY, P_ALPHA = 0, 1, 2, 3, 4, 5
+# nominal model, with the told inclination
+N_M_BODY, N_M_ARM, N_INERTIA, N_L_COM, N_GRAVITY, N_ALPHA = 6, 7, 8, 9, 10, 11
+N_COULOMB, N_VISCOUS, N_V_EPS = 12, 14, 16
+# true friction
+F_COULOMB, F_STATIC, F_VS, F_VISCOUS, F_SIGMA0, F_SIGMA1, F_V_EPS = 17, 19, 21, 23, 25, 27, 29
+A_TAU_MAX, A_LAG = 30, 32
+S_NOISE, S_RES = 33, 35
+D_CONST, D_STEP, D_STEP_TIME, D_SINE, D_SINE_OMEGA, D_SINE_PHASE = 37, 39, 41, 42, 44, 45
+D_CABLE_BASE, D_CABLE_GAIN, D_X_START = 47, 48, 49
+D_SEAM_FORCE, D_SEAM_SPACING, D_SEAM_PHASE, D_SEAM_WIDTH = 50, 51, 52, 53
+E_ENV, R_SCALE, R_W_EFFORT, R_W_SMOOTH = 54, 56, 58, 59
+P_SIZE = 60
+
+# S: per-env state, shape (N, S_SIZE)
+X_POS, X_TH, X_VEL, X_THD, X_Z, X_TAU, X_TICK, X_PREV_A = 0, 1, 2, 3, 4, 6, 8, 9
+S_SIZE = 11
+
+# REF: per env and joint, offset then N_SINES (amplitude, omega, phase) then segments (t0, T, delta)
+N_SINES = 3
+REF_OFFSET, REF_SINES = 0, 1
+REF_SEGMENTS = REF_SINES + 3 * N_SINES
+
+# IMP: per env and impact, (start time, duration, peak force, peak torque)
+IMP_T0, IMP_DUR, IMP_X, IMP_TH = 0, 1, 2, 3
+
+# OUT: per-env step outputs, shape (N, OUT_SIZE)
+O_TRACKING, O_EFFORT, O_SMOOTH = 0, 1, 2
+O_TAU, O_EXT, O_DIST, O_FRICTION, O_REF, O_REF_VEL, O_ERR, O_QM = 3, 5, 7, 9, 11, 13, 15, 17
+O_TICKS = 19
+OUT_SIZE = 20
+
+# termination reasons (FLAG)
+OK, LEFT_ENVELOPE_X, LEFT_ENVELOPE_THETA, DIVERGED = 0, 1, 2, 3
+TERMINATION_REASONS = ("", "left_envelope_x", "left_envelope_theta", "diverged")
+
+FRICTION_MODELS = ("none", "coulomb_viscous", "stribeck", "lugre")
+
+OBS_BASE = 11
+OBS_FULL = OBS_BASE + 4

@@ -1,0 +1,106 @@
+"""The batched core shared by the single env, the native vector env and the SB3 adapter.
+
+It owns the arrays of N envs and calls the one kernel; the shells only translate between
+Gymnasium's (or SB3's) conventions and these arrays.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipe_robot_env import _kernel, _layout as L
+from pipe_robot_env.draw import draw_episode, max_impacts, reference_width
+from pipe_robot_env.scenario import Scenario
+
+ObsArray = NDArray[np.float32]
+
+
+def check_actions(actions: NDArray[Any], num_envs: int) -> NDArray[np.float64]:
+    """Validate normalized actions of shape (N, 2): refuse NaN/inf, clip to [-1, 1]."""
+    a = np.asarray(actions, dtype=np.float64)
+    if a.size != 2 * num_envs:
+        raise ValueError(f"action must hold 2 values per env (shape ({num_envs}, 2)), got shape {a.shape}")
+    a = a.reshape(num_envs, 2)
+    if not np.isfinite(a).all():
+        bad = np.argwhere(~np.isfinite(a))[0]
+        raise ValueError(
+            f"action must be finite (normalized torques in [-1, 1]); got {a[tuple(bad)]} "
+            f"for env {bad[0]}, joint {('x', 'theta')[bad[1]]}"
+        )
+    return np.clip(a, -1.0, 1.0)
+
+
+class BatchCore:
+    """State, parameters and outputs of ``num_envs`` envs of one scenario."""
+
+    def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False):
+        if num_envs < 1:
+            raise ValueError(f"num_envs must be >= 1, got {num_envs}")
+        self.scenario = scenario
+        self.num_envs = num_envs
+        self.full_state = full_state
+        self.obs_dim = L.OBS_FULL if full_state else L.OBS_BASE
+        self.model = L.FRICTION_MODELS.index(scenario.friction.model)
+        n = num_envs
+        self.params = np.zeros((n, L.P_SIZE))
+        self.state = np.zeros((n, L.S_SIZE))
+        self.refs = np.zeros((n, 2, reference_width(scenario)))
+        self.impacts = np.zeros((n, max_impacts(scenario), 4))
+        self.rng_state = np.zeros(n, dtype=np.uint64)
+        self.out = np.zeros((n, L.OUT_SIZE))
+        self.obs = np.zeros((n, self.obs_dim))
+        self.flags = np.zeros(n, dtype=np.int64)
+        self.steps = np.zeros(n, dtype=np.int64)
+
+    def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
+        """Draw a new episode for env ``i`` from ``rng``; its observation is left in ``obs[i]``."""
+        seed, drawn = draw_episode(self.scenario, rng, self.params[i], self.state[i], self.refs[i], self.impacts[i])
+        self.rng_state[i] = np.uint64(seed)
+        self.out[i] = 0.0
+        self.flags[i] = L.OK
+        self.steps[i] = 0
+        idx = np.array([i])
+        _kernel.observe_batch(self.params, self.state, self.refs, self.rng_state, self.out, self.obs, idx,
+                              self.scenario.control_dt, self.full_state)
+        return drawn
+
+    def step(self, actions: NDArray[np.float64], active: NDArray[np.bool_]) -> None:
+        sc = self.scenario
+        _kernel.step_batch(self.params, self.state, self.refs, self.impacts, self.rng_state, actions, active,
+                           self.out, self.obs, self.flags, self.model, sc.control_dt, sc.substeps,
+                           sc.decision_period, self.full_state)
+        self.steps[active] += 1
+
+    def terminated(self) -> NDArray[np.bool_]:
+        return self.flags != L.OK
+
+    def truncated(self) -> NDArray[np.bool_]:
+        return self.state[:, L.X_TICK] >= self.scenario.episode_ticks
+
+    def rewards(self) -> NDArray[np.float64]:
+        return self.out[:, L.O_TRACKING] + self.out[:, L.O_EFFORT] + self.out[:, L.O_SMOOTH]
+
+    def step_info(self, i: int) -> dict[str, Any]:
+        """The per-step ``info`` of env ``i`` (copies, safe to keep)."""
+        o = self.out[i]
+        s = self.state[i]
+        info: dict[str, Any] = {
+            "time": s[L.X_TICK] * self.scenario.control_dt,
+            "reward_tracking": o[L.O_TRACKING],
+            "reward_effort": o[L.O_EFFORT],
+            "reward_smoothness": o[L.O_SMOOTH],
+            "tracking_error": o[L.O_ERR : L.O_ERR + 2].copy(),
+            "q": s[L.X_POS : L.X_POS + 2].copy(),
+            "qd": s[L.X_VEL : L.X_VEL + 2].copy(),
+            "q_ref": o[L.O_REF : L.O_REF + 2].copy(),
+            "tau_applied": o[L.O_TAU : L.O_TAU + 2].copy(),
+            "tau_ext": o[L.O_EXT : L.O_EXT + 2].copy(),
+            "disturbance": o[L.O_DIST : L.O_DIST + 2].copy(),
+            "friction": o[L.O_FRICTION : L.O_FRICTION + 2].copy(),
+        }
+        if self.flags[i] != L.OK:
+            info["termination_reason"] = L.TERMINATION_REASONS[self.flags[i]]
+        return info

@@ -1,0 +1,193 @@
+"""``PipeRobot-v0``: the single Gymnasium environment (the batched core with N = 1)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, SupportsFloat
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from numpy.typing import NDArray
+
+from pipe_robot_env import _layout as L
+from pipe_robot_env.core import BatchCore, check_actions
+from pipe_robot_env.scenario import Scenario, resolve_scenario
+
+ScenarioLike = Scenario | str | Path | dict[str, Any]
+
+
+def make_scenario(scenario: ScenarioLike, decision_period: int | None = None,
+                  episode_time: float | None = None) -> Scenario:
+    """Resolve a scenario and apply the env's keyword overrides (validated like the rest)."""
+    sc = resolve_scenario(scenario)
+    changes: dict[str, Any] = {}
+    if decision_period is not None:
+        changes["decision_period"] = decision_period
+    if episode_time is not None:
+        changes["episode_time"] = episode_time
+    return sc.replace(**changes) if changes else sc
+
+
+def observation_space(core: BatchCore) -> spaces.Box:
+    return spaces.Box(-np.inf, np.inf, shape=(core.obs_dim,), dtype=np.float32)
+
+
+ACTION_SPACE = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+
+
+class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
+    """
+    ## Description
+
+    A 2-DOF in-pipe robot: a crawler that moves along the axis of a pipe inclined by alpha
+    (axial position ``x``) and carries a single-link arm (angle ``theta`` from the pipe
+    normal), for instance a rust-removal tool. The joints are coupled through the arm's
+    inertia and gravity, see ``MODEL.md``. The plant has friction (none, Coulomb+viscous,
+    Stribeck or LuGre with a bristle state per joint), external disturbances (fluid impacts,
+    cable drag, weld seams, constant, step and sinusoidal wrenches), encoders with noise and
+    quantization, and actuators with saturation and optional lag. The task is to track a
+    reference trajectory ``q_d(t)`` for both joints. What varies per episode is set by a
+    :class:`~pipe_robot_env.scenario.Scenario` (presets: ``pipe_robot_env.PRESETS``).
+
+    Physics: RK4 with ``substeps`` per control tick (default 10 per 1 ms tick), LuGre bristles
+    by their exact exponential update, disturbances held over a tick.
+
+    ## Action Space
+
+    ``Box(-1, 1, (2,), float32)``: normalized torques, ``tau = a * tau_max`` (default
+    ``tau_max = (250 N, 12 N m)``), held for ``decision_period`` control ticks (default 10: the
+    agent acts at 100 Hz while the physics and the tracking reward run every 1 ms tick).
+    Actions outside the box are clipped; NaN or inf raises ``ValueError``.
+
+    | Num | Action                        | Min | Max | Unit after scaling |
+    |-----|-------------------------------|-----|-----|--------------------|
+    | 0   | axial force of the crawler    | -1  | 1   | N                  |
+    | 1   | torque of the arm joint       | -1  | 1   | N m                |
+
+    ## Observation Space
+
+    ``Box(-inf, inf, (11,), float32)``, or ``(15,)`` with ``full_state=True``: only what the
+    real robot knows (encoder positions, never velocities).
+
+    | Num | Observation                                   | Unit / scaling               |
+    |-----|-----------------------------------------------|------------------------------|
+    | 0   | measured x (noisy, quantized)                 | m                            |
+    | 1   | measured theta                                | rad                          |
+    | 2   | reference x_d                                 | m                            |
+    | 3   | reference theta_d                             | rad                          |
+    | 4   | reference velocity xd_d                       | m/s                          |
+    | 5   | reference velocity thetad_d                   | rad/s                        |
+    | 6   | measured error (x_m - x_d) / reward.scale_x   | 1 (1 = 1 cm by default)      |
+    | 7   | measured error (theta_m - theta_d) / scale    | 1 (1 = 0.05 rad by default)  |
+    | 8   | previous action, axial                        | 1                            |
+    | 9   | previous action, arm                          | 1                            |
+    | 10  | inclination told to the controller            | rad                          |
+    | 11-14 | (``full_state``) true x, theta, xd, thetad  | m, rad, m/s, rad/s           |
+
+    ## Rewards
+
+    Per step, the sum of three named terms, each in ``info``:
+    ``reward_tracking`` (mean over the step's ticks of
+    ``0.5 exp(-(e_x/scale_x)^2) + 0.5 exp(-(e_theta/scale_theta)^2)``, in [0, 1], on the true
+    state), ``reward_effort`` (``-effort_weight * mean(a^2)``) and ``reward_smoothness``
+    (``-smoothness_weight * |a - a_prev|^2``).
+
+    ## Starting State
+
+    At rest (``qd = 0``, bristles relaxed) at ``q_d(0)`` plus the scenario's initial error.
+
+    ## Episode End
+
+    Terminated when the true tracking error leaves the envelope (``|e_x| > envelope_x``,
+    default 0.25 m; ``|e_theta| > envelope_theta``, default 1 rad) or the state diverges
+    (non-finite or beyond 1e3 m/s or rad/s): the observation then holds the last finite state
+    and ``info["termination_reason"]`` says why. Truncated after ``episode_time`` (10 s).
+
+    ## Info
+
+    ``time``, the reward terms, ``tracking_error``, true ``q`` and ``qd``, ``q_ref``,
+    ``tau_applied`` (after lag and saturation), ``tau_ext`` (the external wrench),
+    ``disturbance`` (the true lumped disturbance d of MODEL.md 3, for observer evaluation) and
+    ``friction``. ``reset`` returns the episode's draws: ``params`` (true plant),
+    ``inclination_told``, ``friction_scale``, ``actuator_lag``, ``encoder_noise``,
+    ``reference_kind``, ``n_impacts``.
+
+    ## Arguments
+
+    ``gymnasium.make("PipeRobot-v0", scenario="randomized", decision_period=None,
+    episode_time=None, full_state=False, render_mode=None)``; ``scenario`` is a preset name,
+    a YAML path, a mapping or a ``Scenario``; ``decision_period`` and ``episode_time``
+    override the scenario's. ``gymnasium.make_vec("PipeRobot-v0", num_envs=N,
+    vectorization_mode="vector_entry_point")`` gives the native batched vector env.
+
+    ## Version History
+
+    * v0: initial version.
+    """
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+
+    def __init__(self, scenario: ScenarioLike = "randomized", *, decision_period: int | None = None,
+                 episode_time: float | None = None, full_state: bool = False,
+                 render_mode: str | None = None):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
+                             f"got {render_mode!r}")
+        self.scenario = make_scenario(scenario, decision_period, episode_time)
+        self.render_mode = render_mode
+        self._core = BatchCore(self.scenario, 1, full_state=full_state)
+        self.observation_space = observation_space(self._core)
+        self.action_space = ACTION_SPACE
+        self._all = np.ones(1, dtype=bool)
+        self._needs_reset = True
+        self._closed = False
+        self._renderer: Any = None
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
+              ) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        self._check_open()
+        super().reset(seed=seed)
+        drawn = self._core.reset_env(0, self.np_random)
+        self._needs_reset = False
+        info = {"time": 0.0, **drawn}
+        if self.render_mode == "human":
+            self.render()
+        return self._core.obs[0].astype(np.float32), info
+
+    def step(self, action: NDArray[np.float32]
+             ) -> tuple[NDArray[np.float32], SupportsFloat, bool, bool, dict[str, Any]]:
+        self._check_open()
+        if self._needs_reset:
+            raise gym.error.ResetNeeded("call reset() before step() (and after an episode ends)")
+        core = self._core
+        core.step(check_actions(action, 1), self._all)
+        terminated = bool(core.flags[0] != L.OK)
+        truncated = bool(core.state[0, L.X_TICK] >= self.scenario.episode_ticks)
+        self._needs_reset = terminated or truncated
+        o = core.out[0]
+        reward = float(o[L.O_TRACKING] + o[L.O_EFFORT] + o[L.O_SMOOTH])
+        if self.render_mode == "human":
+            self.render()
+        return core.obs[0].astype(np.float32), reward, terminated, truncated, core.step_info(0)
+
+    def render(self) -> NDArray[np.uint8] | None:
+        if self.render_mode is None:
+            gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' or 'human'")
+            return None
+        if self._renderer is None:
+            from pipe_robot_env.rendering import PipeRobotRenderer
+
+            self._renderer = PipeRobotRenderer(self.scenario, human=self.render_mode == "human")
+        frame = self._renderer.draw(self._core, 0)
+        return frame if self.render_mode == "rgb_array" else None
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        self._closed = True
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise gym.error.ClosedEnvironmentError("this PipeRobotEnv was closed; make a new one")

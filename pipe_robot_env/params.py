@@ -1,0 +1,72 @@
+"""Physical parameters of the 2-DOF in-pipe robot (MODEL.md section 1 and 8)."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+
+@dataclass(frozen=True)
+class RobotParams:
+    """Rigid-body parameters of the crawler and its arm.
+
+    Fields may be floats or arrays that broadcast against a batch (one draw per env).
+    Derived quantities (``inertia_pivot``, ``total_mass``) are properties, so a
+    randomized draw can never leave them stale.
+    """
+
+    m_body: ArrayLike = 12.0
+    """Crawler body mass [kg], > 0."""
+    m_arm: ArrayLike = 2.5
+    """Arm mass [kg], > 0."""
+    inertia_arm: ArrayLike = 0.015
+    """Arm inertia about its centre of mass [kg m^2], >= 0."""
+    l_com: ArrayLike = 0.12
+    """Pivot to arm centre of mass [m], > 0."""
+    gravity: ArrayLike = 9.81
+    """Gravitational acceleration [m/s^2], >= 0."""
+    inclination: ArrayLike = 0.5
+    """Pipe inclination alpha [rad] in [-pi/2, pi/2], uphill positive."""
+
+    def __post_init__(self) -> None:
+        validate_robot_params(self)
+
+    @property
+    def total_mass(self) -> ArrayLike:
+        return np.add(self.m_body, self.m_arm)
+
+    @property
+    def inertia_pivot(self) -> ArrayLike:
+        """J = inertia_arm + m_arm l_com^2, the arm inertia about the pivot."""
+        return np.add(self.inertia_arm, np.multiply(self.m_arm, np.square(self.l_com)))
+
+    def replace(self, **changes: ArrayLike) -> RobotParams:
+        return dataclasses.replace(self, **changes)
+
+
+_LIMITS = {
+    "m_body": (0.0, math.inf, False),
+    "m_arm": (0.0, math.inf, False),
+    "inertia_arm": (0.0, math.inf, True),
+    "l_com": (0.0, math.inf, False),
+    "gravity": (0.0, math.inf, True),
+    "inclination": (-math.pi / 2, math.pi / 2, True),
+}
+
+
+def validate_robot_params(p: RobotParams, where: str = "RobotParams") -> None:
+    """Raise ValueError naming the field and its allowed range if a value is out of range."""
+    for name, (low, high, closed) in _LIMITS.items():
+        value = np.asarray(getattr(p, name), dtype=float)
+        if not np.all(np.isfinite(value)):
+            raise ValueError(f"{where}.{name} must be finite, got {value}")
+        below = value < low if closed else value <= low
+        if np.any(below) or np.any(value > high):
+            bracket = "[" if closed else "("
+            raise ValueError(
+                f"{where}.{name} must be in {bracket}{low:g}, {high:g}], got {value}"
+            )

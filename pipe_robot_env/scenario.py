@@ -1,0 +1,433 @@
+"""Scenarios: what the true plant is, what the controllers are told, and what disturbs them.
+
+A :class:`Scenario` is a frozen tree of dataclasses. Every random quantity is a
+:class:`~pipe_robot_env.config.Range` that says whether it is absolute or relative to the
+nominal value, and is drawn once per episode in ``reset()``. Presets are listed in
+:data:`PRESETS`; YAML files are loaded with :func:`load_scenario`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from pipe_robot_env.config import Range, check_range, check_value, from_dict, to_dict
+from pipe_robot_env.params import RobotParams
+
+FrictionModel = Literal["none", "coulomb_viscous", "stribeck", "lugre"]
+ReferenceKind = Literal["sinusoid", "multisine", "min_jerk", "scan", "mixed"]
+REFERENCE_KINDS = ("sinusoid", "multisine", "min_jerk", "scan")
+HALF_PI = math.pi / 2
+
+
+@dataclass(frozen=True)
+class NominalParams:
+    """The model the controllers are given (MODEL.md 3): rigid body plus smooth friction F0."""
+
+    robot: RobotParams = field(default_factory=RobotParams)
+    """Nominal masses, inertia, CoM, gravity and inclination (the inclination the controller
+    is told is the true drawn one plus ``plant.inclination_error``)."""
+    coulomb: tuple[float, float] = (20.0, 0.5)
+    """Fc of F0 [N, N m], >= 0."""
+    viscous: tuple[float, float] = (10.0, 0.1)
+    """Fv of F0 [N s/m, N m s/rad], >= 0."""
+    v_eps: float = 0.01
+    """Smoothing velocity of tanh in F0 [m/s or rad/s], > 0."""
+
+    def __post_init__(self) -> None:
+        for j in range(2):
+            check_value(f"nominal.coulomb[{j}]", self.coulomb[j], 0.0, math.inf)
+            check_value(f"nominal.viscous[{j}]", self.viscous[j], 0.0, math.inf)
+        check_value("nominal.v_eps", self.v_eps, 0.0, math.inf, low_open=True)
+
+
+@dataclass(frozen=True)
+class PlantConfig:
+    """Distribution of the true plant's rigid-body parameters, drawn per episode."""
+
+    m_body: Range = Range.relative(0.0, 0.0)
+    """Body mass; relative ranges multiply the nominal by (1 + u)."""
+    m_arm: Range = Range.relative(0.0, 0.0)
+    """Arm mass."""
+    inertia_arm: Range = Range.relative(0.0, 0.0)
+    """Arm inertia about its centre of mass."""
+    l_com: Range = Range.relative(0.0, 0.0)
+    """Pivot to arm centre of mass."""
+    inclination: Range = Range.relative(0.0, 0.0)
+    """True inclination [rad]; must stay in [-pi/2, pi/2]. Use an absolute range for a sweep."""
+    inclination_error: Range = Range.fixed(0.0)
+    """Told minus true inclination [rad], absolute, in [-pi/4, pi/4]."""
+
+
+@dataclass(frozen=True)
+class FrictionConfig:
+    """True friction per joint (axial, arm), MODEL.md 2. Parameters are (axial [N..], arm [N m..])."""
+
+    model: FrictionModel = "coulomb_viscous"
+    """none | coulomb_viscous | stribeck | lugre."""
+    coulomb: tuple[float, float] = (20.0, 0.5)
+    """Fc, Coulomb level [N, N m], >= 0."""
+    static: tuple[float, float] = (30.0, 0.75)
+    """Fs, static (break-away) level [N, N m], >= coulomb (Stribeck and LuGre)."""
+    stribeck_velocity: tuple[float, float] = (1e-3, 1e-3)
+    """vs [m/s, rad/s], > 0."""
+    viscous: tuple[float, float] = (10.0, 0.1)
+    """Fv = sigma2 [N s/m, N m s/rad], >= 0."""
+    bristle_stiffness: tuple[float, float] = (2.0e6, 5.0e4)
+    """sigma0 [N/m, N m/rad], > 0 (LuGre): the classic 1e5 per unit of Coulomb force."""
+    bristle_damping: tuple[float, float] = (5.4e3, 47.0)
+    """sigma1 [N s/m, N m s/rad], >= 0 (LuGre): damping ratio 0.5 of the bristle mode."""
+    v_eps: float = 5e-3
+    """Smoothing of sign(v) for the static models [m/s, rad/s], > 0. Sharper values make the
+    friction's slope near v = 0 too stiff for the default substep on a light arm."""
+    scale: Range = Range.relative(0.0, 0.0)
+    """Factor on coulomb, static and viscous, relative to the values above."""
+
+    def __post_init__(self) -> None:
+        if self.model not in ("none", "coulomb_viscous", "stribeck", "lugre"):
+            raise ValueError(
+                f"friction.model must be one of none, coulomb_viscous, stribeck, lugre; got {self.model!r}"
+            )
+        for j in range(2):
+            check_value(f"friction.coulomb[{j}]", self.coulomb[j], 0.0, math.inf)
+            check_value(f"friction.static[{j}]", self.static[j], self.coulomb[j], math.inf)
+            check_value(f"friction.stribeck_velocity[{j}]", self.stribeck_velocity[j], 0.0, math.inf, True)
+            check_value(f"friction.viscous[{j}]", self.viscous[j], 0.0, math.inf)
+            check_value(f"friction.bristle_stiffness[{j}]", self.bristle_stiffness[j], 0.0, math.inf, True)
+            check_value(f"friction.bristle_damping[{j}]", self.bristle_damping[j], 0.0, math.inf)
+        check_value("friction.v_eps", self.v_eps, 0.0, math.inf, low_open=True)
+        check_range("friction.scale", self.scale, 0.0, math.inf, nominal=1.0, low_open=True)
+
+
+@dataclass(frozen=True)
+class DisturbanceConfig:
+    """External wrench tau_ext = (axial force [N], arm torque [N m]); all ranges absolute.
+
+    Disturbances are evaluated once per control tick and held over its substeps.
+    """
+
+    constant_x: Range = Range.fixed(0.0)
+    """Constant axial force [N]."""
+    constant_theta: Range = Range.fixed(0.0)
+    """Constant arm torque [N m]."""
+    step_x: Range = Range.fixed(0.0)
+    """Axial force step [N], switched on at ``step_time``."""
+    step_theta: Range = Range.fixed(0.0)
+    """Arm torque step [N m], switched on at ``step_time``."""
+    step_time: Range = Range.fixed(2.0)
+    """Time of the steps [s], >= 0."""
+    sine_x: Range = Range.fixed(0.0)
+    """Amplitude of a sinusoidal axial force [N] (random phase)."""
+    sine_theta: Range = Range.fixed(0.0)
+    """Amplitude of a sinusoidal arm torque [N m] (random phase)."""
+    sine_frequency: Range = Range.fixed(1.0)
+    """Frequency of the sinusoids [Hz], >= 0."""
+    impact_rate: float = 0.0
+    """Mean rate of fluid impacts [1/s] (Poisson arrivals), >= 0."""
+    impact_x: Range = Range.fixed(0.0)
+    """Peak axial force of an impact [N], >= 0; the sign is random (flow either way)."""
+    impact_theta: Range = Range.fixed(0.0)
+    """Peak arm torque of an impact [N m], >= 0; random sign."""
+    impact_duration: Range = Range(0.02, 0.08)
+    """Duration of one half-sine impact pulse [s], > 0."""
+    cable_base: Range = Range.fixed(0.0)
+    """Cable drag at the start position [N], >= 0, opposing the crawler's velocity."""
+    cable_gain: Range = Range.fixed(0.0)
+    """Growth of cable drag with distance from the start [N/m], >= 0."""
+    seam_force: Range = Range.fixed(0.0)
+    """Peak axial force of a weld seam [N], >= 0 (seams repeat along the pipe)."""
+    seam_spacing: Range = Range.fixed(0.3)
+    """Distance between seams [m], > 0; their phase along the pipe is random."""
+    seam_width: float = 0.005
+    """Half-width of a seam bump [m], > 0."""
+
+    def __post_init__(self) -> None:
+        for name in ("step_time", "sine_frequency", "impact_x", "impact_theta", "cable_base",
+                     "cable_gain", "seam_force"):
+            check_range(f"disturbances.{name}", getattr(self, name), 0.0, math.inf)
+        check_range("disturbances.impact_duration", self.impact_duration, 0.0, math.inf, low_open=True)
+        check_range("disturbances.seam_spacing", self.seam_spacing, 0.0, math.inf, low_open=True)
+        check_value("disturbances.impact_rate", self.impact_rate, 0.0, math.inf)
+        check_value("disturbances.seam_width", self.seam_width, 0.0, math.inf, low_open=True)
+        for name in _ABSOLUTE_DISTURBANCES:
+            if getattr(self, name).kind != "absolute":
+                raise ValueError(f"disturbances.{name}: kind must be 'absolute' (there is no nominal)")
+
+
+_ABSOLUTE_DISTURBANCES = tuple(f.name for f in dataclasses.fields(DisturbanceConfig) if f.type == "Range")
+
+
+@dataclass(frozen=True)
+class SensorConfig:
+    """Encoders: positions only, q_m = quantize(q + noise). Velocities are not measured."""
+
+    noise_x: Range = Range.fixed(1e-5)
+    """Standard deviation of the axial encoder noise [m], >= 0."""
+    noise_theta: Range = Range.fixed(1e-5)
+    """Standard deviation of the arm encoder noise [rad], >= 0."""
+    resolution_x: float = 0.0
+    """Axial quantization step [m], >= 0 (0: none)."""
+    resolution_theta: float = 0.0
+    """Arm quantization step [rad], >= 0 (0: none)."""
+
+    def __post_init__(self) -> None:
+        check_range("sensors.noise_x", self.noise_x, 0.0, math.inf)
+        check_range("sensors.noise_theta", self.noise_theta, 0.0, math.inf)
+        check_value("sensors.resolution_x", self.resolution_x, 0.0, math.inf)
+        check_value("sensors.resolution_theta", self.resolution_theta, 0.0, math.inf)
+
+
+@dataclass(frozen=True)
+class ActuatorConfig:
+    """Actuators: the action in [-1, 1] is scaled by ``tau_max``, lagged, then saturated."""
+
+    tau_max: tuple[float, float] = (250.0, 12.0)
+    """Torque limits [N, N m], > 0; also the action scale and what the controllers are told."""
+    time_constant: Range = Range.fixed(0.0)
+    """First-order lag of the actuators [s], >= 0 (0: none)."""
+
+    def __post_init__(self) -> None:
+        for j in range(2):
+            check_value(f"actuators.tau_max[{j}]", self.tau_max[j], 0.0, math.inf, low_open=True)
+        check_range("actuators.time_constant", self.time_constant, 0.0, 1.0)
+
+
+@dataclass(frozen=True)
+class ReferenceConfig:
+    """Reference trajectories q_d(t) for (x [m], theta [rad]), drawn per episode."""
+
+    kind: ReferenceKind = "sinusoid"
+    """sinusoid | multisine | min_jerk (smooth point-to-point) | scan (rust removal: the crawler
+    advances in stages while the arm sweeps) | mixed (one of the four, drawn per episode)."""
+    amplitude_x: Range = Range.fixed(0.2)
+    """Axial amplitude [m] (sinusoids, point-to-point targets), >= 0."""
+    amplitude_theta: Range = Range.fixed(0.5)
+    """Arm amplitude [rad] (all kinds), in [0, pi/2]."""
+    frequency_x: Range = Range.fixed(0.25)
+    """Axial frequency [Hz] (lowest component of a multisine), >= 0."""
+    frequency_theta: Range = Range.fixed(0.5)
+    """Arm frequency [Hz] (also the scan's sweep), >= 0."""
+    random_phase: bool = False
+    """Draw the sinusoids' phases uniformly (else zero: the reference starts at the origin)."""
+    segment_time: Range = Range.fixed(2.0)
+    """Duration of one point-to-point move plus dwell, or of one scan stage [s], >= 0.2."""
+    scan_step: Range = Range.fixed(0.1)
+    """Crawler advance per scan stage [m], >= 0."""
+
+    def __post_init__(self) -> None:
+        for name in ("amplitude_x", "frequency_x", "frequency_theta", "scan_step"):
+            check_range(f"reference.{name}", getattr(self, name), 0.0, math.inf)
+        check_range("reference.amplitude_theta", self.amplitude_theta, 0.0, HALF_PI)
+        check_range("reference.segment_time", self.segment_time, 0.2, math.inf)
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    """Reward = tracking - effort - smoothness, each term reported in ``info``."""
+
+    scale_x: float = 0.01
+    """Axial error scale [m] of the tracking term exp(-(e/scale)^2), > 0."""
+    scale_theta: float = 0.05
+    """Arm error scale [rad] of the tracking term, > 0."""
+    effort_weight: float = 0.01
+    """Weight of the mean squared normalized action, >= 0."""
+    smoothness_weight: float = 0.01
+    """Weight of the squared change of the normalized action, >= 0."""
+
+    def __post_init__(self) -> None:
+        check_value("reward.scale_x", self.scale_x, 0.0, math.inf, low_open=True)
+        check_value("reward.scale_theta", self.scale_theta, 0.0, math.inf, low_open=True)
+        check_value("reward.effort_weight", self.effort_weight, 0.0, math.inf)
+        check_value("reward.smoothness_weight", self.smoothness_weight, 0.0, math.inf)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """Everything an episode needs: plant distribution, nominal model, friction, disturbances,
+    sensors, actuators, reference, timing, failure envelope and reward."""
+
+    name: str = "custom"
+    """Identifier (presets use their key)."""
+    description: str = ""
+    """One line on what the scenario tests."""
+    nominal: NominalParams = field(default_factory=NominalParams)
+    plant: PlantConfig = field(default_factory=PlantConfig)
+    friction: FrictionConfig = field(default_factory=FrictionConfig)
+    disturbances: DisturbanceConfig = field(default_factory=DisturbanceConfig)
+    sensors: SensorConfig = field(default_factory=SensorConfig)
+    actuators: ActuatorConfig = field(default_factory=ActuatorConfig)
+    reference: ReferenceConfig = field(default_factory=ReferenceConfig)
+    reward: RewardConfig = field(default_factory=RewardConfig)
+    initial_error_x: Range = Range.fixed(0.0)
+    """Initial position error x(0) - x_d(0) [m], absolute; the robot starts at rest."""
+    initial_error_theta: Range = Range.fixed(0.0)
+    """Initial arm error [rad], absolute."""
+    episode_time: float = 10.0
+    """Episode length [s] (truncation), > 0."""
+    control_dt: float = 1e-3
+    """Control tick [s], in (0, 0.1]."""
+    substeps: int = 10
+    """Plant integration substeps per control tick, in [1, 1000]."""
+    decision_period: int = 10
+    """Control ticks an action is held for (10: the agent decides at 100 Hz), >= 1."""
+    envelope_x: float = 0.25
+    """Tracking envelope on |x - x_d| [m]: leaving it terminates the episode, > 0."""
+    envelope_theta: float = 1.0
+    """Tracking envelope on |theta - theta_d| [rad], > 0."""
+
+    def __post_init__(self) -> None:
+        robot = self.nominal.robot
+        for name in ("m_body", "m_arm", "l_com"):
+            check_range(f"plant.{name}", getattr(self.plant, name), 0.0, math.inf,
+                        nominal=float(getattr(robot, name)), low_open=True)
+        check_range("plant.inertia_arm", self.plant.inertia_arm, 0.0, math.inf, nominal=float(robot.inertia_arm))
+        check_range("plant.inclination", self.plant.inclination, -HALF_PI, HALF_PI,
+                    nominal=float(robot.inclination))
+        check_range("plant.inclination_error", self.plant.inclination_error, -HALF_PI / 2, HALF_PI / 2)
+        check_range("initial_error_x", self.initial_error_x, -math.inf, math.inf)
+        check_range("initial_error_theta", self.initial_error_theta, -math.inf, math.inf)
+        check_value("episode_time", self.episode_time, 0.0, math.inf, low_open=True)
+        check_value("control_dt", self.control_dt, 0.0, 0.1, low_open=True)
+        check_value("substeps", self.substeps, 1, 1000)
+        check_value("decision_period", self.decision_period, 1, math.inf)
+        check_value("envelope_x", self.envelope_x, 0.0, math.inf, low_open=True)
+        check_value("envelope_theta", self.envelope_theta, 0.0, math.inf, low_open=True)
+        if self.episode_ticks < self.decision_period:
+            raise ValueError(
+                f"episode_time must hold at least one decision period ({self.decision_period} ticks), "
+                f"got {self.episode_ticks} ticks"
+            )
+
+    @property
+    def episode_ticks(self) -> int:
+        return int(round(self.episode_time / self.control_dt))
+
+    @property
+    def max_episode_steps(self) -> int:
+        return -(-self.episode_ticks // self.decision_period)
+
+    def replace(self, **changes: Any) -> Scenario:
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict[str, Any]:
+        return to_dict(self)  # type: ignore[no-any-return]
+
+
+def _preset(name: str, description: str, **changes: Any) -> Scenario:
+    return Scenario(name=name, description=description, **changes)
+
+
+_DEG = math.pi / 180
+_MISMATCH_30 = PlantConfig(
+    m_body=Range.relative(-0.3, 0.3), m_arm=Range.relative(-0.3, 0.3),
+    inertia_arm=Range.relative(-0.3, 0.3), l_com=Range.relative(-0.3, 0.3),
+)
+_DISTURBED = DisturbanceConfig(
+    constant_x=Range(-15.0, 15.0), constant_theta=Range(-0.5, 0.5),
+    step_x=Range(-20.0, 20.0), step_theta=Range(-0.5, 0.5), step_time=Range(1.0, 8.0),
+    sine_x=Range(0.0, 10.0), sine_theta=Range(0.0, 0.3), sine_frequency=Range(0.5, 3.0),
+    impact_rate=0.5, impact_x=Range(20.0, 60.0), impact_theta=Range(0.5, 2.0),
+    cable_base=Range(0.0, 5.0), cable_gain=Range(5.0, 20.0),
+    seam_force=Range(5.0, 20.0), seam_spacing=Range(0.2, 0.5),
+)
+_LUGRE = FrictionConfig(model="lugre", coulomb=(25.0, 0.625), static=(37.5, 0.94), viscous=(10.0, 0.1))
+
+PRESETS: dict[str, Scenario] = {
+    s.name: s
+    for s in (
+        _preset("nominal", "The paper's robot and reference; the plant equals the nominal model, "
+                "no disturbance."),
+        _preset("inclined", "Inclination drawn in [-90, 90] deg per episode; the controller is told it.",
+                plant=PlantConfig(inclination=Range(-HALF_PI, HALF_PI))),
+        _preset("mismatch", "Masses, arm inertia and CoM drawn within +-30% of nominal.",
+                plant=_MISMATCH_30),
+        _preset("lugre", "LuGre friction with Stribeck break-away, 25% more Coulomb than nominal.",
+                friction=_LUGRE),
+        _preset("disturbed", "Fluid impacts, cable drag, weld seams, constant, step and sinusoidal "
+                "wrenches.", disturbances=_DISTURBED),
+        _preset("noisy", "Encoder noise 1e-4 m / 1e-3 rad and quantization 2e-5 m / 1.5e-3 rad.",
+                sensors=SensorConfig(noise_x=Range.fixed(1e-4), noise_theta=Range.fixed(1e-3),
+                                     resolution_x=2e-5, resolution_theta=2 * math.pi / 4096)),
+        _preset("saturated", "Torque limits cut to 100 N / 5 N m with a 10 ms actuator lag.",
+                actuators=ActuatorConfig(tau_max=(100.0, 5.0), time_constant=Range.fixed(0.01))),
+        _preset("paper", "MODEL.md section 8: plant 30% heavier, 25% more Coulomb, wrench (15 N, "
+                "0.5 N m).",
+                plant=PlantConfig(m_body=Range.relative(0.3, 0.3), m_arm=Range.relative(0.3, 0.3),
+                                  inertia_arm=Range.relative(0.3, 0.3)),
+                friction=FrictionConfig(coulomb=(25.0, 0.625), static=(37.5, 0.94)),
+                disturbances=DisturbanceConfig(constant_x=Range.fixed(15.0), constant_theta=Range.fixed(0.5))),
+        _preset("randomized", "Everything drawn per episode (mismatch, inclination, LuGre, disturbances, "
+                "noise, lag, reference): the default for training.",
+                plant=dataclasses.replace(_MISMATCH_30, inclination=Range(-HALF_PI, HALF_PI),
+                                          inclination_error=Range(-2 * _DEG, 2 * _DEG)),
+                friction=dataclasses.replace(_LUGRE, scale=Range.relative(-0.3, 0.3)),
+                disturbances=_DISTURBED,
+                sensors=SensorConfig(noise_x=Range(0.0, 1e-4), noise_theta=Range(0.0, 1e-3)),
+                actuators=ActuatorConfig(time_constant=Range(0.0, 0.005)),
+                reference=ReferenceConfig(kind="mixed", amplitude_x=Range(0.05, 0.2),
+                                          amplitude_theta=Range(0.1, 0.6), frequency_x=Range(0.1, 0.4),
+                                          frequency_theta=Range(0.2, 0.8), random_phase=True,
+                                          segment_time=Range(1.0, 3.0), scan_step=Range(0.02, 0.1)),
+                initial_error_x=Range(-0.005, 0.005), initial_error_theta=Range(-0.05, 0.05)),
+        _preset("hard", "Worst case: +-50% mismatch, steep pipe, inclination error, strong LuGre, "
+                "disturbances, noise, weak and slow actuators.",
+                plant=PlantConfig(m_body=Range.relative(-0.5, 0.5), m_arm=Range.relative(-0.5, 0.5),
+                                  inertia_arm=Range.relative(-0.5, 0.5), l_com=Range.relative(-0.5, 0.5),
+                                  inclination=Range(60 * _DEG, 90 * _DEG),
+                                  inclination_error=Range(-5 * _DEG, 5 * _DEG)),
+                friction=dataclasses.replace(_LUGRE, scale=Range.relative(0.0, 0.6)),
+                disturbances=dataclasses.replace(_DISTURBED, impact_rate=2.0, impact_x=Range(40.0, 100.0),
+                                                 impact_theta=Range(1.0, 3.0)),
+                sensors=SensorConfig(noise_x=Range.fixed(1e-4), noise_theta=Range.fixed(1e-3),
+                                     resolution_x=2e-5, resolution_theta=2 * math.pi / 4096),
+                actuators=ActuatorConfig(tau_max=(220.0, 8.0), time_constant=Range.fixed(0.01)),
+                reference=ReferenceConfig(kind="mixed", random_phase=True)),
+    )
+}
+
+
+def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
+    """A scenario from a mapping; ``base: PRESET`` starts from a preset and overrides its fields."""
+    data = dict(data)
+    base_name = data.pop("base", None)
+    base = get_preset(base_name) if base_name is not None else None
+    return from_dict(Scenario, data, base=base)
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """A scenario from a YAML file (see ``scenario_from_dict``)."""
+    import yaml
+
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"scenario file {str(path)!r} does not exist")
+    with path.open() as f:
+        data = yaml.safe_load(f)
+    if data is None:
+        data = {}
+    try:
+        return scenario_from_dict(data)
+    except ValueError as err:
+        raise ValueError(f"{path}: {err}") from None
+
+
+def get_preset(name: str) -> Scenario:
+    if name not in PRESETS:
+        raise ValueError(f"unknown scenario preset {name!r}; valid presets: {', '.join(PRESETS)}")
+    return PRESETS[name]
+
+
+def resolve_scenario(scenario: Scenario | str | Path | Mapping[str, Any]) -> Scenario:
+    """A Scenario from a Scenario, a preset name, a YAML path or a mapping."""
+    if isinstance(scenario, Scenario):
+        return scenario
+    if isinstance(scenario, Mapping):
+        return scenario_from_dict(scenario)
+    text = str(scenario)
+    if text.endswith((".yaml", ".yml")):
+        return load_scenario(text)
+    return get_preset(text)
