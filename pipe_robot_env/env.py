@@ -29,8 +29,13 @@ def make_scenario(scenario: ScenarioLike, decision_period: int | None = None,
     return sc.replace(**changes) if changes else sc
 
 
+# Observations are unbounded but always finite (diverged states terminate before they show);
+# the largest float32 says so without the checkers' warning about infinite bounds.
+_OBS_BOUND = float(np.finfo(np.float32).max)
+
+
 def observation_space(core: BatchCore) -> spaces.Box:
-    return spaces.Box(-np.inf, np.inf, shape=(core.obs_dim,), dtype=np.float32)
+    return spaces.Box(-_OBS_BOUND, _OBS_BOUND, shape=(core.obs_dim,), dtype=np.float32)
 
 
 ACTION_SPACE = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
@@ -67,7 +72,7 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     ## Observation Space
 
-    ``Box(-inf, inf, (11,), float32)``, or ``(15,)`` with ``full_state=True``: only what the
+    ``Box(-3.4e38, 3.4e38, (11,), float32)`` (unbounded, always finite), or ``(15,)`` with ``full_state=True``: only what the
     real robot knows (encoder positions, never velocities).
 
     | Num | Observation                                   | Unit / scaling               |
