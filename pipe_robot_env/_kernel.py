@@ -14,7 +14,7 @@ import numpy as np
 
 from pipe_robot_env import dynamics
 from pipe_robot_env._layout import (
-    A_LAG, A_TAU_MAX, D_CABLE_BASE, D_CABLE_GAIN, D_CONST, D_SEAM_FORCE, D_SEAM_PHASE,
+    A_TAU_MAX, C_COS_ALPHA, C_COS_TOLD, C_LAG_KEEP, C_SIN_ALPHA, C_SIN_TOLD, D_CABLE_BASE, D_CABLE_GAIN, D_CONST, D_SEAM_FORCE, D_SEAM_PHASE,
     D_SEAM_SPACING, D_SEAM_WIDTH, D_SINE, D_SINE_OMEGA, D_SINE_PHASE, D_STEP, D_STEP_TIME,
     D_X_START, DIVERGED, E_ENV, F_COULOMB, F_SIGMA0, F_SIGMA1, F_STATIC, F_V_EPS, F_VISCOUS, F_VS,
     IMP_DUR, IMP_T0, IMP_TH, IMP_X, LEFT_ENVELOPE_THETA, LEFT_ENVELOPE_X, N_ALPHA, N_COULOMB,
@@ -195,9 +195,14 @@ def _next_uniform(rng, i):  # type: ignore[no-untyped-def]
 
 @_jit
 def _normal_pair(rng, i):  # type: ignore[no-untyped-def]
-    radius = math.sqrt(-2.0 * math.log(_next_uniform(rng, i)))
-    angle = _TWO_PI * _next_uniform(rng, i)
-    return radius * math.cos(angle), radius * math.sin(angle)
+    """Two standard normals by Marsaglia's polar method (no sin/cos)."""
+    while True:
+        u = 2.0 * _next_uniform(rng, i) - 1.0
+        v = 2.0 * _next_uniform(rng, i) - 1.0
+        r2 = u * u + v * v
+        if 0.0 < r2 < 1.0:
+            scale = math.sqrt(-2.0 * math.log(r2) / r2)
+            return u * scale, v * scale
 
 
 @_jit
@@ -216,13 +221,21 @@ def _measure(p, s, rng, i, out):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def _observe(p, s, ref, dt, out, obs, full_state):  # type: ignore[no-untyped-def]
+def _track(p, s, ref, dt, out):  # type: ignore[no-untyped-def]
+    """Reference and true tracking error at the current tick, into ``out``."""
     t = s[X_TICK] * dt
     for j in range(2):
         pos, vel, _ = reference(ref[j], t)
         out[O_REF + j] = pos
         out[O_REF_VEL + j] = vel
         out[O_ERR + j] = s[X_POS + j] - pos
+
+
+@_jit
+def _observe(p, s, out, obs, full_state):  # type: ignore[no-untyped-def]
+    for j in range(2):
+        pos = out[O_REF + j]
+        vel = out[O_REF_VEL + j]
         obs[j] = out[O_QM + j]
         obs[2 + j] = pos
         obs[4 + j] = vel
@@ -238,8 +251,9 @@ def _observe(p, s, ref, dt, out, obs, full_state):  # type: ignore[no-untyped-de
 def observe_batch(params, state, refs, rng, out, obs, indices, dt, full_state):  # type: ignore[no-untyped-def]
     """Fill the observation of the envs in ``indices`` (after a reset)."""
     for i in indices:
+        _track(params[i], state[i], refs[i], dt, out[i])
         _measure(params[i], state[i], rng, i, out[i])
-        _observe(params[i], state[i], refs[i], dt, out[i], obs[i], full_state)
+        _observe(params[i], state[i], out[i], obs[i], full_state)
 
 
 @_jit
@@ -254,11 +268,11 @@ def _lumped_disturbance(p, s, model, tau_x, tau_th, ext_x, ext_th, out):  # type
         fr_th = static_friction(model, p, 1, theta_dot)
     c, s_ = math.cos(theta), math.sin(theta)
     xdd, thdd = acceleration(c, s_, theta_dot, tau_x + ext_x - fr_x, tau_th + ext_th - fr_th,
-                             math.cos(p[P_ALPHA]), math.sin(p[P_ALPHA]), p[P_M_BODY], p[P_M_ARM],
+                             p[C_COS_ALPHA], p[C_SIN_ALPHA], p[P_M_BODY], p[P_M_ARM],
                              p[P_INERTIA], p[P_L_COM], p[P_GRAVITY])
     m11, m12, m22 = mass_terms(c, p[N_M_BODY], p[N_M_ARM], p[N_INERTIA], p[N_L_COM])
     c12 = coriolis_term(s_, theta_dot, p[N_M_ARM], p[N_L_COM])
-    g_x, g_th = gravity_terms(c, s_, math.cos(p[N_ALPHA]), math.sin(p[N_ALPHA]), p[N_M_BODY], p[N_M_ARM],
+    g_x, g_th = gravity_terms(c, s_, p[C_COS_TOLD], p[C_SIN_TOLD], p[N_M_BODY], p[N_M_ARM],
                               p[N_L_COM], p[N_GRAVITY])
     f0_x = nominal_friction(x_dot, p[N_COULOMB], p[N_VISCOUS], p[N_V_EPS])
     f0_th = nominal_friction(theta_dot, p[N_COULOMB + 1], p[N_VISCOUS + 1], p[N_V_EPS])
@@ -315,9 +329,8 @@ def step_batch(params, state, refs, impacts, rng, actions, active, out, obs, fla
         p = params[i]
         s = state[i]
         o = out[i]
-        lag = p[A_LAG]
-        keep = math.exp(-dt / lag) if lag > 0.0 else 0.0
-        cos_a, sin_a = math.cos(p[P_ALPHA]), math.sin(p[P_ALPHA])
+        keep = p[C_LAG_KEEP]
+        cos_a, sin_a = p[C_COS_ALPHA], p[C_SIN_ALPHA]
         tracking = 0.0
         flag = OK
         ticks = 0
@@ -335,9 +348,8 @@ def step_batch(params, state, refs, impacts, rng, actions, active, out, obs, fla
                 break
             s[X_TICK] += 1.0
             ticks += 1
-            t = s[X_TICK] * dt
-            e_x = s[X_POS] - reference(refs[i, 0], t)[0]
-            e_th = s[X_TH] - reference(refs[i, 1], t)[0]
+            _track(p, s, refs[i], dt, o)
+            e_x, e_th = o[O_ERR], o[O_ERR + 1]
             r_x = e_x / p[R_SCALE]
             r_th = e_th / p[R_SCALE + 1]
             tracking += 0.5 * math.exp(-r_x * r_x) + 0.5 * math.exp(-r_th * r_th)
@@ -358,5 +370,5 @@ def step_batch(params, state, refs, impacts, rng, actions, active, out, obs, fla
         s[X_PREV_A], s[X_PREV_A + 1] = a_x, a_th
         _lumped_disturbance(p, s, model, tau_x, tau_th, ext_x, ext_th, o)
         _measure(p, s, rng, i, o)
-        _observe(p, s, refs[i], dt, o, obs[i], full_state)
+        _observe(p, s, o, obs[i], full_state)
         flags[i] = flag

@@ -17,7 +17,11 @@ D_CONST, D_STEP, D_STEP_TIME, D_SINE, D_SINE_OMEGA, D_SINE_PHASE = 37, 39, 41, 4
 D_CABLE_BASE, D_CABLE_GAIN, D_X_START = 47, 48, 49
 D_SEAM_FORCE, D_SEAM_SPACING, D_SEAM_PHASE, D_SEAM_WIDTH = 50, 51, 52, 53
 E_ENV, R_SCALE, R_W_EFFORT, R_W_SMOOTH = 54, 56, 58, 59
-P_SIZE = 60
+# per-episode constants of the kernel, written by draw_episode beside the values they come from
+# (this private cache never outlives a draw): cos/sin of the true and told inclination, and
+# the actuator lag's decay per tick exp(-dt / lag)
+C_COS_ALPHA, C_SIN_ALPHA, C_COS_TOLD, C_SIN_TOLD, C_LAG_KEEP = 60, 61, 62, 63, 64
+P_SIZE = 65
 
 # S: per-env state, shape (N, S_SIZE)
 X_POS, X_TH, X_VEL, X_THD, X_Z, X_TAU, X_TICK, X_PREV_A = 0, 1, 2, 3, 4, 6, 8, 9

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Any, Literal, TypeVar
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 T = TypeVar("T")
 
@@ -138,6 +139,8 @@ def _convert(hint: Any, value: Any, path: str, base: Any) -> Any:
         if not isinstance(value, (list, tuple)) or len(value) != len(args):
             raise ValueError(f"{path} must be a list of {len(args)} numbers, got {value!r}")
         return tuple(_convert(a, v, f"{path}[{i}]", None) for i, (a, v) in enumerate(zip(args, value)))
+    if hint is ArrayLike:  # RobotParams fields: a number in a config (arrays come from draws)
+        return _convert(float, value, path, base)
     if origin in (typing.Union, types.UnionType):
         options = [a for a in typing.get_args(hint) if a is not type(None)]
         if value is None:

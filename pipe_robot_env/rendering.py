@@ -20,6 +20,7 @@ The model has no pipe radius or body size: they are drawn in proportion to the n
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -70,6 +71,24 @@ def nice_step(span: float) -> float:
     return max(m * decade for m in (1.0, 2.0, 5.0) if m * decade <= span)
 
 
+Coordinates = NDArray[np.float64] | float | list[float]
+Placer = Callable[[Coordinates, Coordinates], NDArray[np.float64]]
+
+
+class PipeFrame:
+    """The pipe's axis and normal at inclination ``alpha``, in (horizontal, vertical) coordinates."""
+
+    def __init__(self, alpha: float):
+        self.axis = np.array([math.cos(alpha), math.sin(alpha)])
+        self.normal = np.array([-math.sin(alpha), math.cos(alpha)])
+
+    def place(self, along: Coordinates, across: Coordinates) -> NDArray[np.float64]:
+        """Points (..., 2) at ``along`` the axis and ``across`` it (broadcast against each other)."""
+        s = np.asarray(along, dtype=float)[..., None]
+        r = np.asarray(across, dtype=float)[..., None]
+        return s * self.axis + r * self.normal
+
+
 class PipeRobotRenderer:
     """Renders env ``i`` of a :class:`~pipe_robot_env.core.BatchCore` as an RGB frame.
 
@@ -116,9 +135,10 @@ class PipeRobotRenderer:
         self.ruler_labels = [ax.text(0, 0, "", fontsize=7, color="#555555", ha="center", va="center",
                                      clip_on=True, zorder=1) for _ in range(n_labels)]
 
-        ghost = {"color": COLOR_REFERENCE, "alpha": 0.7, "linestyle": "--", "zorder": 3}
+        # the ghost goes on top: the reference is mostly a few millimetres off the crawler
+        ghost = {"color": COLOR_REFERENCE, "alpha": 0.85, "linestyle": "--", "zorder": 10}
         self.ghost_body = ax.add_patch(Polygon(empty, fill=False, linewidth=1.5, **ghost))
-        (self.ghost_arm,) = ax.plot([], [], linewidth=2.5, label="reference pose", **ghost)
+        (self.ghost_arm,) = ax.plot([], [], linewidth=2, label="reference pose", **ghost)
 
         self.legs = ax.add_collection(LineCollection([], colors=COLOR_WHEEL, linewidths=2, zorder=4))
         self.wheels = [ax.add_patch(Circle((0, 0), WHEEL_RADIUS * self.unit, facecolor="#9aa3ab",
@@ -146,7 +166,7 @@ class PipeRobotRenderer:
         fig.text(left, 0.915, f"scenario: {self.scenario.name}", fontsize=8, va="top", color="#555555")
         self.readout = fig.text(left, 0.85, "", fontsize=8, family="monospace", va="top", linespacing=1.35)
         fig.legend(handles=[self.arm, self.com, self.ghost_arm], loc="upper left", fontsize=8,
-                   bbox_to_anchor=(left - 0.01, 0.43), frameon=False, handlelength=2.2)
+                   bbox_to_anchor=(left - 0.01, 0.50), frameon=False, handlelength=2.2)
 
         bars = fig.add_axes((left + 0.05, 0.07, 0.24, 0.14))
         bars.set_xlim(-1.0, 1.0)
@@ -169,15 +189,7 @@ class PipeRobotRenderer:
         alpha = float(params[L.P_ALPHA])
         x, theta = float(state[L.X_POS]), float(state[L.X_TH])
         x_ref, theta_ref = (float(v) for v in out[L.O_REF : L.O_REF + 2])
-        axis = np.array([math.cos(alpha), math.sin(alpha)])
-        normal = np.array([-math.sin(alpha), math.cos(alpha)])
-
-        def place(along: NDArray[np.float64] | float, across: NDArray[np.float64] | float) -> NDArray[np.float64]:
-            """View coordinates [m] of points given along and across the axis, relative to the crawler."""
-            s = np.asarray(along, dtype=float)[..., None]
-            r = np.asarray(across, dtype=float)[..., None]
-            return s * axis + r * normal
-
+        place = PipeFrame(alpha).place
         u = self.unit
         self._update_pipe(place, x, alpha, params)
         self._update_crawler(place, x)
@@ -199,7 +211,7 @@ class PipeRobotRenderer:
             self._show(frame)
         return frame
 
-    def _update_pipe(self, place, x: float, alpha: float, params: NDArray[np.float64]) -> None:  # type: ignore[no-untyped-def]
+    def _update_pipe(self, place: Placer, x: float, alpha: float, params: NDArray[np.float64]) -> None:
         u = self.unit
         ends = PIPE_HALF_LENGTH * u * np.array([-1, 1, 1, -1])
         radius = PIPE_RADIUS * u
@@ -214,9 +226,10 @@ class PipeRobotRenderer:
         outer = -radius - WALL_THICKNESS * u
         self.ruler.set_segments(np.stack([place(marks - x, outer), place(marks - x, outer - RULER_TICK * u)], 1))
         label_at = place(marks - x, outer - 3.0 * RULER_TICK * u)
-        for label, mark, at in zip(self.ruler_labels, marks, label_at):
+        for label, index, mark, at in zip(self.ruler_labels, first + np.arange(len(marks)), marks, label_at):
             label.set_position(at)
-            label.set_text(f"{mark:.2f}".rstrip("0").rstrip(".").replace("-0", "0") if round(mark, 9) else "0")
+            # every other tick, "+ 0.0" turns -0.0 into 0.0
+            label.set_text(f"{round(mark, 6) + 0.0:g} m" if index % 2 == 0 else "")
             label.set_rotation(math.degrees(alpha))
 
         # weld seams: bump centres at phase + (k + 1/2) spacing (see _kernel.external_wrench)
@@ -239,7 +252,7 @@ class PipeRobotRenderer:
         self.inclination.set_position((corner - 0.05, 0.78))
         self.inclination.set_text(f"α = {math.degrees(alpha):+.1f}°")
 
-    def _update_crawler(self, place, x: float) -> None:  # type: ignore[no-untyped-def]
+    def _update_crawler(self, place: Placer, x: float) -> None:
         u = self.unit
         self.body.set_xy(place(BODY_HALF_LENGTH * u * np.array([-1, 1, 1, -1]),
                                BODY_HALF_HEIGHT * u * np.array([-1, -1, 1, 1])))
@@ -262,6 +275,7 @@ class PipeRobotRenderer:
     def _update_panel(self, core: BatchCore, i: int, x: float, theta: float, x_ref: float, theta_ref: float,
                       alpha: float) -> None:
         time = core.state[i, L.X_TICK] * self.scenario.control_dt
+        tau = core.out[i, L.O_TAU : L.O_TAU + 2]
         lines = [
             f"t     {time:8.3f} s",
             f"x     {x:+8.4f} m",
@@ -270,11 +284,12 @@ class PipeRobotRenderer:
             f"θ     {theta:+8.3f} rad",
             f"θ_d   {theta_ref:+8.3f} rad",
             f"e_θ   {theta - theta_ref:+8.3f} rad",
+            f"F     {tau[0]:+8.1f} N",
+            f"τ     {tau[1]:+8.2f} N m",
         ]
         if core.flags[i] != L.OK:
             lines.append(f"ended: {L.TERMINATION_REASONS[core.flags[i]]}")
         self.readout.set_text("\n".join(lines))
-        tau = core.out[i, L.O_TAU : L.O_TAU + 2]
         tau_max = core.params[i, L.A_TAU_MAX : L.A_TAU_MAX + 2]
         for bar, fraction in zip(self.torque_bars, tau / tau_max):
             bar.set_width(float(np.clip(fraction, -1.0, 1.0)))

@@ -1,0 +1,183 @@
+"""Bad input: clear errors naming the field and the allowed range; never NaN in observations."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from pipe_robot_env.config import Range
+from pipe_robot_env.env import PipeRobotEnv
+from pipe_robot_env.params import RobotParams
+from pipe_robot_env.scenario import (
+    ActuatorConfig, FrictionConfig, NominalParams, PlantConfig, Scenario, get_preset, load_scenario,
+    scenario_from_dict,
+)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_non_finite_action_raises(bad: float) -> None:
+    env = gym.make("PipeRobot-v0")
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="action must be finite.*joint theta"):
+        env.step(np.array([0.0, bad], np.float32))
+    vec = gym.make_vec("PipeRobot-v0", num_envs=3, vectorization_mode="vector_entry_point")
+    vec.reset(seed=0)
+    actions = np.zeros((3, 2), np.float32)
+    actions[2, 0] = bad
+    with pytest.raises(ValueError, match="env 2, joint x"):
+        vec.step(actions)
+
+
+def test_wrong_action_shape_raises() -> None:
+    env = gym.make("PipeRobot-v0").unwrapped
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="2 values per env"):
+        env.step(np.zeros(3, np.float32))
+
+
+def test_out_of_box_actions_are_clipped() -> None:
+    results = []
+    for action in ([1.0, -1.0], [7.0, -30.0]):
+        env = gym.make("PipeRobot-v0")
+        env.reset(seed=0)
+        results.append(env.unwrapped.step(np.array(action, np.float32)))
+    np.testing.assert_array_equal(results[0][0], results[1][0])
+    assert results[0][1] == results[1][1]
+
+
+def test_step_before_reset_after_done_and_after_close_raise() -> None:
+    env = gym.make("PipeRobot-v0", episode_time=0.01).unwrapped
+    with pytest.raises(gym.error.ResetNeeded):
+        env.step(np.zeros(2, np.float32))
+    env.reset(seed=0)
+    _, _, _, truncated, _ = env.step(np.zeros(2, np.float32))
+    assert truncated
+    with pytest.raises(gym.error.ResetNeeded):
+        env.step(np.zeros(2, np.float32))
+    env.close()
+    with pytest.raises(gym.error.ClosedEnvironmentError):
+        env.reset()
+    vec = gym.make_vec("PipeRobot-v0", num_envs=2, vectorization_mode="vector_entry_point")
+    with pytest.raises(gym.error.ResetNeeded):
+        vec.step(np.zeros((2, 2), np.float32))
+    vec.close()
+    with pytest.raises(gym.error.ClosedEnvironmentError):
+        vec.reset(seed=0)
+
+
+def test_diverging_episode_terminates_with_reason_and_finite_obs() -> None:
+    lugre = get_preset("lugre")
+    # a bristle damping far too stiff for the substep makes the explicit force term blow up
+    sc = lugre.replace(friction=dataclasses.replace(lugre.friction, bristle_damping=(1e9, 1e9)),
+                       envelope_x=1e9, envelope_theta=1e9)
+    env = gym.make("PipeRobot-v0", scenario=sc)
+    env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(np.array([0.1, 0.1], np.float32))
+    assert terminated and not truncated
+    assert info["termination_reason"] == "diverged"
+    assert np.isfinite(obs).all() and math.isfinite(reward)
+    assert all(np.isfinite(v).all() for v in info.values() if isinstance(v, (float, np.ndarray)))
+
+
+def test_leaving_the_envelope_terminates() -> None:
+    env = gym.make("PipeRobot-v0", scenario="nominal")
+    env.reset(seed=0)
+    for _ in range(1000):
+        _, _, terminated, truncated, info = env.step(np.array([-1.0, 0.0], np.float32))
+        if terminated or truncated:
+            break
+    assert terminated and info["termination_reason"] == "left_envelope_x"
+    assert abs(info["tracking_error"][0]) > 0.25
+
+
+@pytest.mark.parametrize(
+    "make, message",
+    [
+        (lambda: RobotParams(m_body=-1.0), r"RobotParams.m_body must be in \(0, inf\]"),
+        (lambda: RobotParams(inclination=2.0), r"RobotParams.inclination must be in \[-1.5708, 1.5708\]"),
+        (lambda: ActuatorConfig(tau_max=(0.0, 12.0)), r"actuators.tau_max\[0\] must be in \(0, inf\]"),
+        (lambda: Range(0.3, -0.3), "low must be <= high"),
+        (lambda: Scenario(plant=PlantConfig(inclination=Range(-2.0, 0.0))),
+         r"plant.inclination: values must stay in \[-1.5708, 1.5708\]"),
+        (lambda: Scenario(plant=PlantConfig(m_body=Range.relative(-1.2, 0.0))),
+         r"plant.m_body: values must stay in \(0, inf\]"),
+        (lambda: Scenario(plant=PlantConfig(m_arm=Range(-1.0, 2.0))), r"plant.m_arm: values must stay in \(0, inf\]"),
+        (lambda: FrictionConfig(model="magic"), "friction.model must be one of"),
+        (lambda: FrictionConfig(coulomb=(20.0, 0.5), static=(10.0, 0.75)), r"friction.static\[0\] must be in \[20"),
+        (lambda: NominalParams(v_eps=0.0), r"nominal.v_eps must be in \(0, inf\]"),
+        (lambda: Scenario(substeps=0), r"substeps must be in \[1, 1000\]"),
+        (lambda: Scenario(decision_period=20_000), "episode_time must hold at least one decision period"),
+        (lambda: get_preset("moon"), "unknown scenario preset 'moon'; valid presets: nominal, inclined"),
+    ],
+)
+def test_invalid_configs_name_the_field_and_range(make, message: str) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(ValueError, match=message):
+        make()
+
+
+def test_invalid_config_raises_at_env_construction() -> None:
+    with pytest.raises(ValueError, match="unknown scenario preset"):
+        gym.make("PipeRobot-v0", scenario="nope")
+    with pytest.raises(ValueError, match="decision_period must be in"):
+        gym.make("PipeRobot-v0", decision_period=0)
+    with pytest.raises(ValueError, match="render_mode must be one of"):
+        PipeRobotEnv(render_mode="ascii")
+
+
+@pytest.mark.parametrize(
+    "data, message",
+    [
+        ({"plant": {"m_bodyy": 1}}, r"plant: unknown field\(s\) \['m_bodyy'\]; allowed: \['inclination'"),
+        ({"colour": "red"}, r"unknown field\(s\) \['colour'\]"),
+        ({"plant": {"m_body": {"low": 0.3, "high": 0.1, "kind": "relative"}}}, "plant.m_body: low must be <= high"),
+        ({"plant": {"m_body": {"low": 0.1, "high": 0.3, "kind": "percent"}}}, r"plant.m_body.kind must be one of"),
+        ({"actuators": {"tau_max": [250]}}, r"actuators.tau_max must be a list of 2 numbers"),
+        ({"actuators": {"tau_max": [250, -1]}}, r"actuators.tau_max\[1\] must be in \(0, inf\]"),
+        ({"substeps": 2.5}, "substeps must be an integer"),
+        ({"friction": {"model": "coulomb"}}, "friction.model must be one of"),
+        ({"base": "nominl"}, "unknown scenario preset 'nominl'"),
+    ],
+)
+def test_malformed_scenario_data_names_the_field(data: dict, message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        scenario_from_dict(data)
+
+
+def test_yaml_scenario_loads_and_overrides_a_preset(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = tmp_path / "steep.yaml"
+    path.write_text(
+        "base: lugre\n"
+        "name: steep_lugre\n"
+        "plant:\n"
+        "  inclination: {low: 1.0, high: 1.4, kind: absolute}\n"
+        "  m_body: {low: -0.1, high: 0.1, kind: relative}\n"
+        "friction:\n"
+        "  scale: {low: 0.0, high: 0.2, kind: relative}\n"
+        "decision_period: 5\n"
+    )
+    sc = load_scenario(path)
+    assert sc.name == "steep_lugre" and sc.friction.model == "lugre" and sc.decision_period == 5
+    assert sc.plant.inclination == Range(1.0, 1.4)
+    assert sc.friction.coulomb == get_preset("lugre").friction.coulomb
+    env = gym.make("PipeRobot-v0", scenario=str(path))
+    _, info = env.reset(seed=0)
+    assert 1.0 <= info["params"]["inclination"] <= 1.4
+    assert 0.9 * 12 <= info["params"]["m_body"] <= 1.1 * 12
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("plant:\n  inclination: {low: 0.0, high: 3.0}\n")
+    with pytest.raises(ValueError, match=r"bad.yaml: plant.inclination: values must stay in"):
+        load_scenario(bad)
+    with pytest.raises(ValueError, match="does not exist"):
+        load_scenario(tmp_path / "missing.yaml")
+
+
+def test_every_preset_round_trips_through_a_dict() -> None:
+    from pipe_robot_env.scenario import PRESETS
+
+    for name, sc in PRESETS.items():
+        assert scenario_from_dict(sc.to_dict()) == sc, name
+        assert sc.description, name
