@@ -77,7 +77,7 @@ def main() -> None:
     sync = vector_stepper(gym.make_vec("PipeRobot-v0", num_envs=n, vectorization_mode="sync",
                                        scenario="randomized", decision_period=1), n)
     t_native = per_call(native, max(calls // 200, 5), repeats)
-    t_sync = per_call(sync, 3, max(repeats // 2, 1))
+    t_sync = per_call(sync, max(calls // 1000, 2), repeats)
 
     print("| measurement (randomized preset: LuGre + all disturbances) | time per call | figure |")
     print("|---|---|---|")

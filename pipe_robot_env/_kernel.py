@@ -46,7 +46,23 @@ def stribeck_level(v, coulomb, static, vs):  # type: ignore[no-untyped-def]
     r2 = (v / vs) ** 2
     if r2 > 40.0:  # exp(-40) < 5e-18: below the rounding of coulomb
         return coulomb
-    return coulomb + (static - coulomb) * math.exp(-r2)
+    return coulomb + (static - coulomb) * _exp_neg(r2)
+
+
+@_jit
+def _exp_neg(x):  # type: ignore[no-untyped-def]
+    """exp(-x) for x >= 0; a Taylor polynomial below 1e-3 (error < x^5/120 < 1e-17) saves the call."""
+    if x < 1e-3:
+        return 1.0 - x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0))))
+    return math.exp(-x)
+
+
+@_jit
+def _one_minus_exp_neg(x):  # type: ignore[no-untyped-def]
+    """1 - exp(-x) for x >= 0 without cancellation; Taylor below 1e-3 as in ``_exp_neg``."""
+    if x < 1e-3:
+        return x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0))))
+    return -math.expm1(-x)
 
 
 @_jit
@@ -80,7 +96,7 @@ def lugre_substep(p, j, v, z, h):  # type: ignore[no-untyped-def]
         z_mean = z + 0.5 * v * h
     else:
         z_ss = g * math.copysign(1.0, v) / sigma0
-        gone = -math.expm1(-rate_h)  # 1 - exp(-rate h)
+        gone = _one_minus_exp_neg(rate_h)
         z_new = z_ss + (z - z_ss) * (1.0 - gone)
         z_mean = z_ss + (z - z_ss) * gone / rate_h
     force = sigma0 * z_mean + p[F_SIGMA1 + j] * (z_new - z) / h + p[F_VISCOUS + j] * v

@@ -54,14 +54,17 @@ class Range:
     def is_fixed(self) -> bool:
         return self.low == self.high
 
-    def draw(self, rng: np.random.Generator, nominal: float | None = None) -> float:
-        """One value; fixed ranges consume no random numbers (so adding one keeps other draws)."""
-        u = self.low if self.is_fixed else float(rng.uniform(self.low, self.high))
+    def at(self, u: float, nominal: float | None = None) -> float:
+        """The value at quantile ``u`` in [0, 1) of the range (a uniform u gives a uniform draw)."""
+        value = self.low + (self.high - self.low) * u
         if self.kind == "absolute":
-            return u
+            return value
         if nominal is None:
             raise ValueError("a relative range needs a nominal value")
-        return nominal * (1.0 + u)
+        return nominal * (1.0 + value)
+
+    def draw(self, rng: np.random.Generator, nominal: float | None = None) -> float:
+        return self.at(float(rng.random()), nominal)
 
     def bounds(self, nominal: float | None = None) -> tuple[float, float]:
         """The smallest and largest value a draw can take."""

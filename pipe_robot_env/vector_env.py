@@ -124,17 +124,18 @@ class PipeRobotVectorEnv(VectorEnv):  # type: ignore[type-arg]
 
     def _step_infos(self, active: NDArray[np.bool_], terminated: NDArray[np.bool_]) -> dict[str, Any]:
         core = self._core
-        out = core.out
+        out = core.out.copy()  # one copy; the info arrays are views of it
+        state = core.state.copy()
         infos: dict[str, Any] = {
-            "time": core.state[:, L.X_TICK] * self.scenario.control_dt,
-            "reward_tracking": out[:, L.O_TRACKING].copy(),
-            "reward_effort": out[:, L.O_EFFORT].copy(),
-            "reward_smoothness": out[:, L.O_SMOOTH].copy(),
-            "q": core.state[:, L.X_POS : L.X_POS + 2].copy(),
-            "qd": core.state[:, L.X_VEL : L.X_VEL + 2].copy(),
+            "time": state[:, L.X_TICK] * self.scenario.control_dt,
+            "reward_tracking": out[:, L.O_TRACKING],
+            "reward_effort": out[:, L.O_EFFORT],
+            "reward_smoothness": out[:, L.O_SMOOTH],
+            "q": state[:, L.X_POS : L.X_POS + 2],
+            "qd": state[:, L.X_VEL : L.X_VEL + 2],
         }
         for key, col in _STEP_INFO_COLUMNS.items():
-            infos[key] = out[:, col : col + 2].copy()
+            infos[key] = out[:, col : col + 2]
         for key in list(infos):
             infos[f"_{key}"] = active.copy()
         if terminated.any():

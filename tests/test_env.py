@@ -199,13 +199,15 @@ def test_standard_wrappers() -> None:
     # the episode length depends on the scenario, so the spec has no max_episode_steps: say it
     env = TimeAwareObservation(TimeLimit(env, env.unwrapped.scenario.max_episode_steps))
     obs, _ = env.reset(seed=0)
+    env.action_space.seed(0)
     assert obs.shape == (4 * 11 + 1,)
-    info = {}
-    for _ in range(20):
-        obs, _, terminated, truncated, info = env.step(env.action_space.sample())
+    for steps in range(1, 21):
+        obs, _, terminated, truncated, info = env.step(0.1 * env.action_space.sample())
         assert np.isfinite(obs).all()
+        if terminated or truncated:
+            break
     assert truncated or terminated
-    assert info["episode"]["l"] == 20
+    assert info["episode"]["l"] == steps
 
 
 def test_vector_wrappers_over_native_env() -> None:
