@@ -45,10 +45,10 @@ class PipeRobotSB3VecEnv(VecEnv):
 
     Infos: a fresh dict per env per step (SB3 wrappers mutate them). To keep a step at
     N = 1024 cheap, an unfinished env's info holds only the reward terms ``reward_tracking``,
-    ``reward_effort`` and ``reward_smoothness`` (the full per-env info of
-    ``BatchCore.step_info`` costs several times the kernel step at ``decision_period=1``; the
-    benchmark is in the issue's report). A finished env's info holds the full per-step info
-    of its final step (``time``, ``tracking_error``, ``q``, ``qd``, ``q_ref``,
+    ``reward_effort`` and ``reward_smoothness``: measured at N = 1024 and
+    ``decision_period=1``, the kernel step takes about 1.4 ms, these dicts 0.17 ms, and the
+    full ``BatchCore.step_info`` of every env 3.3 ms. A finished env's info holds the full
+    per-step info of its final step (``time``, ``tracking_error``, ``q``, ``qd``, ``q_ref``,
     ``tau_applied``, ``tau_ext``, ``disturbance``, ``friction``, and ``termination_reason``
     if terminated), plus ``terminal_observation`` (float32) and ``TimeLimit.truncated``
     (True iff truncated and not terminated). The full info of any env's latest step is
@@ -122,7 +122,7 @@ class PipeRobotSB3VecEnv(VecEnv):
         infos: list[dict[str, Any]] = [
             {"reward_tracking": a, "reward_effort": b, "reward_smoothness": c}
             for a, b, c in zip(out[:, L.O_TRACKING].tolist(), out[:, L.O_EFFORT].tolist(),
-                               out[:, L.O_SMOOTH].tolist())
+                               out[:, L.O_SMOOTH].tolist(), strict=True)
         ]
         for i in np.flatnonzero(dones).tolist():
             info = infos[i]

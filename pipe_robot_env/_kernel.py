@@ -14,15 +14,85 @@ import numpy as np
 
 from pipe_robot_env import dynamics
 from pipe_robot_env._layout import (
-    A_TAU_MAX, C_COS_ALPHA, C_COS_TOLD, C_LAG_KEEP, C_SIN_ALPHA, C_SIN_TOLD, D_CABLE_BASE, D_CABLE_GAIN, D_CONST, D_SEAM_FORCE, D_SEAM_PHASE,
-    D_SEAM_SPACING, D_SEAM_WIDTH, D_SINE, D_SINE_OMEGA, D_SINE_PHASE, D_STEP, D_STEP_TIME,
-    D_X_START, DIVERGED, E_ENV, F_COULOMB, F_SIGMA0, F_SIGMA1, F_STATIC, F_V_EPS, F_VISCOUS, F_VS,
-    IMP_DUR, IMP_T0, IMP_TH, IMP_X, LEFT_ENVELOPE_THETA, LEFT_ENVELOPE_X, N_ALPHA, N_COULOMB,
-    N_GRAVITY, N_INERTIA, N_L_COM, N_M_ARM, N_M_BODY, N_SINES, N_V_EPS, N_VISCOUS, O_DIST,
-    O_EFFORT, O_ERR, O_EXT, O_FRICTION, O_QM, O_REF, O_REF_VEL, O_SMOOTH, O_TAU, O_TICKS,
-    O_TRACKING, OBS_BASE, OK, P_ALPHA, P_GRAVITY, P_INERTIA, P_L_COM, P_M_ARM, P_M_BODY,
-    R_SCALE, R_W_EFFORT, R_W_SMOOTH, REF_OFFSET, REF_SEGMENTS, REF_SINES, S_NOISE, S_RES,
-    X_POS, X_PREV_A, X_TAU, X_TH, X_THD, X_TICK, X_VEL, X_Z,
+    A_TAU_MAX,
+    C_COS_ALPHA,
+    C_COS_TOLD,
+    C_LAG_KEEP,
+    C_SIN_ALPHA,
+    C_SIN_TOLD,
+    D_CABLE_BASE,
+    D_CABLE_GAIN,
+    D_CONST,
+    D_SEAM_FORCE,
+    D_SEAM_PHASE,
+    D_SEAM_SPACING,
+    D_SEAM_WIDTH,
+    D_SINE,
+    D_SINE_OMEGA,
+    D_SINE_PHASE,
+    D_STEP,
+    D_STEP_TIME,
+    D_X_START,
+    DIVERGED,
+    E_ENV,
+    F_COULOMB,
+    F_SIGMA0,
+    F_SIGMA1,
+    F_STATIC,
+    F_V_EPS,
+    F_VISCOUS,
+    F_VS,
+    IMP_DUR,
+    IMP_T0,
+    IMP_TH,
+    IMP_X,
+    LEFT_ENVELOPE_THETA,
+    LEFT_ENVELOPE_X,
+    N_ALPHA,
+    N_COULOMB,
+    N_GRAVITY,
+    N_INERTIA,
+    N_L_COM,
+    N_M_ARM,
+    N_M_BODY,
+    N_SINES,
+    N_V_EPS,
+    N_VISCOUS,
+    O_DIST,
+    O_EFFORT,
+    O_ERR,
+    O_EXT,
+    O_FRICTION,
+    O_QM,
+    O_REF,
+    O_REF_VEL,
+    O_SMOOTH,
+    O_TAU,
+    O_TICKS,
+    O_TRACKING,
+    OBS_BASE,
+    OK,
+    P_GRAVITY,
+    P_INERTIA,
+    P_L_COM,
+    P_M_ARM,
+    P_M_BODY,
+    R_SCALE,
+    R_W_EFFORT,
+    R_W_SMOOTH,
+    REF_OFFSET,
+    REF_SEGMENTS,
+    REF_SINES,
+    S_NOISE,
+    S_RES,
+    X_POS,
+    X_PREV_A,
+    X_TAU,
+    X_TH,
+    X_THD,
+    X_TICK,
+    X_VEL,
+    X_Z,
 )
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy", fastmath={"nsz", "arcp", "contract", "afn", "reassoc"})
@@ -336,8 +406,9 @@ def _integrate_tick(p, s, model, cos_a, sin_a, tau_x, tau_th, ext_x, ext_th, h, 
 
 @_jit
 def step_batch(params, state, refs, impacts, rng, actions, active, out, obs, flags,  # type: ignore[no-untyped-def]
-               model, dt, substeps, decision_period, full_state):
-    """Advance the active envs by one decision period; write outputs, observations and flags."""
+               model, dt, substeps, decision_period, episode_ticks, full_state):
+    """Advance the active envs by one decision period (or to the episode's last tick); write
+    outputs, observations and flags."""
     h = dt / substeps
     for i in range(params.shape[0]):
         if not active[i]:
@@ -351,7 +422,7 @@ def step_batch(params, state, refs, impacts, rng, actions, active, out, obs, fla
         flag = OK
         ticks = 0
         tau_x = tau_th = ext_x = ext_th = 0.0
-        for _ in range(decision_period):
+        for _ in range(min(decision_period, episode_ticks - int(s[X_TICK]))):
             t = s[X_TICK] * dt
             # actuator: first-order lag (exact over the tick), then saturation
             s[X_TAU] = keep * s[X_TAU] + (1.0 - keep) * actions[i, 0] * p[A_TAU_MAX]

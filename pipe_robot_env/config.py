@@ -141,7 +141,7 @@ def _convert(hint: Any, value: Any, path: str, base: Any) -> Any:
         args = typing.get_args(hint)
         if not isinstance(value, (list, tuple)) or len(value) != len(args):
             raise ValueError(f"{path} must be a list of {len(args)} numbers, got {value!r}")
-        return tuple(_convert(a, v, f"{path}[{i}]", None) for i, (a, v) in enumerate(zip(args, value)))
+        return tuple(_convert(a, v, f"{path}[{i}]", None) for i, (a, v) in enumerate(zip(args, value, strict=True)))
     if hint is ArrayLike:  # RobotParams fields: a number in a config (arrays come from draws)
         return _convert(float, value, path, base)
     if origin in (typing.Union, types.UnionType):

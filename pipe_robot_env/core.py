@@ -11,7 +11,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pipe_robot_env import _kernel, _layout as L
+from pipe_robot_env import _kernel
+from pipe_robot_env import _layout as L
 from pipe_robot_env.draw import draw_episode, max_impacts, reference_width
 from pipe_robot_env.scenario import Scenario
 
@@ -21,8 +22,9 @@ ObsArray = NDArray[np.float32]
 def check_actions(actions: NDArray[Any], num_envs: int) -> NDArray[np.float64]:
     """Validate normalized actions of shape (N, 2): refuse NaN/inf, clip to [-1, 1]."""
     a = np.asarray(actions, dtype=np.float64)
-    if a.size != 2 * num_envs:
-        raise ValueError(f"action must hold 2 values per env (shape ({num_envs}, 2)), got shape {a.shape}")
+    if a.shape != (num_envs, 2) and not (num_envs == 1 and a.shape == (2,)):
+        expected = "(2,)" if num_envs == 1 else f"({num_envs}, 2)"
+        raise ValueError(f"action must have shape {expected} (2 normalized torques per env), got {a.shape}")
     a = a.reshape(num_envs, 2)
     if not np.isfinite(a).all():
         bad = np.argwhere(~np.isfinite(a))[0]
@@ -71,7 +73,7 @@ class BatchCore:
         sc = self.scenario
         _kernel.step_batch(self.params, self.state, self.refs, self.impacts, self.rng_state, actions, active,
                            self.out, self.obs, self.flags, self.model, sc.control_dt, sc.substeps,
-                           sc.decision_period, self.full_state)
+                           sc.decision_period, sc.episode_ticks, self.full_state)
         self.steps[active] += 1
 
     def terminated(self) -> NDArray[np.bool_]:

@@ -148,7 +148,7 @@ def _draw_impacts(sc: Scenario, rng: np.random.Generator, impacts: NDArray[np.fl
 def _reference_start(row: NDArray[np.float64]) -> float:
     """q_d(0): the offset plus each sinusoid's value at t = 0 (segments start from zero)."""
     sines = row[L.REF_SINES : L.REF_SEGMENTS].tolist()
-    return row[L.REF_OFFSET] + sum(a * math.sin(phase) for a, phase in zip(sines[0::3], sines[2::3]))
+    return row[L.REF_OFFSET] + sum(a * math.sin(phase) for a, phase in zip(sines[0::3], sines[2::3], strict=True))
 
 
 def _draw_reference(cfg: ReferenceConfig, episode_time: float, rng: np.random.Generator, u: Iterator[float],
@@ -177,7 +177,7 @@ def _draw_reference(cfg: ReferenceConfig, episode_time: float, rng: np.random.Ge
             sine(j, 0, amplitudes[j], frequencies[j])
     elif kind == "multisine":
         for j in range(2):
-            for k, (ratio, share) in enumerate(zip(_MULTISINE_RATIOS, _MULTISINE_SHARES)):
+            for k, (ratio, share) in enumerate(zip(_MULTISINE_RATIOS, _MULTISINE_SHARES, strict=True)):
                 sine(j, k, share * amplitudes[j], ratio * frequencies[j])
     elif kind == "min_jerk":
         targets = np.multiply(np.array(amplitudes)[:, None], 2.0 * rng.random((2, n)) - 1.0)

@@ -13,7 +13,6 @@ from numpy.typing import ArrayLike, NDArray
 
 from pipe_robot_env.params import RobotParams
 
-
 # The kernel evaluates these about 40 times per control tick, so they take the sines and
 # cosines of theta and of the inclination alpha rather than the angles: one sincos per call.
 

@@ -72,8 +72,8 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     ## Observation Space
 
-    ``Box(-3.4e38, 3.4e38, (11,), float32)`` (unbounded, always finite), or ``(15,)`` with ``full_state=True``: only what the
-    real robot knows (encoder positions, never velocities).
+    ``Box(-3.4e38, 3.4e38, (11,), float32)`` (unbounded, always finite), or ``(15,)`` with
+    ``full_state=True``. Only what the real robot knows: encoder positions, never velocities.
 
     | Num | Observation                                   | Unit / scaling               |
     |-----|-----------------------------------------------|------------------------------|
@@ -93,9 +93,10 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     ## Rewards
 
     Per step, the sum of three named terms, each in ``info``:
-    ``reward_tracking`` (mean over the step's ticks of
-    ``0.5 exp(-(e_x/scale_x)^2) + 0.5 exp(-(e_theta/scale_theta)^2)``, in [0, 1], on the true
-    state), ``reward_effort`` (``-effort_weight * mean(a^2)``) and ``reward_smoothness``
+    ``reward_tracking`` (the sum over the step's ticks of
+    ``0.5 exp(-(e_x/scale_x)^2) + 0.5 exp(-(e_theta/scale_theta)^2)`` on the true state,
+    divided by ``decision_period``: in [0, 1], and ticks after a termination count zero, so
+    ending an episode early never pays), ``reward_effort`` (``-effort_weight * mean(a^2)``) and ``reward_smoothness``
     (``-smoothness_weight * |a - a_prev|^2``).
 
     ## Starting State
@@ -107,7 +108,8 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     Terminated when the true tracking error leaves the envelope (``|e_x| > envelope_x``,
     default 0.25 m; ``|e_theta| > envelope_theta``, default 1 rad) or the state diverges
     (non-finite or beyond 1e3 m/s or rad/s): the observation then holds the last finite state
-    and ``info["termination_reason"]`` says why. Truncated after ``episode_time`` (10 s).
+    and ``info["termination_reason"]`` says why. Truncated after ``episode_time`` (10 s); a last
+    step that would run past it is cut short at the episode's last tick.
 
     ## Info
 

@@ -22,7 +22,7 @@ The model has no pipe radius or body size: they are drawn in proportion to the n
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 from gymnasium.error import DependencyNotInstalled
@@ -38,6 +38,8 @@ if TYPE_CHECKING:
     from matplotlib.backends.backend_agg import BufferRegion
     from matplotlib.figure import Figure
     from matplotlib.image import AxesImage
+
+ArtistT = TypeVar("ArtistT", bound="Artist")
 
 # Geometry in units of the nominal l_com (0.12 m by default).
 PIPE_RADIUS = 3.0
@@ -124,8 +126,19 @@ class PipeRobotRenderer:
         self._window: Figure | None = None
         self._window_image: AxesImage | None = None
 
-    def _moves(self, artist: Artist) -> Artist:
-        """Register an artist that is redrawn on every frame (left out of the background)."""
+    def __getstate__(self) -> dict[str, Any]:
+        """Pickle only the arguments: the figure and its cached background are rebuilt."""
+        return {"scenario": self.scenario, "human": self.human}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__init__(state["scenario"], human=state["human"])  # type: ignore[misc]
+
+    def _moves(self, artist: ArtistT) -> ArtistT:
+        """Register an artist that is redrawn on every frame (left out of the background).
+
+        In the scene that is all of them: the static pipe walls change with each episode's
+        inclination, and the fixed pivot marker must stay on top of the arm.
+        """
         artist.set_animated(True)
         self._moving.append(artist)
         return artist

@@ -339,7 +339,7 @@ _LUGRE = FrictionConfig(model="lugre", coulomb=(25.0, 0.625), static=(37.5, 0.94
 PRESETS: dict[str, Scenario] = {
     s.name: s
     for s in (
-        _preset("nominal", "The paper's robot and reference; the plant equals the nominal model, "
+        _preset("nominal", "The paper's robot and reference; plant parameters equal the nominal ones, "
                 "no disturbance."),
         _preset("inclined", "Inclination drawn in [-90, 90] deg per episode; the controller is told it.",
                 plant=PlantConfig(inclination=Range(-HALF_PI, HALF_PI))),

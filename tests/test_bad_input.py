@@ -13,7 +13,13 @@ from pipe_robot_env.config import Range
 from pipe_robot_env.env import PipeRobotEnv
 from pipe_robot_env.params import RobotParams
 from pipe_robot_env.scenario import (
-    ActuatorConfig, FrictionConfig, NominalParams, PlantConfig, Scenario, get_preset, load_scenario,
+    ActuatorConfig,
+    FrictionConfig,
+    NominalParams,
+    PlantConfig,
+    Scenario,
+    get_preset,
+    load_scenario,
     scenario_from_dict,
 )
 
@@ -35,8 +41,12 @@ def test_non_finite_action_raises(bad: float) -> None:
 def test_wrong_action_shape_raises() -> None:
     env = gym.make("PipeRobot-v0").unwrapped
     env.reset(seed=0)
-    with pytest.raises(ValueError, match="2 values per env"):
+    with pytest.raises(ValueError, match=r"action must have shape \(2,\)"):
         env.step(np.zeros(3, np.float32))
+    vec = gym.make_vec("PipeRobot-v0", num_envs=3, vectorization_mode="vector_entry_point")
+    vec.reset(seed=0)
+    with pytest.raises(ValueError, match=r"action must have shape \(3, 2\).*got \(2, 3\)"):
+        vec.step(np.zeros((2, 3), np.float32))  # joint-major: would silently mix envs up
 
 
 def test_out_of_box_actions_are_clipped() -> None:

@@ -33,7 +33,7 @@ def rollout(env: gym.Env, seed: int, n: int, actions: np.ndarray) -> list:
 
 def assert_same(a: list, b: list) -> None:
     assert len(a) == len(b)
-    for x, y in zip(a, b):
+    for x, y in zip(a, b, strict=True):
         np.testing.assert_equal(x, y)
 
 
@@ -126,6 +126,33 @@ def test_truncated_at_time_limit_not_terminated() -> None:
     assert steps == 20 and info["time"] == pytest.approx(0.2)
 
 
+def test_last_step_is_cut_at_the_episode_end() -> None:
+    """30-tick decisions in a 500-tick episode: the 17th step covers only 20 ticks."""
+    wide = get_preset("nominal").replace(envelope_x=1e9, envelope_theta=1e9)
+    env = gym.make("PipeRobot-v0", scenario=wide, episode_time=0.5, decision_period=30)
+    env.reset(seed=0)
+    for steps in range(1, 100):
+        _, _, terminated, truncated, info = env.step(np.zeros(2, np.float32))
+        if terminated or truncated:
+            break
+    assert truncated and steps == 17 and info["time"] == pytest.approx(0.5)
+    assert env.unwrapped.scenario.max_episode_steps == 17
+
+
+def test_tracking_reward_counts_only_ticks_before_a_termination() -> None:
+    env = gym.make("PipeRobot-v0", scenario="nominal", decision_period=100)
+    env.reset(seed=0)
+    rewards = []
+    for _ in range(100):
+        _, _, terminated, _, info = env.step(np.array([-1.0, 0.0], np.float32))
+        rewards.append(info["reward_tracking"])
+        if terminated:
+            break
+    assert terminated
+    ticks = round(info["time"] / 1e-3) % 100  # ticks survived in the last step
+    assert 0 < ticks < 100 and rewards[-1] <= ticks / 100
+
+
 def _modes_agree(scenario: str, n: int, steps: int, rng: np.random.Generator) -> None:
     kwargs = {"scenario": scenario, "episode_time": 0.3}
     envs = {
@@ -190,7 +217,11 @@ def test_native_vector_same_step_autoreset_reports_final_obs() -> None:
 
 def test_standard_wrappers() -> None:
     from gymnasium.wrappers import (
-        ClipAction, FrameStackObservation, NormalizeObservation, RecordEpisodeStatistics, TimeAwareObservation,
+        ClipAction,
+        FrameStackObservation,
+        NormalizeObservation,
+        RecordEpisodeStatistics,
+        TimeAwareObservation,
         TimeLimit,
     )
 

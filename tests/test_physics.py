@@ -14,8 +14,15 @@ from pipe_robot_env.core import BatchCore
 from pipe_robot_env.dynamics import forward_dynamics, nominal_friction, total_energy
 from pipe_robot_env.params import RobotParams
 from pipe_robot_env.scenario import (
-    ActuatorConfig, DisturbanceConfig, FrictionConfig, NominalParams, PlantConfig, ReferenceConfig,
-    Scenario, SensorConfig, get_preset,
+    ActuatorConfig,
+    DisturbanceConfig,
+    FrictionConfig,
+    NominalParams,
+    PlantConfig,
+    ReferenceConfig,
+    Scenario,
+    SensorConfig,
+    get_preset,
 )
 
 STILL = ReferenceConfig(amplitude_x=Range.fixed(0.0), amplitude_theta=Range.fixed(0.0))
