@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, SupportsFloat
+from typing import TYPE_CHECKING, Any, SupportsFloat
 
 import gymnasium as gym
 import numpy as np
@@ -13,6 +13,9 @@ from numpy.typing import NDArray
 from pipe_robot_env import _layout as L
 from pipe_robot_env.core import BatchCore, check_actions
 from pipe_robot_env.scenario import Scenario, resolve_scenario
+
+if TYPE_CHECKING:
+    from pipe_robot_env.rendering import PipeRobotRenderer
 
 ScenarioLike = Scenario | str | Path | dict[str, Any]
 
@@ -143,13 +146,16 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
                              f"got {render_mode!r}")
         self.scenario = make_scenario(scenario, decision_period, episode_time)
         self.render_mode = render_mode
+        # one frame per step, so a recorded video plays in real time
+        self.metadata = {**self.metadata, "render_fps": round(1.0 / (self.scenario.decision_period
+                                                                     * self.scenario.control_dt))}
         self._core = BatchCore(self.scenario, 1, full_state=full_state)
         self.observation_space = observation_space(self._core)
         self.action_space = ACTION_SPACE
         self._all = np.ones(1, dtype=bool)
         self._needs_reset = True
         self._closed = False
-        self._renderer: Any = None
+        self._renderer: PipeRobotRenderer | None = None
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
               ) -> tuple[NDArray[np.float32], dict[str, Any]]:
@@ -179,6 +185,7 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         return core.obs[0].astype(np.float32), reward, terminated, truncated, core.step_info(0)
 
     def render(self) -> NDArray[np.uint8] | None:
+        self._check_open()
         if self.render_mode is None:
             gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' or 'human'")
             return None

@@ -191,3 +191,12 @@ def test_every_preset_round_trips_through_a_dict() -> None:
     for name, sc in PRESETS.items():
         assert scenario_from_dict(sc.to_dict()) == sc, name
         assert sc.description, name
+
+
+def test_render_after_close_raises() -> None:
+    env = gym.make("PipeRobot-v0", render_mode="rgb_array")
+    env.reset(seed=0)
+    assert env.render().ndim == 3
+    env.close()
+    with pytest.raises(gym.error.ClosedEnvironmentError):
+        env.unwrapped.render()
