@@ -107,6 +107,7 @@ FRICTION_NONE, FRICTION_COULOMB_VISCOUS, FRICTION_STRIBECK, FRICTION_LUGRE = 0, 
 # beyond these the state is called diverged (the episode terminates with the last finite state)
 MAX_SPEED = 1e3
 MAX_POSITION = 1e4
+CABLE_V_EPS = 0.01  # [m/s] smoothing of the cable drag's sign
 _TWO_PI = 2.0 * math.pi
 
 
@@ -226,12 +227,13 @@ def external_wrench(p, impacts, t, x, x_dot):  # type: ignore[no-untyped-def]
             f_th += impacts[k, IMP_TH] * shape
     cable = p[D_CABLE_BASE] + p[D_CABLE_GAIN] * abs(x - p[D_X_START])
     if cable > 0.0:
-        f_x -= cable * math.tanh(x_dot / 0.01)
+        f_x -= cable * smooth_sign(x_dot, CABLE_V_EPS)
     if p[D_SEAM_FORCE] > 0.0:
         spacing = p[D_SEAM_SPACING]
         u = (x - p[D_SEAM_PHASE]) % spacing - 0.5 * spacing
         r = u / p[D_SEAM_WIDTH]
-        f_x += p[D_SEAM_FORCE] * r * math.exp(0.5 * (1.0 - r * r))
+        if r * r < 90.0:  # beyond, the bump's force is below 1e-18 of its peak
+            f_x += p[D_SEAM_FORCE] * r * math.exp(0.5 * (1.0 - r * r))
     return f_x, f_th
 
 
