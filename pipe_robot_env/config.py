@@ -26,8 +26,8 @@ class Range:
 
     ``kind: absolute`` draws the value itself from [low, high]; ``kind: relative`` draws
     u from [low, high] and uses ``nominal * (1 + u)``. A fixed value is a range with
-    low == high. In YAML: ``{low: -0.3, high: 0.3, kind: relative}`` or a bare number
-    (an absolute fixed value).
+    low == high. In YAML: ``{low: -0.3, high: 0.3, kind: relative}`` (``kind`` is required, so a
+    file always says which) or a bare number (an absolute fixed value).
     """
 
     low: float
@@ -129,6 +129,8 @@ def _convert(hint: Any, value: Any, path: str, base: Any) -> Any:
     if hint is Range:
         if isinstance(value, (int, float)) and not isinstance(value, bool):
             return Range.fixed(float(value))
+        if isinstance(value, Mapping) and "kind" not in value:
+            raise ValueError(f"{path}: say kind: absolute or kind: relative (to the nominal value)")
         return from_dict(Range, value, path)
     if dataclasses.is_dataclass(hint):
         return from_dict(hint, value, path, base)  # type: ignore[arg-type]

@@ -148,6 +148,7 @@ def test_invalid_config_raises_at_env_construction() -> None:
         ({"actuators": {"tau_max": [250]}}, r"actuators.tau_max must be a list of 2 numbers"),
         ({"actuators": {"tau_max": [250, -1]}}, r"actuators.tau_max\[1\] must be in \(0, inf\]"),
         ({"substeps": 2.5}, "substeps must be an integer"),
+        ({"plant": {"m_arm": {"low": -0.1, "high": 0.1}}}, "plant.m_arm: say kind: absolute or kind: relative"),
         ({"friction": {"model": "coulomb"}}, "friction.model must be one of"),
         ({"base": "nominl"}, "unknown scenario preset 'nominl'"),
     ],
@@ -178,7 +179,7 @@ def test_yaml_scenario_loads_and_overrides_a_preset(tmp_path) -> None:  # type: 
     assert 1.0 <= info["params"]["inclination"] <= 1.4
     assert 0.9 * 12 <= info["params"]["m_body"] <= 1.1 * 12
     bad = tmp_path / "bad.yaml"
-    bad.write_text("plant:\n  inclination: {low: 0.0, high: 3.0}\n")
+    bad.write_text("plant:\n  inclination: {low: 0.0, high: 3.0, kind: absolute}\n")
     with pytest.raises(ValueError, match=r"bad.yaml: plant.inclination: values must stay in"):
         load_scenario(bad)
     with pytest.raises(ValueError, match="does not exist"):
