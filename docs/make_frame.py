@@ -15,7 +15,7 @@ import gymnasium as gym
 import numpy as np
 from matplotlib.image import imsave
 
-import pipe_robot_env  # noqa: F401  (registers PipeRobot-v0)
+from pipe_robot_env import OBS  # importing the package registers PipeRobot-v0
 
 KP = np.array([0.05, 0.1])  # per unit of the observed, scaled error (1 cm and 0.05 rad)
 KD = np.array([0.5, 0.2])  # per unit of its change over one decision (10 ms)
@@ -26,9 +26,9 @@ OUTPUT = Path(__file__).with_name("frame.png")
 def main() -> None:
     env = gym.make("PipeRobot-v0", scenario="paper", render_mode="rgb_array")
     obs, info = env.reset(seed=0)
-    error = obs[6:8].copy()
+    error = obs[OBS["error"] : OBS["error"] + 2].copy()
     while info["time"] < DURATION:
-        previous, error = error, obs[6:8].copy()
+        previous, error = error, obs[OBS["error"] : OBS["error"] + 2].copy()
         action = np.clip(-KP * error - KD * (error - previous), -1.0, 1.0).astype(np.float32)
         obs, _, terminated, truncated, info = env.step(action)
         if terminated or truncated:

@@ -5,10 +5,18 @@ Importing this package registers ``PipeRobot-v0`` (with a native vector entry po
 
 from gymnasium.envs.registration import register, registry
 
+from pipe_robot_env import _layout
 from pipe_robot_env.params import RobotParams
 from pipe_robot_env.scenario import PRESETS, Scenario, get_preset, load_scenario, resolve_scenario
 
-__all__ = ["PRESETS", "RobotParams", "Scenario", "get_preset", "load_scenario", "resolve_scenario"]
+__all__ = ["OBS", "PRESETS", "RobotParams", "Scenario", "get_preset", "load_scenario", "resolve_scenario"]
+
+OBS = {
+    "q_measured": _layout.OBS_Q_MEASURED, "ref": _layout.OBS_REF, "ref_vel": _layout.OBS_REF_VEL,
+    "ref_acc": _layout.OBS_REF_ACC, "error": _layout.OBS_ERROR, "prev_action": _layout.OBS_PREV_ACTION,
+    "inclination": _layout.OBS_INCLINATION, "true_q": _layout.OBS_TRUE_Q, "true_qd": _layout.OBS_TRUE_QD,
+}
+"""Index of the first entry of each observation field (pairs are (axial, arm))."""
 __version__ = "0.1.0"
 
 if "PipeRobot-v0" not in registry:

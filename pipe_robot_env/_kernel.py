@@ -65,12 +65,20 @@ from pipe_robot_env._layout import (
     O_FRICTION,
     O_QM,
     O_REF,
+    O_REF_ACC,
     O_REF_VEL,
     O_SMOOTH,
     O_TAU,
     O_TICKS,
     O_TRACKING,
-    OBS_BASE,
+    OBS_ERROR,
+    OBS_INCLINATION,
+    OBS_PREV_ACTION,
+    OBS_Q_MEASURED,
+    OBS_REF,
+    OBS_REF_ACC,
+    OBS_REF_VEL,
+    OBS_TRUE_Q,
     OK,
     P_GRAVITY,
     P_INERTIA,
@@ -313,26 +321,26 @@ def _track(p, s, ref, dt, out):  # type: ignore[no-untyped-def]
     """Reference and true tracking error at the current tick, into ``out``."""
     t = s[X_TICK] * dt
     for j in range(2):
-        pos, vel, _ = reference(ref[j], t)
+        pos, vel, acc = reference(ref[j], t)
         out[O_REF + j] = pos
         out[O_REF_VEL + j] = vel
+        out[O_REF_ACC + j] = acc
         out[O_ERR + j] = s[X_POS + j] - pos
 
 
 @_jit
 def _observe(p, s, out, obs, full_state):  # type: ignore[no-untyped-def]
     for j in range(2):
-        pos = out[O_REF + j]
-        vel = out[O_REF_VEL + j]
-        obs[j] = out[O_QM + j]
-        obs[2 + j] = pos
-        obs[4 + j] = vel
-        obs[6 + j] = (out[O_QM + j] - pos) / p[R_SCALE + j]
-        obs[8 + j] = s[X_PREV_A + j]
-    obs[10] = p[N_ALPHA]
+        obs[OBS_Q_MEASURED + j] = out[O_QM + j]
+        obs[OBS_REF + j] = out[O_REF + j]
+        obs[OBS_REF_VEL + j] = out[O_REF_VEL + j]
+        obs[OBS_REF_ACC + j] = out[O_REF_ACC + j]
+        obs[OBS_ERROR + j] = (out[O_QM + j] - out[O_REF + j]) / p[R_SCALE + j]
+        obs[OBS_PREV_ACTION + j] = s[X_PREV_A + j]
+    obs[OBS_INCLINATION] = p[N_ALPHA]
     if full_state:
         for j in range(4):
-            obs[OBS_BASE + j] = s[X_POS + j]
+            obs[OBS_TRUE_Q + j] = s[X_POS + j]
 
 
 @_jit

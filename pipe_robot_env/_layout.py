@@ -38,8 +38,8 @@ IMP_T0, IMP_DUR, IMP_X, IMP_TH = 0, 1, 2, 3
 # OUT: per-env step outputs, shape (N, OUT_SIZE)
 O_TRACKING, O_EFFORT, O_SMOOTH = 0, 1, 2
 O_TAU, O_EXT, O_DIST, O_FRICTION, O_REF, O_REF_VEL, O_ERR, O_QM = 3, 5, 7, 9, 11, 13, 15, 17
-O_TICKS = 19
-OUT_SIZE = 20
+O_TICKS, O_REF_ACC = 19, 20
+OUT_SIZE = 22
 
 # termination reasons (FLAG)
 OK, LEFT_ENVELOPE_X, LEFT_ENVELOPE_THETA, DIVERGED = 0, 1, 2, 3
@@ -47,5 +47,8 @@ TERMINATION_REASONS = ("", "left_envelope_x", "left_envelope_theta", "diverged")
 
 FRICTION_MODELS = ("none", "coulomb_viscous", "stribeck", "lugre")
 
-OBS_BASE = 11
+# observation: pairs (axial, arm) except the told inclination; see PipeRobotEnv's docstring
+OBS_Q_MEASURED, OBS_REF, OBS_REF_VEL, OBS_REF_ACC, OBS_ERROR, OBS_PREV_ACTION, OBS_INCLINATION = 0, 2, 4, 6, 8, 10, 12
+OBS_BASE = 13
+OBS_TRUE_Q, OBS_TRUE_QD = 13, 15  # with full_state
 OBS_FULL = OBS_BASE + 4

@@ -75,23 +75,20 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     ## Observation Space
 
-    ``Box(-3.4e38, 3.4e38, (11,), float32)`` (unbounded, always finite), or ``(15,)`` with
+    ``Box(-3.4e38, 3.4e38, (13,), float32)`` (unbounded, always finite), or ``(17,)`` with
     ``full_state=True``. Only what the real robot knows: encoder positions, never velocities.
+    The indices are named in ``pipe_robot_env.OBS`` (e.g. ``OBS["ref_acc"] == 6``).
 
-    | Num | Observation                                   | Unit / scaling               |
-    |-----|-----------------------------------------------|------------------------------|
-    | 0   | measured x (noisy, quantized)                 | m                            |
-    | 1   | measured theta                                | rad                          |
-    | 2   | reference x_d                                 | m                            |
-    | 3   | reference theta_d                             | rad                          |
-    | 4   | reference velocity xd_d                       | m/s                          |
-    | 5   | reference velocity thetad_d                   | rad/s                        |
-    | 6   | measured error (x_m - x_d) / reward.scale_x   | 1 (1 = 1 cm by default)      |
-    | 7   | measured error (theta_m - theta_d) / scale    | 1 (1 = 0.05 rad by default)  |
-    | 8   | previous action, axial                        | 1                            |
-    | 9   | previous action, arm                          | 1                            |
-    | 10  | inclination told to the controller            | rad                          |
-    | 11-14 | (``full_state``) true x, theta, xd, thetad  | m, rad, m/s, rad/s           |
+    | Num   | Observation                                    | Unit / scaling              |
+    |-------|------------------------------------------------|-----------------------------|
+    | 0, 1  | measured x, theta (noisy, quantized)           | m, rad                      |
+    | 2, 3  | reference x_d, theta_d                         | m, rad                      |
+    | 4, 5  | reference velocity                             | m/s, rad/s                  |
+    | 6, 7  | reference acceleration                         | m/s^2, rad/s^2              |
+    | 8, 9  | measured error (q_m - q_d) / reward scale      | 1 (1 = 1 cm, 0.05 rad)      |
+    | 10, 11| previous action                                | 1                           |
+    | 12    | inclination told to the controller             | rad                         |
+    | 13-16 | (``full_state``) true x, theta, xd, thetad     | m, rad, m/s, rad/s          |
 
     ## Rewards
 

@@ -11,6 +11,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
 from gymnasium.vector import AutoresetMode
 
+from pipe_robot_env import OBS
 from pipe_robot_env.config import Range
 from pipe_robot_env.scenario import PlantConfig, get_preset
 
@@ -86,19 +87,31 @@ def test_pickle_round_trip_continues_identically(env_id: str, rng: np.random.Gen
 def test_observation_matches_documented_layout() -> None:
     env = gym.make("PipeRobot-v0", scenario="nominal")
     obs, info = env.reset(seed=0)
-    assert obs.shape == (11,) and obs.dtype == np.float32
+    assert obs.shape == (13,) and obs.dtype == np.float32
     obs, _, _, _, info = env.step(np.array([0.2, -0.1], np.float32))
-    q_ref = info["q_ref"]
-    np.testing.assert_allclose(obs[2:4], q_ref, rtol=1e-6)
-    np.testing.assert_allclose(obs[8:10], [0.2, -0.1], rtol=1e-6)
-    assert obs[10] == pytest.approx(0.5)
+    t = info["time"]
+    # the nominal reference: x_d = 0.2 sin(0.5 pi t), theta_d = 0.5 sin(pi t)
+    w = np.array([0.5 * np.pi, np.pi])
+    amp = np.array([0.2, 0.5])
+    np.testing.assert_allclose(obs[OBS["ref"] : OBS["ref"] + 2], amp * np.sin(w * t), rtol=1e-6)
+    np.testing.assert_allclose(obs[OBS["ref_vel"] : OBS["ref_vel"] + 2], amp * w * np.cos(w * t), rtol=1e-6)
+    np.testing.assert_allclose(obs[OBS["ref_acc"] : OBS["ref_acc"] + 2], -amp * w**2 * np.sin(w * t), rtol=1e-5)
+    np.testing.assert_allclose(obs[OBS["ref"] : OBS["ref"] + 2], info["q_ref"], rtol=1e-6)
+    np.testing.assert_allclose(obs[OBS["prev_action"] : OBS["prev_action"] + 2], [0.2, -0.1], rtol=1e-6)
+    assert obs[OBS["inclination"]] == pytest.approx(0.5)
     # measured positions differ from the truth only by the 1e-5 encoder noise
-    np.testing.assert_allclose(obs[0:2], info["q"], atol=1e-4)
+    measured = obs[OBS["q_measured"] : OBS["q_measured"] + 2]
+    np.testing.assert_allclose(measured, info["q"], atol=1e-4)
+    scaled = (measured - info["q_ref"]) / [0.01, 0.05]
+    np.testing.assert_allclose(obs[OBS["error"] : OBS["error"] + 2], scaled, rtol=1e-4, atol=1e-5)
     full = gym.make("PipeRobot-v0", scenario="nominal", full_state=True)
     obs_full, _ = full.reset(seed=0)
-    assert obs_full.shape == (15,)
-    np.testing.assert_array_equal(obs_full[11:15], 0.0 * obs_full[11:15] + obs_full[11:15])
-    np.testing.assert_allclose(obs_full[13:15], 0.0)  # starts at rest
+    assert obs_full.shape == (17,)
+    np.testing.assert_allclose(obs_full[OBS["true_qd"] : OBS["true_qd"] + 2], 0.0)  # starts at rest
+    obs_full, _, _, _, info = full.step(np.array([0.2, -0.1], np.float32))
+    np.testing.assert_allclose(obs_full[OBS["true_q"] : OBS["true_q"] + 2], info["q"], rtol=1e-6)
+    np.testing.assert_allclose(obs_full[OBS["true_qd"] : OBS["true_qd"] + 2], info["qd"], rtol=1e-6)
+    np.testing.assert_array_equal(obs_full[:13], obs)  # the same seed: the same measurement
 
 
 def test_reward_terms_sum_and_are_reported() -> None:
@@ -231,7 +244,7 @@ def test_standard_wrappers() -> None:
     env = TimeAwareObservation(TimeLimit(env, env.unwrapped.scenario.max_episode_steps))
     obs, _ = env.reset(seed=0)
     env.action_space.seed(0)
-    assert obs.shape == (4 * 11 + 1,)
+    assert obs.shape == (4 * 13 + 1,)
     for steps in range(1, 21):
         obs, _, terminated, truncated, info = env.step(0.1 * env.action_space.sample())
         assert np.isfinite(obs).all()

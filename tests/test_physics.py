@@ -8,6 +8,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
+from pipe_robot_env import OBS
 from pipe_robot_env import _layout as L
 from pipe_robot_env.config import Range
 from pipe_robot_env.core import BatchCore
@@ -229,7 +230,7 @@ def test_inclination_told_differs_by_the_configured_error() -> None:
     obs, info = env.reset(seed=4)
     error = info["inclination_told"] - info["params"]["inclination"]
     assert 0.05 <= error <= 0.1
-    assert obs[10] == pytest.approx(info["inclination_told"])
+    assert obs[OBS["inclination"]] == pytest.approx(info["inclination_told"])
 
 
 @pytest.mark.parametrize("kind", ["sinusoid", "multisine", "min_jerk", "scan"])

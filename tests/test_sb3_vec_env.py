@@ -29,7 +29,7 @@ def _single_runs(scenario, seed, actions, **kw):
     """Run N single envs (env i reset with seed + i, later resets without seed) on ``actions``."""
     steps, n, _ = actions.shape
     first_obs, first_infos = [], []
-    obs = np.zeros((steps, n, 11 if not kw.get("full_state") else 15), dtype=np.float32)
+    obs = np.zeros((steps, n, 13 if not kw.get("full_state") else 17), dtype=np.float32)
     rewards = np.zeros((steps, n))
     dones = np.zeros((steps, n), dtype=bool)
     finals: dict[tuple[int, int], tuple[np.ndarray, bool, bool, dict, dict]] = {}
@@ -57,7 +57,7 @@ def test_reproduces_single_envs_with_autoreset(scenario):
     venv = PipeRobotSB3VecEnv(N, scenario, **SHORT)
     assert venv.seed(SEED) == [SEED + i for i in range(N)]
     obs = venv.reset()
-    assert obs.dtype == np.float32 and obs.shape == (N, 11)
+    assert obs.dtype == np.float32 and obs.shape == (N, 13)
     np.testing.assert_array_equal(obs, first_obs)
     for i in range(N):
         assert venv.reset_infos[i]["params"] == first_infos[i]["params"]
@@ -134,7 +134,7 @@ def test_spaces_and_full_state_match_the_single_env():
     assert venv.observation_space == env.observation_space
     assert venv.action_space == env.action_space
     assert venv.num_envs == 3 and isinstance(venv, VecEnv)
-    assert venv.reset().shape == (3, 15)
+    assert venv.reset().shape == (3, 17)
     assert venv.scenario.episode_time == 0.5 and venv.scenario.decision_period == 10
 
 
@@ -218,7 +218,7 @@ def test_vec_monitor_and_vec_normalize():
     venv = VecNormalize(VecMonitor(PipeRobotSB3VecEnv(2, WIDE, **kw)), gamma=0.9)
     venv.seed(5)
     obs = venv.reset()
-    assert obs.shape == (2, 11) and np.isfinite(obs).all()
+    assert obs.shape == (2, 13) and np.isfinite(obs).all()
     returns = np.zeros(2)
     for t in range(20):
         raw_obs, raw_rew, raw_done, raw_infos = plain.step(actions[t])
