@@ -1,0 +1,201 @@
+"""Typed, validated gain sets of the observers and controllers (MODEL.md sections 4-8).
+
+Every field is per joint ``(axial, arm)`` where it is a pair. Gains are frozen dataclasses,
+loadable from YAML (:func:`load_gains`); an invalid value is refused at construction with
+the parameter's name and its valid range. How the defaults were chosen: ``baselines.tuning``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from pipe_robot_env.config import check_value, from_dict, to_dict
+from pipe_robot_env.params import RobotParams
+
+Pair = tuple[float, float]
+
+
+def _positive_pair(path: str, pair: Pair, allow_zero: bool = False) -> None:
+    for j, value in enumerate(pair):
+        check_value(f"{path}[{j}]", value, 0.0, math.inf, low_open=not allow_zero)
+
+
+@dataclass(frozen=True)
+class ObserverGains:
+    """High-gain observer (MODEL.md 4): poles at the roots of s^2 + a1 s + a2, divided by eps."""
+
+    a1: float = 2.0
+    """> 0; with a2 > 0, s^2 + a1 s + a2 is Hurwitz."""
+    a2: float = 1.0
+    """> 0."""
+    eps: float = 0.01
+    """[s], > 0 and at least 2 control periods (explicit Euler stability of the observer)."""
+
+    def __post_init__(self) -> None:
+        if not (self.a1 > 0 and self.a2 > 0):
+            raise ValueError(
+                f"observer.a1 and observer.a2 must be > 0 so that s^2 + a1 s + a2 is Hurwitz, "
+                f"got a1={self.a1}, a2={self.a2}")
+        check_value("observer.eps", self.eps, 0.0, math.inf, low_open=True)
+
+
+@dataclass(frozen=True)
+class DisturbanceObserverGains:
+    """Nonlinear disturbance observer (MODEL.md 5): estimate dynamics dh' = L (d - dh)."""
+
+    gain: float = 40.0
+    """L [1/s], > 0 and below 1 / control period."""
+
+    def __post_init__(self) -> None:
+        check_value("ndo.gain", self.gain, 0.0, math.inf, low_open=True)
+
+
+@dataclass(frozen=True)
+class SlidingGains:
+    """Sliding surface and reaching law (MODEL.md 6): s = ed + K1 e + K2 beta(e)."""
+
+    k1: Pair = (8.0, 10.0)
+    """K1 [1/s], > 0: the surface's linear rate (also lambda of the linear SMC surface)."""
+    k2: Pair = (2.0, 2.0)
+    """K2, >= 0: weight of the terminal term (0 gives the linear surface)."""
+    gamma: float = 0.6
+    """Terminal exponent g, in (0, 1)."""
+    mu: float = 1e-3
+    """Radius of the singularity-free patch of beta [m or rad], > 0."""
+    reaching: Pair = (10.0, 15.0)
+    """K [1/s], > 0: proportional reaching rate."""
+    phi: Pair = (0.05, 0.1)
+    """Boundary layer [m/s or rad/s], > 0."""
+    switching: Pair = (3.0, 25.0)
+    """Fixed switching gain k [m/s^2 or rad/s^2], >= 0 (smc, ntsmc, ntsmc_ndo)."""
+
+    def __post_init__(self) -> None:
+        _positive_pair("sliding.k1", self.k1)
+        _positive_pair("sliding.k2", self.k2, allow_zero=True)
+        check_value("sliding.gamma", self.gamma, 0.0, 1.0, low_open=True)
+        if self.gamma >= 1.0:
+            raise ValueError(f"sliding.gamma must be in (0, 1), got {self.gamma}")
+        check_value("sliding.mu", self.mu, 0.0, math.inf, low_open=True)
+        _positive_pair("sliding.reaching", self.reaching)
+        _positive_pair("sliding.phi", self.phi)
+        _positive_pair("sliding.switching", self.switching, allow_zero=True)
+
+
+@dataclass(frozen=True)
+class AdaptiveGains:
+    """Adaptive switching gain (MODEL.md 6): kh' = eta |s| outside the boundary layer, unsaturated."""
+
+    eta: float = 20.0
+    """Adaptation rate, >= 0."""
+    k_min: float = 0.0
+    """Lower bound of kh, >= 0."""
+    k_max: float = 200.0
+    """Upper bound of kh, >= k_min."""
+    k_init: Pair = (0.0, 0.0)
+    """kh at the start of an episode, in [k_min, k_max]."""
+
+    def __post_init__(self) -> None:
+        check_value("adaptive.eta", self.eta, 0.0, math.inf)
+        check_value("adaptive.k_min", self.k_min, 0.0, math.inf)
+        check_value("adaptive.k_max", self.k_max, self.k_min, math.inf)
+        for j in range(2):
+            check_value(f"adaptive.k_init[{j}]", self.k_init[j], self.k_min, self.k_max)
+
+
+# The ladder shares one linear error design (baselines.tuning): per joint, poles at -K1 (the
+# surface) and -K (the reaching law); PID adds a slow integrator pole, on the nominal inertia.
+_SURFACE_RATE = SlidingGains().k1
+_REACHING_RATE = SlidingGains().reaching
+INTEGRATOR_RATE = (2.0, 2.0)
+"""[1/s]: the PID's third pole, slow beside the others so it only removes steady offsets."""
+
+
+def _nominal_inertia() -> Pair:
+    robot = RobotParams()
+    return float(robot.total_mass), float(robot.inertia_pivot)
+
+
+def pid_from_poles(inertia: Pair, surface: Pair, reaching: Pair, integrator: Pair) -> PidGains:
+    """kp, ki, kd placing the poles of M s^3 + kd s^2 + kp s + ki at -surface, -reaching, -integrator."""
+    kp, ki, kd = [], [], []
+    for m, a, b, c in zip(inertia, surface, reaching, integrator, strict=True):
+        kd.append(m * (a + b + c))
+        kp.append(m * (a * b + a * c + b * c))
+        ki.append(m * a * b * c)
+    return PidGains(kp=(kp[0], kp[1]), ki=(ki[0], ki[1]), kd=(kd[0], kd[1]))
+
+
+def ctc_from_poles(surface: Pair, reaching: Pair) -> CtcGains:
+    """kp, kd placing the poles of s^2 + kd s + kp at -surface and -reaching."""
+    return CtcGains(kp=(surface[0] * reaching[0], surface[1] * reaching[1]),
+                    kd=(surface[0] + reaching[0], surface[1] + reaching[1]))
+
+
+@dataclass(frozen=True)
+class PidGains:
+    """Joint PID on the observer's estimates: tau = -(kp e + ki int(e) + kd ed), with the
+    integrator frozen while the joint saturates (anti-windup)."""
+
+    kp: Pair = (1682.0, 10.2)
+    """[N/m, N m/rad], > 0."""
+    ki: Pair = (2320.0, 15.3)
+    """[N/(m s), N m/(rad s)], >= 0."""
+    kd: Pair = (290.0, 1.377)
+    """[N s/m, N m s/rad], >= 0."""
+
+    def __post_init__(self) -> None:
+        _positive_pair("pid.kp", self.kp)
+        _positive_pair("pid.ki", self.ki, allow_zero=True)
+        _positive_pair("pid.kd", self.kd, allow_zero=True)
+
+
+@dataclass(frozen=True)
+class CtcGains:
+    """Computed torque: v = qdd_d - kd ed - kp e through the nominal model."""
+
+    kp: Pair = (80.0, 150.0)
+    """[1/s^2], > 0."""
+    kd: Pair = (18.0, 25.0)
+    """[1/s], > 0 (with kp > 0: a Hurwitz error polynomial)."""
+
+    def __post_init__(self) -> None:
+        _positive_pair("ctc.kp", self.kp)
+        _positive_pair("ctc.kd", self.kd)
+
+
+@dataclass(frozen=True)
+class ControllerGains:
+    """All gains; each controller reads the groups it uses."""
+
+    observer: ObserverGains = field(default_factory=ObserverGains)
+    ndo: DisturbanceObserverGains = field(default_factory=DisturbanceObserverGains)
+    sliding: SlidingGains = field(default_factory=SlidingGains)
+    adaptive: AdaptiveGains = field(default_factory=AdaptiveGains)
+    pid: PidGains = field(default_factory=PidGains)
+    ctc: CtcGains = field(default_factory=CtcGains)
+
+    def to_dict(self) -> dict[str, Any]:
+        return to_dict(self)  # type: ignore[no-any-return]
+
+
+def gains_from_dict(data: dict[str, Any], base: ControllerGains | None = None) -> ControllerGains:
+    """Gains from a mapping; fields not given keep the values of ``base`` (the defaults)."""
+    return from_dict(ControllerGains, data, base=base or ControllerGains())
+
+
+def load_gains(path: str | Path, base: ControllerGains | None = None) -> ControllerGains:
+    """Gains from a YAML file, e.g. ``sliding: {phi: [0.02, 0.05]}``."""
+    import yaml
+
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"gains file {str(path)!r} does not exist")
+    with path.open() as f:
+        data = yaml.safe_load(f) or {}
+    try:
+        return gains_from_dict(data, base)
+    except ValueError as err:
+        raise ValueError(f"{path}: {err}") from None
