@@ -88,8 +88,8 @@ class SlidingGains:
 class AdaptiveGains:
     """Adaptive switching gain (MODEL.md 6): kh' = eta |s| outside the boundary layer, unsaturated."""
 
-    eta: float = 20.0
-    """Adaptation rate, >= 0."""
+    eta: float = 100.0
+    """Adaptation rate, >= 0 (MODEL.md 8 starts from 20; docs/TUNING.md's procedure chose 100)."""
     k_min: float = 0.0
     """Lower bound of kh, >= 0."""
     k_max: float = 200.0

@@ -145,7 +145,7 @@ def test_adaptive_gain_grows_only_outside_the_layer_and_unsaturated() -> None:
 
 # RMSE bounds after the first second, on the nominal preset (measured on 4 seeds:
 # pid 11 mm / 157 mrad, ctc 0.13 / 0.64, smc 0.049 / 0.24, ntsmc 0.018 / 0.079,
-# ntsmc_ndo 0.017 / 0.075, antsmc_ndo 0.024 / 0.14)
+# ntsmc_ndo 0.017 / 0.075, antsmc_ndo 0.020 / 0.11)
 TRACKING_BOUNDS = {
     "pid": (0.02, 0.25), "ctc": (3e-4, 1.5e-3), "smc": (1e-4, 5e-4), "ntsmc": (4e-5, 2e-4),
     "ntsmc_ndo": (4e-5, 2e-4), "antsmc_ndo": (5e-5, 3e-4),
