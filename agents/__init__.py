@@ -1,7 +1,20 @@
 """Learning controllers for ``PipeRobot-v0`` with stable-baselines3: residual RL (on top of a
 classical controller) and pure RL.
 
-``agents.vec_env`` provides :class:`~agents.vec_env.PipeRobotSB3VecEnv`, an SB3 ``VecEnv`` over
-the batched core, so SB3 algorithms train on N envs stepped by one kernel call. It is not
-imported here, so that importing ``agents`` does not pull in torch and stable-baselines3.
+Importing this package registers ``PipeRobotResidual-v0`` (``agents.residual``: the paper's
+controller inside the env, the agent adds a residual torque), so that
+``gymnasium.make("agents:PipeRobotResidual-v0")`` works in any codebase.
+``agents.vec_env`` holds the stable-baselines3 ``VecEnv`` adapters over the batched cores. Neither
+is imported here, so that importing ``agents`` pulls in neither torch nor stable-baselines3.
 """
+
+from gymnasium.envs.registration import register, registry
+
+import pipe_robot_env  # noqa: F401  (registers PipeRobot-v0)
+
+if "PipeRobotResidual-v0" not in registry:
+    register(
+        id="PipeRobotResidual-v0",
+        entry_point="agents.residual:PipeRobotResidualEnv",
+        vector_entry_point="agents.residual:PipeRobotResidualVectorEnv",
+    )

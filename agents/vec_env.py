@@ -15,9 +15,12 @@ from gymnasium.utils import seeding
 from numpy.typing import NDArray
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvStepReturn
 
+from agents.residual import DEFAULT_RESIDUAL_SCALE, _ResidualShell
+from baselines.gains import ControllerGains
 from pipe_robot_env import _layout as L
 from pipe_robot_env.core import BatchCore, check_actions
 from pipe_robot_env.env import ACTION_SPACE, ScenarioLike, make_scenario, observation_space
+from pipe_robot_env.scenario import Scenario
 
 # attributes every env of the batch shares (get_attr returns the same object for each index)
 _SHARED_ATTRS = ("render_mode", "scenario", "observation_space", "action_space", "full_state")
@@ -70,7 +73,7 @@ class PipeRobotSB3VecEnv(VecEnv):
             raise TypeError(f"num_envs must be an int, got {num_envs!r}")
         self.scenario = make_scenario(scenario, decision_period, episode_time)
         self.full_state = bool(full_state)
-        self._core = BatchCore(self.scenario, int(num_envs), full_state=self.full_state)
+        self._core = self._make_core(self.scenario, int(num_envs), self.full_state)
         self.render_mode: str | None = None
         self._rngs = [seeding.np_random()[0] for _ in range(self._core.num_envs)]
         self._all = np.ones(self._core.num_envs, dtype=bool)
@@ -79,6 +82,9 @@ class PipeRobotSB3VecEnv(VecEnv):
         self._closed = False
         # the base class reads render_mode through get_attr, so everything above comes first
         super().__init__(self._core.num_envs, observation_space(self._core), ACTION_SPACE)
+
+    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool) -> BatchCore:
+        return BatchCore(scenario, num_envs, full_state=full_state)
 
     @property
     def core(self) -> BatchCore:
@@ -214,3 +220,14 @@ class PipeRobotSB3VecEnv(VecEnv):
                 raise IndexError(f"env index {j} out of range for {n} envs")
             result.append(j % n)
         return result
+
+
+class PipeRobotResidualSB3VecEnv(_ResidualShell, PipeRobotSB3VecEnv):
+    """``PipeRobotResidual-v0`` as a stable-baselines3 ``VecEnv`` over one batched core (same
+    arguments as :class:`~agents.residual.PipeRobotResidualEnv`)."""
+
+    def __init__(self, num_envs: int, scenario: ScenarioLike = "randomized", *, base: str = "antsmc_ndo",
+                 residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
+                 **kwargs: Any):
+        self._set_residual(base, residual_scale, gains)
+        super().__init__(num_envs, scenario, **kwargs)

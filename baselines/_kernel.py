@@ -125,11 +125,13 @@ def _start(g, c, y_x, y_th):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def control_batch(kind, g, c, obs, skip, actions):  # type: ignore[no-untyped-def]
+def control_batch(kind, g, c, obs, skip, extra, actions):  # type: ignore[no-untyped-def]
     """One control tick for every env: observers, control law, saturation, adaptation.
 
-    ``skip[i]`` holds env i's last saturated torque without touching its state (a
-    non-finite measurement under the ``hold`` policy). ``actions`` gets tau_s / tau_max.
+    ``extra`` (N, 2) is a torque added to the law's before saturation (a residual agent's; zero
+    otherwise): saturation, anti-windup and the observers all see the sum, which is what the
+    actuators get. ``skip[i]`` holds env i's last saturated torque without touching its state
+    (a non-finite measurement under the ``hold`` policy). ``actions`` gets tau_s / tau_max.
     """
     use_ndo = kind == NTSMC_NDO or kind == ANTSMC_NDO
     terminal = kind == NTSMC or kind == NTSMC_NDO or kind == ANTSMC_NDO
@@ -175,7 +177,7 @@ def control_batch(kind, g, c, obs, skip, actions):  # type: ignore[no-untyped-de
                     + _nominal_friction(vx, g[G_COULOMB], g[G_VISCOUS], g[G_V_EPS]) - ci[C_DH])
             tau1 = (m12 * v0 + m22 * v1 + g_th
                     + _nominal_friction(vth, g[G_COULOMB + 1], g[G_VISCOUS + 1], g[G_V_EPS]) - ci[C_DH + 1])
-        ci[C_TAU], ci[C_TAU + 1] = tau0, tau1
+        ci[C_TAU], ci[C_TAU + 1] = tau0 + extra[i, 0], tau1 + extra[i, 1]
         for j in range(2):
             limit = g[G_TAU_MAX + j]
             tau = ci[C_TAU + j]

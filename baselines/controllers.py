@@ -68,6 +68,7 @@ class ClassicalController:
         self._g = self._gain_row()
         self._c = np.zeros((num_envs, B.C_SIZE))
         self._actions = np.zeros((num_envs, 2))
+        self._no_extra = np.zeros((num_envs, 2))
         self._all_valid = np.zeros(num_envs, dtype=bool)
 
     def _check_sampling(self) -> None:
@@ -121,7 +122,7 @@ class ClassicalController:
             raise ValueError(f"observations must have shape ({self.num_envs}, >= {OBS['inclination'] + 1}), "
                              f"got {obs.shape}")
         skip = self._invalid(obs)
-        control_batch(self.kind, self._g, self._c, obs, skip, self._actions)
+        control_batch(self.kind, self._g, self._c, obs, skip, self._no_extra, self._actions)
         return self._actions.astype(np.float32)
 
     def _invalid(self, obs: NDArray[np.float64]) -> NDArray[np.bool_]:
@@ -153,7 +154,8 @@ class ClassicalController:
     def signals(self) -> dict[str, NDArray[np.float64]]:
         """Internal signals per env (copies), each of shape (N, 2): estimates ``q_hat`` and
         ``v_hat``, disturbance estimate ``d_hat`` (zero without an NDO), sliding variable ``s``,
-        adaptive gain ``k_hat``, unsaturated torque ``tau`` and applied torque ``tau_s``."""
+        adaptive gain ``k_hat``, unsaturated torque ``tau`` (with any residual added) and applied
+        torque ``tau_s``."""
         c = self._c
         return {
             "q_hat": c[:, B.C_QH : B.C_QH + 2].copy(), "v_hat": c[:, B.C_VH : B.C_VH + 2].copy(),

@@ -54,6 +54,7 @@ class BatchCore:
         self.rng_state = np.zeros(n, dtype=np.uint64)
         self.out = np.zeros((n, L.OUT_SIZE))
         self.obs = np.zeros((n, self.obs_dim))
+        self.plant_obs = self.obs  # what the kernel writes; a subclass may extend ``obs`` beyond it
         self.flags = np.zeros(n, dtype=np.int64)
         self.steps = np.zeros(n, dtype=np.int64)
 
@@ -65,14 +66,14 @@ class BatchCore:
         self.flags[i] = L.OK
         self.steps[i] = 0
         idx = np.array([i])
-        _kernel.observe_batch(self.params, self.state, self.refs, self.rng_state, self.out, self.obs, idx,
+        _kernel.observe_batch(self.params, self.state, self.refs, self.rng_state, self.out, self.plant_obs, idx,
                               self.scenario.control_dt, self.full_state)
         return drawn
 
     def step(self, actions: NDArray[np.float64], active: NDArray[np.bool_]) -> None:
         sc = self.scenario
         _kernel.step_batch(self.params, self.state, self.refs, self.impacts, self.rng_state, actions, active,
-                           self.out, self.obs, self.flags, self.model, sc.control_dt, sc.substeps,
+                           self.out, self.plant_obs, self.flags, self.model, sc.control_dt, sc.substeps,
                            sc.decision_period, sc.episode_ticks, self.full_state)
         self.steps[active] += 1
 

@@ -146,13 +146,17 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         # one frame per step, so a recorded video plays in real time
         self.metadata = {**self.metadata, "render_fps": round(1.0 / (self.scenario.decision_period
                                                                      * self.scenario.control_dt))}
-        self._core = BatchCore(self.scenario, 1, full_state=full_state)
+        self._core = self._make_core(self.scenario, 1, full_state)
         self.observation_space = observation_space(self._core)
         self.action_space = ACTION_SPACE
         self._all = np.ones(1, dtype=bool)
         self._needs_reset = True
         self._closed = False
         self._renderer: PipeRobotRenderer | None = None
+
+    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool) -> BatchCore:
+        """The batched core this shell steps (subclasses put a controller inside, say)."""
+        return BatchCore(scenario, num_envs, full_state=full_state)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
               ) -> tuple[NDArray[np.float32], dict[str, Any]]:
@@ -175,8 +179,7 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         terminated = bool(core.flags[0] != L.OK)
         truncated = bool(core.state[0, L.X_TICK] >= self.scenario.episode_ticks)
         self._needs_reset = terminated or truncated
-        o = core.out[0]
-        reward = float(o[L.O_TRACKING] + o[L.O_EFFORT] + o[L.O_SMOOTH])
+        reward = float(core.rewards()[0])
         if self.render_mode == "human":
             self.render()
         return core.obs[0].astype(np.float32), reward, terminated, truncated, core.step_info(0)

@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 from pipe_robot_env import _layout as L
 from pipe_robot_env.core import BatchCore, check_actions
 from pipe_robot_env.env import ACTION_SPACE, ScenarioLike, make_scenario, observation_space
+from pipe_robot_env.scenario import Scenario
 
 _STEP_INFO_COLUMNS = {
     "tracking_error": L.O_ERR, "q_ref": L.O_REF, "tau_applied": L.O_TAU, "tau_ext": L.O_EXT,
@@ -48,7 +49,7 @@ class PipeRobotVectorEnv(VectorEnv):  # type: ignore[type-arg]
             raise ValueError(f"autoreset_mode must be NEXT_STEP or SAME_STEP, got {mode}")
         self.scenario = make_scenario(scenario, decision_period, episode_time)
         self.num_envs = int(num_envs)
-        self._core = BatchCore(self.scenario, self.num_envs, full_state=full_state)
+        self._core = self._make_core(self.scenario, self.num_envs, full_state)
         self.autoreset_mode = mode
         self.metadata = {**self.metadata, "autoreset_mode": mode}
         self.single_observation_space = observation_space(self._core)
@@ -60,6 +61,9 @@ class PipeRobotVectorEnv(VectorEnv):  # type: ignore[type-arg]
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
         self._needs_reset = True
         self._closed = False
+
+    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool) -> BatchCore:
+        return BatchCore(scenario, num_envs, full_state=full_state)
 
     def reset(self, *, seed: int | Sequence[int | None] | None = None, options: dict[str, Any] | None = None
               ) -> tuple[NDArray[np.float32], dict[str, Any]]:

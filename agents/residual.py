@@ -1,0 +1,142 @@
+"""``PipeRobotResidual-v0``: the paper's controller inside the env, the agent adds a residual.
+
+Every control tick the base controller (``antsmc_ndo`` by default) acts on the newest
+measurement; the agent's action in [-1, 1]^2, held for the decision period, is a residual
+torque ``a * residual_scale * tau_max`` added before saturation. The base controller's
+observers, anti-windup and adaptive-gain freeze all see the saturated sum, which is what the
+actuators apply. With a zero action the env reproduces the base controller exactly.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from agents._kernel import residual_step_batch
+from baselines import _layout as B
+from baselines.controllers import ClassicalController, make_controller
+from baselines.gains import ControllerGains, gains_from_dict
+from pipe_robot_env import _layout as L
+from pipe_robot_env.core import BatchCore
+from pipe_robot_env.env import PipeRobotEnv
+from pipe_robot_env.scenario import Scenario
+from pipe_robot_env.vector_env import PipeRobotVectorEnv
+
+DEFAULT_RESIDUAL_SCALE = 0.2
+"""Residual torque at |a| = 1, as a fraction of tau_max: large enough to correct the base
+controller's errors (its steady torques are a few percent of the limits), small enough that a
+poor policy cannot take the robot far from what the base controller does."""
+BASE_FEATURES = ("error", "sliding", "d_hat", "k_hat", "tau_base")
+"""Observation entries after the plant's, each a pair (axial, arm): the base controller's
+tracking error on its estimates (scaled like the plant's error), sliding variable / phi,
+disturbance estimate / tau_max, adaptive gain / k_max and its own torque / tau_max."""
+
+
+class ResidualCore(BatchCore):
+    """The plant's batched core with a batched base controller inside."""
+
+    def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, base: str = "antsmc_ndo",
+                 residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | None = None):
+        if not 0.0 < residual_scale <= 1.0:
+            raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
+        super().__init__(scenario, num_envs, full_state)
+        controller = make_controller(base, scenario, num_envs, gains=gains)
+        if not isinstance(controller, ClassicalController):
+            raise ValueError(f"base must be a classical controller, got {base!r}")
+        self.base: ClassicalController = controller
+        self.residual_scale = float(residual_scale)
+        self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES)
+        self.obs = np.zeros((num_envs, self.obs_dim))
+        self._prev_residual = np.zeros((num_envs, 2))
+        self._running = np.zeros(num_envs, dtype=bool)
+        self._skip = np.zeros(num_envs, dtype=bool)
+        self._extra = np.zeros((num_envs, 2))
+        self._total = np.zeros((num_envs, 2))
+        self._seen = np.zeros_like(self.plant_obs)
+        sl, ad = self.base.gains.sliding, self.base.gains.adaptive
+        tau_max = np.array(scenario.actuators.tau_max)
+        self._feature_scale = np.concatenate([
+            [scenario.reward.scale_x, scenario.reward.scale_theta], sl.phi, tau_max, [max(ad.k_max, 1e-9)] * 2,
+            tau_max])
+
+    def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
+        drawn = super().reset_env(i, rng)
+        self.base.reset([i])
+        self._prev_residual[i] = 0.0
+        self._extra[i] = 0.0
+        self._features(np.array([i]))
+        return drawn
+
+    def step(self, actions: NDArray[np.float64], active: NDArray[np.bool_]) -> None:
+        sc = self.scenario
+        residual_step_batch(self.params, self.state, self.refs, self.impacts, self.rng_state, self.plant_obs,
+                            self.flags, self.out, self.model, sc.control_dt, sc.substeps, sc.episode_ticks,
+                            self.base.kind, self.base._g, self.base._c, actions, self.residual_scale,
+                            self._prev_residual, active, sc.decision_period, self._running, self._skip, self._extra,
+                            self._total, self._seen)
+        self.steps[active] += 1
+        self._features(np.flatnonzero(active))
+
+    def _features(self, rows: NDArray[np.int64]) -> None:
+        c = self.base._c[rows]
+        plant = self.plant_obs.shape[1]
+        ref = self.plant_obs[rows, L.OBS_REF : L.OBS_REF + 2]
+        base_tau = c[:, B.C_TAU : B.C_TAU + 2] - self._extra[rows]
+        raw = np.concatenate([c[:, B.C_QH : B.C_QH + 2] - ref, c[:, B.C_S : B.C_S + 2], c[:, B.C_DH : B.C_DH + 2],
+                              c[:, B.C_KH : B.C_KH + 2], base_tau], axis=1)
+        started = c[:, B.C_STARTED : B.C_STARTED + 1] > 0  # before the first tick there is nothing to show
+        self.obs[rows, :plant] = self.plant_obs[rows]
+        self.obs[rows, plant:] = np.where(started, raw / self._feature_scale, 0.0)
+
+    def step_info(self, i: int) -> dict[str, Any]:
+        info = super().step_info(i)
+        info["tau_residual"] = self._extra[i].copy()
+        info["tau_base"] = self.base._c[i, B.C_TAU : B.C_TAU + 2] - self._extra[i]
+        return info
+
+
+class _ResidualShell:
+    """What the three shells share: the residual options and their core."""
+
+    _base: str
+    _residual_scale: float
+    _gains: ControllerGains | None
+
+    def _set_residual(self, base: str, residual_scale: float, gains: ControllerGains | dict | None) -> None:
+        self._base = base
+        self._residual_scale = residual_scale
+        self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
+
+    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool) -> BatchCore:
+        return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains)
+
+
+class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
+    """``PipeRobot-v0`` with the base controller inside; see the module docstring.
+
+    Extra arguments: ``base`` (a classical controller's registry name, default
+    ``antsmc_ndo``), ``residual_scale`` (fraction of tau_max at |a| = 1, default 0.2) and
+    ``gains`` (the base controller's, a ``ControllerGains`` or a mapping). The observation is
+    the plant's (13, or 17 with ``full_state``) followed by the base controller's signals
+    (``BASE_FEATURES``, 10 values); the reward's effort and smoothness terms are on the
+    residual. Info adds ``tau_base`` and ``tau_residual``.
+    """
+
+    def __init__(self, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
+                 residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
+                 **kwargs: Any):
+        self._set_residual(base, residual_scale, gains)
+        super().__init__(scenario, **kwargs)
+
+
+class PipeRobotResidualVectorEnv(_ResidualShell, PipeRobotVectorEnv):
+    """The native vector env of ``PipeRobotResidual-v0`` (same seeding as ``PipeRobot-v0``'s)."""
+
+    def __init__(self, num_envs: int = 1, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
+                 residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
+                 **kwargs: Any):
+        self._set_residual(base, residual_scale, gains)
+        super().__init__(num_envs, scenario, **kwargs)
+
