@@ -55,17 +55,11 @@ class ResidualCore(BatchCore):
         self._extra = np.zeros((num_envs, 2))
         self._total = np.zeros((num_envs, 2))
         self._seen = np.zeros_like(self.plant_obs)
-        sl, ad = self.base.gains.sliding, self.base.gains.adaptive
-        tau_max = np.array(scenario.actuators.tau_max)
-        self._feature_scale = np.concatenate([
-            [scenario.reward.scale_x, scenario.reward.scale_theta], sl.phi, tau_max, [max(ad.k_max, 1e-9)] * 2,
-            tau_max])
 
     def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
         drawn = super().reset_env(i, rng)
         self.base.reset([i])
         self._prev_residual[i] = 0.0
-        self._extra[i] = 0.0
         self._features(np.array([i]))
         return drawn
 
@@ -80,21 +74,32 @@ class ResidualCore(BatchCore):
         self._features(np.flatnonzero(active))
 
     def _features(self, rows: NDArray[np.int64]) -> None:
-        c = self.base._c[rows]
         plant = self.plant_obs.shape[1]
-        ref = self.plant_obs[rows, L.OBS_REF : L.OBS_REF + 2]
-        base_tau = c[:, B.C_TAU : B.C_TAU + 2] - self._extra[rows]
-        raw = np.concatenate([c[:, B.C_QH : B.C_QH + 2] - ref, c[:, B.C_S : B.C_S + 2], c[:, B.C_DH : B.C_DH + 2],
-                              c[:, B.C_KH : B.C_KH + 2], base_tau], axis=1)
-        started = c[:, B.C_STARTED : B.C_STARTED + 1] > 0  # before the first tick there is nothing to show
+        # the features see the observation as a float32 env returns it, as a LearnedController does
+        seen = self.plant_obs[rows].astype(np.float32).astype(np.float64)
         self.obs[rows, :plant] = self.plant_obs[rows]
-        self.obs[rows, plant:] = np.where(started, raw / self._feature_scale, 0.0)
+        self.obs[rows, plant:] = base_features(self.base._c[rows], seen, self.base.gains, self.scenario)
 
     def step_info(self, i: int) -> dict[str, Any]:
         info = super().step_info(i)
-        info["tau_residual"] = self._extra[i].copy()
-        info["tau_base"] = self.base._c[i, B.C_TAU : B.C_TAU + 2] - self._extra[i]
+        info["tau_residual"] = self.base._c[i, B.C_EXTRA : B.C_EXTRA + 2].copy()
+        info["tau_base"] = self.base._c[i, B.C_TAU : B.C_TAU + 2] - self.base._c[i, B.C_EXTRA : B.C_EXTRA + 2]
         return info
+
+
+def base_features(ctrl: NDArray[np.float64], plant_obs: NDArray[np.float64], gains: ControllerGains,
+                  scenario: Scenario) -> NDArray[np.float64]:
+    """The observation entries ``BASE_FEATURES`` (N, 10) from the base controller's state rows
+    ``ctrl`` (as its last tick left them) and the plant observations of the same envs."""
+    tau_max = np.array(scenario.actuators.tau_max)
+    scale = np.concatenate([[L.OBS_ERROR_SCALE_X, L.OBS_ERROR_SCALE_THETA], gains.sliding.phi, tau_max,
+                            [max(gains.adaptive.k_max, 1e-9)] * 2, tau_max])
+    ref = plant_obs[:, L.OBS_REF : L.OBS_REF + 2]
+    base_tau = ctrl[:, B.C_TAU : B.C_TAU + 2] - ctrl[:, B.C_EXTRA : B.C_EXTRA + 2]
+    raw = np.concatenate([ctrl[:, B.C_QH : B.C_QH + 2] - ref, ctrl[:, B.C_S : B.C_S + 2], ctrl[:, B.C_DH : B.C_DH + 2],
+                          ctrl[:, B.C_KH : B.C_KH + 2], base_tau], axis=1)
+    started = ctrl[:, B.C_STARTED : B.C_STARTED + 1] > 0  # before the first tick there is nothing to show
+    return np.where(started, raw / scale, 0.0)
 
 
 class _ResidualShell:

@@ -13,6 +13,7 @@ import numba
 from baselines._layout import (
     ANTSMC_NDO,
     C_DH,
+    C_EXTRA,
     C_INT,
     C_KH,
     C_QH,
@@ -178,6 +179,7 @@ def control_batch(kind, g, c, obs, skip, extra, actions):  # type: ignore[no-unt
             tau1 = (m12 * v0 + m22 * v1 + g_th
                     + _nominal_friction(vth, g[G_COULOMB + 1], g[G_VISCOUS + 1], g[G_V_EPS]) - ci[C_DH + 1])
         ci[C_TAU], ci[C_TAU + 1] = tau0 + extra[i, 0], tau1 + extra[i, 1]
+        ci[C_EXTRA], ci[C_EXTRA + 1] = extra[i, 0], extra[i, 1]
         for j in range(2):
             limit = g[G_TAU_MAX + j]
             tau = ci[C_TAU + j]

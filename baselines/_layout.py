@@ -16,5 +16,5 @@ G_COULOMB, G_VISCOUS, G_V_EPS, G_TAU_MAX, G_DT = 32, 34, 36, 37, 39
 G_SIZE = 40
 
 # C: per-env controller state and signals
-C_QH, C_VH, C_Z, C_DH, C_KH, C_INT, C_TAU_S, C_TAU, C_S, C_STARTED = 0, 2, 4, 6, 8, 10, 12, 14, 16, 18
-C_SIZE = 19
+C_QH, C_VH, C_Z, C_DH, C_KH, C_INT, C_TAU_S, C_TAU, C_S, C_STARTED, C_EXTRA = 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 19
+C_SIZE = 21

@@ -115,14 +115,16 @@ class ClassicalController:
         else:
             self._c[np.asarray(indices, dtype=np.int64)] = 0.0
 
-    def act(self, observations: NDArray[Any]) -> NDArray[np.float32]:
-        """Normalized torques (N, 2) for a batch of observations (N, obs_dim)."""
+    def act(self, observations: NDArray[Any], extra: NDArray[Any] | None = None) -> NDArray[np.float32]:
+        """Normalized torques (N, 2) for a batch of observations (N, obs_dim); ``extra`` (N, 2) is
+        a torque [N, N m] added to the law's before saturation (a residual agent's)."""
         obs = np.asarray(observations, dtype=np.float64)
         if obs.ndim != 2 or obs.shape[0] != self.num_envs or obs.shape[1] < OBS["inclination"] + 1:
             raise ValueError(f"observations must have shape ({self.num_envs}, >= {OBS['inclination'] + 1}), "
                              f"got {obs.shape}")
         skip = self._invalid(obs)
-        control_batch(self.kind, self._g, self._c, obs, skip, self._no_extra, self._actions)
+        added = self._no_extra if extra is None else np.asarray(extra, dtype=np.float64).reshape(self.num_envs, 2)
+        control_batch(self.kind, self._g, self._c, obs, skip, added, self._actions)
         return self._actions.astype(np.float32)
 
     def _invalid(self, obs: NDArray[np.float64]) -> NDArray[np.bool_]:

@@ -72,6 +72,8 @@ from pipe_robot_env._layout import (
     O_TICKS,
     O_TRACKING,
     OBS_ERROR,
+    OBS_ERROR_SCALE_THETA,
+    OBS_ERROR_SCALE_X,
     OBS_INCLINATION,
     OBS_PREV_ACTION,
     OBS_Q_MEASURED,
@@ -335,7 +337,7 @@ def _observe(p, s, out, obs, full_state):  # type: ignore[no-untyped-def]
         obs[OBS_REF + j] = out[O_REF + j]
         obs[OBS_REF_VEL + j] = out[O_REF_VEL + j]
         obs[OBS_REF_ACC + j] = out[O_REF_ACC + j]
-        obs[OBS_ERROR + j] = (out[O_QM + j] - out[O_REF + j]) / p[R_SCALE + j]
+        obs[OBS_ERROR + j] = (out[O_QM + j] - out[O_REF + j]) / (OBS_ERROR_SCALE_X if j == 0 else OBS_ERROR_SCALE_THETA)
         obs[OBS_PREV_ACTION + j] = s[X_PREV_A + j]
     obs[OBS_INCLINATION] = p[N_ALPHA]
     if full_state:

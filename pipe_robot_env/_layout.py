@@ -50,5 +50,7 @@ FRICTION_MODELS = ("none", "coulomb_viscous", "stribeck", "lugre")
 # observation: pairs (axial, arm) except the told inclination; see PipeRobotEnv's docstring
 OBS_Q_MEASURED, OBS_REF, OBS_REF_VEL, OBS_REF_ACC, OBS_ERROR, OBS_PREV_ACTION, OBS_INCLINATION = 0, 2, 4, 6, 8, 10, 12
 OBS_BASE = 13
+# the observed errors are divided by these fixed scales [m, rad], whatever the reward's
+OBS_ERROR_SCALE_X, OBS_ERROR_SCALE_THETA = 0.01, 0.05
 OBS_TRUE_Q, OBS_TRUE_QD = 13, 15  # with full_state
 OBS_FULL = OBS_BASE + 4

@@ -85,7 +85,7 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     | 2, 3  | reference x_d, theta_d                         | m, rad                      |
     | 4, 5  | reference velocity                             | m/s, rad/s                  |
     | 6, 7  | reference acceleration                         | m/s^2, rad/s^2              |
-    | 8, 9  | measured error (q_m - q_d) / reward scale      | 1 (1 = 1 cm, 0.05 rad)      |
+    | 8, 9  | measured error (q_m - q_d) / (1 cm, 0.05 rad)  | 1                           |
     | 10, 11| previous action                                | 1                           |
     | 12    | inclination told to the controller             | rad                         |
     | 13-16 | (``full_state``) true x, theta, xd, thetad     | m, rad, m/s, rad/s          |

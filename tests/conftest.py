@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-import pipe_robot_env  # noqa: F401  (registers the ids)
+import agents  # noqa: F401  (registers PipeRobotResidual-v0, and through pipe_robot_env PipeRobot-v0)
 
 
 @pytest.fixture

@@ -16,7 +16,7 @@ from pipe_robot_env.config import Range
 from pipe_robot_env.scenario import PlantConfig, get_preset
 
 OUR_IDS = sorted(i for i, spec in gym.registry.items()
-                 if isinstance(spec.entry_point, str) and spec.entry_point.startswith("pipe_robot_env"))
+                 if isinstance(spec.entry_point, str) and spec.entry_point.startswith(("pipe_robot_env", "agents")))
 SHORT = {"episode_time": 0.5}  # 50 decisions of 10 ticks
 
 
@@ -39,7 +39,7 @@ def assert_same(a: list, b: list) -> None:
 
 
 def test_registered() -> None:
-    assert "PipeRobot-v0" in OUR_IDS
+    assert {"PipeRobot-v0", "PipeRobotResidual-v0"} <= set(OUR_IDS)
     assert gym.spec("PipeRobot-v0").vector_entry_point is not None
 
 

@@ -1,0 +1,66 @@
+"""stable-baselines3 algorithms set up for residual learning.
+
+Residual-learning practice (Johannink et al. 2019; Silver et al. 2018): the policy starts as
+exactly the base controller (its output layer is zero, so the residual is zero), and the
+warm-up before learning collects data with that small-noise policy rather than with uniform
+random actions over the whole box, which would throw the base controller's good behaviour
+away. Pure RL keeps SB3's defaults.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+import torch
+from stable_baselines3 import PPO, SAC, TD3
+from stable_baselines3.common.base_class import BaseAlgorithm
+
+INITIAL_RESIDUAL_STD = 0.1
+"""Standard deviation of the residual policy's exploration at the start (in action units)."""
+
+
+class _PolicyWarmup:
+    """Off-policy warm-up with the current (zero-initialized) policy instead of uniform actions."""
+
+    def _sample_action(self, learning_starts: int, action_noise: Any = None, n_envs: int = 1
+                       ) -> tuple[np.ndarray, np.ndarray]:
+        return super()._sample_action(0, action_noise, n_envs)  # type: ignore[misc]
+
+
+class ResidualSAC(_PolicyWarmup, SAC):
+    """SAC whose warm-up acts with its policy (see the module docstring)."""
+
+
+class ResidualTD3(_PolicyWarmup, TD3):
+    """TD3 whose warm-up acts with its policy plus its action noise."""
+
+
+ALGOS: dict[tuple[str, bool], type[BaseAlgorithm]] = {
+    ("sac", True): ResidualSAC, ("td3", True): ResidualTD3, ("ppo", True): PPO,
+    ("sac", False): SAC, ("td3", False): TD3, ("ppo", False): PPO,
+}
+
+
+def zero_residual(model: BaseAlgorithm) -> None:
+    """Make the policy's output exactly zero (the base controller alone) with small exploration."""
+    policy = model.policy
+    with torch.no_grad():
+        if isinstance(model, SAC):
+            actor = policy.actor
+            for layer in (actor.mu, actor.log_std):
+                layer.weight.zero_()
+            actor.mu.bias.zero_()
+            actor.log_std.bias.fill_(math.log(INITIAL_RESIDUAL_STD))
+        elif isinstance(model, TD3):
+            for actor in (policy.actor, policy.actor_target):
+                last = [m for m in actor.mu if isinstance(m, torch.nn.Linear)][-1]
+                last.weight.zero_()
+                last.bias.zero_()
+        elif isinstance(model, PPO):
+            policy.action_net.weight.zero_()
+            policy.action_net.bias.zero_()
+            policy.log_std.fill_(math.log(INITIAL_RESIDUAL_STD))
+        else:
+            raise TypeError(f"no residual initialization for {type(model).__name__}")

@@ -1,0 +1,26 @@
+PipeRobotResidual-v0:
+  n_timesteps: 500000
+  policy: MlpPolicy
+  n_envs: 16
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  learning_rate: 0.0003
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: "dict(net_arch=[64, 64])"
+PipeRobot-v0:
+  n_timesteps: 500000
+  policy: MlpPolicy
+  n_envs: 16
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  learning_rate: 0.0003
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: "dict(net_arch=[64, 64])"

@@ -1,0 +1,47 @@
+"""The controller registry: the classical ladder plus the agents shipped in the package.
+
+Shipped agents live in ``agents/pretrained/NAME/`` (``model.zip`` and the ``config.yaml`` it
+was trained with); they load from there, never from a network. ``make_controller`` builds a
+classical or a learned controller by name, so the evaluation can name both.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from baselines.controllers import CONTROLLERS as CLASSICAL
+from baselines.controllers import ControllerSpec
+from baselines.controllers import make_controller as make_classical
+
+PRETRAINED_DIR = Path(__file__).with_name("pretrained")
+PRETRAINED_DESCRIPTIONS = {
+    "residual_sac": "SAC residual on top of antsmc_ndo, trained on the randomized preset (shipped).",
+    "sac": "SAC from scratch (pure RL), trained on the randomized preset (shipped).",
+}
+
+
+def _learned(name: str) -> ControllerSpec:
+    def build(scenario: Any = "randomized", num_envs: int = 1, **_: Any) -> Any:
+        from agents.policies import LearnedController
+
+        return LearnedController(name, PRETRAINED_DIR / name / "model.zip", scenario, num_envs)
+
+    return ControllerSpec(PRETRAINED_DESCRIPTIONS[name], build)
+
+
+def all_controllers() -> dict[str, ControllerSpec]:
+    """Classical rungs first, then the shipped agents present in the package."""
+    learned = {name: _learned(name) for name in PRETRAINED_DESCRIPTIONS
+               if (PRETRAINED_DIR / name / "model.zip").is_file()}
+    return {**CLASSICAL, **learned}
+
+
+def make_controller(name: str, scenario: Any = "randomized", num_envs: int = 1, **kwargs: Any) -> Any:
+    """A classical controller (see ``baselines.make_controller``) or a shipped agent, by name."""
+    if name in CLASSICAL:
+        return make_classical(name, scenario, num_envs, **kwargs)
+    registry = all_controllers()
+    if name not in registry:
+        raise ValueError(f"unknown controller {name!r}; valid: {', '.join(registry)}")
+    return registry[name].build(scenario, num_envs)

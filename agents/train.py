@@ -1,0 +1,231 @@
+"""Training: ``train(TrainConfig(...))``, behind ``pipe-robot train``.
+
+Hyperparameters come from ``agents/hyperparams/{algo}.yml`` (rl-zoo3's format: one entry per
+env id), overridable per run. A run folder holds ``model.zip``, ``config.yaml`` (the run's
+whole config and seed), ``evaluations.csv`` and ``curve.png`` (mean return on held-out seeds
+during training), ``checkpoints/`` (model and replay buffer, for ``resume``) and ``tb/``
+(TensorBoard logs).
+"""
+
+from __future__ import annotations
+
+import ast
+import csv
+import dataclasses
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+import yaml
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList, CheckpointCallback
+from stable_baselines3.common.evaluation import evaluate_policy
+from stable_baselines3.common.noise import NormalActionNoise
+from stable_baselines3.common.vec_env import VecEnv, VecMonitor
+
+from agents.algos import ALGOS, zero_residual
+from agents.residual import DEFAULT_RESIDUAL_SCALE
+from agents.vec_env import PipeRobotResidualSB3VecEnv, PipeRobotSB3VecEnv
+from pipe_robot_env.config import to_dict
+from pipe_robot_env.scenario import resolve_scenario
+
+HYPERPARAMS = Path(__file__).with_name("hyperparams")
+ENV_IDS = {"residual": "PipeRobotResidual-v0", "pure": "PipeRobot-v0"}
+EVAL_SEED = 20_000
+"""Held-out seeds of the evaluations during training (training uses seed + i, i < n_envs,
+then continues each env's stream; the final comparison uses 10_000 + k)."""
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """One training run."""
+
+    algo: Literal["sac", "td3", "ppo"] = "sac"
+    """stable-baselines3 algorithm."""
+    env: Literal["residual", "pure"] = "residual"
+    """residual: on top of antsmc_ndo (PipeRobotResidual-v0); pure: from scratch (PipeRobot-v0)."""
+    scenario: str = "randomized"
+    """Preset name or YAML file of the training scenario."""
+    out: str = "runs/residual_sac"
+    """Run folder."""
+    seed: int = 0
+    """Seed of the envs (env i: seed + i), of the algorithm and of torch."""
+    total_timesteps: int | None = None
+    """Env steps (decisions) to train for; None: the hyperparameter file's n_timesteps."""
+    residual_scale: float = DEFAULT_RESIDUAL_SCALE
+    """Residual torque at |a| = 1 as a fraction of tau_max (residual env only)."""
+    decision_period: int = 10
+    """Control ticks per agent decision (10: 100 Hz)."""
+    reward_scale: tuple[float, float] = (0.003, 0.015)
+    """Error scales [m, rad] of the tracking reward exp(-(e/scale)^2) while training: tighter than
+    the env's default (1 cm, 0.05 rad), where the base controller's millimetre errors all earn
+    about 1 and leave nothing to learn. Observations do not depend on it."""
+    smoothness_weight: float = 1.0
+    """Weight of the squared change of the action per decision in the training reward (the env's
+    default is 0.01): a residual that dithers adds chattering the base controller avoids."""
+    eval_freq: int = 10_000
+    """Env steps between evaluations on held-out seeds (0: none)."""
+    eval_episodes: int = 5
+    """Episodes per evaluation (seeds EVAL_SEED ...)."""
+    checkpoint_freq: int = 20_000
+    """Env steps between checkpoints (0: none)."""
+    resume: bool = False
+    """Continue from the newest checkpoint in ``out``."""
+    progress_bar: bool = True
+    device: str = "cpu"
+    hyperparams: dict[str, Any] = field(default_factory=dict)
+    """Overrides of the hyperparameter file's entries."""
+
+    def __post_init__(self) -> None:
+        if self.algo not in ("sac", "td3", "ppo"):
+            raise ValueError(f"algo must be one of sac, td3, ppo; got {self.algo!r}")
+        if self.env not in ENV_IDS:
+            raise ValueError(f"env must be one of {', '.join(ENV_IDS)}; got {self.env!r}")
+        if self.total_timesteps is not None and self.total_timesteps < 1:
+            raise ValueError(f"total_timesteps must be >= 1, got {self.total_timesteps}")
+        if not 0.0 < self.residual_scale <= 1.0:
+            raise ValueError(f"residual_scale must be in (0, 1], got {self.residual_scale}")
+
+
+def load_hyperparams(algo: str, env: str, overrides: dict[str, Any] | None = None) -> dict[str, Any]:
+    path = HYPERPARAMS / f"{algo}.yml"
+    with path.open() as f:
+        table = yaml.safe_load(f)
+    env_id = ENV_IDS[env]
+    if env_id not in table:
+        raise ValueError(f"{path} has no entry for {env_id}")
+    params = {**table[env_id], **(overrides or {})}
+    if isinstance(params.get("policy_kwargs"), str):
+        params["policy_kwargs"] = _parse_dict_call(params["policy_kwargs"])
+    return params
+
+
+def _parse_dict_call(text: str) -> dict[str, Any]:
+    """rl-zoo3 writes policy_kwargs as "dict(net_arch=[64, 64])": read its literals, run nothing."""
+    node = ast.parse(text, mode="eval").body
+    is_dict_call = isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "dict"
+    if not is_dict_call or node.args:
+        raise ValueError(f"policy_kwargs must be a mapping or 'dict(key=literal, ...)', got {text!r}")
+    return {kw.arg: ast.literal_eval(kw.value) for kw in node.keywords if kw.arg is not None}
+
+
+def make_vec_env(config: TrainConfig, num_envs: int) -> VecEnv:
+    scenario = resolve_scenario(config.scenario)
+    reward = dataclasses.replace(scenario.reward, scale_x=config.reward_scale[0], scale_theta=config.reward_scale[1],
+                                 smoothness_weight=config.smoothness_weight)
+    kwargs: dict[str, Any] = {"scenario": scenario.replace(reward=reward), "decision_period": config.decision_period}
+    if config.env == "residual":
+        return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale, **kwargs)
+    return PipeRobotSB3VecEnv(num_envs, **kwargs)
+
+
+class HeldOutEvaluation(BaseCallback):
+    """Every ``freq`` env steps: mean return over the same held-out seeds, to a CSV."""
+
+    def __init__(self, env: VecEnv, freq: int, episodes: int, path: Path, resume: bool):
+        super().__init__()
+        self.env, self.freq, self.episodes, self.path = env, freq, episodes, path
+        self._next = 0
+        if not (resume and path.exists()):
+            path.write_text("timesteps,mean_return,std_return,mean_length,wall_seconds\n")
+        self._start = time.perf_counter()
+
+    def _init_callback(self) -> None:
+        self._next = (self.num_timesteps // self.freq + 1) * self.freq
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps >= self._next:
+            self._next += self.freq
+            self.env.seed(EVAL_SEED)
+            returns, lengths = evaluate_policy(self.model, self.env, n_eval_episodes=self.episodes,
+                                               deterministic=True, return_episode_rewards=True)
+            with self.path.open("a", newline="") as f:
+                csv.writer(f).writerow([self.num_timesteps, np.mean(returns), np.std(returns), np.mean(lengths),
+                                        round(time.perf_counter() - self._start, 1)])
+            self.logger.record("eval/mean_return", float(np.mean(returns)))
+        return True
+
+
+def _latest_checkpoint(folder: Path) -> Path | None:
+    models = sorted(folder.glob("model_*_steps.zip"), key=lambda p: int(p.stem.split("_")[1]))
+    return models[-1] if models else None
+
+
+def train(config: TrainConfig) -> Path:
+    """Train one agent; return the path of the saved model."""
+    out = Path(config.out)
+    out.mkdir(parents=True, exist_ok=True)
+    params = load_hyperparams(config.algo, config.env, config.hyperparams)
+    total = int(config.total_timesteps or params.pop("n_timesteps"))
+    params.pop("n_timesteps", None)
+    n_envs = int(params.pop("n_envs", 1))
+    policy = params.pop("policy", "MlpPolicy")
+    noise_type, noise_std = params.pop("noise_type", None), params.pop("noise_std", 0.1)
+    if noise_type == "normal":
+        params["action_noise"] = NormalActionNoise(np.zeros(2), noise_std * np.ones(2))
+    saved = {**params, "n_envs": n_envs, "policy": policy,
+             "action_noise": f"{noise_type}({noise_std})" if noise_type else None}
+    (out / "config.yaml").write_text(yaml.safe_dump(
+        {"config": to_dict(config), "hyperparams": saved, "total_timesteps": total}, sort_keys=False))
+
+    env = VecMonitor(make_vec_env(config, n_envs))
+    env.seed(config.seed)
+    cls = ALGOS[config.algo, config.env == "residual"]
+    checkpoints = out / "checkpoints"
+    latest = _latest_checkpoint(checkpoints) if config.resume else None
+    if latest is not None:
+        model = cls.load(latest, env=env, device=config.device, tensorboard_log=str(out / "tb"))
+        buffer = latest.with_name(latest.name.replace("model_", "model_replay_buffer_").replace(".zip", ".pkl"))
+        if buffer.exists() and hasattr(model, "load_replay_buffer"):
+            model.load_replay_buffer(buffer)
+    else:
+        model = cls(policy, env, seed=config.seed, device=config.device, tensorboard_log=str(out / "tb"), verbose=0,
+                    **params)
+        if config.env == "residual":
+            zero_residual(model)
+    callbacks: list[BaseCallback] = []
+    if config.eval_freq > 0:
+        eval_env = VecMonitor(make_vec_env(config, 1))
+        callbacks.append(HeldOutEvaluation(eval_env, config.eval_freq, config.eval_episodes,
+                                           out / "evaluations.csv", resume=latest is not None))
+    if config.checkpoint_freq > 0:
+        callbacks.append(CheckpointCallback(max(config.checkpoint_freq // n_envs, 1), str(checkpoints), "model",
+                                            save_replay_buffer=True))
+    remaining = total - model.num_timesteps if latest is not None else total
+    if remaining > 0:
+        model.learn(remaining, callback=CallbackList(callbacks), progress_bar=config.progress_bar,
+                    reset_num_timesteps=latest is None, tb_log_name="run")
+    path = out / "model.zip"
+    model.save(path)
+    if (out / "evaluations.csv").exists():
+        plot_curve(out / "evaluations.csv", out / "curve.png", title=f"{config.algo} on {ENV_IDS[config.env]}")
+    return path
+
+
+def plot_curve(csv_path: Path, png_path: Path, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data = np.genfromtxt(csv_path, delimiter=",", names=True, ndmin=1)
+    if data.size == 0:
+        return
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot(data["timesteps"], data["mean_return"], "o-", ms=3)
+    ax.fill_between(data["timesteps"], data["mean_return"] - data["std_return"],
+                    data["mean_return"] + data["std_return"], alpha=0.25)
+    ax.set(xlabel="env steps (decisions at 100 Hz)", ylabel="return on held-out seeds", title=title)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png_path, dpi=100)
+    plt.close(fig)
+
+
+def config_from_dict(data: dict[str, Any]) -> TrainConfig:
+    fields = {f.name for f in dataclasses.fields(TrainConfig)}
+    unknown = sorted(set(data) - fields)
+    if unknown:
+        raise ValueError(f"unknown training option(s) {unknown}; allowed: {sorted(fields)}")
+    return TrainConfig(**data)

@@ -1,0 +1,161 @@
+"""Residual env, training, shipped agents and their loading."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import agents  # noqa: F401  (registers PipeRobotResidual-v0)
+from agents.algos import ResidualSAC, zero_residual
+from agents.policies import LearnedController, load_model
+from agents.registry import PRETRAINED_DESCRIPTIONS, all_controllers, make_controller
+from agents.train import TrainConfig, load_hyperparams, train
+from agents.vec_env import PipeRobotResidualSB3VecEnv
+from baselines import make_controller as make_classical
+
+TINY = {"learning_starts": 50, "batch_size": 32, "buffer_size": 2000, "train_freq": 4, "gradient_steps": 1,
+        "n_envs": 2}
+
+
+@pytest.mark.parametrize("scenario", ["paper", "randomized"])
+def test_zero_residual_reproduces_antsmc_ndo_exactly(scenario: str) -> None:
+    residual = gym.make("agents:PipeRobotResidual-v0", scenario=scenario, decision_period=1)
+    plain = gym.make("PipeRobot-v0", scenario=scenario, decision_period=1)
+    controller = make_classical("antsmc_ndo", scenario)
+    obs_r, _ = residual.reset(seed=3)
+    obs_p, _ = plain.reset(seed=3)
+    for k in range(1500):
+        action, _ = controller.predict(obs_p, episode_start=np.array([k == 0]))
+        obs_p, rew_p, term_p, trunc_p, info_p = plain.step(action)
+        obs_r, rew_r, term_r, trunc_r, info_r = residual.step(np.zeros(2, np.float32))
+        np.testing.assert_array_equal(obs_r[:13], obs_p)
+        np.testing.assert_array_equal(info_r["q"], info_p["q"])
+        np.testing.assert_array_equal(info_r["tau_base"], controller.signals["tau"][0])
+        assert (term_r, trunc_r) == (term_p, trunc_p)
+        if term_p or trunc_p:
+            break
+    assert k == 1499  # the base controller kept the robot in its envelope
+
+
+def test_residual_is_added_before_saturation_and_seen_by_the_base() -> None:
+    env = gym.make("agents:PipeRobotResidual-v0", scenario="paper", residual_scale=0.2)
+    env.reset(seed=0)
+    _, _, _, _, info = env.step(np.array([1.0, -1.0], np.float32))
+    np.testing.assert_allclose(info["tau_residual"], [0.2 * 250, -0.2 * 12])
+    expected = np.clip(info["tau_base"] + info["tau_residual"], [-250, -12], [250, 12])
+    np.testing.assert_allclose(info["tau_applied"], expected, rtol=1e-6)
+    obs, _ = env.reset(seed=0)
+    assert obs.shape == (23,) and not obs[13:].any()  # no base signals before its first tick
+
+
+def test_residual_vector_env_equals_single_envs(rng: np.random.Generator) -> None:
+    vec = gym.make_vec("agents:PipeRobotResidual-v0", num_envs=3, vectorization_mode="vector_entry_point",
+                       episode_time=0.3)
+    singles = [gym.make("agents:PipeRobotResidual-v0", episode_time=0.3) for _ in range(3)]
+    obs, _ = vec.reset(seed=40)
+    for i, env in enumerate(singles):
+        np.testing.assert_array_equal(obs[i], env.reset(seed=40 + i)[0])
+    for _ in range(25):
+        actions = rng.uniform(-1, 1, (3, 2)).astype(np.float32)
+        obs, rewards, term, trunc, _ = vec.step(actions)
+        for i, env in enumerate(singles):
+            o, r, te, tr, _ = env.step(actions[i])
+            np.testing.assert_array_equal(obs[i], o)
+            assert rewards[i] == r
+        if (term | trunc).any():
+            break
+
+
+def test_residual_env_passes_the_checkers() -> None:
+    from gymnasium.utils.env_checker import check_env
+    from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+    env = gym.make("agents:PipeRobotResidual-v0", episode_time=0.5)
+    check_env(env.unwrapped, skip_render_check=True)
+    sb3_check_env(env)
+
+
+def test_zero_initialized_policy_is_the_base_controller() -> None:
+    env = PipeRobotResidualSB3VecEnv(2, "randomized", episode_time=0.2)
+    for cls in (ResidualSAC,):
+        model = cls("MlpPolicy", env, seed=0, device="cpu", learning_starts=10, policy_kwargs={"net_arch": [16]})
+        zero_residual(model)
+        action, _ = model.predict(env.reset(), deterministic=True)
+        np.testing.assert_array_equal(action, 0.0)
+
+
+@pytest.mark.parametrize("algo", ["sac", "td3", "ppo"])
+def test_tiny_training_saves_loads_and_resumes(algo: str, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    extra = {"n_steps": 32, "batch_size": 32, "n_envs": 2} if algo == "ppo" else TINY
+    config = TrainConfig(algo=algo, env="residual", out=str(tmp_path / algo), total_timesteps=256, eval_freq=128,
+                         eval_episodes=1, checkpoint_freq=128, progress_bar=False, hyperparams=extra,
+                         decision_period=10)
+    path = train(config)
+    assert path.is_file() and (path.parent / "config.yaml").is_file()
+    assert (path.parent / "evaluations.csv").read_text().count("\n") >= 2
+    model = load_model(path, "residual")
+    assert model.num_timesteps >= 256
+    resumed = train(TrainConfig(**{**config.__dict__, "total_timesteps": 512, "resume": True}))
+    assert load_model(resumed, "residual").num_timesteps >= 512
+
+
+def test_learned_residual_controller_matches_the_residual_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", out=str(tmp_path / "r"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY))
+    model = load_model(path, "residual")
+    env = gym.make("agents:PipeRobotResidual-v0", scenario="randomized")
+    plain = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1)
+    controller = LearnedController("tiny", path, "randomized")
+    obs, _ = env.reset(seed=9)
+    obs_plain, _ = plain.reset(seed=9)
+    for k in range(60):
+        action, _ = model.predict(obs, deterministic=True)
+        obs, _, term, trunc, info = env.step(action)
+        for tick in range(10):
+            a, _ = controller.predict(obs_plain, episode_start=np.array([k == 0 and tick == 0]))
+            obs_plain, _, _, _, info_plain = plain.step(a)
+        np.testing.assert_array_equal(info["q"], info_plain["q"])
+        if term or trunc:
+            break
+
+
+def test_missing_or_malformed_model_files_give_clear_errors(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(ValueError, match="does not exist"):
+        load_model(tmp_path / "nothing.zip", "residual")
+    broken = tmp_path / "model.zip"
+    broken.write_bytes(b"not a zip")
+    with pytest.raises(ValueError, match="no config.yaml beside it"):
+        load_model(broken, "residual")
+    (tmp_path / "config.yaml").write_text("config: {algo: sac, env: residual, decision_period: 10}\n")
+    with pytest.raises(ValueError, match="not a readable stable-baselines3 SAC model"):
+        load_model(broken, "residual")
+    (tmp_path / "config.yaml").write_text("just: [a, list\n")
+    with pytest.raises(ValueError, match="malformed run config"):
+        load_model(broken, "residual")
+
+
+def test_hyperparameter_files_parse_for_every_algo_and_env() -> None:
+    for algo in ("sac", "td3", "ppo"):
+        for env in ("residual", "pure"):
+            params = load_hyperparams(algo, env)
+            assert params["policy_kwargs"] == {"net_arch": [64, 64]}
+            assert params["n_timesteps"] > 0
+
+
+def test_invalid_training_options_are_refused() -> None:
+    with pytest.raises(ValueError, match="algo must be one of"):
+        TrainConfig(algo="dqn")
+    with pytest.raises(ValueError, match="residual_scale must be in"):
+        TrainConfig(residual_scale=1.5)
+
+
+@pytest.mark.parametrize("name", sorted(PRETRAINED_DESCRIPTIONS))
+def test_registry_loads_each_shipped_agent_and_runs_an_episode(name: str) -> None:
+    from baselines.rollout import run_episodes
+
+    assert name in all_controllers(), f"{name} is not shipped in agents/pretrained"
+    controller = make_controller(name, "randomized", num_envs=2)
+    traces = run_episodes(controller, "randomized", [10_000, 10_001], episode_time=1.0)
+    assert np.isfinite(traces.q[~np.isnan(traces.q)]).all()
+    assert traces.q.shape == (1000, 2, 2)
