@@ -154,6 +154,7 @@ def _latest_checkpoint(folder: Path) -> Path | None:
 
 def train(config: TrainConfig) -> Path:
     """Train one agent; return the path of the saved model."""
+    started = time.perf_counter()
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
     params = load_hyperparams(config.algo, config.env, config.hyperparams)
@@ -198,9 +199,28 @@ def train(config: TrainConfig) -> Path:
                     reset_num_timesteps=latest is None, tb_log_name="run")
     path = out / "model.zip"
     model.save(path)
+    record = yaml.safe_load((out / "config.yaml").read_text())
+    record.update(command=cli_command(config), wall_seconds=round(time.perf_counter() - started, 1))
+    (out / "config.yaml").write_text(yaml.safe_dump(record, sort_keys=False))
     if (out / "evaluations.csv").exists():
         plot_curve(out / "evaluations.csv", out / "curve.png", title=f"{config.algo} on {ENV_IDS[config.env]}")
     return path
+
+
+def cli_command(config: TrainConfig) -> str:
+    """The ``pipe-robot train`` command line that reproduces ``config``."""
+    parts = [f"pipe-robot train --algo {config.algo} --env {config.env} --scenario {config.scenario}",
+             f"--out {config.out} --seed {config.seed}"]
+    if config.total_timesteps is not None:
+        parts.append(f"--timesteps {config.total_timesteps}")
+    defaults = TrainConfig()
+    if config.residual_scale != defaults.residual_scale:
+        parts.append(f"--residual-scale {config.residual_scale}")
+    if config.smoothness_weight != defaults.smoothness_weight:
+        parts.append(f"--smoothness-weight {config.smoothness_weight}")
+    if config.eval_freq != defaults.eval_freq:
+        parts.append(f"--eval-freq {config.eval_freq}")
+    return " ".join(parts)
 
 
 def plot_curve(csv_path: Path, png_path: Path, title: str) -> None:

@@ -3,7 +3,11 @@
 Units: errors in m and rad; ``energy`` = integral of sum_j (tau_j / tau_max_j)^2 dt [s] (both
 joints on one scale); ``chattering`` = total variation of tau_j / tau_max_j per second, summed
 over joints [1/s], with the per-joint total variation in N/s and N m/s beside it;
-``saturation`` = fraction of ticks where a joint's command exceeded its limit.
+``saturation`` = fraction of ticks where a joint's command exceeded its limit; ``iae`` and
+``itae`` the integrals of |e| and t |e| [m s, rad s; m s^2, rad s^2]; ``settling`` the time after
+which |e| stays inside ``SETTLING_BAND`` for good [s], None if it never does;
+``compute_us_per_tick`` the policy's wall time per env and tick [us] (a measurement: the one
+field that differs between two runs of the same episodes).
 """
 
 from __future__ import annotations
@@ -17,6 +21,8 @@ from baselines.rollout import Traces
 
 NDO_SETTLE = 0.2
 """[s] skipped before the disturbance observer's error is measured (8 / L at the default L)."""
+SETTLING_BAND = (0.002, 0.01)
+"""[m, rad]: the error band of the settling time."""
 
 
 def episode_metrics(traces: Traces, tau_max: tuple[float, float], dt: float,
@@ -31,6 +37,7 @@ def episode_metrics(traces: Traces, tau_max: tuple[float, float], dt: float,
         command = traces.tau_command[valid, i]
         duration = valid.sum() * dt
         variation = np.abs(np.diff(tau, axis=0)).sum(axis=0) if len(tau) > 1 else np.zeros(2)
+        t = traces.time[valid]
         row: dict[str, Any] = {
             "seed": int(seed),
             "rmse_x": _rms(err[:, 0]), "rmse_theta": _rms(err[:, 1]),
@@ -41,7 +48,12 @@ def episode_metrics(traces: Traces, tau_max: tuple[float, float], dt: float,
             "saturation": float(np.mean(np.any(np.abs(command) > limit, axis=1))),
             "failed": bool(traces.failed[i]),
             "duration": float(duration),
+            "compute_us_per_tick": 1e6 * traces.compute_seconds / (len(traces.seeds) * len(traces.time)),
         }
+        for j, joint in enumerate(("x", "theta")):
+            row[f"iae_{joint}"] = float(np.sum(np.abs(err[:, j])) * dt)
+            row[f"itae_{joint}"] = float(np.sum(t * np.abs(err[:, j])) * dt)
+            row[f"settling_{joint}"] = settling_time(t, err[:, j], SETTLING_BAND[j])
         if has_disturbance_estimate:
             settled = int(round(NDO_SETTLE / dt))
             d_err = traces.d_hat[valid, i][settled:] - traces.disturbance[valid, i][settled:]
@@ -50,6 +62,16 @@ def episode_metrics(traces: Traces, tau_max: tuple[float, float], dt: float,
             row["d_rms_x"], row["d_rms_theta"] = _rms(d[:, 0]), _rms(d[:, 1])
         rows.append(row)
     return rows
+
+
+def settling_time(t: NDArray[np.float64], error: NDArray[np.float64], band: float) -> float | None:
+    """The first time from which |error| stays within ``band``; None if the last tick is outside."""
+    outside = np.flatnonzero(np.abs(error) > band)
+    if outside.size == 0:
+        return 0.0
+    if outside[-1] == len(error) - 1:
+        return None
+    return float(t[outside[-1] + 1])
 
 
 def _rms(x: NDArray[np.float64]) -> float:

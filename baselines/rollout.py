@@ -7,6 +7,7 @@ keeps its trace up to the failure (the rest is NaN) and is counted as failed.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from typing import Any
 
@@ -38,6 +39,8 @@ class Traces:
     failed: NDArray[np.bool_]
     """(N,)."""
     seeds: list[int]
+    compute_seconds: float
+    """Wall time spent in the policy's ``predict`` over the whole batch."""
 
     @property
     def error(self) -> NDArray[np.float64]:
@@ -61,8 +64,11 @@ def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int],
     failed = np.zeros(n, dtype=bool)
     start = np.ones(n, dtype=bool)
     signals = hasattr(policy, "signals")
+    compute = 0.0
     for k in range(ticks):
+        tic = time.perf_counter()
         action, _ = policy.predict(obs, episode_start=start, deterministic=True)
+        compute += time.perf_counter() - tic
         start[:] = False
         obs, _, terminated, truncated, info = env.step(action)
         rows = np.flatnonzero(alive)
@@ -78,5 +84,5 @@ def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int],
         failed |= terminated & alive
         alive &= ~(terminated | truncated)
     env.close()
-    time = sc.control_dt * np.arange(1, ticks + 1)
-    return Traces(time, q, q_ref, tau, tau_cmd, dist, d_hat, k_hat, failed, list(seeds))
+    times = sc.control_dt * np.arange(1, ticks + 1)
+    return Traces(times, q, q_ref, tau, tau_cmd, dist, d_hat, k_hat, failed, list(seeds), compute)

@@ -1,17 +1,24 @@
-"""``pipe-robot``: the project's command line.
-
-    pipe-robot scenarios                      list the scenario presets
-    pipe-robot controllers                    list the controller registry
-    pipe-robot train --algo sac --env residual --out runs/residual_sac
-"""
+"""``pipe-robot``: the project's command line. ``pipe-robot COMMAND --help`` shows examples."""
 
 from __future__ import annotations
 
 import argparse
 import sys
 from collections.abc import Sequence
+from pathlib import Path
+from typing import NoReturn
 
 EXAMPLES = {
+    "benchmark": "examples:\n  pipe-robot benchmark                 # the standard suite, every controller, 20 seeds\n"
+                 "  pipe-robot benchmark --quick --out results/smoke",
+    "evaluate": "examples:\n"
+                "  pipe-robot evaluate --suite standard --controllers pid,antsmc_ndo --seeds 20 --out results/a\n"
+                "  pipe-robot evaluate --suite stress --seeds 10 --out results/stress --backend ray\n"
+                "  pipe-robot evaluate --scenario my.yaml --controllers antsmc_ndo,residual_sac --seeds 9000-9049 "
+                "--out results/b",
+    "plot": "example:\n  pipe-robot plot results/benchmark",
+    "render": "examples:\n  pipe-robot render --controller antsmc_ndo --scenario paper --out rollout.gif\n"
+              "  pipe-robot render --controller residual_sac --scenario randomized --seed 3 --seconds 5",
     "train": "examples:\n  pipe-robot train --algo sac --env residual --out runs/residual_sac --seed 0\n"
              "  pipe-robot train --algo ppo --env pure --timesteps 200000 --out runs/ppo\n"
              "  pipe-robot train --out runs/residual_sac --resume",
@@ -20,16 +27,53 @@ EXAMPLES = {
 }
 
 
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:  # one clear line, no usage dump
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _evaluation_options(p: argparse.ArgumentParser, out_default: str | None) -> None:
+    p.add_argument("--out", default=out_default, required=out_default is None, help="results folder")
+    p.add_argument("--seeds", default="20", help="a count (20), a range (9000-9049) or a list (1,5,9); default 20")
+    p.add_argument("--backend", choices=("local", "ray"), default="local", help="local processes (default) or ray")
+    p.add_argument("--address", default=None, help="ray cluster address (default: start a local one)")
+    p.add_argument("--workers", type=int, default=None, help="local worker processes (default: the cores)")
+    p.add_argument("--reference", default="antsmc_ndo", help="controller the others are compared with")
+    p.add_argument("--overwrite", action="store_true", help="replace results of other arguments in --out")
+    p.add_argument("--episode-time", type=float, default=None, help="override every scenario's episode length [s]")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="pipe-robot", description="pipe-robot-gym: environments, controllers, "
-                                     "training and robustness evaluation of a 2-DOF in-pipe robot.")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    parser = _Parser(prog="pipe-robot", description="pipe-robot-gym: environments, controllers, training and "
+                     "robustness evaluation of a 2-DOF in-pipe robot.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
     fmt = argparse.RawDescriptionHelpFormatter
-    sub.add_parser("scenarios", help="list the scenario presets", epilog=EXAMPLES["scenarios"], formatter_class=fmt)
-    sub.add_parser("controllers", help="list the controller registry", epilog=EXAMPLES["controllers"],
-                   formatter_class=fmt)
-    train = sub.add_parser("train", help="train an RL agent (stable-baselines3)", epilog=EXAMPLES["train"],
-                           formatter_class=fmt)
+
+    def add(name: str, help_text: str) -> argparse.ArgumentParser:
+        return sub.add_parser(name, help=help_text, epilog=EXAMPLES[name], formatter_class=fmt, description=help_text)
+
+    bench = add("benchmark", "the main job: the standard suite on every classical controller and shipped agent")
+    _evaluation_options(bench, "results/benchmark")
+    bench.add_argument("--quick", action="store_true", help="a smoke run: 2 seeds, 2 s episodes")
+    ev = add("evaluate", "evaluate controllers on a suite or a scenario")
+    ev.add_argument("--suite", default=None, help="standard or stress (or give --scenario)")
+    ev.add_argument("--scenario", default=None, help="a preset name or a scenario YAML file")
+    ev.add_argument("--controllers", default=None, help="comma-separated names (default: all of them)")
+    _evaluation_options(ev, None)
+    plot = add("plot", "figures and report from a results folder")
+    plot.add_argument("folder")
+    plot.add_argument("--reference", default="antsmc_ndo")
+    render = add("render", "a short rollout of a controller as an animated GIF (or MP4 with ffmpeg)")
+    render.add_argument("--controller", default="antsmc_ndo")
+    render.add_argument("--scenario", default="paper")
+    render.add_argument("--seed", type=int, default=0)
+    render.add_argument("--seconds", type=float, default=3.0)
+    render.add_argument("--fps", type=int, default=20)
+    render.add_argument("--out", default="rollout.gif")
+    add("scenarios", "list the scenario presets")
+    add("controllers", "list the controller registry")
+    train = add("train", "train an RL agent (stable-baselines3)")
     train.add_argument("--algo", choices=("sac", "td3", "ppo"), default="sac")
     train.add_argument("--env", choices=("residual", "pure"), default="residual",
                        help="residual: on top of antsmc_ndo; pure: from scratch (default: residual)")
@@ -53,6 +97,60 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, FileNotFoundError) as err:
         print(f"pipe-robot {args.command}: error: {err}", file=sys.stderr)
         return 2
+
+
+def _run_suite(args: argparse.Namespace, entries: list, controllers: list[str], label: str, title: str) -> int:
+    from evaluation.report import write_outputs
+    from evaluation.runner import evaluate
+    from evaluation.suites import parse_seeds
+
+    seeds = parse_seeds(args.seeds)
+    out = Path(args.out)
+    evaluate(entries, controllers, seeds, out, label=label, backend=args.backend, workers=args.workers,
+             address=args.address, overwrite=args.overwrite, progress=not args.no_progress,
+             episode_time=args.episode_time)
+    report = write_outputs(out, args.reference, title)
+    print(f"wrote {out / 'results.jsonl'}, {out / 'summary.csv'}, {report} and {out / 'figures'}/")
+    return 0
+
+
+def _benchmark(args: argparse.Namespace) -> int:
+    from evaluation.registry import all_controllers
+    from evaluation.suites import suite_scenarios
+
+    if args.quick:
+        args.seeds, args.episode_time = "2", args.episode_time or 2.0
+    return _run_suite(args, suite_scenarios("standard"), list(all_controllers()), "benchmark",
+                      "Benchmark: the standard suite")
+
+
+def _evaluate(args: argparse.Namespace) -> int:
+    from evaluation.registry import all_controllers
+    from evaluation.suites import suite_scenarios
+
+    if (args.suite is None) == (args.scenario is None):
+        raise ValueError("give exactly one of --suite (standard, stress) and --scenario")
+    entries = suite_scenarios(args.suite, args.scenario)
+    registry = all_controllers()
+    controllers = list(registry) if args.controllers is None else [c.strip() for c in args.controllers.split(",")]
+    label = args.suite or f"scenario {args.scenario}"
+    return _run_suite(args, entries, controllers, label, f"Evaluation: {label}")
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from evaluation.report import write_outputs
+
+    report = write_outputs(Path(args.folder), args.reference, f"Evaluation: {args.folder}")
+    print(f"wrote {report} and {Path(args.folder) / 'figures'}/")
+    return 0
+
+
+def _render(args: argparse.Namespace) -> int:
+    from evaluation.render import render_rollout
+
+    path = render_rollout(args.controller, args.scenario, args.seed, args.seconds, args.fps, Path(args.out))
+    print(f"wrote {path}")
+    return 0
 
 
 def _scenarios(args: argparse.Namespace) -> int:
@@ -79,18 +177,17 @@ def _train(args: argparse.Namespace) -> int:
 
     options = {"algo": args.algo, "env": args.env, "scenario": args.scenario, "out": args.out, "seed": args.seed,
                "total_timesteps": args.timesteps, "resume": args.resume, "progress_bar": not args.no_progress}
-    if args.residual_scale is not None:
-        options["residual_scale"] = args.residual_scale
-    if args.eval_freq is not None:
-        options["eval_freq"] = args.eval_freq
-    if args.smoothness_weight is not None:
-        options["smoothness_weight"] = args.smoothness_weight
+    for flag, key in (("residual_scale", "residual_scale"), ("eval_freq", "eval_freq"),
+                      ("smoothness_weight", "smoothness_weight")):
+        if getattr(args, flag) is not None:
+            options[key] = getattr(args, flag)
     path = train(TrainConfig(**options))
     print(f"saved {path}")
     return 0
 
 
-COMMANDS = {"scenarios": _scenarios, "controllers": _controllers, "train": _train}
+COMMANDS = {"benchmark": _benchmark, "evaluate": _evaluate, "plot": _plot, "render": _render,
+            "scenarios": _scenarios, "controllers": _controllers, "train": _train}
 
 if __name__ == "__main__":
     sys.exit(main())

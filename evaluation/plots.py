@@ -1,0 +1,146 @@
+"""Figures of an evaluation folder: traces, box plots per scenario, robustness curves."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from evaluation.report import group
+from evaluation.suites import ERROR_BOUND, STRESS_AXES
+
+JOINTS = (("x", 1e3, "mm"), ("θ", 1e3, "mrad"))
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def make_figures(out: Path, rows: list[dict[str, Any]]) -> list[str]:
+    """Write the figures into ``out/figures``; return their paths relative to ``out``."""
+    figures = out / "figures"
+    figures.mkdir(exist_ok=True)
+    written: list[str] = []
+    standard = [r for r in rows if r.get("axis") is None]
+    scenarios = list(dict.fromkeys(r["scenario"] for r in standard))
+    for scenario in scenarios:
+        path = _traces(out, scenario, figures)
+        if path:
+            written.append(str(path.relative_to(out)))
+    if scenarios:
+        for key, joint in (("rmse_x", 0), ("rmse_theta", 1)):
+            written.append(str(_boxplots(standard, scenarios, key, joint, figures).relative_to(out)))
+    for axis in STRESS_AXES:
+        axis_rows = [r for r in rows if r.get("axis") == axis]
+        if axis_rows:
+            written.append(str(_robustness(axis, axis_rows, figures).relative_to(out)))
+    return written
+
+
+def _parts_for(out: Path, scenario: str) -> dict[str, dict[str, np.ndarray]]:
+    safe = scenario.replace("/", "_").replace(" ", "_")
+    found = {}
+    for npz in sorted((out / "parts").glob(f"*_{safe}__*.npz")):
+        controller = npz.stem.split("__", 1)[1]
+        with np.load(npz) as data:
+            found[controller] = {k: data[k] for k in data.files}
+    return found
+
+
+def _traces(out: Path, scenario: str, figures: Path) -> Path | None:
+    parts = _parts_for(out, scenario)
+    if not parts:
+        return None
+    plt = _pyplot()
+    fig, axes = plt.subplots(4, 2, figsize=(12, 11), sharex=True)
+    for c, (name, tr) in enumerate(parts.items()):
+        colour = f"C{c}"
+        t = tr["time"]
+        err = tr["q"] - tr["q_ref"]
+        for j, (label, scale, unit) in enumerate(JOINTS):
+            axes[0, j].plot(t, scale * err[:, j], colour, lw=0.8, label=name)
+            axes[0, j].set_ylabel(f"error {label} [{unit}]")
+            axes[1, j].plot(t, tr["tau"][:, j] / tr["tau_max"][j], colour, lw=0.6)
+            axes[1, j].set_ylabel(f"torque {label} / tau_max")
+            if np.any(tr["d_hat"][:, j][np.isfinite(tr["d_hat"][:, j])] != 0):
+                axes[2, j].plot(t, tr["d_hat"][:, j], colour, lw=0.8, label=f"{name} d-hat")
+            if np.any(tr["k_hat"][:, j][np.isfinite(tr["k_hat"][:, j])] != 0):
+                axes[3, j].plot(t, tr["k_hat"][:, j], colour, lw=0.8, label=name)
+    first = next(iter(parts.values()))
+    for j, (label, _, _) in enumerate(JOINTS):
+        axes[2, j].plot(first["time"], first["disturbance"][:, j], "k", lw=0.8, alpha=0.6, label="true d")
+        axes[2, j].set_ylabel(f"disturbance {label} [{'N' if j == 0 else 'N m'}]")
+        axes[3, j].set_ylabel(f"adaptive gain {label}")
+        axes[3, j].set_xlabel("time [s]")
+        for row in range(4):
+            axes[row, j].grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7, ncol=2, loc="upper right")
+    axes[2, 0].legend(fontsize=7, loc="upper right")
+    axes[0, 0].set_title(f"{scenario}: the first seed")
+    fig.tight_layout()
+    path = figures / f"traces_{scenario.replace('/', '_')}.png"
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
+def _boxplots(rows: list[dict[str, Any]], scenarios: list[str], key: str, joint: int, figures: Path) -> Path:
+    plt = _pyplot()
+    groups = group(rows)
+    controllers = list(dict.fromkeys(r["controller"] for r in rows))
+    cols = min(len(scenarios), 5)
+    nrows = math.ceil(len(scenarios) / cols)
+    fig, axes = plt.subplots(nrows, cols, figsize=(3.2 * cols, 3.2 * nrows), squeeze=False)
+    label, scale, unit = JOINTS[joint]
+    for ax, scenario in zip(axes.flat, scenarios, strict=False):
+        data = [[scale * r[key] for r in groups.get((scenario, c), [])] for c in controllers]
+        ax.boxplot(data, showfliers=True)
+        ax.set_xticks(range(1, len(controllers) + 1), controllers, rotation=60, fontsize=7)
+        ax.set_yscale("log")
+        ax.set_title(scenario, fontsize=9)
+        ax.grid(alpha=0.3, axis="y")
+    for ax in axes.flat[len(scenarios):]:
+        ax.set_visible(False)
+    for ax in axes[:, 0]:
+        ax.set_ylabel(f"RMSE {label} [{unit}]")
+    fig.tight_layout()
+    path = figures / f"boxplot_{key}.png"
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
+def _robustness(axis: str, rows: list[dict[str, Any]], figures: Path) -> Path:
+    plt = _pyplot()
+    description, values, _ = STRESS_AXES[axis]
+    controllers = list(dict.fromkeys(r["controller"] for r in rows))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for j, (label, scale, unit) in enumerate(JOINTS):
+        key = "rmse_x" if j == 0 else "rmse_theta"
+        for c, controller in enumerate(controllers):
+            means, failed = [], []
+            for value in values:
+                at = [r for r in rows if r["controller"] == controller and r["severity"] == value]
+                means.append(scale * np.mean([r[key] for r in at]) if at else np.nan)
+                failed.append(any(r["failed"] for r in at))
+            axes[j].plot(values, means, "o-", color=f"C{c}", label=controller, ms=4)
+            bad = np.array(failed)
+            if bad.any():
+                axes[j].plot(np.array(values)[bad], np.array(means)[bad], "x", color=f"C{c}", ms=10, mew=2)
+        axes[j].axhline(scale * ERROR_BOUND[j], color="0.5", ls="--", lw=0.8)
+        axes[j].set(xlabel=description, ylabel=f"mean RMSE {label} [{unit}]", yscale="log")
+        axes[j].grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.suptitle(f"Robustness: {axis} (x: an episode failed; dashed: the error bound of the margin)")
+    fig.tight_layout()
+    path = figures / f"robustness_{axis}.png"
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path

@@ -1,0 +1,62 @@
+"""A short closed-loop rollout of a controller as an animated GIF (or MP4 when ffmpeg exists)."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+
+import pipe_robot_env  # noqa: F401  (registers PipeRobot-v0)
+from evaluation.registry import make_controller
+from pipe_robot_env.scenario import resolve_scenario
+
+
+def render_rollout(controller: str, scenario: str, seed: int, seconds: float, fps: int, out: Path) -> Path:
+    if not 0 < seconds <= 60:
+        raise ValueError(f"--seconds must be in (0, 60], got {seconds}")
+    if not 1 <= fps <= 60:
+        raise ValueError(f"--fps must be in [1, 60], got {fps}")
+    if out.suffix not in (".gif", ".mp4"):
+        raise ValueError(f"--out must end in .gif or .mp4, got {out.name!r}")
+    sc = resolve_scenario(scenario).replace(decision_period=1, episode_time=max(seconds, 0.01))
+    policy = make_controller(controller, sc)
+    env = gym.make("PipeRobot-v0", scenario=sc, render_mode="rgb_array")
+    obs, _ = env.reset(seed=seed)
+    every = max(1, round(1.0 / (fps * sc.control_dt)))
+    frames = [env.render()]
+    start = np.array([True])
+    for tick in range(sc.episode_ticks):
+        action, _ = policy.predict(obs, episode_start=start)
+        start[:] = False
+        obs, _, terminated, truncated, _ = env.step(action)
+        if (tick + 1) % every == 0 or terminated:
+            frames.append(env.render())
+        if terminated or truncated:
+            break
+    env.close()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if out.suffix == ".gif":
+        from PIL import Image
+
+        images = [Image.fromarray(f) for f in frames]
+        images[0].save(out, save_all=True, append_images=images[1:], duration=round(1000 / fps), loop=0)
+        return out
+    if shutil.which("ffmpeg") is None:
+        raise ValueError("MP4 needs ffmpeg on the PATH (apt-get install ffmpeg); or write a .gif")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib import animation
+    from matplotlib import pyplot as plt
+
+    fig = plt.figure(figsize=(frames[0].shape[1] / 100, frames[0].shape[0] / 100), dpi=100)
+    image = fig.figimage(frames[0])
+    writer = animation.FFMpegWriter(fps=fps)
+    with writer.saving(fig, str(out), dpi=100):
+        for frame in frames:
+            image.set_data(frame)
+            writer.grab_frame()
+    plt.close(fig)
+    return out

@@ -1,0 +1,157 @@
+"""From ``results.jsonl`` to ``summary.csv`` and ``report.md``."""
+
+from __future__ import annotations
+
+import csv
+from collections import defaultdict
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from evaluation.stats import paired, summarize
+from evaluation.suites import ERROR_BOUND, STRESS_AXES
+
+METRICS = ("rmse_x", "rmse_theta", "max_err_x", "max_err_theta", "iae_x", "iae_theta", "itae_x", "itae_theta",
+           "settling_x", "settling_theta", "energy", "chattering", "saturation", "ndo_rmse_x", "ndo_rmse_theta",
+           "compute_us_per_tick")
+# what the report's tables show: metric, scale, header
+COLUMNS = (("rmse_x", 1e3, "RMSE x [mm]"), ("rmse_theta", 1e3, "RMSE θ [mrad]"), ("max_err_x", 1e3, "max x [mm]"),
+           ("max_err_theta", 1e3, "max θ [mrad]"), ("settling_x", 1.0, "settle x [s]"), ("energy", 1.0, "energy [s]"),
+           ("chattering", 1.0, "chatter [1/s]"), ("saturation", 100.0, "sat. [%]"),
+           ("compute_us_per_tick", 1.0, "compute [us/tick]"))
+COMPARED = ("rmse_x", "rmse_theta", "chattering")
+
+
+def group(rows: list[dict[str, Any]]) -> dict[tuple[str, str], list[dict[str, Any]]]:
+    groups: dict[tuple[str, str], list[dict[str, Any]]] = defaultdict(list)
+    for row in rows:
+        groups[row["scenario"], row["controller"]].append(row)
+    return groups
+
+
+def _values(rows: list[dict[str, Any]], key: str) -> list[float]:
+    return [float("nan") if r.get(key) is None else float(r[key]) for r in rows]
+
+
+def write_summary(rows: list[dict[str, Any]], path: Path) -> None:
+    with path.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["scenario", "controller", "episodes", "failures", "metric", "n", "mean", "std", "median",
+                         "ci_low", "ci_high"])
+        for (scenario, controller), items in group(rows).items():
+            fails = sum(r["failed"] for r in items)
+            for key in METRICS:
+                if all(r.get(key) is None for r in items):
+                    continue
+                s = summarize(_values(items, key))
+                writer.writerow([scenario, controller, len(items), fails, key, s["n"], s["mean"], s["std"], s["median"],
+                                 s["ci_low"], s["ci_high"]])
+
+
+def _fmt(x: float) -> str:
+    return "–" if not np.isfinite(x) else f"{x:.3g}"
+
+
+def robustness_margins(rows: list[dict[str, Any]]) -> dict[str, dict[str, float | None]]:
+    """Per stress axis and controller: the first severity (in sweep order) at which the controller
+    fails an episode or its mean RMSE leaves ``ERROR_BOUND``; None if it holds the whole sweep."""
+    margins: dict[str, dict[str, float | None]] = {}
+    for axis, (_, values, _) in STRESS_AXES.items():
+        axis_rows = [r for r in rows if r.get("axis") == axis]
+        if not axis_rows:
+            continue
+        margins[axis] = {}
+        for controller in sorted({r["controller"] for r in axis_rows}):
+            first = None
+            for value in values:
+                at = [r for r in axis_rows if r["controller"] == controller and r["severity"] == value]
+                if not at:
+                    continue
+                failed = any(r["failed"] for r in at)
+                over = (np.mean(_values(at, "rmse_x")) > ERROR_BOUND[0]
+                        or np.mean(_values(at, "rmse_theta")) > ERROR_BOUND[1])
+                if failed or over:
+                    first = value
+                    break
+            margins[axis][controller] = first
+    return margins
+
+
+def write_report(rows: list[dict[str, Any]], path: Path, reference: str, title: str, figures: list[str]) -> None:
+    groups = group(rows)
+    scenarios = list(dict.fromkeys(r["scenario"] for r in rows))
+    controllers = list(dict.fromkeys(r["controller"] for r in rows))
+    seeds = sorted({r["seed"] for r in rows})
+    lines = [f"# {title}", "",
+             f"{len(rows)} episodes: {len(scenarios)} scenarios x {len(controllers)} controllers x {len(seeds)} seeds "
+             f"({seeds[0]}..{seeds[-1]}). Every controller acts every 1 ms tick on the true plant; metrics on the "
+             "true state over each episode (up to a failure). Cells: mean [95% bootstrap interval of the mean]. "
+             "energy = ∫Σ(τ/τmax)² dt; chatter = total variation of τ/τmax per second; settle = time after which "
+             "|e_x| stays below 2 mm (– when some episode never settles).", ""]
+    for scenario in scenarios:
+        lines += [f"## {scenario}", "", "| controller | " + " | ".join(c[2] for c in COLUMNS) + " | failures |",
+                  "|---|" + "---|" * (len(COLUMNS) + 1)]
+        for controller in controllers:
+            items = groups.get((scenario, controller))
+            if not items:
+                continue
+            cells = []
+            for key, scale, _ in COLUMNS:
+                v = [x * scale for x in _values(items, key)]
+                if key.startswith("settling") and any(not np.isfinite(x) for x in v):
+                    cells.append("–")
+                    continue
+                s = summarize(v)
+                cells.append(f"{_fmt(s['mean'])} [{_fmt(s['ci_low'])}, {_fmt(s['ci_high'])}]")
+            fails = sum(r["failed"] for r in items)
+            lines.append(f"| {controller} | {' | '.join(cells)} | {fails}/{len(items)} |")
+        ref_items = groups.get((scenario, reference))
+        if ref_items and len(controllers) > 1:
+            lines += ["", f"Paired against `{reference}` on the same seeds (relative change of the mean, 95% interval; "
+                      "win = lower):", "", "| controller | " + " | ".join(COMPARED) + " |",
+                      "|---|" + "---|" * len(COMPARED)]
+            by_seed = {r["seed"]: r for r in ref_items}
+            for controller in controllers:
+                items = groups.get((scenario, controller))
+                if controller == reference or not items:
+                    continue
+                cells = []
+                for key in COMPARED:
+                    mine = [r for r in items if r["seed"] in by_seed]
+                    p = paired(_values(mine, key), [by_seed[r["seed"]].get(key) or float("nan") for r in mine])
+                    cells.append(f"{p['relative_mean']:+.0%} [{p['relative_ci_low']:+.0%}, "
+                                 f"{p['relative_ci_high']:+.0%}], win {p['win_rate']:.0%}")
+                lines.append(f"| {controller} | {' | '.join(cells)} |")
+        lines.append("")
+    margins = robustness_margins(rows)
+    if margins:
+        lines += ["## Robustness margins", "",
+                  f"The first severity at which a controller fails an episode or its mean RMSE exceeds "
+                  f"{ERROR_BOUND[0] * 1e3:g} mm / {ERROR_BOUND[1] * 1e3:g} mrad (— : it holds the whole sweep).", "",
+                  "| axis | " + " | ".join(controllers) + " |", "|---|" + "---|" * len(controllers)]
+        for axis, per in margins.items():
+            cells = ["—" if per.get(c) is None else f"{per[c]:g}" for c in controllers]
+            lines.append(f"| {axis}: {STRESS_AXES[axis][0]} | {' | '.join(cells)} |")
+        lines.append("")
+    if figures:
+        lines += ["## Figures", ""] + [f"![{Path(f).stem}]({f})" for f in figures] + [""]
+    path.write_text("\n".join(lines))
+
+
+def write_outputs(out: Path, reference: str = "antsmc_ndo", title: str = "Evaluation") -> Path:
+    """summary.csv, figures/ and report.md of an evaluation folder, from its results.jsonl."""
+    from evaluation.plots import make_figures
+    from evaluation.runner import read_results
+
+    results = out / "results.jsonl"
+    if not results.is_file():
+        raise ValueError(f"{out} holds no results.jsonl (run pipe-robot evaluate first)")
+    rows = read_results(results)
+    if not rows:
+        raise ValueError(f"{results} is empty")
+    write_summary(rows, out / "summary.csv")
+    figures = make_figures(out, rows)
+    report = out / "report.md"
+    write_report(rows, report, reference, title, figures)
+    return report
