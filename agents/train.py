@@ -218,6 +218,8 @@ def cli_command(config: TrainConfig) -> str:
         parts.append(f"--residual-scale {config.residual_scale}")
     if config.smoothness_weight != defaults.smoothness_weight:
         parts.append(f"--smoothness-weight {config.smoothness_weight}")
+    if config.reward_scale != defaults.reward_scale:
+        parts.append(f"--reward-scale {config.reward_scale[0]:g} {config.reward_scale[1]:g}")
     if config.eval_freq != defaults.eval_freq:
         parts.append(f"--eval-freq {config.eval_freq}")
     return " ".join(parts)

@@ -85,6 +85,8 @@ def _parser() -> argparse.ArgumentParser:
     train.add_argument("--eval-freq", type=int, default=None, help="env steps between held-out evaluations")
     train.add_argument("--smoothness-weight", type=float, default=None,
                        help="weight of the action-change penalty in the training reward (default 1.0)")
+    train.add_argument("--reward-scale", type=float, nargs=2, default=None, metavar=("M", "RAD"),
+                       help="error scales of the training reward's tracking term (default 0.003 0.015)")
     train.add_argument("--resume", action="store_true", help="continue from the newest checkpoint in --out")
     train.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
@@ -177,10 +179,11 @@ def _train(args: argparse.Namespace) -> int:
 
     options = {"algo": args.algo, "env": args.env, "scenario": args.scenario, "out": args.out, "seed": args.seed,
                "total_timesteps": args.timesteps, "resume": args.resume, "progress_bar": not args.no_progress}
-    for flag, key in (("residual_scale", "residual_scale"), ("eval_freq", "eval_freq"),
-                      ("smoothness_weight", "smoothness_weight")):
-        if getattr(args, flag) is not None:
-            options[key] = getattr(args, flag)
+    for key in ("residual_scale", "eval_freq", "smoothness_weight"):
+        if getattr(args, key) is not None:
+            options[key] = getattr(args, key)
+    if args.reward_scale is not None:
+        options["reward_scale"] = tuple(args.reward_scale)
     path = train(TrainConfig(**options))
     print(f"saved {path}")
     return 0
