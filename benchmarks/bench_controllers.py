@@ -10,13 +10,13 @@ from __future__ import annotations
 
 import argparse
 import os
-import time
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
+from timing import per_call  # noqa: E402
 
 from baselines import CONTROLLERS, make_controller  # noqa: E402
 
@@ -28,16 +28,6 @@ def observations(n: int) -> np.ndarray:
     obs, _ = env.reset(seed=0)
     obs, *_ = env.step(np.zeros((n, 2), np.float32))
     return obs
-
-
-def per_call(fn, calls: int, repeats: int) -> float:  # type: ignore[no-untyped-def]
-    best = float("inf")
-    for _ in range(repeats):
-        start = time.perf_counter()
-        for _ in range(calls):
-            fn()
-        best = min(best, (time.perf_counter() - start) / calls)
-    return best
 
 
 def main() -> None:

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import time
 from collections.abc import Callable
 
 # one core, as the target says; must be set before NumPy loads its BLAS
@@ -21,19 +20,9 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
+from timing import per_call  # noqa: E402
 
 import pipe_robot_env  # noqa: E402, F401
-
-
-def per_call(fn: Callable[[], object], calls: int, repeats: int) -> float:
-    """Best (least disturbed) mean seconds per call over ``repeats`` runs of ``calls`` calls."""
-    best = float("inf")
-    for _ in range(repeats):
-        start = time.perf_counter()
-        for _ in range(calls):
-            fn()
-        best = min(best, (time.perf_counter() - start) / calls)
-    return best
 
 
 def single_stepper(env: gym.Env, action: np.ndarray) -> Callable[[], object]:

@@ -1,0 +1,50 @@
+"""Choose the shipped residual agent among training runs, on validation seeds only.
+
+Each candidate run folder is evaluated on the validation seeds 20_000..20_019 (held out from
+training, and disjoint from the test seeds 10_000.. of docs/agents.md). The choice follows the
+goal of the residual agent: the largest mean relative RMSE reduction against antsmc_ndo
+(both joints averaged) among the runs that do not chatter more than antsmc_ndo; if none
+qualifies, the one with the least chattering increase.
+
+    python docs/select_residual.py runs/residual_sac runs/residual_sac_w03 ...
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+
+from agents.policies import LearnedController
+from baselines import make_controller
+from baselines.metrics import episode_metrics
+from baselines.rollout import run_episodes
+from evaluation.stats import paired
+from pipe_robot_env.scenario import get_preset
+
+VALIDATION = list(range(20_000, 20_020))
+
+
+def main(folders: list[str]) -> None:
+    sc = get_preset("randomized")
+
+    def metrics(policy: object) -> list[dict]:
+        return episode_metrics(run_episodes(policy, sc, VALIDATION), sc.actuators.tau_max, sc.control_dt, False)
+
+    base = metrics(make_controller("antsmc_ndo", sc, num_envs=len(VALIDATION)))
+    rows = []
+    for folder in folders:
+        mine = metrics(LearnedController(folder, f"{folder}/model.zip", sc, len(VALIDATION)))
+        change = {k: paired([r[k] for r in mine], [r[k] for r in base])["relative_mean"]
+                  for k in ("rmse_x", "rmse_theta", "chattering")}
+        rows.append((folder, change, sum(r["failed"] for r in mine)))
+        print(f"{folder}: rmse_x {change['rmse_x']:+.1%}, rmse_theta {change['rmse_theta']:+.1%}, "
+              f"chattering {change['chattering']:+.1%}, failures {rows[-1][2]}")
+    calm = [r for r in rows if r[1]["chattering"] <= 0 and r[2] == 0]
+    pool = calm or sorted(rows, key=lambda r: r[1]["chattering"])[:1]
+    best = min(pool, key=lambda r: np.mean([r[1]["rmse_x"], r[1]["rmse_theta"]]))
+    print(f"chosen: {best[0]}" + ("" if calm else " (none kept the chattering at or below antsmc_ndo's)"))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
