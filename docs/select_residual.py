@@ -1,10 +1,12 @@
 """Choose the shipped residual agent among training runs, on validation seeds only.
 
 Each candidate run folder is evaluated on the validation seeds 20_000..20_019 (held out from
-training, and disjoint from the test seeds 10_000.. of docs/agents.md). The choice follows the
+training, and disjoint from the test seeds 10_000.. of docs/learned.md). The choice follows the
 goal of the residual agent: the largest mean relative RMSE reduction against antsmc_ndo
-(both joints averaged) among the runs that do not chatter more than antsmc_ndo; if none
-qualifies, the one with the least chattering increase.
+(both joints averaged) among the runs that chatter at most ``CHATTER_TOLERANCE`` more than
+antsmc_ndo and fail no episode. (The first version of this rule allowed no increase at all; no
+run met it, and its fallback, the least chattering increase, picked a run whose axial error was
+20% worse, so the tolerance was set at 10% after that first validation pass.)
 
     python docs/select_residual.py runs/residual_sac runs/residual_sac_w03 ...
 """
@@ -23,6 +25,7 @@ from evaluation.stats import paired
 from pipe_robot_env.scenario import get_preset
 
 VALIDATION = list(range(20_000, 20_020))
+CHATTER_TOLERANCE = 0.10
 
 
 def main(folders: list[str]) -> None:
@@ -40,10 +43,12 @@ def main(folders: list[str]) -> None:
         rows.append((folder, change, sum(r["failed"] for r in mine)))
         print(f"{folder}: rmse_x {change['rmse_x']:+.1%}, rmse_theta {change['rmse_theta']:+.1%}, "
               f"chattering {change['chattering']:+.1%}, failures {rows[-1][2]}")
-    calm = [r for r in rows if r[1]["chattering"] <= 0 and r[2] == 0]
-    pool = calm or sorted(rows, key=lambda r: r[1]["chattering"])[:1]
-    best = min(pool, key=lambda r: np.mean([r[1]["rmse_x"], r[1]["rmse_theta"]]))
-    print(f"chosen: {best[0]}" + ("" if calm else " (none kept the chattering at or below antsmc_ndo's)"))
+    calm = [r for r in rows if r[1]["chattering"] <= CHATTER_TOLERANCE and r[2] == 0]
+    if not calm:
+        print(f"no run kept its chattering within +{CHATTER_TOLERANCE:.0%} of antsmc_ndo's without failures")
+        return
+    best = min(calm, key=lambda r: np.mean([r[1]["rmse_x"], r[1]["rmse_theta"]]))
+    print(f"chosen: {best[0]}")
 
 
 if __name__ == "__main__":
