@@ -59,31 +59,37 @@ def _traces(out: Path, scenario: str, figures: Path) -> Path | None:
     if not parts:
         return None
     plt = _pyplot()
-    fig, axes = plt.subplots(4, 2, figsize=(12, 11), sharex=True)
+    fig, axes = plt.subplots(5, 2, figsize=(12, 13), sharex=True)
     for c, (name, tr) in enumerate(parts.items()):
         colour = f"C{c}"
         t = tr["time"]
         err = tr["q"] - tr["q_ref"]
         for j, (label, scale, unit) in enumerate(JOINTS):
-            axes[0, j].plot(t, scale * err[:, j], colour, lw=0.8, label=name)
-            axes[0, j].set_ylabel(f"error {label} [{unit}]")
-            axes[1, j].plot(t, tr["tau"][:, j] / tr["tau_max"][j], colour, lw=0.6)
-            axes[1, j].set_ylabel(f"torque {label} / tau_max")
+            axes[0, j].plot(t, tr["q"][:, j], colour, lw=0.8, label=name)
+            axes[1, j].plot(t, scale * err[:, j], colour, lw=0.8, label=name)
+            axes[1, j].set_ylabel(f"error {label} [{unit}]")
+            axes[2, j].plot(t, tr["tau"][:, j] / tr["tau_max"][j], colour, lw=0.6)
+            axes[2, j].set_ylabel(f"torque {label} / tau_max")
             if np.any(tr["d_hat"][:, j][np.isfinite(tr["d_hat"][:, j])] != 0):
-                axes[2, j].plot(t, tr["d_hat"][:, j], colour, lw=0.8, label=f"{name} d-hat")
+                axes[3, j].plot(t, tr["d_hat"][:, j], colour, lw=0.8, label=f"{name} d-hat")
             if np.any(tr["k_hat"][:, j][np.isfinite(tr["k_hat"][:, j])] != 0):
-                axes[3, j].plot(t, tr["k_hat"][:, j], colour, lw=0.8, label=name)
+                axes[4, j].plot(t, tr["k_hat"][:, j], colour, lw=0.8, label=name)
     first = next(iter(parts.values()))
     for j, (label, _, _) in enumerate(JOINTS):
-        axes[2, j].plot(first["time"], first["disturbance"][:, j], "k", lw=0.8, alpha=0.6, label="true d")
-        axes[2, j].set_ylabel(f"disturbance {label} [{'N' if j == 0 else 'N m'}]")
-        axes[3, j].set_ylabel(f"adaptive gain {label}")
-        axes[3, j].set_xlabel("time [s]")
-        for row in range(4):
+        axes[0, j].plot(first["time"], first["q_ref"][:, j], "k--", lw=1.0, label="reference")
+        axes[0, j].set_ylabel(f"{label} [{'m' if j == 0 else 'rad'}]")
+        axes[3, j].plot(first["time"], first["disturbance"][:, j], "k", lw=0.8, alpha=0.6, label="true d")
+        axes[3, j].set_ylabel(f"disturbance {label} [{'N' if j == 0 else 'N m'}]")
+        axes[4, j].set_ylabel(f"adaptive gain {label}")
+        axes[4, j].set_xlabel("time [s]")
+        # the error panel's scale follows the better half of the controllers, not the worst
+        spread = [np.nanmax(np.abs(JOINTS[j][1] * (tr["q"][:, j] - tr["q_ref"][:, j]))) for tr in parts.values()]
+        axes[1, j].set_ylim(-1.2 * np.nanmedian(spread), 1.2 * np.nanmedian(spread))
+        for row in range(5):
             axes[row, j].grid(alpha=0.3)
-    axes[0, 0].legend(fontsize=7, ncol=2, loc="upper right")
-    axes[2, 0].legend(fontsize=7, loc="upper right")
-    axes[0, 0].set_title(f"{scenario}: the first seed")
+    axes[0, 0].legend(fontsize=7, ncol=3, loc="upper right")
+    axes[3, 0].legend(fontsize=7, loc="upper right")
+    axes[0, 0].set_title(f"{scenario}: the first seed (error axes clipped at the median controller's peak)")
     fig.tight_layout()
     path = figures / f"traces_{scenario.replace('/', '_')}.png"
     fig.savefig(path, dpi=90)
