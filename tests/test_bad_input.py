@@ -201,3 +201,13 @@ def test_render_after_close_raises() -> None:
     env.close()
     with pytest.raises(gym.error.ClosedEnvironmentError):
         env.unwrapped.render()
+
+
+def test_readme_lists_every_preset_with_its_description() -> None:
+    from pathlib import Path
+
+    from pipe_robot_env.scenario import PRESETS
+
+    readme = (Path(__file__).parents[1] / "README.md").read_text()
+    for name, sc in PRESETS.items():
+        assert f"| `{name}` | {sc.description} |" in readme, name
