@@ -119,14 +119,47 @@ class _ResidualShell:
 
 
 class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
-    """``PipeRobot-v0`` with the base controller inside; see the module docstring.
+    """
+    ## Description
 
-    Extra arguments: ``base`` (a classical controller's registry name, default
-    ``antsmc_ndo``), ``residual_scale`` (fraction of tau_max at |a| = 1, default 0.2) and
-    ``gains`` (the base controller's, a ``ControllerGains`` or a mapping). The observation is
-    the plant's (13, or 17 with ``full_state``) followed by the base controller's signals
-    (``BASE_FEATURES``, 10 values); the reward's effort and smoothness terms are on the
-    residual. Info adds ``tau_base`` and ``tau_residual``.
+    ``PipeRobot-v0`` (see its docstring for the plant, the reference and the episode end) with
+    a base controller inside, ``antsmc_ndo`` by default, acting every 1 ms control tick on the
+    newest measurement. The agent corrects it with a residual torque.
+
+    ## Action Space
+
+    ``Box(-1, 1, (2,), float32)``: the residual ``a * residual_scale * tau_max`` [N, N m],
+    held for ``decision_period`` ticks and added to the base torque before saturation. A zero
+    action is the base controller alone, bit for bit.
+
+    ## Observation Space
+
+    ``Box(-3.4e38, 3.4e38, (23,), float32)`` (27 with ``full_state``): entries 0-12 as in
+    ``PipeRobot-v0``, then the base controller's signals as its last tick left them (all zero
+    before its first tick):
+
+    | Num    | Observation                                        | Scaling            |
+    |--------|----------------------------------------------------|--------------------|
+    | 13, 14 | tracking error on its estimates, qh - q_d          | / (1 cm, 0.05 rad) |
+    | 15, 16 | sliding variable s                                 | / phi              |
+    | 17, 18 | disturbance estimate d-hat                         | / tau_max          |
+    | 19, 20 | adaptive switching gain k-hat                      | / k_max            |
+    | 21, 22 | its own torque, before the residual and saturation | / tau_max          |
+
+    ## Rewards
+
+    As ``PipeRobot-v0``'s tracking term; the effort and smoothness terms are on the residual.
+
+    ## Arguments
+
+    Those of ``PipeRobot-v0``, plus ``base`` (a classical controller's registry name),
+    ``residual_scale`` (fraction of tau_max at |a| = 1, in (0, 1], default 0.2) and ``gains``
+    (the base controller's, a ``ControllerGains`` or a mapping). Info adds ``tau_base`` and
+    ``tau_residual``.
+
+    ## Version History
+
+    * v0: initial version.
     """
 
     def __init__(self, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
