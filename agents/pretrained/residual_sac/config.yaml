@@ -2,15 +2,15 @@ config:
   algo: sac
   env: residual
   scenario: randomized
-  out: runs/residual_sac_t1
+  out: runs/residual_sac_long_w2
   seed: 0
-  total_timesteps: 600000
+  total_timesteps: 1200000
   residual_scale: 0.2
   decision_period: 10
   reward_scale:
   - 0.001
   - 0.005
-  smoothness_weight: 1.0
+  smoothness_weight: 2.0
   eval_freq: 10000
   eval_episodes: 5
   checkpoint_freq: 20000
@@ -35,7 +35,7 @@ hyperparams:
   n_envs: 8
   policy: MlpPolicy
   action_noise: null
-total_timesteps: 600000
-command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac_t1
-  --seed 0 --timesteps 600000 --reward-scale 0.001 0.005
-wall_seconds: 367.2
+total_timesteps: 1200000
+command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac_long_w2
+  --seed 0 --timesteps 1200000 --smoothness-weight 2.0 --reward-scale 0.001 0.005
+wall_seconds: 659.6
