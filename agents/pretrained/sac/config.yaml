@@ -2,9 +2,9 @@ config:
   algo: sac
   env: pure
   scenario: randomized
-  out: runs/sac_t
+  out: runs/sac_long
   seed: 0
-  total_timesteps: 600000
+  total_timesteps: 1200000
   residual_scale: 0.2
   decision_period: 10
   reward_scale:
@@ -35,7 +35,7 @@ hyperparams:
   n_envs: 8
   policy: MlpPolicy
   action_noise: null
-total_timesteps: 600000
-command: pipe-robot train --algo sac --env pure --scenario randomized --out runs/sac_t
-  --seed 0 --timesteps 600000 --reward-scale 0.001 0.005
-wall_seconds: 377.2
+total_timesteps: 1200000
+command: pipe-robot train --algo sac --env pure --scenario randomized --out runs/sac_long
+  --seed 0 --timesteps 1200000 --reward-scale 0.001 0.005
+wall_seconds: 487.4
