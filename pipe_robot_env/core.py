@@ -17,6 +17,14 @@ from pipe_robot_env.draw import draw_episode, max_impacts, reference_width
 from pipe_robot_env.scenario import Scenario
 
 ObsArray = NDArray[np.float32]
+# the per-step info fields: (array, first column, width); single and vector envs read this one table
+STEP_INFO_FIELDS: dict[str, tuple[str, int, int]] = {
+    "reward_tracking": ("out", L.O_TRACKING, 1), "reward_effort": ("out", L.O_EFFORT, 1),
+    "reward_smoothness": ("out", L.O_SMOOTH, 1), "tracking_error": ("out", L.O_ERR, 2),
+    "q": ("state", L.X_POS, 2), "qd": ("state", L.X_VEL, 2), "q_ref": ("out", L.O_REF, 2),
+    "tau_applied": ("out", L.O_TAU, 2), "tau_ext": ("out", L.O_EXT, 2), "disturbance": ("out", L.O_DIST, 2),
+    "friction": ("out", L.O_FRICTION, 2),
+}
 
 
 def check_actions(actions: NDArray[Any], num_envs: int) -> NDArray[np.float64]:
@@ -86,24 +94,19 @@ class BatchCore:
     def rewards(self) -> NDArray[np.float64]:
         return self.out[:, L.O_TRACKING] + self.out[:, L.O_EFFORT] + self.out[:, L.O_SMOOTH]
 
+    def info_arrays(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
+        """The per-step info fields of the envs in ``rows`` (a leading env axis unless ``rows`` is
+        one index); views of fresh copies of the buffers, so they are safe to keep."""
+        out, state = np.array(self.out[rows]), np.array(self.state[rows])
+        arrays: dict[str, Any] = {"time": state[..., L.X_TICK] * self.scenario.control_dt}
+        for key, (source, col, width) in STEP_INFO_FIELDS.items():
+            block = out if source == "out" else state
+            arrays[key] = block[..., col] if width == 1 else block[..., col : col + width]
+        return arrays
+
     def step_info(self, i: int) -> dict[str, Any]:
-        """The per-step ``info`` of env ``i`` (copies, safe to keep)."""
-        o = self.out[i]
-        s = self.state[i]
-        info: dict[str, Any] = {
-            "time": s[L.X_TICK] * self.scenario.control_dt,
-            "reward_tracking": o[L.O_TRACKING],
-            "reward_effort": o[L.O_EFFORT],
-            "reward_smoothness": o[L.O_SMOOTH],
-            "tracking_error": o[L.O_ERR : L.O_ERR + 2].copy(),
-            "q": s[L.X_POS : L.X_POS + 2].copy(),
-            "qd": s[L.X_VEL : L.X_VEL + 2].copy(),
-            "q_ref": o[L.O_REF : L.O_REF + 2].copy(),
-            "tau_applied": o[L.O_TAU : L.O_TAU + 2].copy(),
-            "tau_ext": o[L.O_EXT : L.O_EXT + 2].copy(),
-            "disturbance": o[L.O_DIST : L.O_DIST + 2].copy(),
-            "friction": o[L.O_FRICTION : L.O_FRICTION + 2].copy(),
-        }
+        """The per-step ``info`` of env ``i`` (safe to keep)."""
+        info = self.info_arrays(i)
         if self.flags[i] != L.OK:
             info["termination_reason"] = L.TERMINATION_REASONS[self.flags[i]]
         return info

@@ -22,11 +22,6 @@ from pipe_robot_env.core import BatchCore, check_actions
 from pipe_robot_env.env import ACTION_SPACE, ScenarioLike, make_scenario, observation_space
 from pipe_robot_env.scenario import Scenario
 
-_STEP_INFO_COLUMNS = {
-    "tracking_error": L.O_ERR, "q_ref": L.O_REF, "tau_applied": L.O_TAU, "tau_ext": L.O_EXT,
-    "disturbance": L.O_DIST, "friction": L.O_FRICTION,
-}
-
 
 class PipeRobotVectorEnv(VectorEnv):  # type: ignore[type-arg]
     """``num_envs`` copies of :class:`~pipe_robot_env.env.PipeRobotEnv` over one batched core.
@@ -128,18 +123,7 @@ class PipeRobotVectorEnv(VectorEnv):  # type: ignore[type-arg]
 
     def _step_infos(self, active: NDArray[np.bool_], terminated: NDArray[np.bool_]) -> dict[str, Any]:
         core = self._core
-        out = core.out.copy()  # one copy; the info arrays are views of it
-        state = core.state.copy()
-        infos: dict[str, Any] = {
-            "time": state[:, L.X_TICK] * self.scenario.control_dt,
-            "reward_tracking": out[:, L.O_TRACKING],
-            "reward_effort": out[:, L.O_EFFORT],
-            "reward_smoothness": out[:, L.O_SMOOTH],
-            "q": state[:, L.X_POS : L.X_POS + 2],
-            "qd": state[:, L.X_VEL : L.X_VEL + 2],
-        }
-        for key, col in _STEP_INFO_COLUMNS.items():
-            infos[key] = out[:, col : col + 2]
+        infos: dict[str, Any] = dict(core.info_arrays(slice(None)))
         for key in list(infos):
             infos[f"_{key}"] = active.copy()
         if terminated.any():

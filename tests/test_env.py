@@ -214,6 +214,16 @@ def test_native_vector_equals_single_envs(rng: np.random.Generator) -> None:
     assert resets >= n, "every env should have been auto-reset at least once"
 
 
+def test_vector_infos_are_copies_that_later_steps_leave_alone() -> None:
+    vec = gym.make_vec("PipeRobot-v0", num_envs=2, vectorization_mode="vector_entry_point", scenario="nominal")
+    vec.reset(seed=0)
+    _, _, _, _, first = vec.step(np.full((2, 2), 0.3, np.float32))
+    kept = {k: np.copy(v) for k, v in first.items()}
+    vec.step(np.full((2, 2), -0.3, np.float32))
+    for key, value in kept.items():
+        np.testing.assert_array_equal(first[key], value, err_msg=key)
+
+
 def test_native_vector_same_step_autoreset_reports_final_obs() -> None:
     vec = gym.make_vec("PipeRobot-v0", num_envs=2, vectorization_mode="vector_entry_point",
                        autoreset_mode=AutoresetMode.SAME_STEP, episode_time=0.05)
