@@ -6,7 +6,7 @@ stable-baselines3's ``predict`` so classical and learned policies share one eval
 """
 
 from baselines.controllers import CONTROLLERS, ClassicalController, make_controller
-from baselines.gains import ControllerGains, gains_from_dict, load_gains
+from baselines.gains import ControllerGains, default_gains, gains_from_dict, load_gains
 
-__all__ = ["CONTROLLERS", "ClassicalController", "ControllerGains", "gains_from_dict", "load_gains",
-           "make_controller"]
+__all__ = ["CONTROLLERS", "ClassicalController", "ControllerGains", "default_gains", "gains_from_dict",
+           "load_gains", "make_controller"]

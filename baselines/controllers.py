@@ -21,7 +21,7 @@ from numpy.typing import NDArray
 
 from baselines import _layout as B
 from baselines._kernel import control_batch
-from baselines.gains import ControllerGains, gains_from_dict, load_gains
+from baselines.gains import ControllerGains, default_gains, gains_from_dict, load_gains
 from pipe_robot_env import OBS
 from pipe_robot_env.scenario import Scenario, resolve_scenario
 
@@ -58,7 +58,7 @@ class ClassicalController:
         self.kind = kind
         self.scenario = resolve_scenario(scenario)
         self.num_envs = num_envs
-        self.gains = gains or ControllerGains()
+        self.gains = gains or default_gains(name)
         self.on_invalid = on_invalid
         self.dt = self.scenario.control_dt if control_period is None else float(control_period)
         if not self.dt > 0:
@@ -153,6 +153,11 @@ class ClassicalController:
         return (actions[0] if single else actions), None
 
     @property
+    def has_disturbance_observer(self) -> bool:
+        """Whether ``signals["d_hat"]`` is an estimate of the lumped disturbance (the NDO rungs)."""
+        return self.kind in (B.NTSMC_NDO, B.ANTSMC_NDO)
+
+    @property
     def signals(self) -> dict[str, NDArray[np.float64]]:
         """Internal signals per env (copies), each of shape (N, 2): estimates ``q_hat`` and
         ``v_hat``, disturbance estimate ``d_hat`` (zero without an NDO), sliding variable ``s``,
@@ -191,12 +196,13 @@ def make_controller(name: str, scenario: Scenario | str | Path = "nominal", num_
                     on_invalid: InvalidPolicy = "raise", control_period: float | None = None) -> Any:
     """A controller from the registry for ``scenario``'s nominal model, control period (its
     tick, unless ``control_period`` is given) and torque limits. ``gains``: a
-    ``ControllerGains``, a mapping or a YAML file overriding the defaults."""
+    ``ControllerGains``, or a mapping or a YAML file overriding the rung's shipped gains
+    (:func:`~baselines.gains.default_gains`)."""
     if name not in CONTROLLERS:
         raise ValueError(f"unknown controller {name!r}; valid: {', '.join(CONTROLLERS)}")
     if isinstance(gains, dict):
-        gains = gains_from_dict(gains)
+        gains = gains_from_dict(gains, default_gains(name))
     elif isinstance(gains, (str, Path)):
-        gains = load_gains(gains)
+        gains = load_gains(gains, default_gains(name))
     return CONTROLLERS[name].build(scenario, num_envs=num_envs, gains=gains, on_invalid=on_invalid,
                                    control_period=control_period)

@@ -2,13 +2,18 @@
 
 Every field is per joint ``(axial, arm)`` where it is a pair. Gains are frozen dataclasses,
 loadable from YAML (:func:`load_gains`); an invalid value is refused at construction with
-the parameter's name and its valid range. How the defaults were chosen: ``baselines.tuning``.
+the parameter's name and its valid range.
+
+The field defaults are the design rules' gains: the principled start of the tuning. Each rung
+ships its own tuned gains in ``baselines/tuned/RUNG.yaml`` (:func:`default_gains`), found by
+``pipe-robot tune`` under one budget for every rung (docs/TUNING.md).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -105,7 +110,7 @@ class AdaptiveGains:
             check_value(f"adaptive.k_init[{j}]", self.k_init[j], self.k_min, self.k_max)
 
 
-# The ladder shares one linear error design (baselines.tuning): per joint, poles at -K1 (the
+# The ladder shares one linear error design (docs/TUNING.md): per joint, poles at -K1 (the
 # surface) and -K (the reaching law); PID adds a slow integrator pole, on the nominal inertia.
 _SURFACE_RATE = SlidingGains().k1
 _REACHING_RATE = SlidingGains().reaching
@@ -199,3 +204,15 @@ def load_gains(path: str | Path, base: ControllerGains | None = None) -> Control
         return gains_from_dict(data, base)
     except ValueError as err:
         raise ValueError(f"{path}: {err}") from None
+
+
+TUNED_DIR = Path(__file__).with_name("tuned")
+"""The shipped tuned gains, one YAML file per rung (written by ``python docs/tuning.py --install``)."""
+
+
+@cache
+def default_gains(rung: str) -> ControllerGains:
+    """The shipped gains of a rung: its tuned file over the design-rule defaults, or the
+    design-rule defaults alone when the rung ships no tuned file."""
+    path = TUNED_DIR / f"{rung}.yaml"
+    return load_gains(path) if path.is_file() else ControllerGains()

@@ -14,9 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from baselines import CONTROLLERS, make_controller
-from baselines.metrics import episode_metrics
-from baselines.rollout import run_episodes
+from baselines import CONTROLLERS
+from evaluation.episodes import episode_rows
 from pipe_robot_env.scenario import get_preset
 
 SCENARIOS = ("nominal", "mismatch", "inclined", "lugre", "disturbed")
@@ -27,11 +26,8 @@ SEED_BASE = 1000
 def run(seeds: int) -> dict[tuple[str, str], list[dict]]:
     results = {}
     for scenario in SCENARIOS:
-        sc = get_preset(scenario)
         for name in CONTROLLERS:
-            controller = make_controller(name, sc, num_envs=seeds)
-            traces = run_episodes(controller, sc, list(range(SEED_BASE, SEED_BASE + seeds)))
-            results[scenario, name] = episode_metrics(traces, sc.actuators.tau_max, sc.control_dt, name in NDO_RUNGS)
+            results[scenario, name], _ = episode_rows(name, scenario, list(range(SEED_BASE, SEED_BASE + seeds)))
     return results
 
 

@@ -18,26 +18,21 @@ import sys
 import numpy as np
 
 from agents.policies import LearnedController
-from baselines import make_controller
-from baselines.metrics import episode_metrics
-from baselines.rollout import run_episodes
+from evaluation.episodes import episode_rows
 from evaluation.stats import paired
-from pipe_robot_env.scenario import get_preset
 
 VALIDATION = list(range(20_000, 20_020))
 CHATTER_TOLERANCE = 0.10
 
 
 def main(folders: list[str]) -> None:
-    sc = get_preset("randomized")
-
     def metrics(policy: object) -> list[dict]:
-        return episode_metrics(run_episodes(policy, sc, VALIDATION), sc.actuators.tau_max, sc.control_dt, False)
+        return episode_rows(policy, "randomized", VALIDATION)[0]
 
-    base = metrics(make_controller("antsmc_ndo", sc, num_envs=len(VALIDATION)))
+    base = metrics("antsmc_ndo")
     rows = []
     for folder in folders:
-        mine = metrics(LearnedController(folder, f"{folder}/model.zip", sc, len(VALIDATION)))
+        mine = metrics(LearnedController(folder, f"{folder}/model.zip", "randomized", len(VALIDATION)))
         change = {k: paired([r[k] for r in mine], [r[k] for r in base])["relative_mean"]
                   for k in ("rmse_x", "rmse_theta", "chattering")}
         rows.append((folder, change, sum(r["failed"] for r in mine)))

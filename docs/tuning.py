@@ -14,11 +14,11 @@ import itertools
 from pathlib import Path
 
 import numpy as np
+from baselines.metrics import episode_metrics
+from baselines.rollout import run_episodes
 
 from baselines import make_controller
 from baselines.gains import INTEGRATOR_RATE, ControllerGains
-from baselines.metrics import episode_metrics
-from baselines.rollout import run_episodes
 from pipe_robot_env.scenario import get_preset
 
 DESIGN = get_preset("paper")

@@ -22,6 +22,12 @@ EXAMPLES = {
     "train": "examples:\n  pipe-robot train --algo sac --env residual --out runs/residual_sac --seed 0\n"
              "  pipe-robot train --algo ppo --env pure --timesteps 200000 --out runs/ppo\n"
              "  pipe-robot train --out runs/residual_sac --resume",
+    "tune": "examples:\n"
+            "  pipe-robot tune pid --scenario randomized --seeds 30000-30019 --trials 200 --out results/tune/pid\n"
+            "  pipe-robot tune antsmc_ndo --pareto --out results/tune/antsmc_ndo-pareto\n"
+            "  pipe-robot tune smc --out results/tune/smc --storage postgresql://user@host/db  # workers share it\n"
+            "  pipe-robot evaluate --suite standard --controllers pid --gains pid=results/tune/pid/gains.yaml "
+            "--out results/pid",
     "scenarios": "example:\n  pipe-robot scenarios",
     "controllers": "example:\n  pipe-robot controllers",
 }
@@ -41,6 +47,8 @@ def _evaluation_options(p: argparse.ArgumentParser, out_default: str | None) -> 
     p.add_argument("--reference", default="antsmc_ndo", help="controller the others are compared with")
     p.add_argument("--overwrite", action="store_true", help="replace results of other arguments in --out")
     p.add_argument("--episode-time", type=float, default=None, help="override every scenario's episode length [s]")
+    p.add_argument("--gains", action="append", default=[], metavar="NAME=FILE",
+                   help="evaluate classical rung NAME with the gains in FILE (repeatable)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -71,6 +79,18 @@ def _parser() -> argparse.ArgumentParser:
     render.add_argument("--seconds", type=float, default=3.0)
     render.add_argument("--fps", type=int, default=20)
     render.add_argument("--out", default="rollout.gif")
+    tune = add("tune", "tune a classical rung's gains on validation seeds (Optuna; the same budget for every rung)")
+    tune.add_argument("name", help="the rung: pid, ctc, smc, ntsmc, ntsmc_ndo or antsmc_ndo")
+    tune.add_argument("--scenario", default="randomized", help="preset name or YAML file (default: randomized)")
+    tune.add_argument("--seeds", default="30000-30019", help="validation seeds (default 30000-30019)")
+    tune.add_argument("--holdout-seeds", default="31000-31019",
+                      help="seeds the result is checked on afterwards (default 31000-31019)")
+    tune.add_argument("--trials", type=int, default=200, help="the budget: trials, each one batch of the seeds")
+    tune.add_argument("--pareto", action="store_true", help="two objectives (RMSE, chattering) with NSGA-II")
+    tune.add_argument("--sampler-seed", type=int, default=0, help="seed of the sampler (default 0)")
+    tune.add_argument("--storage", default=None, help="Optuna storage URL (default: SQLite in --out)")
+    tune.add_argument("--out", required=True, help="study folder: gains.yaml, trials.csv, progress.png, summary.json")
+    tune.add_argument("--no-progress", action="store_true", help="no progress bar")
     add("scenarios", "list the scenario presets")
     add("controllers", "list the controller registry")
     train = add("train", "train an RL agent (stable-baselines3)")
@@ -99,6 +119,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, FileNotFoundError) as err:
         print(f"pipe-robot {args.command}: error: {err}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        kept = "; finished work is kept: run the same command again to resume" if args.command in RESUMABLE else ""
+        print(f"pipe-robot {args.command}: interrupted{kept}", file=sys.stderr)
+        return 130
+
+
+def _gains_option(items: list[str]) -> dict[str, str]:
+    gains = {}
+    for item in items:
+        name, sep, path = item.partition("=")
+        if not sep or not name or not path:
+            raise ValueError(f"--gains must be NAME=FILE, got {item!r}")
+        if name in gains:
+            raise ValueError(f"--gains names {name} twice")
+        gains[name.strip()] = path.strip()
+    return gains
 
 
 def _run_suite(args: argparse.Namespace, entries: list, controllers: list[str], label: str, title: str) -> int:
@@ -110,14 +146,14 @@ def _run_suite(args: argparse.Namespace, entries: list, controllers: list[str], 
     out = Path(args.out)
     evaluate(entries, controllers, seeds, out, label=label, backend=args.backend, workers=args.workers,
              address=args.address, overwrite=args.overwrite, progress=not args.no_progress,
-             episode_time=args.episode_time)
+             episode_time=args.episode_time, gains=_gains_option(args.gains))
     report = write_outputs(out, args.reference, title)
     print(f"wrote {out / 'results.jsonl'}, {out / 'summary.csv'}, {report} and {out / 'figures'}/")
     return 0
 
 
 def _benchmark(args: argparse.Namespace) -> int:
-    from evaluation.registry import all_controllers
+    from agents.registry import all_controllers
     from evaluation.suites import suite_scenarios
 
     if args.quick:
@@ -127,7 +163,7 @@ def _benchmark(args: argparse.Namespace) -> int:
 
 
 def _evaluate(args: argparse.Namespace) -> int:
-    from evaluation.registry import all_controllers
+    from agents.registry import all_controllers
     from evaluation.suites import suite_scenarios
 
     if (args.suite is None) == (args.scenario is None):
@@ -155,6 +191,20 @@ def _render(args: argparse.Namespace) -> int:
     return 0
 
 
+def _tune(args: argparse.Namespace) -> int:
+    from evaluation.suites import parse_seeds
+    from evaluation.tuning import tune
+
+    summary = tune(args.name, args.scenario, Path(args.out), trials=args.trials, seeds=tuple(parse_seeds(args.seeds)),
+                   holdout=tuple(parse_seeds(args.holdout_seeds)), pareto=args.pareto, sampler_seed=args.sampler_seed,
+                   storage=args.storage, progress=not args.no_progress)
+    val, held = summary["validation"], summary["holdout"]
+    print(f"{args.name}: best of {summary['trials']} trials: objective {val['objective']:.4g} on the validation "
+          f"seeds, {held['objective']:.4g} on the held-out seeds (start: {summary['start_validation']['objective']:.4g}"
+          f", {summary['start_holdout']['objective']:.4g}); wrote {Path(args.out) / 'gains.yaml'}")
+    return 0
+
+
 def _scenarios(args: argparse.Namespace) -> int:
     from pipe_robot_env import PRESETS
 
@@ -165,7 +215,7 @@ def _scenarios(args: argparse.Namespace) -> int:
 
 
 def _controllers(args: argparse.Namespace) -> int:
-    from evaluation.registry import all_controllers
+    from agents.registry import all_controllers
 
     registry = all_controllers()
     width = max(map(len, registry))
@@ -189,8 +239,9 @@ def _train(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"benchmark": _benchmark, "evaluate": _evaluate, "plot": _plot, "render": _render,
+COMMANDS = {"benchmark": _benchmark, "evaluate": _evaluate, "tune": _tune, "plot": _plot, "render": _render,
             "scenarios": _scenarios, "controllers": _controllers, "train": _train}
+RESUMABLE = ("benchmark", "evaluate", "tune", "train")
 
 if __name__ == "__main__":
     sys.exit(main())

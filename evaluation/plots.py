@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from evaluation.report import group
+from evaluation.results import group, safe_name, traces_of
 from evaluation.suites import ERROR_BOUND, STRESS_AXES
 
 JOINTS = (("x", 1e3, "mm"), ("θ", 1e3, "mrad"))
@@ -44,18 +44,8 @@ def make_figures(out: Path, rows: list[dict[str, Any]]) -> list[str]:
     return written
 
 
-def _parts_for(out: Path, scenario: str) -> dict[str, dict[str, np.ndarray]]:
-    safe = scenario.replace("/", "_").replace(" ", "_")
-    found = {}
-    for npz in sorted((out / "parts").glob(f"*_{safe}__*.npz")):
-        controller = npz.stem.split("__", 1)[1]
-        with np.load(npz) as data:
-            found[controller] = {k: data[k] for k in data.files}
-    return found
-
-
 def _traces(out: Path, scenario: str, figures: Path) -> Path | None:
-    parts = _parts_for(out, scenario)
+    parts = traces_of(out, scenario)
     if not parts:
         return None
     plt = _pyplot()
@@ -74,6 +64,13 @@ def _traces(out: Path, scenario: str, figures: Path) -> Path | None:
                 axes[3, j].plot(t, tr["d_hat"][:, j], colour, lw=0.8, label=f"{name} d-hat")
             if np.any(tr["k_hat"][:, j][np.isfinite(tr["k_hat"][:, j])] != 0):
                 axes[4, j].plot(t, tr["k_hat"][:, j], colour, lw=0.8, label=name)
+            ended = float(tr["failure_time"]) if "failure_time" in tr else float("nan")
+            if np.isfinite(ended):  # where the episode failed: a cross on the last recorded error
+                last = np.flatnonzero(np.isfinite(err[:, j]))
+                y = scale * err[last[-1], j] if last.size else 0.0
+                axes[1, j].plot([ended], [y], "x", color=colour, ms=10, mew=2)
+                for row in range(5):
+                    axes[row, j].axvline(ended, color=colour, ls=":", lw=0.8)
     first = next(iter(parts.values()))
     for j, (label, _, _) in enumerate(JOINTS):
         axes[0, j].plot(first["time"], first["q_ref"][:, j], "k--", lw=1.0, label="reference")
@@ -89,9 +86,10 @@ def _traces(out: Path, scenario: str, figures: Path) -> Path | None:
             axes[row, j].grid(alpha=0.3)
     axes[0, 0].legend(fontsize=7, ncol=3, loc="upper right")
     axes[3, 0].legend(fontsize=7, loc="upper right")
-    axes[0, 0].set_title(f"{scenario}: the first seed (error axes clipped at the median controller's peak)")
+    axes[0, 0].set_title(f"{scenario}: the first seed (error axes clipped at the median controller's peak; "
+                         "x and dotted line: an episode's failure)", fontsize=9)
     fig.tight_layout()
-    path = figures / f"traces_{scenario.replace('/', '_')}.png"
+    path = figures / f"traces_{safe_name(scenario)}.png"
     fig.savefig(path, dpi=90)
     plt.close(fig)
     return path
@@ -106,16 +104,24 @@ def _boxplots(rows: list[dict[str, Any]], scenarios: list[str], key: str, joint:
     fig, axes = plt.subplots(nrows, cols, figsize=(3.2 * cols, 3.2 * nrows), squeeze=False)
     label, scale, unit = JOINTS[joint]
     for ax, scenario in zip(axes.flat, scenarios, strict=False):
-        data = [[scale * r[key] for r in groups.get((scenario, c), [])] for c in controllers]
+        items = [groups.get((scenario, c), []) for c in controllers]
+        # the boxes show the completed episodes; the failed ones are counted above them
+        data = [[scale * r[key] for r in rows_c if not r["failed"]] or [np.nan] for rows_c in items]
         ax.boxplot(data, showfliers=True)
         ax.set_xticks(range(1, len(controllers) + 1), controllers, rotation=60, fontsize=7)
         ax.set_yscale("log")
+        for c, rows_c in enumerate(items, 1):
+            fails = sum(r["failed"] for r in rows_c)
+            if fails:
+                ax.annotate(f"✗{fails}", (c, 1.0), xycoords=("data", "axes fraction"), ha="center", va="top",
+                            color="C3", fontsize=8, fontweight="bold")
         ax.set_title(scenario, fontsize=9)
         ax.grid(alpha=0.3, axis="y")
     for ax in axes.flat[len(scenarios):]:
         ax.set_visible(False)
     for ax in axes[:, 0]:
         ax.set_ylabel(f"RMSE {label} [{unit}]")
+    fig.suptitle(f"RMSE {label} of the completed episodes (✗n: n failed episodes, not in the box)", fontsize=10)
     fig.tight_layout()
     path = figures / f"boxplot_{key}.png"
     fig.savefig(path, dpi=90)

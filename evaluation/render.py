@@ -9,7 +9,7 @@ import gymnasium as gym
 import numpy as np
 
 import pipe_robot_env  # noqa: F401  (registers PipeRobot-v0)
-from evaluation.registry import make_controller
+from agents.registry import make_controller
 from pipe_robot_env.scenario import resolve_scenario
 
 

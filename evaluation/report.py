@@ -3,31 +3,24 @@
 from __future__ import annotations
 
 import csv
-from collections import defaultdict
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from evaluation.metrics import ERROR_SCALE, MEASURED
+from evaluation.results import group, read_results, write_atomic
 from evaluation.stats import paired, summarize
 from evaluation.suites import ERROR_BOUND, STRESS_AXES
 
-METRICS = ("rmse_x", "rmse_theta", "max_err_x", "max_err_theta", "iae_x", "iae_theta", "itae_x", "itae_theta",
-           "settling_x", "settling_theta", "energy", "chattering", "saturation", "ndo_rmse_x", "ndo_rmse_theta",
-           "compute_us_per_tick")
+METRICS = ("nrmse", "rmse_x", "rmse_theta", "max_err_x", "max_err_theta", "iae_x", "iae_theta", "itae_x", "itae_theta",
+           "settling_x", "settling_theta", "energy", "chattering", "saturation", "ndo_rmse_x", "ndo_rmse_theta")
 # what the report's tables show: metric, scale, header
 COLUMNS = (("rmse_x", 1e3, "RMSE x [mm]"), ("rmse_theta", 1e3, "RMSE θ [mrad]"), ("max_err_x", 1e3, "max x [mm]"),
            ("max_err_theta", 1e3, "max θ [mrad]"), ("settling_x", 1.0, "settle x [s]"), ("energy", 1.0, "energy [s]"),
-           ("chattering", 1.0, "chatter [1/s]"), ("saturation", 100.0, "sat. [%]"),
-           ("compute_us_per_tick", 1.0, "compute [us/tick]"))
+           ("chattering", 1.0, "chatter [1/s]"), ("saturation", 100.0, "sat. [%]"))
 COMPARED = ("rmse_x", "rmse_theta", "chattering")
 
-
-def group(rows: list[dict[str, Any]]) -> dict[tuple[str, str], list[dict[str, Any]]]:
-    groups: dict[tuple[str, str], list[dict[str, Any]]] = defaultdict(list)
-    for row in rows:
-        groups[row["scenario"], row["controller"]].append(row)
-    return groups
 
 
 def _values(rows: list[dict[str, Any]], key: str) -> list[float]:
@@ -35,18 +28,27 @@ def _values(rows: list[dict[str, Any]], key: str) -> list[float]:
 
 
 def write_summary(rows: list[dict[str, Any]], path: Path) -> None:
-    with path.open("w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(["scenario", "controller", "episodes", "failures", "metric", "n", "mean", "std", "median",
-                         "ci_low", "ci_high"])
-        for (scenario, controller), items in group(rows).items():
-            fails = sum(r["failed"] for r in items)
-            for key in METRICS:
-                if all(r.get(key) is None for r in items):
-                    continue
-                s = summarize(_values(items, key))
-                writer.writerow([scenario, controller, len(items), fails, key, s["n"], s["mean"], s["std"], s["median"],
-                                 s["ci_low"], s["ci_high"]])
+    def write(tmp: Path) -> None:
+        with tmp.open("w", newline="") as f:
+            writer = csv.writer(f)
+            writer.writerow(["scenario", "controller", "episodes", "failures", "metric", "n", "mean", "std", "median",
+                             "ci_low", "ci_high"])
+            for (scenario, controller), items in group(rows).items():
+                fails = sum(r["failed"] for r in items)
+                for key in METRICS:
+                    if all(r.get(key) is None for r in items):
+                        continue
+                    s = summarize(_values(items, key))
+                    writer.writerow([scenario, controller, len(items), fails, key, s["n"], s["mean"], s["std"],
+                                     s["median"], s["ci_low"], s["ci_high"]])
+                # compute time: one measurement per job, its spread over the timed ticks
+                first = items[0]
+                if all(k in first for k in MEASURED):
+                    writer.writerow([scenario, controller, len(items), fails, "compute_us_per_tick", 1,
+                                     "", "", first["compute_us_per_tick"], first["compute_us_p10"],
+                                     first["compute_us_p90"]])
+
+    write_atomic(path, write)
 
 
 def _fmt(x: float) -> str:
@@ -78,6 +80,54 @@ def robustness_margins(rows: list[dict[str, Any]]) -> dict[str, dict[str, float 
     return margins
 
 
+def overview(rows: list[dict[str, Any]]) -> list[str]:
+    """Scenario x controller: the headline RMSE (x / θ) and the failures, the best per scenario
+    (the lowest mean normalized RMSE, failures scored at the envelope) in bold."""
+    groups = group(rows)
+    scenarios = list(dict.fromkeys(r["scenario"] for r in rows))
+    controllers = list(dict.fromkeys(r["controller"] for r in rows))
+    lines = ["## Overview", "",
+             "Mean RMSE x [mm] / θ [mrad] over the seeds, with the failed episodes (✗ failed/episodes). A failed "
+             "episode scores the envelope bound (250 mm / 1000 mrad) from its failure to the end, so it can never "
+             "look better than a completed one. **Bold**: the lowest mean normalized RMSE of the scenario "
+             f"(RMSE / ({ERROR_SCALE[0] * 1e3:g} mm, {ERROR_SCALE[1] * 1e3:g} mrad), averaged over the joints).", "",
+             "| scenario | " + " | ".join(controllers) + " |", "|---|" + "---|" * len(controllers)]
+    for scenario in scenarios:
+        scores = {c: float(np.mean(_values(groups[scenario, c], "nrmse"))) for c in controllers
+                  if (scenario, c) in groups}
+        best = min(scores, key=scores.__getitem__) if scores else None
+        cells = []
+        for c in controllers:
+            items = groups.get((scenario, c))
+            if not items:
+                cells.append("")
+                continue
+            text = (f"{_fmt(1e3 * np.mean(_values(items, 'rmse_x')))} / "
+                    f"{_fmt(1e3 * np.mean(_values(items, 'rmse_theta')))}")
+            fails = sum(r["failed"] for r in items)
+            text = f"**{text}**" if c == best else text
+            cells.append(text + (f" ✗ {fails}/{len(items)}" if fails else ""))
+        lines.append(f"| {scenario} | {' | '.join(cells)} |")
+    return lines + [""]
+
+
+def _compute_cell(items: list[dict[str, Any]]) -> str:
+    first = items[0]
+    if not all(k in first for k in MEASURED):
+        return "–"
+    return (f"{_fmt(first['compute_us_per_tick'])} [{_fmt(first['compute_us_p10'])}, "
+            f"{_fmt(first['compute_us_p90'])}]")
+
+
+def _failure_cell(items: list[dict[str, Any]]) -> str:
+    failed = [r for r in items if r["failed"]]
+    if not failed:
+        return f"0/{len(items)}"
+    reasons = sorted({r.get("termination_reason") or "failed" for r in failed})
+    first = min(r["failure_time"] for r in failed)
+    return f"{len(failed)}/{len(items)} ({', '.join(reasons)}; first at {first:.2f} s)"
+
+
 def write_report(rows: list[dict[str, Any]], path: Path, reference: str, title: str, figures: list[str]) -> None:
     groups = group(rows)
     scenarios = list(dict.fromkeys(r["scenario"] for r in rows))
@@ -86,12 +136,17 @@ def write_report(rows: list[dict[str, Any]], path: Path, reference: str, title: 
     lines = [f"# {title}", "",
              f"{len(rows)} episodes: {len(scenarios)} scenarios x {len(controllers)} controllers x {len(seeds)} seeds "
              f"({seeds[0]}..{seeds[-1]}). Every controller acts every 1 ms tick on the true plant; metrics on the "
-             "true state over each episode (up to a failure). Cells: mean [95% bootstrap interval of the mean]. "
-             "energy = ∫Σ(τ/τmax)² dt; chatter = total variation of τ/τmax per second; settle = time after which "
-             "|e_x| stays below 2 mm (– when some episode never settles).", ""]
+             "true state over the whole horizon of each episode; a failed episode is scored from its failure on as "
+             "if its error sat at the envelope bound and its torques at their limits. Cells: mean [95% bootstrap "
+             "interval of the mean]. energy = ∫Σ(τ/τmax)² dt; chatter = total variation of τ/τmax per second "
+             "(of the ticks survived); settle = time after which |e_x| stays below 2 mm (– when some episode never "
+             "settles); compute = the controller's wall time per env and tick, after a warm-up: median [10th, "
+             "90th percentile] over the ticks of the batch.", ""]
+    lines += overview(rows)
     for scenario in scenarios:
-        lines += [f"## {scenario}", "", "| controller | " + " | ".join(c[2] for c in COLUMNS) + " | failures |",
-                  "|---|" + "---|" * (len(COLUMNS) + 1)]
+        lines += [f"## {scenario}", "",
+                  "| controller | " + " | ".join(c[2] for c in COLUMNS) + " | compute [us/tick] | failures |",
+                  "|---|" + "---|" * (len(COLUMNS) + 2)]
         for controller in controllers:
             items = groups.get((scenario, controller))
             if not items:
@@ -104,8 +159,7 @@ def write_report(rows: list[dict[str, Any]], path: Path, reference: str, title: 
                     continue
                 s = summarize(v)
                 cells.append(f"{_fmt(s['mean'])} [{_fmt(s['ci_low'])}, {_fmt(s['ci_high'])}]")
-            fails = sum(r["failed"] for r in items)
-            lines.append(f"| {controller} | {' | '.join(cells)} | {fails}/{len(items)} |")
+            lines.append(f"| {controller} | {' | '.join(cells)} | {_compute_cell(items)} | {_failure_cell(items)} |")
         ref_items = groups.get((scenario, reference))
         if ref_items and len(controllers) > 1:
             lines += ["", f"Paired against `{reference}` on the same seeds (relative change of the mean, 95% interval; "
@@ -136,13 +190,12 @@ def write_report(rows: list[dict[str, Any]], path: Path, reference: str, title: 
         lines.append("")
     if figures:
         lines += ["## Figures", ""] + [f"![{Path(f).stem}]({f})" for f in figures] + [""]
-    path.write_text("\n".join(lines))
+    write_atomic(path, lambda p: p.write_text("\n".join(lines)))
 
 
 def write_outputs(out: Path, reference: str = "antsmc_ndo", title: str = "Evaluation") -> Path:
     """summary.csv, figures/ and report.md of an evaluation folder, from its results.jsonl."""
     from evaluation.plots import make_figures
-    from evaluation.runner import read_results
 
     results = out / "results.jsonl"
     if not results.is_file():

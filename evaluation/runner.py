@@ -1,10 +1,12 @@
 """Run a suite: one job per (scenario, controller), all seeds of a job in one batch.
 
 Every finished job is written at once, atomically, to ``OUT/parts/``; an interrupted run
-resumes by skipping the jobs already there. ``OUT/manifest.json`` records the arguments: a
+resumes by skipping the jobs already there, after checking them: a damaged part (empty,
+truncated, the wrong rows) is said and redone. ``OUT/manifest.json`` records the arguments: a
 folder holding results of other arguments is refused unless ``overwrite``. Backends: ``local``
-(worker processes) and ``ray`` (an existing cluster at ``address``, or a local one); a job is
-deterministic, so both give the same numbers.
+(worker processes, which exit when their parent dies and leave Ctrl-C to it) and ``ray`` (an
+existing cluster at ``address``, or a local one); a job is deterministic, so both give the same
+numbers.
 """
 
 from __future__ import annotations
@@ -14,16 +16,23 @@ import hashlib
 import json
 import os
 import shutil
-import tempfile
-from collections.abc import Callable, Iterator
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass
+import signal
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from agents.registry import all_controllers
+from baselines import CONTROLLERS as CLASSICAL
+from baselines import default_gains, load_gains
+from evaluation.episodes import episode_rows
+from evaluation.results import part_problem, safe_name, save_part, write_text_atomic
 from evaluation.suites import SuiteScenario
 from pipe_robot_env.config import to_dict
 from pipe_robot_env.scenario import Scenario
@@ -31,6 +40,7 @@ from pipe_robot_env.scenario import Scenario
 TRACE_EVERY = 10
 """Ticks between the samples of the traces kept for figures (the first seed of each job)."""
 BACKENDS = ("local", "ray")
+JobResult = tuple[list[dict[str, Any]], dict[str, np.ndarray]]
 
 
 @dataclass(frozen=True)
@@ -41,103 +51,104 @@ class Job:
     severity: float | None
     controller: str
     seeds: tuple[int, ...]
+    gains: dict[str, Any] | None = field(default=None, hash=False)
+    """The classical controller's full gains when they are not its shipped defaults."""
 
 
-def run_job(job: Job) -> tuple[list[dict[str, Any]], dict[str, np.ndarray]]:
+def run_job(job: Job) -> JobResult:
     """Episode rows and the first seed's decimated traces of one job (runs in a worker)."""
-    from baselines.metrics import episode_metrics
-    from baselines.rollout import run_episodes
-    from evaluation.registry import make_controller
-
-    sc = job.scenario.replace(decision_period=1)
-    controller = make_controller(job.controller, sc, num_envs=len(job.seeds))
-    traces = run_episodes(controller, sc, list(job.seeds))
-    has_ndo = bool(np.any(traces.d_hat[np.isfinite(traces.d_hat)] != 0.0))
-    rows = episode_metrics(traces, sc.actuators.tau_max, sc.control_dt, has_ndo)
+    rows, traces = episode_rows(job.controller, job.scenario, list(job.seeds), gains=job.gains)
     for row in rows:
-        row.update(controller=job.controller, scenario=sc.name, axis=job.axis, severity=job.severity)
+        row.update(axis=job.axis, severity=job.severity)
     sample = slice(TRACE_EVERY - 1, None, TRACE_EVERY)
     figure_traces = {name: getattr(traces, name)[sample, 0] for name in
                      ("q", "q_ref", "tau", "disturbance", "d_hat", "k_hat")}
     figure_traces["time"] = traces.time[sample]
-    figure_traces["tau_max"] = np.array(sc.actuators.tau_max)
+    figure_traces["tau_max"] = np.array(traces.tau_max)
+    figure_traces["failure_time"] = np.array(rows[0]["failure_time"] if rows[0]["failed"] else np.nan)
     return rows, figure_traces
 
 
-def make_jobs(entries: list[SuiteScenario], controllers: list[str], seeds: list[int]) -> list[Job]:
+def resolve_gains(gains: dict[str, str] | None, controllers: list[str]) -> dict[str, dict[str, Any]]:
+    """``{rung: gains file}`` -> ``{rung: full gains}``, checked: classical rungs being evaluated."""
+    resolved = {}
+    for name, path in (gains or {}).items():
+        if name not in CLASSICAL:
+            raise ValueError(f"--gains {name}=...: gains apply to the classical controllers "
+                             f"({', '.join(CLASSICAL)}), not to {name!r}")
+        if name not in controllers:
+            raise ValueError(f"--gains {name}=...: {name} is not among the controllers evaluated")
+        resolved[name] = load_gains(path, default_gains(name)).to_dict()
+    return resolved
+
+
+def make_jobs(entries: list[SuiteScenario], controllers: list[str], seeds: list[int],
+              gains: dict[str, dict[str, Any]] | None = None) -> list[Job]:
+    gains = gains or {}
     jobs = []
     for i, entry in enumerate(entries):
-        safe = entry.scenario.name.replace("/", "_").replace(" ", "_")
+        safe = safe_name(entry.scenario.name)
         for name in controllers:
-            jobs.append(Job(f"{i:03d}_{safe}__{name}", entry.scenario, entry.axis, entry.severity, name, tuple(seeds)))
+            jobs.append(Job(f"{i:03d}_{safe}__{name}", entry.scenario, entry.axis, entry.severity, name, tuple(seeds),
+                            gains.get(name)))
     return jobs
 
 
 def manifest(jobs: list[Job], seeds: list[int], label: str) -> dict[str, Any]:
     scenarios = {job.scenario.name: to_dict(job.scenario) for job in jobs}
     digest = hashlib.sha256(json.dumps(scenarios, sort_keys=True, default=str).encode()).hexdigest()
+    gains = {job.controller: job.gains for job in jobs if job.gains is not None}
     return {"suite": label, "controllers": sorted({j.controller for j in jobs}), "seeds": seeds,
-            "scenarios": list(scenarios), "scenario_digest": digest, "jobs": len(jobs)}
-
-
-def _write_atomic(path: Path, write: Callable[[Path], None]) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
-    os.close(fd)
-    try:
-        write(Path(tmp))
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-
-
-def _save_part(parts: Path, job: Job, rows: list[dict[str, Any]], traces: dict[str, np.ndarray]) -> None:
-    _write_atomic(parts / f"{job.key}.npz", lambda p: np.savez_compressed(p.open("wb"), **traces))
-    # the rows last: a job counts as done when its .jsonl exists
-    _write_atomic(parts / f"{job.key}.jsonl",
-                  lambda p: p.write_text("".join(json.dumps(r) + "\n" for r in rows)))
+            "scenarios": list(scenarios), "scenario_digest": digest, "jobs": len(jobs), "gains": gains}
 
 
 def evaluate(entries: list[SuiteScenario], controllers: list[str], seeds: list[int], out: Path, *,
              label: str = "custom", backend: str = "local", workers: int | None = None, address: str | None = None,
-             overwrite: bool = False, progress: bool = True, episode_time: float | None = None) -> Path:
+             overwrite: bool = False, progress: bool = True, episode_time: float | None = None,
+             gains: dict[str, str] | None = None) -> Path:
     """Run (or resume) a suite into ``out``; returns the merged ``results.jsonl``.
-    ``episode_time`` shortens (or lengthens) every scenario's episodes."""
+    ``episode_time`` shortens (or lengthens) every scenario's episodes; ``gains`` maps a
+    classical rung to a gains YAML file that replaces its shipped gains."""
     if episode_time is not None:
         entries = [dataclasses.replace(e, scenario=e.scenario.replace(episode_time=episode_time)) for e in entries]
     if backend not in BACKENDS:
         raise ValueError(f"unknown backend {backend!r}; valid: {', '.join(BACKENDS)}")
-    from evaluation.registry import all_controllers
-
+    if backend == "ray":
+        _import_ray()
     registry = all_controllers()
     unknown = [c for c in controllers if c not in registry]
     if unknown:
         raise ValueError(f"unknown controller(s) {', '.join(unknown)}; valid: {', '.join(registry)}")
-    jobs = make_jobs(entries, controllers, seeds)
+    jobs = make_jobs(entries, controllers, seeds, resolve_gains(gains, controllers))
     wanted = manifest(jobs, seeds, label)
-    out.mkdir(parents=True, exist_ok=True)
     manifest_path, parts = out / "manifest.json", out / "parts"
     if manifest_path.exists() and not overwrite:
         if json.loads(manifest_path.read_text()) != wanted:
             raise ValueError(f"{out} holds results of different arguments; pass --overwrite to replace them, "
                              "or choose another --out")
+    out.mkdir(parents=True, exist_ok=True)
     if overwrite and parts.exists():
         shutil.rmtree(parts)
     parts.mkdir(exist_ok=True)
-    _write_atomic(manifest_path, lambda p: p.write_text(json.dumps(wanted, indent=1)))
-    pending = [job for job in jobs if not (parts / f"{job.key}.jsonl").exists()]
+    write_text_atomic(manifest_path, json.dumps(wanted, indent=1))
+    pending = []
+    for job in jobs:
+        problem = part_problem(parts, job.key, job.controller, job.seeds)
+        if problem is not None and problem != "missing":
+            print(f"redoing a damaged job: {problem}", file=sys.stderr)
+        if problem is not None:
+            pending.append(job)
     bar = _progress(len(jobs), len(jobs) - len(pending), progress)
     for job, (rows, traces) in _run(pending, backend, workers, address):
-        _save_part(parts, job, rows, traces)
+        save_part(parts, job.key, rows, traces)
         bar.update(1)
     bar.close()
     results = out / "results.jsonl"
-    _write_atomic(results, lambda p: p.write_text("".join((parts / f"{job.key}.jsonl").read_text() for job in jobs)))
+    write_text_atomic(results, "".join((parts / f"{job.key}.jsonl").read_text() for job in jobs))
     return results
 
 
-def _run(jobs: list[Job], backend: str, workers: int | None, address: str | None
-         ) -> Iterator[tuple[Job, tuple[list[dict[str, Any]], dict[str, np.ndarray]]]]:
+def _run(jobs: list[Job], backend: str, workers: int | None, address: str | None) -> Iterator[tuple[Job, JobResult]]:
     if not jobs:
         return
     if backend == "ray":
@@ -148,18 +159,44 @@ def _run(jobs: list[Job], backend: str, workers: int | None, address: str | None
         for job in jobs:
             yield job, run_job(job)
         return
-    with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
-        futures = {pool.submit(run_job, job): job for job in jobs}
-        for future in as_completed(futures):
-            yield futures[future], future.result()
+    by_key = {job.key: job for job in jobs}
+    pool = get_context("spawn").Pool(workers, initializer=_worker_init, initargs=(os.getpid(),))
+    try:
+        for key, result in pool.imap_unordered(_keyed_job, jobs):
+            yield by_key[key], result
+        pool.close()
+    finally:
+        pool.terminate()  # on an error or Ctrl-C too: no job outlives the run
+        pool.join()
 
 
-def _run_ray(jobs: list[Job], address: str | None
-             ) -> Iterator[tuple[Job, tuple[list[dict[str, Any]], dict[str, np.ndarray]]]]:
+def _keyed_job(job: Job) -> tuple[str, JobResult]:
+    return job.key, run_job(job)
+
+
+def _worker_init(parent: int) -> None:
+    """Leave Ctrl-C to the parent (it stops the pool), and exit when the parent dies, even by
+    ``kill -9``, instead of waiting forever on its pipe."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
+def _import_ray() -> Any:
     try:
         import ray
     except ImportError:
-        raise ValueError("the ray backend needs ray: pip install 'ray>=2.9'") from None
+        raise ValueError("the ray backend needs ray: pip install 'pipe-robot-gym[ray]'") from None
+    return ray
+
+
+def _run_ray(jobs: list[Job], address: str | None) -> Iterator[tuple[Job, JobResult]]:
+    ray = _import_ray()
     started = not ray.is_initialized()
     if started:
         ray.init(address=address, include_dashboard=False, log_to_driver=False,
@@ -190,8 +227,3 @@ def _progress(total: int, done: int, enabled: bool) -> Any:
     from tqdm import tqdm
 
     return tqdm(total=total, initial=done, unit="job", desc="evaluate")
-
-
-def read_results(path: Path) -> list[dict[str, Any]]:
-    with path.open() as f:
-        return [json.loads(line) for line in f if line.strip()]

@@ -152,7 +152,7 @@ def test_invalid_training_options_are_refused() -> None:
 
 @pytest.mark.parametrize("name", sorted(PRETRAINED_DESCRIPTIONS))
 def test_registry_loads_each_shipped_agent_and_runs_an_episode(name: str) -> None:
-    from baselines.rollout import run_episodes
+    from evaluation.rollout import run_episodes
 
     assert name in all_controllers(), f"{name} is not shipped in agents/pretrained"
     controller = make_controller(name, "randomized", num_envs=2)

@@ -19,7 +19,7 @@ from baselines.gains import (
     pid_from_poles,
 )
 from baselines.observers import DisturbanceObserver, HighGainObserver
-from baselines.rollout import run_episodes
+from evaluation.rollout import run_episodes
 from pipe_robot_env import OBS
 from pipe_robot_env.config import Range
 from pipe_robot_env.params import RobotParams

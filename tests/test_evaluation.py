@@ -8,10 +8,11 @@ import shutil
 import numpy as np
 import pytest
 
-from baselines.metrics import episode_metrics, settling_time
-from baselines.rollout import Traces
 from evaluation.cli import main
-from evaluation.runner import Job, evaluate, read_results, run_job
+from evaluation.metrics import MEASURED, episode_metrics, settling_time
+from evaluation.results import read_results
+from evaluation.rollout import Traces
+from evaluation.runner import Job, evaluate, run_job
 from evaluation.stats import bootstrap_ci, paired, summarize
 from evaluation.suites import SuiteScenario, parse_seeds, stress_scenarios, suite_scenarios
 from pipe_robot_env.scenario import get_preset
@@ -20,24 +21,29 @@ SHORT = 0.5  # [s] episodes of the tests
 
 
 def deterministic(rows: list[dict]) -> list[dict]:
-    """Rows without the one measured field, the controller's wall time per tick."""
-    return [{k: v for k, v in r.items() if k != "compute_us_per_tick"} for r in rows]
+    """Rows without the measured fields, the controller's wall time per tick."""
+    return [{k: v for k, v in r.items() if k not in MEASURED} for r in rows]
 
 
-def synthetic_traces() -> Traces:
-    """Two ticks of 0.5 s, one env: numbers small enough to check by hand."""
-    time = np.array([0.5, 1.0])
-    q_ref = np.zeros((2, 1, 2))
-    q = np.array([[[0.003, 0.0]], [[0.001, -0.02]]])
-    tau = np.array([[[100.0, 6.0]], [[-50.0, 6.0]]])
-    command = np.array([[[300.0, 6.0]], [[-50.0, 6.0]]])  # the first tick's axial command saturates
-    zeros = np.zeros((2, 1, 2))
-    return Traces(time, q, q_ref, tau, command, zeros, zeros, zeros, np.array([False]), [7], 2e-6)
+def synthetic_traces(failed: bool = False) -> Traces:
+    """Two ticks of 0.5 s, one env: numbers small enough to check by hand (with ``failed``, a
+    third tick that the failure cut)."""
+    time = np.array([0.5, 1.0, 1.5])
+    q_ref = np.zeros((3, 1, 2))
+    q = np.array([[[0.003, 0.0]], [[0.001, -0.02]], [[np.nan, np.nan]]])
+    tau = np.array([[[100.0, 6.0]], [[-50.0, 6.0]], [[np.nan, np.nan]]])
+    command = np.array([[[300.0, 6.0]], [[-50.0, 6.0]], [[np.nan, np.nan]]])  # the first axial command saturates
+    zeros = np.zeros((3, 1, 2))
+    if not failed:
+        time, q, q_ref, tau, command, zeros = (a[:2] for a in (time, q, q_ref, tau, command, zeros))
+    reason = "left_envelope_x" if failed else ""
+    return Traces(time, q, q_ref, tau, command, zeros, zeros, zeros, np.array([failed]), [reason], [7],
+                  np.full(len(time), 2e-6), (250.0, 12.0), 0.5, (0.25, 1.0), False)
 
 
 def test_metrics_match_hand_computed_values() -> None:
-    row = episode_metrics(synthetic_traces(), (250.0, 12.0), 0.5, has_disturbance_estimate=False)[0]
-    assert row["seed"] == 7 and not row["failed"]
+    row = episode_metrics(synthetic_traces())[0]
+    assert row["seed"] == 7 and not row["failed"] and row["failure_time"] is None
     assert row["rmse_x"] == pytest.approx(np.sqrt((0.003**2 + 0.001**2) / 2))
     assert row["rmse_theta"] == pytest.approx(np.sqrt(0.02**2 / 2))
     assert row["max_err_x"] == pytest.approx(0.003) and row["max_err_theta"] == pytest.approx(0.02)
@@ -50,7 +56,23 @@ def test_metrics_match_hand_computed_values() -> None:
     assert row["saturation"] == pytest.approx(0.5)
     assert row["settling_x"] == pytest.approx(1.0)  # inside 2 mm from the second tick on
     assert row["settling_theta"] is None  # outside 10 mrad at the end
-    assert row["compute_us_per_tick"] == pytest.approx(1.0)
+    assert row["compute_us_per_tick"] == pytest.approx(2.0)
+    assert row["nrmse"] == pytest.approx(0.5 * (row["rmse_x"] / 0.001 + row["rmse_theta"] / 0.005))
+
+
+def test_a_failed_episode_scores_the_envelope_over_the_whole_horizon() -> None:
+    row = episode_metrics(synthetic_traces(failed=True))[0]
+    assert row["failed"] and row["termination_reason"] == "left_envelope_x"
+    assert row["failure_time"] == pytest.approx(1.0) and row["duration"] == pytest.approx(1.0)
+    assert (row["rmse_x"], row["rmse_theta"]) == (0.25, 1.0)
+    assert row["max_err_x"] == 0.25 and row["max_err_theta"] == 1.0
+    assert row["iae_x"] == pytest.approx(0.25 * 1.5) and row["itae_theta"] == pytest.approx(1.0 * 1.5**2 / 2)
+    assert row["settling_x"] is None and row["settling_theta"] is None
+    # the lost tick counts with both torques at their limits and saturated
+    assert row["energy"] == pytest.approx((0.16 + 0.25 + 0.04 + 0.25 + 2.0) * 0.5)
+    assert row["saturation"] == pytest.approx(2 / 3)
+    # a completed episode with errors near the envelope still scores below it
+    assert row["nrmse"] == pytest.approx(0.5 * (250 + 200))
 
 
 def test_settling_time_and_statistics() -> None:
@@ -69,6 +91,7 @@ def test_settling_time_and_statistics() -> None:
 def test_batched_evaluation_equals_one_episode_at_a_time() -> None:
     sc = get_preset("randomized").replace(episode_time=SHORT)
     batch, _ = run_job(Job("b", sc, None, None, "antsmc_ndo", (3, 4, 5)))
+    assert [r["seed"] for r in batch] == [3, 4, 5]
     for seed, row in zip((3, 4, 5), batch, strict=True):
         single, _ = run_job(Job("s", sc, None, None, "antsmc_ndo", (seed,)))
         for key in ("rmse_x", "rmse_theta", "energy", "chattering", "failed"):

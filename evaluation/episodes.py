@@ -1,0 +1,42 @@
+"""The one evaluation path: make a controller, run its episodes, score them.
+
+The runner, ``pipe-robot tune`` and the scripts under ``docs/`` all call :func:`episode_rows`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from agents.registry import make_controller
+from baselines import CONTROLLERS as CLASSICAL
+from baselines import ControllerGains
+from evaluation.metrics import episode_metrics
+from evaluation.rollout import Traces, run_episodes
+from pipe_robot_env.scenario import Scenario, resolve_scenario
+
+GainsLike = ControllerGains | dict[str, Any] | str | None
+
+
+def episode_rows(controller: str | Any, scenario: Scenario | str, seeds: list[int], *, gains: GainsLike = None,
+                 episode_time: float | None = None) -> tuple[list[dict[str, Any]], Traces]:
+    """One scored row per seed (see ``evaluation.metrics``) and the batch's traces.
+
+    ``controller``: a registry name (classical or shipped agent) or a policy with SB3's
+    ``predict`` built for ``len(seeds)`` envs. ``gains`` (a classical name only): a
+    ``ControllerGains``, a mapping or a YAML file over the rung's shipped defaults."""
+    sc = resolve_scenario(scenario).replace(decision_period=1)
+    if episode_time is not None:
+        sc = sc.replace(episode_time=episode_time)
+    if isinstance(controller, str):
+        if gains is not None and controller not in CLASSICAL:
+            raise ValueError(f"gains apply to the classical controllers ({', '.join(CLASSICAL)}), "
+                             f"not to {controller!r}")
+        options = {} if gains is None else {"gains": gains}
+        policy, name = make_controller(controller, sc, num_envs=len(seeds), **options), controller
+    else:
+        policy, name = controller, str(getattr(controller, "name", type(controller).__name__))
+    traces = run_episodes(policy, sc, list(seeds))
+    rows = episode_metrics(traces)
+    for row in rows:
+        row.update(controller=name, scenario=sc.name)
+    return rows, traces
