@@ -20,7 +20,8 @@ import signal
 import sys
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Generator
+from contextlib import closing
 from dataclasses import dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
@@ -139,16 +140,18 @@ def evaluate(entries: list[SuiteScenario], controllers: list[str], seeds: list[i
         if problem is not None:
             pending.append(job)
     bar = _progress(len(jobs), len(jobs) - len(pending), progress)
-    for job, (rows, traces) in _run(pending, backend, workers, address):
-        save_part(parts, job.key, rows, traces)
-        bar.update(1)
+    with closing(_run(pending, backend, workers, address)) as finished:  # an interrupt stops the workers at once
+        for job, (rows, traces) in finished:
+            save_part(parts, job.key, rows, traces)
+            bar.update(1)
     bar.close()
     results = out / "results.jsonl"
     write_text_atomic(results, "".join((parts / f"{job.key}.jsonl").read_text() for job in jobs))
     return results
 
 
-def _run(jobs: list[Job], backend: str, workers: int | None, address: str | None) -> Iterator[tuple[Job, JobResult]]:
+def _run(jobs: list[Job], backend: str, workers: int | None, address: str | None
+         ) -> Generator[tuple[Job, JobResult], None, None]:
     if not jobs:
         return
     if backend == "ray":
@@ -195,7 +198,7 @@ def _import_ray() -> Any:
     return ray
 
 
-def _run_ray(jobs: list[Job], address: str | None) -> Iterator[tuple[Job, JobResult]]:
+def _run_ray(jobs: list[Job], address: str | None) -> Generator[tuple[Job, JobResult], None, None]:
     ray = _import_ray()
     started = not ray.is_initialized()
     if started:
