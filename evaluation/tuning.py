@@ -200,6 +200,7 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
         "rung": rung, "scenario": sc.name, "pareto": pareto, "trials": len(finished), "budget": trials,
         "validation_seeds": [seeds[0], seeds[-1]], "holdout_seeds": [holdout[0], holdout[-1]],
         "chatter_weight": CHATTER_WEIGHT, "wall_seconds_this_run": wall,
+        "trial_seconds": float(sum(t.duration.total_seconds() for t in finished if t.duration is not None)),
         "ranges": {d.name: [d.low, d.high, "log" if d.log else "linear"] for d in dims},
         "start": start, "best": gains, "best_trial": best.number,
         "validation": {k: best.user_attrs[k] for k in ("objective", "nrmse", "chattering", "failures")},
