@@ -2,8 +2,14 @@
 
 The evaluation runs every controller every control tick on ``PipeRobot-v0``; a learned agent
 decides every ``decision_period`` ticks (as it was trained) and holds its action in between.
-A residual agent carries its base controller (``antsmc_ndo``), which acts every tick with the
-held residual added before saturation: exactly what ``PipeRobotResidual-v0`` does inside.
+A residual agent carries its base controller, rebuilt with the name and gains recorded in its
+description, which acts every tick with the held residual added before saturation: exactly what
+``PipeRobotResidual-v0`` does inside.
+
+Agents load from their weights-only files (``agents.weights``: safetensors and YAML, no
+pickle), so a shipped or downloaded agent cannot run code and needs neither torch nor
+stable-baselines3. :func:`load_model` reads an SB3 ``model.zip``, which unpickles: it is for
+resuming training on run folders you trust, never for files from elsewhere.
 """
 
 from __future__ import annotations
@@ -16,13 +22,25 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
-from agents.residual import base_features
-from baselines.controllers import make_controller
+from agents.residual import BASE_FEATURES, base_features
+from agents.weights import load_policy
+from baselines.controllers import ClassicalController, make_controller
+from pipe_robot_env import OBS
 from pipe_robot_env.scenario import Scenario, resolve_scenario
+
+PLANT_OBS_DIM = {False: OBS["true_q"], True: OBS["true_qd"] + 2}
+"""Size of PipeRobot-v0's observation without and with ``full_state`` (the true state follows
+the plain entries)."""
+BASE_OBS_DIM = 2 * len(BASE_FEATURES)
+"""Entries the residual env adds after the plant's (pairs of the base controller's signals)."""
 
 
 def load_model(path: str | Path, env: str) -> Any:
-    """A stable-baselines3 model from a file the user names (or the package ships); never a hub."""
+    """A stable-baselines3 model from a run folder's ``model.zip``, to resume training.
+
+    Loading unpickles the zip's ``data`` entry, so a tampered file runs code: use it on run
+    folders you trust only. Agents for evaluation load weights-only (:class:`LearnedController`).
+    """
     from agents.algos import ALGOS
 
     path = Path(path)
@@ -51,27 +69,34 @@ def read_run_config(model_path: Path) -> dict[str, Any]:
 
 
 class LearnedController:
-    """A trained SB3 policy (pure or residual) acting on ``num_envs`` envs of ``scenario``."""
+    """A trained policy (pure or residual) acting on ``num_envs`` envs of ``scenario``.
 
-    def __init__(self, name: str, model_path: str | Path, scenario: Scenario | str | Path = "randomized",
+    ``path``: the agent's ``policy.yaml``, its folder, or any file in that folder (a run's
+    ``model.zip``): the weights-only description is what loads.
+    """
+
+    def __init__(self, name: str, path: str | Path, scenario: Scenario | str | Path = "randomized",
                  num_envs: int = 1):
-        model_path = Path(model_path)
-        run = read_run_config(model_path)["config"]
+        self.policy = load_policy(path)
+        description = self.policy.description
         self.name = name
-        self.env_kind = run["env"]
-        self.model = load_model(model_path, self.env_kind)
+        self.env_kind = self.policy.env
         self.scenario = resolve_scenario(scenario)
         self.num_envs = num_envs
-        self.decision_period = int(run["decision_period"])
-        self.residual_scale = float(run.get("residual_scale", 0.0))
+        self.decision_period = int(description["decision_period"])
+        self.residual_scale = float(description["residual_scale"] or 0.0)
         self.tau_max = np.array(self.scenario.actuators.tau_max)
-        self.base = make_controller("antsmc_ndo", self.scenario, num_envs) if self.env_kind == "residual" else None
+        self.base: ClassicalController | None = None
+        base = self.policy.base_controller
+        if base is not None:
+            self.base = make_controller(base["name"], self.scenario, num_envs, gains=base["gains"])
+        self.plant_obs_dim = PLANT_OBS_DIM[description["observation"]["full_state"]]
+        expected = self.plant_obs_dim + (0 if self.base is None else BASE_OBS_DIM)
+        if self.policy.observation_dim != expected:
+            raise ValueError(f"{path}: observation size {self.policy.observation_dim} fits no {self.env_kind} "
+                             f"PipeRobot env (expected {expected})")
         self._ticks = np.zeros(num_envs, dtype=np.int64)
         self._held = np.zeros((num_envs, 2))
-        expected = self.model.observation_space.shape[0]
-        plant = 13 if self.base is None else expected - 10
-        if plant not in (13, 17):
-            raise ValueError(f"{model_path}: observation size {expected} fits no PipeRobot env")
 
     def reset(self, indices: NDArray[np.int64] | list[int] | None = None) -> None:
         rows = slice(None) if indices is None else np.asarray(indices, dtype=np.int64)
@@ -82,21 +107,22 @@ class LearnedController:
 
     def predict(self, observation: NDArray[Any], state: Any = None, episode_start: NDArray[np.bool_] | None = None,
                 deterministic: bool = True) -> tuple[NDArray[np.float32], None]:
+        """SB3's policy protocol; the policy is deterministic whatever ``deterministic`` says."""
         obs = np.asarray(observation, dtype=np.float32)
         single = obs.ndim == 1
         if single:
             obs = obs[None, :]
-        if obs.shape[0] != self.num_envs:
-            raise ValueError(f"{self.name}: expected {self.num_envs} observations, got {obs.shape[0]}")
+        if obs.shape != (self.num_envs, self.plant_obs_dim):
+            raise ValueError(f"{self.name}: expected observations of shape ({self.num_envs}, {self.plant_obs_dim}), "
+                             f"got {obs.shape}")
         if episode_start is not None:
             self.reset(np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)))
         deciding = self._ticks % self.decision_period == 0
         if deciding.any():
             policy_obs = obs if self.base is None else np.concatenate(
-                [obs, base_features(self.base._c, obs.astype(np.float64), self.base.gains,
+                [obs, base_features(self.base.state, obs.astype(np.float64), self.base.gains,
                                     self.scenario).astype(np.float32)], axis=1)
-            action, _ = self.model.predict(policy_obs[deciding], deterministic=deterministic)
-            self._held[deciding] = np.clip(action, -1.0, 1.0)
+            self._held[deciding] = np.clip(self.policy.act(policy_obs[deciding]), -1.0, 1.0)
         self._ticks += 1
         if self.base is None:
             out = self._held.astype(np.float32)

@@ -1,7 +1,8 @@
 """The controller registry: the classical ladder plus the agents shipped in the package.
 
-Shipped agents live in ``agents/pretrained/NAME/`` (``model.zip`` and the ``config.yaml`` it
-was trained with); they load from there, never from a network. ``make_controller`` builds a
+Shipped agents live in ``agents/pretrained/NAME/``, weights only (``policy.safetensors`` and
+its description ``policy.yaml``, see ``agents.weights``; ``config.yaml`` is the run it came
+from); they load from there, never from a network, and loading them runs no code. ``make_controller`` builds a
 classical or a learned controller by name, so the evaluation can name both.
 """
 
@@ -10,6 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from agents.weights import DESCRIPTION_FILE
 from baselines.controllers import CONTROLLERS as CLASSICAL
 from baselines.controllers import ControllerSpec
 from baselines.controllers import make_controller as make_classical
@@ -25,7 +27,7 @@ def _learned(name: str) -> ControllerSpec:
     def build(scenario: Any = "randomized", num_envs: int = 1, **_: Any) -> Any:
         from agents.policies import LearnedController
 
-        return LearnedController(name, PRETRAINED_DIR / name / "model.zip", scenario, num_envs)
+        return LearnedController(name, PRETRAINED_DIR / name / DESCRIPTION_FILE, scenario, num_envs)
 
     return ControllerSpec(PRETRAINED_DESCRIPTIONS[name], build)
 
@@ -33,7 +35,7 @@ def _learned(name: str) -> ControllerSpec:
 def all_controllers() -> dict[str, ControllerSpec]:
     """Classical rungs first, then the shipped agents present in the package."""
     learned = {name: _learned(name) for name in PRETRAINED_DESCRIPTIONS
-               if (PRETRAINED_DIR / name / "model.zip").is_file()}
+               if (PRETRAINED_DIR / name / DESCRIPTION_FILE).is_file()}
     return {**CLASSICAL, **learned}
 
 

@@ -153,6 +153,14 @@ class ClassicalController:
         return (actions[0] if single else actions), None
 
     @property
+    def state(self) -> NDArray[np.float64]:
+        """The per-env state and signals (N, ``baselines._layout.C_SIZE``) as the last tick left
+        them, laid out as the ``C_`` columns of ``baselines._layout``: a read-only view."""
+        view = self._c.view()
+        view.flags.writeable = False
+        return view
+
+    @property
     def signals(self) -> dict[str, NDArray[np.float64]]:
         """Internal signals per env (copies), each of shape (N, 2): estimates ``q_hat`` and
         ``v_hat``, disturbance estimate ``d_hat`` (zero without an NDO), sliding variable ``s``,

@@ -1,0 +1,392 @@
+"""Weights-only policies: the actor's tensors as safetensors, its description as YAML.
+
+A shipped agent is two files in one folder:
+
+- ``policy.safetensors``: the actor network's state dict in the safetensors format (an 8-byte
+  header length, a JSON header naming each tensor's dtype, shape and byte range, then the raw
+  little-endian bytes). It holds numbers only.
+- ``policy.yaml``: what the numbers mean (algorithm, layers, activation, the observation and
+  action spaces with their bounds, the observation normalization, the decision period, the
+  residual scale, and for a residual agent its base controller's name and full gain set) plus
+  the SHA-256 of the weights file.
+
+Both are read with NumPy and ``yaml.safe_load``, so loading a policy never runs code and needs
+neither torch nor stable-baselines3; a malformed or tampered file is refused with a one-line
+``ValueError``. SB3's ``model.zip`` is different: loading it unpickles its ``data`` entry, so a
+tampered zip runs code. Run folders keep their ``model.zip`` and checkpoints for resuming
+training only, and must be trusted input; :func:`export_policy` (run at the end of every
+training, or ``python -m agents.weights RUN_FOLDER`` on an older run) writes the weights-only
+pair beside them.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import struct
+import sys
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from numpy.typing import NDArray
+
+FORMAT = "pipe-robot-policy/1"
+WEIGHTS_FILE = "policy.safetensors"
+DESCRIPTION_FILE = "policy.yaml"
+ACTIVATIONS = ("relu", "tanh")
+OUTPUTS = ("tanh", "clip")
+"""How the last layer's output becomes an action: ``tanh`` squashes it to [-1, 1] and scales it
+to the action bounds (SB3's SAC and TD3: ``low + (tanh(y) + 1) (high - low) / 2``); ``clip``
+clips it to the bounds (SB3's PPO, whose deterministic action is the Gaussian's mean)."""
+_MAX_HEADER = 1 << 20
+
+
+# --- the safetensors format, float32 only ---------------------------------------------------
+
+def write_safetensors(path: Path, tensors: Mapping[str, NDArray[Any]]) -> None:
+    """Write named arrays as float32 in the safetensors format."""
+    header: dict[str, Any] = {}
+    blobs, offset = [], 0
+    for name in sorted(tensors):
+        data = np.ascontiguousarray(tensors[name], dtype="<f4")
+        blob = data.tobytes()
+        header[name] = {"dtype": "F32", "shape": list(data.shape), "data_offsets": [offset, offset + len(blob)]}
+        blobs.append(blob)
+        offset += len(blob)
+    text = json.dumps(header, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 8)  # the format pads the header to 8 bytes
+    Path(path).write_bytes(struct.pack("<Q", len(text)) + text + b"".join(blobs))
+
+
+def read_safetensors(path: Path) -> dict[str, NDArray[np.float32]]:
+    """The named float32 arrays of a safetensors file; anything malformed is a ``ValueError``."""
+    raw = Path(path).read_bytes()
+    where = f"{path}: not a valid float32 safetensors file"
+    if len(raw) < 8:
+        raise ValueError(f"{where} (only {len(raw)} bytes)")
+    (size,) = struct.unpack("<Q", raw[:8])
+    if not 2 <= size <= min(len(raw) - 8, _MAX_HEADER):
+        raise ValueError(f"{where} (header length {size} does not fit the file's {len(raw)} bytes)")
+    try:
+        header = json.loads(raw[8 : 8 + size].decode("utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise ValueError(f"{where} (header: {err})") from None
+    if not isinstance(header, dict):
+        raise ValueError(f"{where} (the header is not a JSON object)")
+    header.pop("__metadata__", None)
+    data = raw[8 + size :]
+    tensors, spans = {}, []
+    for name, entry in header.items():
+        shape, span = _entry(entry)
+        if shape is None or span is None or span[1] - span[0] != 4 * math.prod(shape) or span[1] > len(data):
+            raise ValueError(f"{where} (tensor {name!r}: expected dtype F32, a shape and byte offsets inside the data)")
+        tensors[name] = np.frombuffer(data[span[0] : span[1]], dtype="<f4").reshape(shape).astype(np.float32)
+        spans.append(span)
+    end = 0
+    for begin, stop in sorted(spans):
+        if begin != end:
+            raise ValueError(f"{where} (tensors overlap or leave a gap at byte {end})")
+        end = stop
+    if end != len(data):
+        raise ValueError(f"{where} ({len(data) - end} bytes after the last tensor)")
+    return tensors
+
+
+def _entry(entry: Any) -> tuple[tuple[int, ...] | None, tuple[int, int] | None]:
+    def count(x: Any) -> bool:
+        return isinstance(x, int) and not isinstance(x, bool) and x >= 0
+
+    if not isinstance(entry, dict) or entry.get("dtype") != "F32":
+        return None, None
+    shape, offsets = entry.get("shape"), entry.get("data_offsets")
+    if not isinstance(shape, list) or not all(map(count, shape)):
+        return None, None
+    if not isinstance(offsets, list) or len(offsets) != 2 or not all(map(count, offsets)) or offsets[0] > offsets[1]:
+        return None, None
+    return tuple(shape), (offsets[0], offsets[1])
+
+
+# --- the policy ------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class WeightsPolicy:
+    """A deterministic MLP policy rebuilt from its description and weights, in NumPy."""
+
+    description: dict[str, Any]
+    """The validated ``policy.yaml``."""
+    weights: tuple[tuple[NDArray[np.float64], NDArray[np.float64]], ...]
+    """(weight (out, in), bias (out,)) per linear layer, in order."""
+
+    @property
+    def env(self) -> str:
+        return str(self.description["env"])
+
+    @property
+    def observation_dim(self) -> int:
+        return int(self.description["observation"]["shape"][0])
+
+    @property
+    def base_controller(self) -> dict[str, Any] | None:
+        """``{"name": ..., "gains": {...}}`` of a residual agent, else None."""
+        return self.description["base_controller"]
+
+    def act(self, observations: NDArray[Any]) -> NDArray[np.float32]:
+        """Deterministic actions (N, action_dim) for observations (N, observation_dim): what SB3's
+        ``predict(obs, deterministic=True)`` returns for the network these weights came from."""
+        x = np.asarray(observations, dtype=np.float32).astype(np.float64)  # SB3 feeds float32
+        if x.ndim != 2 or x.shape[1] != self.observation_dim:
+            raise ValueError(f"observations must have shape (N, {self.observation_dim}), got {x.shape}")
+        relu = self.description["network"]["activation"] == "relu"
+        for k, (w, b) in enumerate(self.weights):
+            x = x @ w.T + b
+            if k < len(self.weights) - 1:
+                x = np.maximum(x, 0.0) if relu else np.tanh(x)
+        low, high = (np.array(self.description["action"][key]) for key in ("low", "high"))
+        if self.description["network"]["output"] == "tanh":
+            x = low + 0.5 * (np.tanh(x) + 1.0) * (high - low)
+        return np.clip(x, low, high).astype(np.float32)
+
+
+def description_path(path: str | Path) -> Path:
+    """``policy.yaml`` of a run or agent folder, or of any file in it (``model.zip``), or ``path``
+    itself when it is a YAML file."""
+    path = Path(path)
+    if path.suffix in (".yaml", ".yml") and path.name != "config.yaml":
+        return path
+    return (path if path.is_dir() else path.parent) / DESCRIPTION_FILE
+
+
+def load_policy(path: str | Path) -> WeightsPolicy:
+    """A policy from its ``policy.yaml`` (see :func:`description_path`) and the weights it names."""
+    desc_path = description_path(path)
+    if not desc_path.is_file():
+        raise ValueError(f"{desc_path}: no weights-only policy here (convert an SB3 run folder with "
+                         f"`python -m agents.weights {desc_path.parent}`)")
+    try:
+        description = yaml.safe_load(desc_path.read_text())
+    except (yaml.YAMLError, UnicodeDecodeError) as err:
+        raise ValueError(f"{desc_path}: malformed YAML ({' '.join(str(err).split())})") from None
+    check_description(description, desc_path)
+    weights_path = desc_path.with_name(description["weights"]["file"])
+    if not weights_path.is_file():
+        raise ValueError(f"{desc_path}: weights file {weights_path.name!r} is missing")
+    digest = hashlib.sha256(weights_path.read_bytes()).hexdigest()
+    if digest != description["weights"]["sha256"]:
+        raise ValueError(f"{weights_path}: SHA-256 {digest[:12]}... differs from the one in {desc_path.name} "
+                         f"(damaged or altered)")
+    tensors = read_safetensors(weights_path)
+    net = description["network"]
+    sizes = [description["observation"]["shape"][0], *net["net_arch"], description["action"]["shape"][0]]
+    layers = []
+    for k, name in enumerate(net["layers"]):
+        pair = []
+        for part, shape in (("weight", (sizes[k + 1], sizes[k])), ("bias", (sizes[k + 1],))):
+            array = tensors.get(f"{name}.{part}")
+            if array is None or array.shape != shape:
+                found = "missing" if array is None else f"of shape {array.shape}"
+                raise ValueError(f"{weights_path}: tensor {name}.{part} must have shape {shape}, {found}")
+            if not np.isfinite(array).all():
+                raise ValueError(f"{weights_path}: tensor {name}.{part} has non-finite values")
+            pair.append(array.astype(np.float64))
+        layers.append((pair[0], pair[1]))
+    return WeightsPolicy(description, tuple(layers))
+
+
+def check_description(d: Any, where: Path | str) -> None:
+    """Refuse a description that is not a complete ``policy.yaml`` of this format, naming the field."""
+
+    def fail(field: str, expected: str) -> None:
+        raise ValueError(f"{where}: {field} must be {expected}")
+
+    def is_int(x: Any, low: int = 1) -> bool:
+        return isinstance(x, int) and not isinstance(x, bool) and x >= low
+
+    def numbers(x: Any, n: int) -> bool:
+        return (isinstance(x, list) and len(x) == n
+                and all(isinstance(v, (int, float)) and not isinstance(v, bool) and not math.isnan(v) for v in x))
+
+    if not isinstance(d, dict):
+        fail("the file", "a mapping")
+    if d.get("format") != FORMAT:
+        fail("format", repr(FORMAT))
+    for key in ("algorithm", "env"):
+        if not isinstance(d.get(key), str):
+            fail(key, "a string")
+    if d["env"] not in ("residual", "pure"):
+        fail("env", "'residual' or 'pure'")
+    weights = d.get("weights")
+    if not isinstance(weights, dict) or not isinstance(weights.get("file"), str) or Path(weights["file"]).name != \
+            weights["file"] or not weights["file"]:
+        fail("weights.file", "a file name in the same folder")
+    if not (isinstance(weights.get("sha256"), str) and len(weights["sha256"]) == 64):
+        fail("weights.sha256", "a SHA-256 hex digest")
+    net = d.get("network")
+    if not isinstance(net, dict):
+        fail("network", "a mapping")
+    if not (isinstance(net.get("net_arch"), list) and all(is_int(n) for n in net["net_arch"])):
+        fail("network.net_arch", "a list of layer widths >= 1")
+    if not (isinstance(net.get("layers"), list) and len(net["layers"]) == len(net["net_arch"]) + 1
+            and all(isinstance(n, str) for n in net["layers"])):
+        fail("network.layers", "the names of len(net_arch) + 1 linear layers")
+    if net.get("activation") not in ACTIVATIONS:
+        fail("network.activation", f"one of {', '.join(ACTIVATIONS)}")
+    if net.get("output") not in OUTPUTS:
+        fail("network.output", f"one of {', '.join(OUTPUTS)}")
+    for space in ("observation", "action"):
+        s = d.get(space)
+        if not (isinstance(s, dict) and isinstance(s.get("shape"), list) and len(s["shape"]) == 1
+                and is_int(s["shape"][0])):
+            fail(f"{space}.shape", "[size] with size >= 1")
+        for bound in ("low", "high"):
+            if not numbers(s.get(bound), s["shape"][0]):
+                fail(f"{space}.{bound}", f"a list of {s['shape'][0]} numbers")
+        if not all(lo < hi for lo, hi in zip(s["low"], s["high"], strict=True)):
+            fail(f"{space}.low", f"below {space}.high in every entry")
+    if not all(math.isfinite(v) for v in d["action"]["low"] + d["action"]["high"]):
+        fail("action.low and action.high", "finite")
+    if d["observation"].get("normalization") != "none":
+        fail("observation.normalization", "'none' (no normalization is implemented)")
+    if not isinstance(d["observation"].get("full_state"), bool):
+        fail("observation.full_state", "true or false")
+    if not is_int(d.get("decision_period")):
+        fail("decision_period", "an integer >= 1")
+    base, scale = d.get("base_controller"), d.get("residual_scale")
+    if d["env"] == "residual":
+        if not (isinstance(base, dict) and isinstance(base.get("name"), str) and isinstance(base.get("gains"), dict)):
+            fail("base_controller", "{name: ..., gains: {...}} for a residual agent")
+        if not (isinstance(scale, (int, float)) and not isinstance(scale, bool) and 0.0 < scale <= 1.0):
+            fail("residual_scale", "in (0, 1] for a residual agent")
+    elif base is not None or scale is not None:
+        fail("base_controller and residual_scale", "null for a pure agent")
+
+
+# --- export from stable-baselines3 ----------------------------------------------------------
+
+def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: int, full_state: bool = False,
+                  residual_scale: float | None = None, base_controller: str | None = None,
+                  base_gains: Any = None, training: dict[str, Any] | None = None) -> Path:
+    """Write ``policy.safetensors`` and ``policy.yaml`` for an SB3 SAC, TD3 or PPO ``model`` with
+    an MLP policy on a Box observation; return the description's path. ``base_gains`` (a
+    ``ControllerGains``) are those the residual env's base controller trained with."""
+    algorithm, layers, activation, output, state = _actor(model)
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    tensors = {name: tensor.detach().cpu().numpy() for name, tensor in state.items()
+               if name.rsplit(".", 1)[0] in layers}
+    write_safetensors(folder / WEIGHTS_FILE, tensors)
+    obs_space, act_space = model.observation_space, model.action_space
+    base = None
+    if env == "residual":
+        if base_controller is None or base_gains is None:
+            raise ValueError("a residual agent's export needs its base_controller and base_gains")
+        base = {"name": base_controller, "gains": base_gains.to_dict()}
+    description = {
+        "format": FORMAT,
+        "algorithm": algorithm,
+        "env": env,
+        "weights": {"file": WEIGHTS_FILE,
+                    "sha256": hashlib.sha256((folder / WEIGHTS_FILE).read_bytes()).hexdigest()},
+        "network": {"layers": layers, "net_arch": [int(w.shape[0]) for w in
+                                                   (tensors[f"{n}.weight"] for n in layers[:-1])],
+                    "activation": activation, "output": output},
+        "observation": {"shape": list(obs_space.shape), "low": _floats(obs_space.low),
+                        "high": _floats(obs_space.high), "normalization": "none", "full_state": bool(full_state)},
+        "action": {"shape": list(act_space.shape), "low": _floats(act_space.low), "high": _floats(act_space.high)},
+        "decision_period": int(decision_period),
+        "residual_scale": None if env == "pure" else float(residual_scale or 0.0),
+        "base_controller": base,
+        "training": training or {},
+    }
+    check_description(description, "export")
+    path = folder / DESCRIPTION_FILE
+    path.write_text(yaml.safe_dump(description, sort_keys=False, width=120, default_flow_style=None))
+    return path
+
+
+def _floats(array: NDArray[Any]) -> list[float]:
+    return [float(v) for v in np.asarray(array, dtype=np.float64).reshape(-1)]
+
+
+def _actor(model: Any) -> tuple[str, list[str], str, str, dict[str, Any]]:
+    """(algorithm, linear layer names, activation, output, state dict) of the network that gives
+    the deterministic action, as SB3 builds it (``sac/policies.py`` Actor: latent_pi, then mu;
+    ``td3/policies.py`` Actor: mu, ending in Tanh; ``common/policies.py`` ActorCriticPolicy:
+    mlp_extractor.policy_net, then action_net)."""
+    import torch
+    from stable_baselines3 import PPO, SAC, TD3
+    from stable_baselines3.common.torch_layers import FlattenExtractor
+
+    policy = model.policy
+    if getattr(policy, "use_sde", False):
+        raise ValueError("export of a policy with gSDE (use_sde=True) is not supported")
+    if isinstance(model, SAC):
+        name, output, net = "sac", "tanh", policy.actor
+        modules = [("latent_pi", net.latent_pi), ("mu", net.mu)]
+    elif isinstance(model, TD3):
+        name, output, net = "td3", "tanh", policy.actor
+        modules = [("mu", net.mu)]
+    elif isinstance(model, PPO):
+        name, output, net = "ppo", "clip", policy
+        modules = [("mlp_extractor.policy_net", net.mlp_extractor.policy_net), ("action_net", net.action_net)]
+    else:
+        raise ValueError(f"export supports SAC, TD3 and PPO, not {type(model).__name__}")
+    if not isinstance(net.features_extractor, FlattenExtractor):
+        raise ValueError(f"export needs SB3's FlattenExtractor, got {type(net.features_extractor).__name__}")
+    layers, activations = [], set()
+    for path, module in modules:
+        children = list(module.named_children()) if isinstance(module, torch.nn.Sequential) else [("", module)]
+        for child_name, child in children:
+            if isinstance(child, torch.nn.Linear):
+                layers.append(f"{path}.{child_name}" if child_name else path)
+            elif isinstance(child, (torch.nn.ReLU, torch.nn.Tanh)):
+                activations.add("relu" if isinstance(child, torch.nn.ReLU) else "tanh")
+            else:
+                raise ValueError(f"export supports Linear, ReLU and Tanh layers, not {type(child).__name__}")
+    if output == "tanh" and name == "td3":
+        activations.discard("tanh")  # TD3's last Tanh is its output squash
+        activations = activations or {"tanh"}
+    if len(activations) > 1:
+        raise ValueError(f"export needs one activation function, got {sorted(activations)}")
+    return name, layers, (activations.pop() if activations else "relu"), output, net.state_dict()
+
+
+def convert_run(folder: str | Path, base_gains: Any = None) -> Path:
+    """Export the weights-only pair of an SB3 run folder (``model.zip`` and ``config.yaml``).
+    This loads the zip, which unpickles: convert only run folders you trust. The base
+    controller's gains are ``base_gains`` or, when None, today's defaults (what ``agents.train``
+    trains with)."""
+    from agents.algos import ALGOS
+    from agents.residual import BASE_FEATURES, DEFAULT_RESIDUAL_SCALE
+    from baselines.gains import ControllerGains
+    from pipe_robot_env import OBS
+
+    folder = Path(folder)
+    config_path, model_path = folder / "config.yaml", folder / "model.zip"
+    for p in (config_path, model_path):
+        if not p.is_file():
+            raise ValueError(f"{folder}: no {p.name} (a run folder of agents.train holds model.zip and config.yaml)")
+    record = yaml.safe_load(config_path.read_text())
+    run = record["config"]
+    model = ALGOS[run["algo"], run["env"] == "residual"].load(model_path, device="cpu")
+    residual = run["env"] == "residual"
+    plant = model.observation_space.shape[0] - (2 * len(BASE_FEATURES) if residual else 0)
+    training = {key: record[key] for key in ("command", "total_timesteps", "wall_seconds") if key in record}
+    training.update(scenario=run["scenario"], seed=run["seed"], reward_scale=list(run["reward_scale"]),
+                    smoothness_weight=run["smoothness_weight"])
+    return export_policy(model, folder, env=run["env"], decision_period=run["decision_period"],
+                         full_state=plant > OBS["true_q"],
+                         residual_scale=run.get("residual_scale", DEFAULT_RESIDUAL_SCALE) if residual else None,
+                         base_controller="antsmc_ndo" if residual else None,
+                         base_gains=(base_gains or ControllerGains()) if residual else None, training=training)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit("usage: python -m agents.weights RUN_FOLDER [RUN_FOLDER ...]  (trusted folders only)")
+    for arg in sys.argv[1:]:
+        print(f"wrote {convert_run(arg)}")
