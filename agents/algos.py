@@ -5,6 +5,11 @@ exactly the base controller (its output layer is zero, so the residual is zero),
 warm-up before learning collects data with that small-noise policy rather than with uniform
 random actions over the whole box, which would throw the base controller's good behaviour
 away. Pure RL keeps SB3's defaults.
+
+The zero start is a callback, :class:`ZeroResidualStart`, so that ``pipe-robot train`` and
+rl-zoo3 (``callback: agents.algos.ZeroResidualStart`` in ``agents/hyperparams``) start from
+the same policy. The warm-up with the policy needs the classes below, which rl-zoo3 cannot
+pick: under rl-zoo3 the warm-up samples uniform actions, as plain SB3 does.
 """
 
 from __future__ import annotations
@@ -16,6 +21,7 @@ import numpy as np
 import torch
 from stable_baselines3 import PPO, SAC, TD3
 from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.callbacks import BaseCallback
 
 INITIAL_RESIDUAL_STD = 0.1
 """Standard deviation of the residual policy's exploration at the start (in action units)."""
@@ -64,3 +70,16 @@ def zero_residual(model: BaseAlgorithm) -> None:
             policy.log_std.fill_(math.log(INITIAL_RESIDUAL_STD))
         else:
             raise TypeError(f"no residual initialization for {type(model).__name__}")
+
+
+class ZeroResidualStart(BaseCallback):
+    """At the start of a fresh run (``num_timesteps == 0``), :func:`zero_residual`; a resumed
+    run keeps its weights. Used by ``agents.train`` and named by the hyperparameter files for
+    rl-zoo3, which builds callbacks from their dotted names."""
+
+    def _on_training_start(self) -> None:
+        if self.model.num_timesteps == 0:
+            zero_residual(self.model)
+
+    def _on_step(self) -> bool:
+        return True

@@ -1,10 +1,16 @@
 """Training: ``train(TrainConfig(...))``, behind ``pipe-robot train``.
 
 Hyperparameters come from ``agents/hyperparams/{algo}.yml`` (rl-zoo3's format: one entry per
-env id), overridable per run. A run folder holds ``model.zip``, ``config.yaml`` (the run's
-whole config and seed), ``evaluations.csv`` and ``curve.png`` (mean return on held-out seeds
-during training), ``checkpoints/`` (model and replay buffer, for ``resume``) and ``tb/``
-(TensorBoard logs).
+env id), overridable per run; their ``env_kwargs`` (for rl-zoo3) are what this module builds
+from ``TrainConfig``'s defaults, and their ``callback`` is the zero residual start both use. A
+run folder holds ``policy.safetensors`` and ``policy.yaml`` (the trained policy, weights only:
+what evaluation loads, see ``agents.weights``), ``model.zip`` (SB3's full model), ``config.yaml``
+(the run's whole config and seed), ``evaluations.csv`` and ``curve.png`` (mean return on
+held-out seeds during training), ``checkpoints/`` (model and replay buffer, for ``resume``) and
+``tb/`` (TensorBoard logs).
+
+``model.zip``, the checkpoints and the replay buffers are pickles: loading them (``resume``)
+runs whatever they hold, so a run folder is trusted input. Share the weights-only pair instead.
 """
 
 from __future__ import annotations
@@ -24,11 +30,12 @@ from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.noise import NormalActionNoise
 from stable_baselines3.common.vec_env import VecEnv, VecMonitor
 
-from agents.algos import ALGOS, zero_residual
+from agents.algos import ALGOS, ZeroResidualStart
 from agents.residual import DEFAULT_RESIDUAL_SCALE
 from agents.vec_env import PipeRobotResidualSB3VecEnv, PipeRobotSB3VecEnv
+from agents.weights import export_policy
 from pipe_robot_env.config import to_dict
-from pipe_robot_env.scenario import resolve_scenario
+from pipe_robot_env.scenario import Scenario, resolve_scenario
 
 HYPERPARAMS = Path(__file__).with_name("hyperparams")
 ENV_IDS = {"residual": "PipeRobotResidual-v0", "pure": "PipeRobot-v0"}
@@ -96,6 +103,9 @@ def load_hyperparams(algo: str, env: str, overrides: dict[str, Any] | None = Non
     if env_id not in table:
         raise ValueError(f"{path} has no entry for {env_id}")
     params = {**table[env_id], **(overrides or {})}
+    # rl-zoo3's env and callback entries: TrainConfig builds the same env and start (tests check)
+    params.pop("env_kwargs", None)
+    params.pop("callback", None)
     if isinstance(params.get("policy_kwargs"), str):
         params["policy_kwargs"] = _parse_dict_call(params["policy_kwargs"])
     return params
@@ -110,11 +120,16 @@ def _parse_dict_call(text: str) -> dict[str, Any]:
     return {kw.arg: ast.literal_eval(kw.value) for kw in node.keywords if kw.arg is not None}
 
 
-def make_vec_env(config: TrainConfig, num_envs: int) -> VecEnv:
+def training_scenario(config: TrainConfig) -> Scenario:
+    """The scenario with the training reward's error scales and smoothness weight."""
     scenario = resolve_scenario(config.scenario)
     reward = dataclasses.replace(scenario.reward, scale_x=config.reward_scale[0], scale_theta=config.reward_scale[1],
                                  smoothness_weight=config.smoothness_weight)
-    kwargs: dict[str, Any] = {"scenario": scenario.replace(reward=reward), "decision_period": config.decision_period}
+    return scenario.replace(reward=reward)
+
+
+def make_vec_env(config: TrainConfig, num_envs: int) -> VecEnv:
+    kwargs: dict[str, Any] = {"scenario": training_scenario(config), "decision_period": config.decision_period}
     if config.env == "residual":
         return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale, **kwargs)
     return PipeRobotSB3VecEnv(num_envs, **kwargs)
@@ -153,7 +168,8 @@ def _latest_checkpoint(folder: Path) -> Path | None:
 
 
 def train(config: TrainConfig) -> Path:
-    """Train one agent; return the path of the saved model."""
+    """Train one agent; return the path of the saved SB3 model (``model.zip``, for resuming;
+    the weights-only ``policy.yaml`` beside it is what evaluation loads)."""
     started = time.perf_counter()
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -170,7 +186,8 @@ def train(config: TrainConfig) -> Path:
     (out / "config.yaml").write_text(yaml.safe_dump(
         {"config": to_dict(config), "hyperparams": saved, "total_timesteps": total}, sort_keys=False))
 
-    env = VecMonitor(make_vec_env(config, n_envs))
+    train_env = make_vec_env(config, n_envs)
+    env = VecMonitor(train_env)
     env.seed(config.seed)
     cls = ALGOS[config.algo, config.env == "residual"]
     checkpoints = out / "checkpoints"
@@ -183,9 +200,7 @@ def train(config: TrainConfig) -> Path:
     else:
         model = cls(policy, env, seed=config.seed, device=config.device, tensorboard_log=str(out / "tb"), verbose=0,
                     **params)
-        if config.env == "residual":
-            zero_residual(model)
-    callbacks: list[BaseCallback] = []
+    callbacks: list[BaseCallback] = [ZeroResidualStart()] if config.env == "residual" else []
     if config.eval_freq > 0:
         eval_env = VecMonitor(make_vec_env(config, 1))
         callbacks.append(HeldOutEvaluation(eval_env, config.eval_freq, config.eval_episodes,
@@ -202,6 +217,13 @@ def train(config: TrainConfig) -> Path:
     record = yaml.safe_load((out / "config.yaml").read_text())
     record.update(command=cli_command(config), wall_seconds=round(time.perf_counter() - started, 1))
     (out / "config.yaml").write_text(yaml.safe_dump(record, sort_keys=False))
+    base = getattr(train_env.core, "base", None)  # the residual env's base controller
+    export_policy(model, out, env=config.env, decision_period=config.decision_period, full_state=train_env.full_state,
+                  residual_scale=config.residual_scale if base is not None else None,
+                  base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
+                  training={"command": record["command"], "total_timesteps": total, "scenario": config.scenario,
+                            "seed": config.seed, "reward_scale": list(config.reward_scale),
+                            "smoothness_weight": config.smoothness_weight})
     if (out / "evaluations.csv").exists():
         plot_curve(out / "evaluations.csv", out / "curve.png", title=f"{config.algo} on {ENV_IDS[config.env]}")
     return path

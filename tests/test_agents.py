@@ -7,11 +7,12 @@ import numpy as np
 import pytest
 
 import agents  # noqa: F401  (registers PipeRobotResidual-v0)
-from agents.algos import ResidualSAC, zero_residual
+from agents.algos import ResidualSAC, ZeroResidualStart, zero_residual
 from agents.policies import LearnedController, load_model
 from agents.registry import PRETRAINED_DESCRIPTIONS, all_controllers, make_controller
-from agents.train import TrainConfig, load_hyperparams, train
+from agents.train import ENV_IDS, HYPERPARAMS, TrainConfig, load_hyperparams, make_vec_env, train, training_scenario
 from agents.vec_env import PipeRobotResidualSB3VecEnv
+from agents.weights import load_policy
 from baselines import make_controller as make_classical
 
 TINY = {"learning_starts": 50, "batch_size": 32, "buffer_size": 2000, "train_freq": 4, "gradient_steps": 1,
@@ -93,6 +94,8 @@ def test_tiny_training_saves_loads_and_resumes(algo: str, tmp_path) -> None:  # 
                          decision_period=10)
     path = train(config)
     assert path.is_file() and (path.parent / "config.yaml").is_file()
+    exported = load_policy(path.parent)  # every run folder also holds the weights-only export
+    assert exported.description["algorithm"] == algo and exported.base_controller["name"] == "antsmc_ndo"
     assert (path.parent / "evaluations.csv").read_text().count("\n") >= 2
     model = load_model(path, "residual")
     assert model.num_timesteps >= 256
@@ -103,14 +106,14 @@ def test_tiny_training_saves_loads_and_resumes(algo: str, tmp_path) -> None:  # 
 def test_learned_residual_controller_matches_the_residual_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
     path = train(TrainConfig(algo="sac", out=str(tmp_path / "r"), total_timesteps=200, eval_freq=0,
                              checkpoint_freq=0, progress_bar=False, hyperparams=TINY))
-    model = load_model(path, "residual")
     env = gym.make("agents:PipeRobotResidual-v0", scenario="randomized")
     plain = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1)
     controller = LearnedController("tiny", path, "randomized")
     obs, _ = env.reset(seed=9)
     obs_plain, _ = plain.reset(seed=9)
     for k in range(60):
-        action, _ = model.predict(obs, deterministic=True)
+        # the weights-only policy the controller loads (its actions equal SB3's: tests/test_weights.py)
+        action = controller.policy.act(obs[None])[0]
         obs, _, term, trunc, info = env.step(action)
         for tick in range(10):
             a, _ = controller.predict(obs_plain, episode_start=np.array([k == 0 and tick == 0]))
@@ -159,3 +162,60 @@ def test_registry_loads_each_shipped_agent_and_runs_an_episode(name: str) -> Non
     traces = run_episodes(controller, "randomized", [10_000, 10_001], episode_time=1.0)
     assert np.isfinite(traces.q[~np.isnan(traces.q)]).all()
     assert traces.q.shape == (1000, 2, 2)
+
+
+@pytest.mark.parametrize("algo", ["sac", "td3"])
+def test_train_starts_the_residual_policy_as_the_base_controller(algo: str, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    # no gradient step happens before learning_starts: the saved policy is the initial one
+    path = train(TrainConfig(algo=algo, out=str(tmp_path / algo), total_timesteps=40, eval_freq=0, checkpoint_freq=0,
+                             progress_bar=False, hyperparams={**TINY, "learning_starts": 1000}))
+    obs = PipeRobotResidualSB3VecEnv(4, "randomized", episode_time=0.2).reset()
+    np.testing.assert_array_equal(load_model(path, "residual").predict(obs, deterministic=True)[0], 0.0)
+    np.testing.assert_array_equal(load_policy(path.parent).act(obs), 0.0)
+
+
+def test_rl_zoo3_callback_gives_plain_sb3_the_same_zero_start() -> None:
+    from stable_baselines3 import SAC
+
+    env = PipeRobotResidualSB3VecEnv(2, "randomized", episode_time=0.2)
+    model = SAC("MlpPolicy", env, seed=0, device="cpu", learning_starts=1000, policy_kwargs={"net_arch": [16]})
+    obs = env.reset()
+    assert np.abs(model.predict(obs, deterministic=True)[0]).max() > 0  # plain SB3 does not start at zero
+    model.learn(20, callback=ZeroResidualStart())
+    np.testing.assert_array_equal(model.predict(obs, deterministic=True)[0], 0.0)
+
+
+@pytest.mark.parametrize("algo", ["sac", "td3", "ppo"])
+@pytest.mark.parametrize("env", ["residual", "pure"])
+def test_hyperparameter_files_give_rl_zoo3_the_env_and_start_of_pipe_robot_train(algo: str, env: str) -> None:
+    import importlib
+
+    import yaml
+
+    from pipe_robot_env.scenario import resolve_scenario
+
+    entry = yaml.safe_load((HYPERPARAMS / f"{algo}.yml").read_text())[ENV_IDS[env]]
+    config = TrainConfig(algo=algo, env=env)
+    kwargs = entry["env_kwargs"]
+    assert resolve_scenario(kwargs["scenario"]) == training_scenario(config)
+    assert kwargs["decision_period"] == config.decision_period
+    assert kwargs.get("residual_scale") == (config.residual_scale if env == "residual" else None)
+    if env == "residual":  # rl-zoo3 imports callbacks by their dotted names
+        module, name = entry["callback"].rsplit(".", 1)
+        assert getattr(importlib.import_module(module), name) is ZeroResidualStart
+    else:
+        assert "callback" not in entry
+    # the env rl-zoo3 makes (gym.make with env_kwargs) is the one pipe-robot train steps
+    single = gym.make(f"agents:{ENV_IDS[env]}" if env == "residual" else ENV_IDS[env], **kwargs)
+    vec = make_vec_env(config, 1)
+    vec.seed(5)
+    obs = vec.reset()
+    np.testing.assert_array_equal(single.reset(seed=5)[0], obs[0])
+    for _ in range(30):
+        action = np.full((1, 2), 0.3, np.float32)
+        obs_v, reward_v, _, _ = vec.step(action)
+        obs_s, reward_s, terminated, truncated, _ = single.step(action[0])
+        assert reward_v[0] == np.float32(reward_s)
+        if terminated or truncated:
+            break
+        np.testing.assert_array_equal(obs_s, obs_v[0])

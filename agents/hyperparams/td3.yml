@@ -12,6 +12,13 @@ PipeRobotResidual-v0:
   noise_type: normal
   noise_std: 0.1
   policy_kwargs: "dict(net_arch=[64, 64])"
+  # what `pipe-robot train` builds from its defaults (a test keeps them equal)
+  env_kwargs:
+    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    decision_period: 10
+    residual_scale: 0.2
+  # the residual starts as exactly the base controller, as under `pipe-robot train`
+  callback: agents.algos.ZeroResidualStart
 PipeRobot-v0:
   n_timesteps: 200000
   policy: MlpPolicy
@@ -26,3 +33,7 @@ PipeRobot-v0:
   noise_type: normal
   noise_std: 0.2
   policy_kwargs: "dict(net_arch=[64, 64])"
+  # what `pipe-robot train` builds from its defaults (a test keeps them equal)
+  env_kwargs:
+    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    decision_period: 10

@@ -1,0 +1,173 @@
+"""Weights-only agents: the same actions as the SB3 model, no code run on load, recorded bases."""
+
+from __future__ import annotations
+
+import hashlib
+import pickle
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from agents.registry import PRETRAINED_DESCRIPTIONS, PRETRAINED_DIR, make_controller
+from agents.weights import DESCRIPTION_FILE, WEIGHTS_FILE, export_policy, load_policy, write_safetensors
+from baselines import ControllerGains
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _observations(dim: int, rng: np.random.Generator) -> np.ndarray:
+    # ordinary magnitudes and large ones, where SAC's and TD3's tanh saturates
+    scale = rng.choice([0.1, 1.0, 5.0, 30.0], size=(400, 1))
+    return (rng.normal(size=(400, dim)) * scale).astype(np.float32)
+
+
+@pytest.mark.parametrize(("algo", "env"), [("sac", "residual"), ("sac", "pure"), ("td3", "pure"), ("ppo", "residual")])
+def test_weights_only_policy_gives_the_sb3_models_actions(algo: str, env: str, tmp_path: Path,
+                                                          rng: np.random.Generator) -> None:
+    from stable_baselines3 import PPO, SAC, TD3
+
+    from agents.vec_env import PipeRobotResidualSB3VecEnv, PipeRobotSB3VecEnv
+
+    vec = (PipeRobotResidualSB3VecEnv if env == "residual" else PipeRobotSB3VecEnv)(2, "randomized", episode_time=0.2)
+    cls = {"sac": SAC, "td3": TD3, "ppo": PPO}[algo]
+    extra = {"n_steps": 16, "batch_size": 16} if algo == "ppo" else {"learning_starts": 10}
+    model = cls("MlpPolicy", vec, seed=1, device="cpu", policy_kwargs={"net_arch": [32, 16]}, **extra)
+    if algo == "ppo":  # its output layer starts at a 0.01 gain: make it reach the action bounds
+        import torch
+
+        with torch.no_grad():
+            model.policy.action_net.weight.mul_(300.0)
+    gains = ControllerGains() if env == "residual" else None
+    export_policy(model, tmp_path, env=env, decision_period=10, residual_scale=0.2 if env == "residual" else None,
+                  base_controller="antsmc_ndo" if env == "residual" else None, base_gains=gains)
+    policy = load_policy(tmp_path)
+    obs = np.concatenate([vec.reset(), _observations(policy.observation_dim, rng)])
+    expected, _ = model.predict(obs, deterministic=True)
+    np.testing.assert_allclose(policy.act(obs), expected, rtol=0, atol=2e-5)
+    assert np.abs(expected).max() > 0.5  # the batch reaches the squashing or the clipping
+
+
+def test_shipped_agents_are_weights_only_and_load_without_torch() -> None:
+    for name in PRETRAINED_DESCRIPTIONS:
+        assert sorted(p.name for p in (PRETRAINED_DIR / name).glob("*.zip")) == []
+        assert (PRETRAINED_DIR / name / WEIGHTS_FILE).is_file()
+    code = ("import sys\n"
+            "for m in ('torch', 'stable_baselines3', 'cloudpickle'): sys.modules[m] = None\n"
+            "import numpy as np\n"
+            "from agents.registry import make_controller\n"
+            "from pipe_robot_env import get_preset\n"
+            "for name in ('residual_sac', 'sac'):\n"
+            "    c = make_controller(name, 'randomized', 1)\n"
+            "    a, _ = c.predict(np.zeros(13, np.float32), episode_start=np.array([True]))\n"
+            "    assert np.isfinite(a).all()\n"
+            "print('ok')\n")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr[-2000:]
+
+
+@pytest.fixture
+def agent_copy(tmp_path: Path) -> Path:
+    folder = tmp_path / "agent"
+    shutil.copytree(PRETRAINED_DIR / "residual_sac", folder)
+    return folder
+
+
+def _rehash(folder: Path) -> None:
+    desc = yaml.safe_load((folder / DESCRIPTION_FILE).read_text())
+    desc["weights"]["sha256"] = hashlib.sha256((folder / WEIGHTS_FILE).read_bytes()).hexdigest()
+    (folder / DESCRIPTION_FILE).write_text(yaml.safe_dump(desc, sort_keys=False))
+
+
+class _Payload:
+    def __reduce__(self):  # type: ignore[no-untyped-def]
+        return (Path.touch, (Path(sys.argv[0]).with_name("never"),))
+
+
+def _tamper(folder: Path, case: str) -> str:
+    """Damage the copy one way; return a fragment the error must contain."""
+    weights, desc = folder / WEIGHTS_FILE, folder / DESCRIPTION_FILE
+    if case == "truncated":
+        weights.write_bytes(weights.read_bytes()[:-100])
+        return "SHA-256"
+    if case == "truncated, rehashed":
+        weights.write_bytes(weights.read_bytes()[:-100])
+        _rehash(folder)
+        return "not a valid float32 safetensors file"
+    if case == "a pickle, rehashed":
+        weights.write_bytes(pickle.dumps(_Payload()))
+        _rehash(folder)
+        return "not a valid float32 safetensors file"
+    if case == "header garbage, rehashed":
+        raw = bytearray(weights.read_bytes())
+        raw[8:20] = b"\xff" * 12
+        weights.write_bytes(bytes(raw))
+        _rehash(folder)
+        return "header"
+    if case == "wrong shape, rehashed":
+        write_safetensors(weights, {"latent_pi.0.weight": np.zeros((64, 22)), "latent_pi.0.bias": np.zeros(64)})
+        _rehash(folder)
+        return "latent_pi.0.weight must have shape (64, 23)"
+    if case == "nan, rehashed":
+        policy = load_policy(folder)
+        tensors = {f"{n}.{part}": arr for n, (w, b) in zip(policy.description["network"]["layers"], policy.weights,
+                                                           strict=True) for part, arr in (("weight", w), ("bias", b))}
+        tensors["mu.bias"] = np.array([np.nan, 0.0])
+        write_safetensors(weights, tensors)
+        _rehash(folder)
+        return "non-finite"
+    if case == "malformed yaml":
+        desc.write_text("format: [unclosed\n")
+        return "malformed YAML"
+    if case == "not a mapping":
+        desc.write_text("- a\n- list\n")
+        return "must be a mapping"
+    if case == "no base gains":
+        d = yaml.safe_load(desc.read_text())
+        del d["base_controller"]["gains"]
+        desc.write_text(yaml.safe_dump(d))
+        return "base_controller must be"
+    if case == "weights outside the folder":
+        d = yaml.safe_load(desc.read_text())
+        d["weights"]["file"] = "../policy.safetensors"
+        desc.write_text(yaml.safe_dump(d))
+        return "weights.file"
+    raise AssertionError(case)
+
+
+@pytest.mark.parametrize("case", ["truncated", "truncated, rehashed", "a pickle, rehashed", "header garbage, rehashed",
+                                  "wrong shape, rehashed", "nan, rehashed", "malformed yaml", "not a mapping",
+                                  "no base gains", "weights outside the folder"])
+def test_tampered_or_malformed_agent_files_give_a_one_line_value_error(agent_copy: Path, case: str) -> None:
+    fragment = _tamper(agent_copy, case)
+    with pytest.raises(ValueError) as err:
+        load_policy(agent_copy)
+    message = str(err.value)
+    assert fragment in message and "\n" not in message and str(agent_copy) in message
+    assert not (agent_copy / "never").exists() and not Path(sys.argv[0]).with_name("never").exists()
+
+
+def test_residual_agent_builds_its_base_from_the_recorded_gains(agent_copy: Path) -> None:
+    recorded = yaml.safe_load((PRETRAINED_DIR / "residual_sac" / DESCRIPTION_FILE).read_text())["base_controller"]
+    assert recorded["name"] == "antsmc_ndo"
+
+    def keys(d: dict) -> set:
+        return {(k, sub) for k, v in d.items() for sub in (v if isinstance(v, dict) else [None])}
+
+    assert keys(recorded["gains"]) == keys(ControllerGains().to_dict())  # every gain written out
+    shipped = make_controller("residual_sac", "randomized", 1)
+    assert shipped.base.name == "antsmc_ndo" and shipped.base.gains.to_dict() == recorded["gains"]
+    # a description whose gains differ from the package defaults gets those gains, not the defaults
+    desc = yaml.safe_load((agent_copy / DESCRIPTION_FILE).read_text())
+    desc["base_controller"]["gains"]["sliding"]["phi"] = [0.07, 0.2]
+    desc["base_controller"]["gains"]["ndo"]["gain"] = 25.0
+    (agent_copy / DESCRIPTION_FILE).write_text(yaml.safe_dump(desc, sort_keys=False))
+    from agents.policies import LearnedController
+
+    controller = LearnedController("copy", agent_copy, "randomized")
+    assert controller.base.gains.to_dict() == desc["base_controller"]["gains"]
+    assert controller.base.gains != ControllerGains()
