@@ -1,8 +1,12 @@
-"""A short closed-loop rollout of a controller as an animated GIF (or MP4 when ffmpeg exists)."""
+"""A short closed-loop rollout of a controller as an animated GIF or an MP4.
+
+Both need the ``eval`` extra: matplotlib draws the frames (Pillow, which it brings, writes the
+GIF) and the MP4 is encoded by the ffmpeg binary that imageio-ffmpeg ships, so no system
+ffmpeg is needed.
+"""
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import gymnasium as gym
@@ -43,8 +47,10 @@ def render_rollout(controller: str, scenario: str, seed: int, seconds: float, fp
         images = [Image.fromarray(f) for f in frames]
         images[0].save(out, save_all=True, append_images=images[1:], duration=round(1000 / fps), loop=0)
         return out
-    if shutil.which("ffmpeg") is None:
-        raise ValueError("MP4 needs ffmpeg on the PATH (apt-get install ffmpeg); or write a .gif")
+    try:
+        import imageio_ffmpeg
+    except ImportError:
+        raise ValueError('MP4 needs imageio-ffmpeg: pip install "pipe-robot-gym[eval]"; or write a .gif') from None
     import matplotlib
 
     matplotlib.use("Agg")
@@ -53,8 +59,10 @@ def render_rollout(controller: str, scenario: str, seed: int, seconds: float, fp
 
     fig = plt.figure(figsize=(frames[0].shape[1] / 100, frames[0].shape[0] / 100), dpi=100)
     image = fig.figimage(frames[0])
-    writer = animation.FFMpegWriter(fps=fps)
-    with writer.saving(fig, str(out), dpi=100):
+    # yuv420p: the pixel format every player decodes
+    writer = animation.FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
+    with matplotlib.rc_context({"animation.ffmpeg_path": imageio_ffmpeg.get_ffmpeg_exe()}), \
+            writer.saving(fig, str(out), dpi=100):
         for frame in frames:
             image.set_data(frame)
             writer.grab_frame()

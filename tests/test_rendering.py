@@ -134,3 +134,18 @@ def test_missing_matplotlib_raises_dependency_not_installed(monkeypatch: pytest.
     monkeypatch.setitem(sys.modules, "matplotlib", None)  # makes `import matplotlib` fail
     with pytest.raises(gym.error.DependencyNotInstalled, match="pip install"):
         PipeRobotRenderer(pipe_robot_env.get_preset("nominal"))
+
+
+def test_render_writes_an_mp4_without_ffmpeg_on_the_path(tmp_path, monkeypatch: pytest.MonkeyPatch) -> None:  # type: ignore[no-untyped-def]
+    import shutil
+
+    imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg")
+    from evaluation.render import render_rollout
+
+    monkeypatch.setenv("PATH", str(tmp_path))  # no system ffmpeg to fall back on
+    assert shutil.which("ffmpeg") is None
+    out = render_rollout("pid", "nominal", seed=0, seconds=0.5, fps=10, out=tmp_path / "clip.mp4")
+    data = out.read_bytes()
+    assert data[4:8] == b"ftyp"  # an ISO base media file: its first box is the file type
+    frames, _ = imageio_ffmpeg.count_frames_and_secs(str(out))
+    assert frames == 6  # the first frame and one every 0.1 s
