@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -25,6 +26,31 @@ EXAMPLES = {
     "scenarios": "example:\n  pipe-robot scenarios",
     "controllers": "example:\n  pipe-robot controllers",
 }
+
+
+# the optional dependencies (pyproject.toml's extras) each command needs, checked before it runs
+_EVAL = ("eval", ("matplotlib", "tqdm"))
+EXTRAS = {"train": [("rl", ("stable_baselines3", "torch", "tensorboard", "matplotlib", "tqdm", "rich"))],
+          "render": [("eval", ("matplotlib",))], "plot": [_EVAL], "evaluate": [_EVAL], "benchmark": [_EVAL]}
+
+
+def _installed(module: str) -> bool:
+    if module in sys.modules:
+        return sys.modules[module] is not None
+    return importlib.util.find_spec(module) is not None
+
+
+def missing_extra(args: argparse.Namespace) -> str | None:
+    """A one-line message naming the extra to install, if the command needs one that is missing."""
+    needs = list(EXTRAS.get(args.command, []))
+    if getattr(args, "backend", None) == "ray":
+        needs.append(("ray", ("ray",)))
+    for extra, modules in needs:
+        missing = [m for m in modules if not _installed(m)]
+        if missing:
+            return (f"this command needs the [{extra}] extra ({', '.join(missing)} not installed): "
+                    f'pip install "pipe-robot-gym[{extra}]" (or -e ".[{extra}]" in a checkout)')
+    return None
 
 
 class _Parser(argparse.ArgumentParser):
@@ -64,7 +90,7 @@ def _parser() -> argparse.ArgumentParser:
     plot = add("plot", "figures and report from a results folder")
     plot.add_argument("folder")
     plot.add_argument("--reference", default="antsmc_ndo")
-    render = add("render", "a short rollout of a controller as an animated GIF (or MP4 with ffmpeg)")
+    render = add("render", "a short rollout of a controller as an animated GIF or MP4")
     render.add_argument("--controller", default="antsmc_ndo")
     render.add_argument("--scenario", default="paper")
     render.add_argument("--seed", type=int, default=0)
@@ -94,6 +120,10 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    missing = missing_extra(args)
+    if missing is not None:
+        print(f"pipe-robot {args.command}: error: {missing}", file=sys.stderr)
+        return 2
     try:
         return COMMANDS[args.command](args)
     except (ValueError, FileNotFoundError) as err:

@@ -74,7 +74,7 @@ def require_matplotlib() -> None:
         import matplotlib  # noqa: F401
     except ImportError as err:
         raise DependencyNotInstalled(
-            'rendering PipeRobot-v0 needs matplotlib; install it with `pip install "matplotlib>=3.8"`'
+            'rendering PipeRobot-v0 needs matplotlib: pip install "pipe-robot-gym[eval]" (or "matplotlib>=3.8")'
         ) from err
 
 
