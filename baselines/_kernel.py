@@ -64,7 +64,7 @@ _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 
 @_jit
 def beta(e, gamma, mu):  # type: ignore[no-untyped-def]
-    """Singularity-free |e|^g sign(e) and its slope (MODEL.md 6): a quadratic patch for |e| < mu."""
+    """Singularity-free |e|^g sign(e) and its slope (docs/model.md section 6): a quadratic patch for |e| < mu."""
     a = abs(e)
     if a >= mu:
         return math.copysign(a**gamma, e), gamma * a ** (gamma - 1.0)
@@ -118,7 +118,7 @@ def _observe(g, c, y_x, y_th, cos_a, sin_a, use_ndo):  # type: ignore[no-untyped
 
 @_jit
 def _start(g, c, y_x, y_th):  # type: ignore[no-untyped-def]
-    """Episode start (MODEL.md 4): qh = q_m, vh = 0 limits the peaking; dh = 0, kh = k_init."""
+    """Episode start (docs/model.md section 4): qh = q_m, vh = 0 limits the peaking; dh = 0, kh = k_init."""
     c[:] = 0.0
     c[C_QH], c[C_QH + 1] = y_x, y_th
     c[C_KH], c[C_KH + 1] = g[G_K_INIT], g[G_K_INIT + 1]
@@ -195,7 +195,7 @@ def control_batch(kind, g, c, obs, skip, extra, actions):  # type: ignore[no-unt
 
 @_jit
 def _surface(g, j, e, ed, acc_ref, terminal):  # type: ignore[no-untyped-def]
-    """Sliding variable s and the equivalent acceleration a_eq of joint j (MODEL.md 6)."""
+    """Sliding variable s and the equivalent acceleration a_eq of joint j (docs/model.md section 6)."""
     k1 = g[G_K1 + j]
     if terminal:
         b, slope = beta(e, g[G_GAMMA], g[G_MU])

@@ -3,7 +3,7 @@
 Pairs take two consecutive columns: ``COL + 0`` (axial) and ``COL + 1`` (arm).
 """
 
-# controller kinds: each rung adds one layer of the paper's design (MODEL.md 7)
+# controller kinds: each rung adds one layer of the paper's design (docs/model.md section 7)
 PID, CTC, SMC, NTSMC, NTSMC_NDO, ANTSMC_NDO = 0, 1, 2, 3, 4, 5
 
 # G: gains and nominal model, one row shared by the batch

@@ -1,6 +1,6 @@
 """The ladder of classical controllers, batched, behind stable-baselines3's ``predict``.
 
-Each rung adds one layer of the paper's design (MODEL.md 7):
+Each rung adds one layer of the paper's design (docs/model.md section 7):
 
     pid -> ctc -> smc -> ntsmc -> ntsmc_ndo -> antsmc_ndo
 

@@ -1,4 +1,4 @@
-"""Typed, validated gain sets of the observers and controllers (MODEL.md sections 4-8).
+"""Typed, validated gain sets of the observers and controllers (docs/model.md sections 4-8).
 
 Every field is per joint ``(axial, arm)`` where it is a pair. Gains are frozen dataclasses,
 loadable from YAML (:func:`load_gains`); an invalid value is refused at construction with
@@ -25,7 +25,7 @@ def _positive_pair(path: str, pair: Pair, allow_zero: bool = False) -> None:
 
 @dataclass(frozen=True)
 class ObserverGains:
-    """High-gain observer (MODEL.md 4): poles at the roots of s^2 + a1 s + a2, divided by eps."""
+    """High-gain observer (docs/model.md section 4): poles at the roots of s^2 + a1 s + a2, divided by eps."""
 
     a1: float = 2.0
     """> 0; with a2 > 0, s^2 + a1 s + a2 is Hurwitz."""
@@ -44,7 +44,7 @@ class ObserverGains:
 
 @dataclass(frozen=True)
 class DisturbanceObserverGains:
-    """Nonlinear disturbance observer (MODEL.md 5): estimate dynamics dh' = L (d - dh)."""
+    """Nonlinear disturbance observer (docs/model.md section 5): estimate dynamics dh' = L (d - dh)."""
 
     gain: float = 40.0
     """L [1/s], > 0 and below 1 / control period."""
@@ -55,7 +55,7 @@ class DisturbanceObserverGains:
 
 @dataclass(frozen=True)
 class SlidingGains:
-    """Sliding surface and reaching law (MODEL.md 6): s = ed + K1 e + K2 beta(e)."""
+    """Sliding surface and reaching law (docs/model.md section 6): s = ed + K1 e + K2 beta(e)."""
 
     k1: Pair = (8.0, 10.0)
     """K1 [1/s], > 0: the surface's linear rate (also lambda of the linear SMC surface)."""
@@ -86,10 +86,10 @@ class SlidingGains:
 
 @dataclass(frozen=True)
 class AdaptiveGains:
-    """Adaptive switching gain (MODEL.md 6): kh' = eta |s| outside the boundary layer, unsaturated."""
+    """Adaptive switching gain (docs/model.md section 6): kh' = eta |s| outside the boundary layer, unsaturated."""
 
     eta: float = 100.0
-    """Adaptation rate, >= 0 (MODEL.md 8 starts from 20; docs/TUNING.md's procedure chose 100)."""
+    """Adaptation rate, >= 0 (the paper starts from 20, docs/model.md section 11; docs/TUNING.md chose 100)."""
     k_min: float = 0.0
     """Lower bound of kh, >= 0."""
     k_max: float = 200.0

@@ -20,7 +20,7 @@ from pipe_robot_env.scenario import Scenario
 
 
 class HighGainObserver:
-    """Khalil's high-gain observer (MODEL.md 4): encoder positions -> position and velocity
+    """Khalil's high-gain observer (docs/model.md section 4): encoder positions -> position and velocity
     estimates, on the nominal model of ``scenario``, for ``num_envs`` envs.
 
     Call :meth:`update` once per control period with the new measurement and the saturated
@@ -68,8 +68,8 @@ class HighGainObserver:
 
 
 class DisturbanceObserver(HighGainObserver):
-    """The nonlinear disturbance observer (MODEL.md 5) with the high-gain observer it needs for
-    velocities: estimate dynamics dh' = L (d - dh) for the lumped disturbance d of MODEL.md 3.
+    """The nonlinear disturbance observer (docs/model.md section 5) with the high-gain observer it needs for
+    velocities: estimate dynamics dh' = L (d - dh) for the lumped disturbance d of docs/model.md section 3.
     :meth:`update` also returns ``d_hat``."""
 
     _with_ndo = True

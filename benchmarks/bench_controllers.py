@@ -1,6 +1,6 @@
 """Speed of the classical controllers: one env per tick, and batched at N = 1024.
 
-Targets (issue 3): antsmc_ndo costs at most 20 us per control tick for one env, and processes
+Targets: antsmc_ndo costs at most 20 us per control tick for one env, and processes
 at least 1e6 env-ticks per second batched (N = 1024): far inside the 1 ms budget of a 1 kHz loop.
 
     python benchmarks/bench_controllers.py [--quick]

@@ -1,6 +1,6 @@
 """Speed of PipeRobot-v0 against Gymnasium's Pendulum-v1 and SyncVectorEnv, in one process.
 
-Targets (issue 2): a single step() with LuGre friction and all disturbances on (the
+Targets: a single step() with LuGre friction and all disturbances on (the
 ``randomized`` preset) costs at most 2x a Pendulum-v1 step; the native vector env reaches
 5e5 env-steps/s at N = 1024 on one core and 20x SyncVectorEnv of the same id.
 A step here is one control tick (``decision_period=1``) unless said otherwise.

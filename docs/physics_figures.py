@@ -82,7 +82,7 @@ def disturbance_figure() -> None:
     t = 1e-3 * np.arange(1, n + 1)
     fig, axes = plt.subplots(2, 1, figsize=(11, 5), sharex=True)
     for j, (ax, unit) in enumerate(zip(axes, ("axial force [N]", "arm torque [N m]"), strict=True)):
-        ax.plot(t, lumped[:, j], color="0.7", lw=0.8, label="true lumped disturbance d (MODEL.md 3)")
+        ax.plot(t, lumped[:, j], color="0.7", lw=0.8, label="true lumped disturbance d (docs/model.md section 3)")
         ax.plot(t, ext[:, j], "C3", lw=1, label="external wrench tau_ext")
         ax.set_ylabel(unit)
     axes[0].set_title("One episode of the 'disturbed' preset: impacts, cable drag, weld seams, steps, sinusoids")

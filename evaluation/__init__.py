@@ -1,1 +1,1 @@
-"""Robustness evaluation of classical and learned controllers (issue 5)."""
+"""Robustness evaluation of classical and learned controllers."""

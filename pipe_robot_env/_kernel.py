@@ -168,7 +168,7 @@ def static_friction(model, p, j, v):  # type: ignore[no-untyped-def]
 
 @_jit
 def lugre_substep(p, j, v, z, h):  # type: ignore[no-untyped-def]
-    """Exact bristle update over h with v frozen (MODEL.md 2); returns (z+, mean friction)."""
+    """Exact bristle update over h with v frozen (docs/model.md section 2); returns (z+, mean friction)."""
     sigma0 = p[F_SIGMA0 + j]
     g = stribeck_level(v, p[F_COULOMB + j], p[F_STATIC + j], p[F_VS + j])
     rate_h = sigma0 * abs(v) * h / g
@@ -356,7 +356,7 @@ def observe_batch(params, state, refs, rng, out, obs, indices, dt, full_state): 
 
 @_jit
 def _lumped_disturbance(p, s, model, tau_x, tau_th, ext_x, ext_th, out):  # type: ignore[no-untyped-def]
-    """d = M0 qdd + C0 qd + G0 + F0(qd) - tau_s, on the true state and acceleration (MODEL.md 3)."""
+    """d = M0 qdd + C0 qd + G0 + F0(qd) - tau_s, on the true state and acceleration (docs/model.md section 3)."""
     theta, x_dot, theta_dot = s[X_TH], s[X_VEL], s[X_THD]
     if model == FRICTION_LUGRE:
         fr_x = lugre_force(p, 0, x_dot, s[X_Z])

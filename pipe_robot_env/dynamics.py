@@ -1,4 +1,4 @@
-"""Euler-Lagrange model of the robot in an inclined pipe (MODEL.md section 1).
+"""Euler-Lagrange model of the robot in an inclined pipe (docs/model.md section 1).
 
 The scalar functions prefixed ``_`` are the single source of the physics: they work on NumPy
 arrays (the public, batched functions below call them) and, marked ``register_jitable``,
@@ -63,7 +63,7 @@ def _energy(x, cos_th, sin_th, x_dot, theta_dot, cos_a, sin_a, m_body, m_arm, in
 
 @register_jitable
 def _nominal_friction(v, coulomb, viscous, v_eps):  # type: ignore[no-untyped-def]
-    """F0(v) = Fc tanh(v / v_eps) + Fv v: the smooth model the controllers know (MODEL.md 2)."""
+    """F0(v) = Fc tanh(v / v_eps) + Fv v: the smooth model the controllers know (docs/model.md section 2)."""
     return coulomb * np.tanh(v / v_eps) + viscous * v
 
 

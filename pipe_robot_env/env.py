@@ -51,7 +51,7 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     A 2-DOF in-pipe robot: a crawler that moves along the axis of a pipe inclined by alpha
     (axial position ``x``) and carries a single-link arm (angle ``theta`` from the pipe
     normal), for instance a rust-removal tool. The joints are coupled through the arm's
-    inertia and gravity, see ``MODEL.md``. The plant has friction (none, Coulomb+viscous,
+    inertia and gravity, see ``docs/model.md``. The plant has friction (none, Coulomb+viscous,
     Stribeck or LuGre with a bristle state per joint), external disturbances (fluid impacts,
     cable drag, weld seams, constant, step and sinusoidal wrenches), encoders with noise and
     quantization, and actuators with saturation and optional lag. The task is to track a
@@ -115,7 +115,7 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     ``time``, the reward terms, ``tracking_error``, true ``q`` and ``qd``, ``q_ref``,
     ``tau_applied`` (after lag and saturation), ``tau_ext`` (the external wrench),
-    ``disturbance`` (the true lumped disturbance d of MODEL.md 3, for observer evaluation) and
+    ``disturbance`` (the true lumped disturbance d of docs/model.md section 3, for observer evaluation) and
     ``friction``. ``reset`` returns the episode's draws: ``params`` (true plant),
     ``inclination_told``, ``friction_scale``, ``actuator_lag``, ``encoder_noise``,
     ``reference_kind``, ``n_impacts``.

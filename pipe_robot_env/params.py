@@ -1,4 +1,4 @@
-"""Physical parameters of the 2-DOF in-pipe robot (MODEL.md section 1 and 8)."""
+"""Physical parameters of the 2-DOF in-pipe robot (docs/model.md sections 1 and 8)."""
 
 from __future__ import annotations
 

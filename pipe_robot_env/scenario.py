@@ -26,7 +26,7 @@ HALF_PI = math.pi / 2
 
 @dataclass(frozen=True)
 class NominalParams:
-    """The model the controllers are given (MODEL.md 3): rigid body plus smooth friction F0."""
+    """The model the controllers are given (docs/model.md section 3): rigid body plus smooth friction F0."""
 
     robot: RobotParams = field(default_factory=RobotParams)
     """Nominal masses, inertia, CoM, gravity and inclination (the inclination the controller
@@ -65,7 +65,7 @@ class PlantConfig:
 
 @dataclass(frozen=True)
 class FrictionConfig:
-    """True friction per joint (axial, arm), MODEL.md 2. Parameters are (axial [N..], arm [N m..])."""
+    """True friction per joint (axial, arm), docs/model.md section 2. Parameters are (axial [N..], arm [N m..])."""
 
     model: FrictionModel = "coulomb_viscous"
     """none | coulomb_viscous | stribeck | lugre."""
@@ -354,7 +354,7 @@ PRESETS: dict[str, Scenario] = {
                                      resolution_x=2e-5, resolution_theta=2 * math.pi / 4096)),
         _preset("saturated", "Torque limits cut to 100 N / 5 N m with a 10 ms actuator lag.",
                 actuators=ActuatorConfig(tau_max=(100.0, 5.0), time_constant=Range.fixed(0.01))),
-        _preset("paper", "MODEL.md section 8: plant 30% heavier, 25% more Coulomb, wrench (15 N, "
+        _preset("paper", "docs/model.md section 8: plant 30% heavier, 25% more Coulomb, wrench (15 N, "
                 "0.5 N m).",
                 plant=PlantConfig(m_body=Range.relative(0.3, 0.3), m_arm=Range.relative(0.3, 0.3),
                                   inertia_arm=Range.relative(0.3, 0.3)),

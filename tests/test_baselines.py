@@ -1,4 +1,4 @@
-"""The observers and the ladder of controllers (MODEL.md 4-7)."""
+"""The observers and the ladder of controllers (docs/model.md sections 4-7)."""
 
 from __future__ import annotations
 

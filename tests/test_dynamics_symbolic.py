@@ -1,6 +1,6 @@
-"""The rigid-body model against a symbolic Euler-Lagrange derivation (MODEL.md section 1).
+"""The rigid-body model against a symbolic Euler-Lagrange derivation (docs/model.md section 1).
 
-T and V are written exactly as in MODEL.md; sympy derives the equations of motion, from them
+T and V are written exactly as in docs/model.md; sympy derives the equations of motion, from them
 M, the Christoffel-form C, G, the energy and the forward dynamics, which are compared with
 ``pipe_robot_env.dynamics`` at random states and parameters, scalar and batched.
 """
@@ -158,7 +158,7 @@ def _compare(sym, q, qd, force, p_values, params: RobotParams) -> None:
 
 
 def test_model_md_energies_follow_from_the_kinematics(sym):
-    """T and V of MODEL.md are those of the body on the axis and the arm CoM p_c."""
+    """T and V of docs/model.md are those of the body on the axis and the arm CoM p_c."""
     s = sym
     a = sp.Matrix([sp.cos(s.alpha), sp.sin(s.alpha)])
     n = sp.Matrix([-sp.sin(s.alpha), sp.cos(s.alpha)])
@@ -175,7 +175,7 @@ def test_christoffel_form_reproduces_euler_lagrange(sym):
     assert sp.simplify(sym.C * sym.qd - sym.coriolis_terms) == sp.zeros(2, 1)
     assert sp.simplify(sym.G - sp.Matrix([sym.potential(sym.x, sym.th)]).jacobian(sym.q).T) == sp.zeros(2, 1)
     assert sym.M == sym.M.T
-    # the closed forms written in MODEL.md
+    # the closed forms written in docs/model.md
     assert sp.simplify(sym.M[0, 1] - sym.m_a * sym.l_c * sp.cos(sym.th)) == 0
     assert sp.simplify(sym.C - sp.Matrix([[0, -sym.m_a * sym.l_c * sp.sin(sym.th) * sym.thd], [0, 0]])) == sp.zeros(2)
     assert sp.simplify(sym.G[1] + sym.m_a * sym.g * sym.l_c * sp.sin(sym.th - sym.alpha)) == 0

@@ -139,7 +139,7 @@ def test_true_lumped_disturbance_is_the_external_wrench_for_a_perfect_model() ->
 
 
 def test_true_lumped_disturbance_matches_its_definition() -> None:
-    """d = M0 qdd + C0 qd + G0 + F0(qd) - tau, with qdd of the true plant (MODEL.md 3)."""
+    """d = M0 qdd + C0 qd + G0 + F0(qd) - tau, with qdd of the true plant (docs/model.md section 3)."""
     env = gym.make("PipeRobot-v0", scenario="paper")
     _, reset_info = env.reset(seed=1)
     true = RobotParams(**reset_info["params"])
