@@ -160,8 +160,13 @@ def test_registry_loads_each_shipped_agent_and_runs_an_episode(name: str) -> Non
     assert name in all_controllers(), f"{name} is not shipped in agents/pretrained"
     controller = make_controller(name, "randomized", num_envs=2)
     traces = run_episodes(controller, "randomized", [10_000, 10_001], episode_time=1.0)
-    assert np.isfinite(traces.q[~np.isnan(traces.q)]).all()
     assert traces.q.shape == (1000, 2, 2)
+    finite = np.isfinite(traces.q).all(axis=2)
+    for i in range(2):  # finite up to the episode's end; NaN only after a failure
+        ticks = int(finite[:, i].sum())
+        assert finite[:ticks, i].all() and (ticks == 1000 or traces.failed[i])
+    if name == "residual_sac":  # one second of the randomized preset is well within its reach
+        assert not traces.failed.any()
 
 
 @pytest.mark.parametrize("algo", ["sac", "td3"])
