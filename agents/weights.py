@@ -44,6 +44,8 @@ OUTPUTS = ("tanh", "clip")
 to the action bounds (SB3's SAC and TD3: ``low + (tanh(y) + 1) (high - low) / 2``); ``clip``
 clips it to the bounds (SB3's PPO, whose deterministic action is the Gaussian's mean)."""
 _MAX_HEADER = 1 << 20
+MAX_WEIGHTS_BYTES = 1 << 28
+"""Larger weights files are refused before they are read (a 64 x 64 actor takes 24 kB)."""
 
 
 # --- the safetensors format, float32 only ---------------------------------------------------
@@ -175,6 +177,9 @@ def load_policy(path: str | Path) -> WeightsPolicy:
     weights_path = desc_path.with_name(description["weights"]["file"])
     if not weights_path.is_file():
         raise ValueError(f"{desc_path}: weights file {weights_path.name!r} is missing")
+    if weights_path.stat().st_size > MAX_WEIGHTS_BYTES:
+        raise ValueError(f"{weights_path}: {weights_path.stat().st_size} bytes, more than the "
+                         f"{MAX_WEIGHTS_BYTES} a policy may take")
     digest = hashlib.sha256(weights_path.read_bytes()).hexdigest()
     if digest != description["weights"]["sha256"]:
         raise ValueError(f"{weights_path}: SHA-256 {digest[:12]}... differs from the one in {desc_path.name} "

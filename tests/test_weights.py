@@ -120,6 +120,10 @@ def _tamper(folder: Path, case: str) -> str:
         write_safetensors(weights, tensors)
         _rehash(folder)
         return "non-finite"
+    if case == "too large":
+        with weights.open("ab") as f:
+            f.truncate(weights.stat().st_size + (1 << 28))  # sparse: no disk used
+        return "more than the"
     if case == "malformed yaml":
         desc.write_text("format: [unclosed\n")
         return "malformed YAML"
@@ -140,8 +144,8 @@ def _tamper(folder: Path, case: str) -> str:
 
 
 @pytest.mark.parametrize("case", ["truncated", "truncated, rehashed", "a pickle, rehashed", "header garbage, rehashed",
-                                  "wrong shape, rehashed", "nan, rehashed", "malformed yaml", "not a mapping",
-                                  "no base gains", "weights outside the folder"])
+                                  "wrong shape, rehashed", "nan, rehashed", "too large", "malformed yaml",
+                                  "not a mapping", "no base gains", "weights outside the folder"])
 def test_tampered_or_malformed_agent_files_give_a_one_line_value_error(agent_copy: Path, case: str) -> None:
     fragment = _tamper(agent_copy, case)
     with pytest.raises(ValueError) as err:
