@@ -1,6 +1,6 @@
 """The ladder of classical controllers, batched, behind stable-baselines3's ``predict``.
 
-Each rung adds one layer of the paper's design (MODEL.md 7):
+Each rung adds one layer of the paper's design (docs/model.md section 7):
 
     pid -> ctc -> smc -> ntsmc -> ntsmc_ndo -> antsmc_ndo
 
@@ -156,6 +156,14 @@ class ClassicalController:
     def has_disturbance_observer(self) -> bool:
         """Whether ``signals["d_hat"]`` is an estimate of the lumped disturbance (the NDO rungs)."""
         return self.kind in (B.NTSMC_NDO, B.ANTSMC_NDO)
+
+    @property
+    def state(self) -> NDArray[np.float64]:
+        """The per-env state and signals (N, ``baselines._layout.C_SIZE``) as the last tick left
+        them, laid out as the ``C_`` columns of ``baselines._layout``: a read-only view."""
+        view = self._c.view()
+        view.flags.writeable = False
+        return view
 
     @property
     def signals(self) -> dict[str, NDArray[np.float64]]:
