@@ -24,7 +24,7 @@ EXAMPLES = {
              "  pipe-robot train --algo ppo --env pure --timesteps 200000 --out runs/ppo\n"
              "  pipe-robot train --out runs/residual_sac --resume",
     "tune": "examples:\n"
-            "  pipe-robot tune pid --scenario randomized --seeds 30000-30019 --trials 200 --out results/tune/pid\n"
+            "  pipe-robot tune pid --scenario randomized --seeds 30000-30019 --trials 100 --out results/tune/pid\n"
             "  pipe-robot tune antsmc_ndo --pareto --out results/tune/antsmc_ndo-pareto\n"
             "  pipe-robot tune smc --out results/tune/smc --storage postgresql://user@host/db  # workers share it\n"
             "  pipe-robot evaluate --suite standard --controllers pid --gains pid=results/tune/pid/gains.yaml "
@@ -111,7 +111,8 @@ def _parser() -> argparse.ArgumentParser:
     tune.add_argument("--seeds", default="30000-30019", help="validation seeds (default 30000-30019)")
     tune.add_argument("--holdout-seeds", default="31000-31019",
                       help="seeds the result is checked on afterwards (default 31000-31019)")
-    tune.add_argument("--trials", type=int, default=200, help="the budget: trials, each one batch of the seeds")
+    tune.add_argument("--trials", type=int, default=100,
+                      help="the budget: trials, each one batch of the seeds (default 100)")
     tune.add_argument("--pareto", action="store_true", help="two objectives (RMSE, chattering) with NSGA-II")
     tune.add_argument("--sampler-seed", type=int, default=0, help="seed of the sampler (default 0)")
     tune.add_argument("--storage", default=None, help="Optuna storage URL (default: SQLite in --out)")

@@ -7,7 +7,7 @@ start itself is the first trial. One trial is one batched run of the validation 
 the evaluation path (``episode_rows``). The objective is the mean normalized RMSE over the
 seeds (failed episodes scored at the envelope, so a failure costs about 225 completed
 episodes' worth) plus ``CHATTER_WEIGHT`` times the mean chattering. ``pareto`` studies keep the
-two apart (NSGA-II): normalized RMSE against chattering.
+two apart (multi-objective TPE): normalized RMSE against chattering.
 
 The study lives in Optuna's storage (SQLite in the output folder unless a database URL is
 given): an interrupted study resumes, and several workers, or machines, can share one. With one
@@ -42,6 +42,8 @@ VALIDATION_SEEDS = tuple(range(30_000, 30_020))
 """The default validation seeds: disjoint from the benchmark's (0..), the ladder's (1000..), the
 agents' test (10_000..) and validation (20_000..) seeds."""
 HOLDOUT_SEEDS = tuple(range(31_000, 31_020))
+STARTUP_TRIALS = 20
+"""Random trials (after the start) before TPE models the objective."""
 """Seeds the tuned gains are checked on afterwards, never seen by the search."""
 RUNG_GAINS: dict[str, tuple[str, ...]] = {
     "pid": ("observer.eps", "pid.kp", "pid.ki", "pid.kd"),
@@ -115,7 +117,7 @@ def evaluate_gains(rung: str, gains: dict[str, Any], scenario: Scenario, seeds: 
     return score(rows)
 
 
-def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = 200,
+def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = 100,
          seeds: tuple[int, ...] = VALIDATION_SEEDS, holdout: tuple[int, ...] = HOLDOUT_SEEDS, pareto: bool = False,
          sampler_seed: int = 0,
          storage: str | None = None, progress: bool = True) -> dict[str, Any]:
@@ -142,14 +144,11 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = 200,
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
         rdb = optuna.storages.RDBStorage(url, heartbeat_interval=60, grace_period=180)
     name = f"{rung}-{'pareto' if pareto else 'single'}"
-    if pareto:
-        sampler: Any = optuna.samplers.NSGAIISampler(seed=sampler_seed, population_size=20)
-        study = optuna.create_study(study_name=name, storage=rdb, sampler=sampler, load_if_exists=True,
-                                    directions=["minimize", "minimize"])
-    else:
-        sampler = optuna.samplers.TPESampler(seed=sampler_seed, multivariate=True, n_startup_trials=20)
-        study = optuna.create_study(study_name=name, storage=rdb, sampler=sampler, load_if_exists=True,
-                                    direction="minimize")
+    # TPE for both: at a budget of a few generations it finds more of the front than NSGA-II
+    sampler = optuna.samplers.TPESampler(seed=sampler_seed, multivariate=True, n_startup_trials=STARTUP_TRIALS)
+    directions = ["minimize", "minimize"] if pareto else ["minimize"]
+    study = optuna.create_study(study_name=name, storage=rdb, sampler=sampler, load_if_exists=True,
+                                directions=directions)
     recorded = {"scenario": sc.name, "seeds": list(seeds), "chatter_weight": CHATTER_WEIGHT, "decades": DECADES}
     stored = study.user_attrs.get("setup")
     if stored is not None and stored != recorded:
@@ -169,25 +168,29 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = 200,
     complete = optuna.trial.TrialState.COMPLETE
     started = time.perf_counter()
     done = len(study.get_trials(states=(complete,)))
-    if done < trials:
+    if done < trials:  # MaxTrialsCallback shares the budget between the workers of one study
         callback = optuna.study.MaxTrialsCallback(trials, states=(complete,))
         study.optimize(objective, callbacks=[callback], show_progress_bar=progress)
     wall = time.perf_counter() - started
     return _write_outputs(study, rung, sc, dims, out, seeds, holdout, pareto, trials, wall)
 
 
-def _best(study: Any, pareto: bool) -> Any:
-    if not pareto:
-        return study.best_trial
-    return min(study.best_trials, key=lambda t: t.user_attrs["objective"])
+def pareto_front(trials: list[Any]) -> list[Any]:
+    """The trials no other trial dominates on (normalized RMSE, chattering), by RMSE."""
+    points = np.array([[t.user_attrs["nrmse"], t.user_attrs["chattering"]] for t in trials])
+    front = [t for t, p in zip(trials, points, strict=True)
+             if not ((points <= p).all(axis=1) & (points < p).any(axis=1)).any()]
+    return sorted(front, key=lambda t: t.user_attrs["nrmse"])
 
 
 def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], out: Path, seeds: tuple[int, ...],
                    holdout: tuple[int, ...], pareto: bool, trials: int, wall: float) -> dict[str, Any]:
     import optuna
 
-    finished = study.get_trials(states=(optuna.trial.TrialState.COMPLETE,))
-    best = _best(study, pareto)
+    # the budget: a study that holds more trials (another run's) is read up to its first ``trials``
+    finished = [t for t in study.get_trials(states=(optuna.trial.TrialState.COMPLETE,)) if t.number < trials]
+    front = pareto_front(finished) if pareto else []
+    best = min(front or finished, key=lambda t: t.user_attrs["objective"])
     gains = gains_of(best.params, rung)
     start = gains_of({d.name: d.start for d in dims}, rung)
     header = (f"# {rung} tuned by pipe-robot tune on {sc.name}, seeds {seeds[0]}..{seeds[-1]}: trial {best.number} "
@@ -209,10 +212,11 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
         "start_holdout": evaluate_gains(rung, start, sc, holdout) if holdout else None,
     }
     if pareto:
-        front = sorted(study.best_trials, key=lambda t: t.values[0])
-        summary["front"] = [{"trial": t.number, "nrmse": t.values[0], "chattering": t.values[1]} for t in front]
-        lines = ["trial,nrmse,chattering,failures"] + [f"{t.number},{t.values[0]:.6g},{t.values[1]:.6g},"
-                                                        f"{t.user_attrs['failures']}" for t in front]
+        summary["front"] = [{"trial": t.number, "nrmse": t.user_attrs["nrmse"],
+                             "chattering": t.user_attrs["chattering"]} for t in front]
+        lines = ["trial,nrmse,chattering,failures"] + [
+            f"{t.number},{t.user_attrs['nrmse']:.6g},{t.user_attrs['chattering']:.6g},{t.user_attrs['failures']}"
+            for t in front]
         write_text_atomic(out / "front.csv", "\n".join(lines) + "\n")
     write_text_atomic(out / "summary.json", json.dumps(summary, indent=1))
     plot_progress(finished, pareto, rung, out / "progress.png")
