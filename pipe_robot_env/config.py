@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 import types
 import typing
 from collections.abc import Mapping
@@ -35,8 +36,8 @@ class Range:
     kind: Literal["absolute", "relative"] = "absolute"
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.low) and math.isfinite(self.high)):
-            raise ValueError(f"low and high must be finite, got low={self.low}, high={self.high}")
+        check_number("low", self.low)
+        check_number("high", self.high)
         if self.low > self.high:
             raise ValueError(f"low must be <= high, got low={self.low} > high={self.high}")
         if self.kind not in ("absolute", "relative"):
@@ -80,6 +81,8 @@ def check_range(
     path: str, r: Range, low: float, high: float, nominal: float | None = None, low_open: bool = False
 ) -> None:
     """Refuse a range whose draws can leave [low, high] (or (low, high] if ``low_open``)."""
+    if not isinstance(r, Range):
+        raise ValueError(f"{path} must be a Range (a number, or low, high and kind), got {show(r)}")
     lo, hi = r.bounds(nominal)
     bad_low = lo <= low if low_open else lo < low
     if bad_low or hi > high:
@@ -91,11 +94,34 @@ def check_range(
         )
 
 
-def check_value(path: str, value: float, low: float, high: float, low_open: bool = False) -> None:
+def show(value: Any) -> str:
+    """``repr(value)``, shortened if long (a 400-digit integer, a pasted blob)."""
+    text = repr(value)
+    return text if len(text) <= 40 else f"{text[:20]}... ({len(text)} characters)"
+
+
+def check_number(path: str, value: Any, integer: bool = False) -> None:
+    """Refuse anything but a finite real number (an integer if ``integer``), naming ``path``."""
+    kind = "an integer" if integer else "a number"
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral if integer else numbers.Real):
+        raise ValueError(f"{path} must be {kind}, got {show(value)}")
+    try:
+        finite = math.isfinite(value)
+    except OverflowError:  # an int too large for a float
+        raise ValueError(f"{path} must be a finite number, got an integer of {len(str(value))} digits") from None
+    if not finite:
+        raise ValueError(f"{path} must be a finite number, got {value!r}")
+
+
+def check_value(path: str, value: float, low: float, high: float, low_open: bool = False,
+                integer: bool = False) -> None:
+    """Refuse a value that is not a finite number (an integer if ``integer``) in [low, high]
+    (or (low, high] if ``low_open``)."""
+    check_number(path, value, integer)
     bad_low = value <= low if low_open else value < low
-    if not math.isfinite(value) or bad_low or value > high:
+    if bad_low or value > high:
         left = "(" if low_open else "["
-        raise ValueError(f"{path} must be in {left}{low:g}, {high:g}], got {value!r}")
+        raise ValueError(f"{path} must be in {left}{low:g}, {high:g}], got {show(value)}")
 
 
 def from_dict(cls: type[T], data: Mapping[str, Any], path: str = "", base: T | None = None) -> T:
@@ -104,7 +130,7 @@ def from_dict(cls: type[T], data: Mapping[str, Any], path: str = "", base: T | N
         raise ValueError(f"{path or cls.__name__} must be a mapping, got {type(data).__name__}")
     hints = typing.get_type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
-    unknown = sorted(set(data) - set(fields))
+    unknown = sorted((k for k in data if k not in fields), key=str)
     if unknown:
         where = path or cls.__name__
         raise ValueError(f"{where}: unknown field(s) {unknown}; allowed: {sorted(fields)}")
@@ -119,6 +145,8 @@ def from_dict(cls: type[T], data: Mapping[str, Any], path: str = "", base: T | N
         return cls(**values)
     except (TypeError, ValueError) as err:
         message = str(err)
+        if path and message.startswith(f"{cls.__name__}."):  # a class that names itself (RobotParams)
+            message = path + message[len(cls.__name__):]
         if path and not message.startswith(path):
             message = f"{path}: {message}"
         raise ValueError(message) from None
@@ -127,7 +155,8 @@ def from_dict(cls: type[T], data: Mapping[str, Any], path: str = "", base: T | N
 def _convert(hint: Any, value: Any, path: str, base: Any) -> Any:
     origin = typing.get_origin(hint)
     if hint is Range:
-        if isinstance(value, (int, float)) and not isinstance(value, bool):
+        if isinstance(value, numbers.Real) and not isinstance(value, bool):
+            check_number(path, value)
             return Range.fixed(float(value))
         if isinstance(value, Mapping) and "kind" not in value:
             raise ValueError(f"{path}: say kind: absolute or kind: relative (to the nominal value)")
@@ -136,13 +165,13 @@ def _convert(hint: Any, value: Any, path: str, base: Any) -> Any:
         return from_dict(hint, value, path, base)  # type: ignore[arg-type]
     if origin is Literal:
         allowed = typing.get_args(hint)
-        if value not in allowed:
-            raise ValueError(f"{path} must be one of {list(allowed)}, got {value!r}")
+        if not isinstance(value, str) or value not in allowed:
+            raise ValueError(f"{path} must be one of {list(allowed)}, got {show(value)}")
         return value
     if origin is tuple:
         args = typing.get_args(hint)
         if not isinstance(value, (list, tuple)) or len(value) != len(args):
-            raise ValueError(f"{path} must be a list of {len(args)} numbers, got {value!r}")
+            raise ValueError(f"{path} must be a list of {len(args)} numbers, got {show(value)}")
         return tuple(_convert(a, v, f"{path}[{i}]", None) for i, (a, v) in enumerate(zip(args, value, strict=True)))
     if hint is ArrayLike:  # RobotParams fields: a number in a config (arrays come from draws)
         return _convert(float, value, path, base)
@@ -152,20 +181,18 @@ def _convert(hint: Any, value: Any, path: str, base: Any) -> Any:
             return None
         return _convert(options[0], value, path, base)
     if hint is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ValueError(f"{path} must be a number, got {value!r}")
+        check_number(path, value)
         return float(value)
     if hint is int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise ValueError(f"{path} must be an integer, got {value!r}")
-        return value
+        check_number(path, value, integer=True)
+        return int(value)
     if hint is bool:
         if not isinstance(value, bool):
-            raise ValueError(f"{path} must be true or false, got {value!r}")
+            raise ValueError(f"{path} must be true or false, got {show(value)}")
         return value
     if hint is str:
         if not isinstance(value, str):
-            raise ValueError(f"{path} must be a string, got {value!r}")
+            raise ValueError(f"{path} must be a string, got {show(value)}")
         return value
     raise TypeError(f"{path}: unsupported field type {hint!r}")
 

@@ -11,6 +11,7 @@ from gymnasium import spaces
 from numpy.typing import NDArray
 
 from pipe_robot_env import _layout as L
+from pipe_robot_env.config import from_dict
 from pipe_robot_env.core import BatchCore, check_actions
 from pipe_robot_env.scenario import Scenario, resolve_scenario
 
@@ -29,7 +30,8 @@ def make_scenario(scenario: ScenarioLike, decision_period: int | None = None,
         changes["decision_period"] = decision_period
     if episode_time is not None:
         changes["episode_time"] = episode_time
-    return sc.replace(**changes) if changes else sc
+    # through the config reader, so that a keyword is checked as strictly as a YAML field
+    return from_dict(Scenario, changes, base=sc) if changes else sc
 
 
 # Observations are unbounded but always finite (diverged states terminate before they show);

@@ -20,15 +20,15 @@ class RobotParams:
     """
 
     m_body: ArrayLike = 12.0
-    """Crawler body mass [kg], > 0."""
+    """Crawler body mass [kg], in [0.1, 1e4]."""
     m_arm: ArrayLike = 2.5
-    """Arm mass [kg], > 0."""
+    """Arm mass [kg], in [0.01, 1e3]."""
     inertia_arm: ArrayLike = 0.015
-    """Arm inertia about its centre of mass [kg m^2], >= 0."""
+    """Arm inertia about its centre of mass [kg m^2], in [0, 100]."""
     l_com: ArrayLike = 0.12
-    """Pivot to arm centre of mass [m], > 0."""
+    """Pivot to arm centre of mass [m], in [1e-3, 10]."""
     gravity: ArrayLike = 9.81
-    """Gravitational acceleration [m/s^2], >= 0."""
+    """Gravitational acceleration [m/s^2], in [0, 100]."""
     inclination: ArrayLike = 0.5
     """Pipe inclination alpha [rad] in [-pi/2, pi/2], uphill positive."""
 
@@ -48,20 +48,29 @@ class RobotParams:
         return dataclasses.replace(self, **changes)
 
 
-_LIMITS = {
-    "m_body": (0.0, math.inf, False),
-    "m_arm": (0.0, math.inf, False),
-    "inertia_arm": (0.0, math.inf, True),
-    "l_com": (0.0, math.inf, False),
-    "gravity": (0.0, math.inf, True),
+# closed ranges: lighter bodies or shorter arms than these make the plant too stiff for any
+# sensible integration step (the controllers divide by these masses), heavier ones are not a robot
+ROBOT_LIMITS = {
+    "m_body": (0.1, 1e4, True),
+    "m_arm": (0.01, 1e3, True),
+    "inertia_arm": (0.0, 100.0, True),
+    "l_com": (1e-3, 10.0, True),
+    "gravity": (0.0, 100.0, True),
     "inclination": (-math.pi / 2, math.pi / 2, True),
 }
+"""Allowed (low, high, closed) of each field; the true plant's draws obey them too."""
 
 
 def validate_robot_params(p: RobotParams, where: str = "RobotParams") -> None:
     """Raise ValueError naming the field and its allowed range if a value is out of range."""
-    for name, (low, high, closed) in _LIMITS.items():
-        value = np.asarray(getattr(p, name), dtype=float)
+    for name, (low, high, closed) in ROBOT_LIMITS.items():
+        raw = getattr(p, name)
+        if isinstance(raw, (str, bytes, bool)):
+            raise ValueError(f"{where}.{name} must be a number, got {raw!r:.40}")
+        try:
+            value = np.asarray(raw, dtype=float)
+        except (TypeError, ValueError, OverflowError):
+            raise ValueError(f"{where}.{name} must be a number or an array of numbers, got {raw!r:.40}") from None
         if not np.all(np.isfinite(value)):
             raise ValueError(f"{where}.{name} must be finite, got {value}")
         below = value < low if closed else value <= low

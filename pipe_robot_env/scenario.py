@@ -15,13 +15,40 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from pipe_robot_env.config import Range, check_range, check_value, from_dict, to_dict
-from pipe_robot_env.params import RobotParams
+from pipe_robot_env.config import Range, check_range, check_value, from_dict, show, to_dict
+from pipe_robot_env.params import ROBOT_LIMITS, RobotParams, validate_robot_params
 
 FrictionModel = Literal["none", "coulomb_viscous", "stribeck", "lugre"]
 ReferenceKind = Literal["sinusoid", "multisine", "min_jerk", "scan", "mixed"]
 REFERENCE_KINDS = ("sinusoid", "multisine", "min_jerk", "scan")
 HALF_PI = math.pi / 2
+
+# Limits that keep every config physical and its memory bounded; each field's docstring
+# states its own. A value past them is refused at construction, naming the field.
+MAX_FORCE = 1e5
+"""Largest force of any kind [N]: torque limits, friction levels and disturbance forces."""
+MAX_TORQUE = 1e4
+"""Largest arm torque of any kind [N m]."""
+MAX_FRICTION_GAIN = 1e10
+"""Largest viscous, bristle stiffness and bristle damping coefficient [SI]."""
+MAX_EPISODE_TIME = 3600.0
+"""Longest episode [s]. With ``reference.segment_time`` >= 0.2 s this bounds the reference
+table to 18,002 segments (0.9 MB per env)."""
+MAX_IMPACT_RATE = 1000.0
+"""Highest mean impact rate [1/s]."""
+MAX_IMPACTS = 10_000
+"""Largest mean number of impacts per episode, ``impact_rate * episode_time`` (the impact
+table then holds under 11,000 slots, 0.35 MB per env)."""
+MAX_FREQUENCY = 50.0
+"""Highest reference or disturbance frequency [Hz]."""
+
+
+def _check_pair(path: str, pair: Any, low: float, highs: tuple[float, float], low_open: bool = False) -> None:
+    """A per-joint pair (axial, arm), each in [low, high_j] (or (low, high_j])."""
+    if not isinstance(pair, (tuple, list)) or len(pair) != 2:
+        raise ValueError(f"{path} must be a pair (axial, arm) of numbers, got {show(pair)}")
+    for j in range(2):
+        check_value(f"{path}[{j}]", pair[j], low, highs[j], low_open=low_open)
 
 
 @dataclass(frozen=True)
@@ -32,31 +59,34 @@ class NominalParams:
     """Nominal masses, inertia, CoM, gravity and inclination (the inclination the controller
     is told is the true drawn one plus ``plant.inclination_error``)."""
     coulomb: tuple[float, float] = (20.0, 0.5)
-    """Fc of F0 [N, N m], >= 0."""
+    """Fc of F0 [N, N m], in [0, 1e5] and [0, 1e4]."""
     viscous: tuple[float, float] = (10.0, 0.1)
-    """Fv of F0 [N s/m, N m s/rad], >= 0."""
+    """Fv of F0 [N s/m, N m s/rad], in [0, 1e10]."""
     v_eps: float = 0.01
-    """Smoothing velocity of tanh in F0 [m/s or rad/s], > 0."""
+    """Smoothing velocity of tanh in F0 [m/s or rad/s], in (0, 100]."""
 
     def __post_init__(self) -> None:
-        for j in range(2):
-            check_value(f"nominal.coulomb[{j}]", self.coulomb[j], 0.0, math.inf)
-            check_value(f"nominal.viscous[{j}]", self.viscous[j], 0.0, math.inf)
-        check_value("nominal.v_eps", self.v_eps, 0.0, math.inf, low_open=True)
+        if not isinstance(self.robot, RobotParams):
+            raise ValueError(f"nominal.robot must be a RobotParams, got {type(self.robot).__name__}")
+        validate_robot_params(self.robot, "nominal.robot")
+        _check_pair("nominal.coulomb", self.coulomb, 0.0, (MAX_FORCE, MAX_TORQUE))
+        _check_pair("nominal.viscous", self.viscous, 0.0, (MAX_FRICTION_GAIN, MAX_FRICTION_GAIN))
+        check_value("nominal.v_eps", self.v_eps, 0.0, 100.0, low_open=True)
 
 
 @dataclass(frozen=True)
 class PlantConfig:
-    """Distribution of the true plant's rigid-body parameters, drawn per episode."""
+    """Distribution of the true plant's rigid-body parameters, drawn per episode; every draw
+    must stay within ``RobotParams``' limits (e.g. masses >= 0.1 kg and 0.01 kg)."""
 
     m_body: Range = Range.relative(0.0, 0.0)
-    """Body mass; relative ranges multiply the nominal by (1 + u)."""
+    """Body mass [kg], draws in [0.1, 1e4]; relative ranges multiply the nominal by (1 + u)."""
     m_arm: Range = Range.relative(0.0, 0.0)
-    """Arm mass."""
+    """Arm mass [kg], draws in [0.01, 1e3]."""
     inertia_arm: Range = Range.relative(0.0, 0.0)
-    """Arm inertia about its centre of mass."""
+    """Arm inertia about its centre of mass [kg m^2], draws in [0, 100]."""
     l_com: Range = Range.relative(0.0, 0.0)
-    """Pivot to arm centre of mass."""
+    """Pivot to arm centre of mass [m], draws in [1e-3, 10]."""
     inclination: Range = Range.relative(0.0, 0.0)
     """True inclination [rad]; must stay in [-pi/2, pi/2]. Use an absolute range for a sweep."""
     inclination_error: Range = Range.fixed(0.0)
@@ -70,37 +100,40 @@ class FrictionConfig:
     model: FrictionModel = "coulomb_viscous"
     """none | coulomb_viscous | stribeck | lugre."""
     coulomb: tuple[float, float] = (20.0, 0.5)
-    """Fc, Coulomb level [N, N m], >= 0."""
+    """Fc, Coulomb level [N, N m], in [0, 1e5] and [0, 1e4]."""
     static: tuple[float, float] = (30.0, 0.75)
-    """Fs, static (break-away) level [N, N m], >= coulomb (Stribeck and LuGre)."""
+    """Fs, static (break-away) level [N, N m], in [coulomb, 1e5] and [coulomb, 1e4] (Stribeck
+    and LuGre)."""
     stribeck_velocity: tuple[float, float] = (1e-3, 1e-3)
-    """vs [m/s, rad/s], > 0."""
+    """vs [m/s, rad/s], in (0, 100]."""
     viscous: tuple[float, float] = (10.0, 0.1)
-    """Fv = sigma2 [N s/m, N m s/rad], >= 0."""
+    """Fv = sigma2 [N s/m, N m s/rad], in [0, 1e10]."""
     bristle_stiffness: tuple[float, float] = (2.0e6, 5.0e4)
-    """sigma0 [N/m, N m/rad], > 0 (LuGre): the classic 1e5 per unit of Coulomb force."""
+    """sigma0 [N/m, N m/rad], in (0, 1e10] (LuGre): the classic 1e5 per unit of Coulomb force."""
     bristle_damping: tuple[float, float] = (5.4e3, 47.0)
-    """sigma1 [N s/m, N m s/rad], >= 0 (LuGre): damping ratio 0.5 of the bristle mode."""
+    """sigma1 [N s/m, N m s/rad], in [0, 1e10] (LuGre): damping ratio 0.5 of the bristle mode."""
     v_eps: float = 5e-3
-    """Smoothing of sign(v) for the static models [m/s, rad/s], > 0. Sharper values make the
-    friction's slope near v = 0 too stiff for the default substep on a light arm."""
+    """Smoothing of sign(v) for the static models [m/s, rad/s], in (0, 100]. Sharper values make
+    the friction's slope near v = 0 too stiff for the default substep on a light arm."""
     scale: Range = Range.relative(0.0, 0.0)
-    """Factor on coulomb, static and viscous, relative to the values above."""
+    """Factor on coulomb, static and viscous, relative to the values above; draws in (0, 100]."""
 
     def __post_init__(self) -> None:
         if self.model not in ("none", "coulomb_viscous", "stribeck", "lugre"):
             raise ValueError(
                 f"friction.model must be one of none, coulomb_viscous, stribeck, lugre; got {self.model!r}"
             )
+        gains = (MAX_FRICTION_GAIN, MAX_FRICTION_GAIN)
+        _check_pair("friction.coulomb", self.coulomb, 0.0, (MAX_FORCE, MAX_TORQUE))
+        _check_pair("friction.stribeck_velocity", self.stribeck_velocity, 0.0, (100.0, 100.0), low_open=True)
+        _check_pair("friction.viscous", self.viscous, 0.0, gains)
+        _check_pair("friction.bristle_stiffness", self.bristle_stiffness, 0.0, gains, low_open=True)
+        _check_pair("friction.bristle_damping", self.bristle_damping, 0.0, gains)
+        _check_pair("friction.static", self.static, 0.0, (MAX_FORCE, MAX_TORQUE))
         for j in range(2):
-            check_value(f"friction.coulomb[{j}]", self.coulomb[j], 0.0, math.inf)
-            check_value(f"friction.static[{j}]", self.static[j], self.coulomb[j], math.inf)
-            check_value(f"friction.stribeck_velocity[{j}]", self.stribeck_velocity[j], 0.0, math.inf, True)
-            check_value(f"friction.viscous[{j}]", self.viscous[j], 0.0, math.inf)
-            check_value(f"friction.bristle_stiffness[{j}]", self.bristle_stiffness[j], 0.0, math.inf, True)
-            check_value(f"friction.bristle_damping[{j}]", self.bristle_damping[j], 0.0, math.inf)
-        check_value("friction.v_eps", self.v_eps, 0.0, math.inf, low_open=True)
-        check_range("friction.scale", self.scale, 0.0, math.inf, nominal=1.0, low_open=True)
+            check_value(f"friction.static[{j}]", self.static[j], self.coulomb[j], (MAX_FORCE, MAX_TORQUE)[j])
+        check_value("friction.v_eps", self.v_eps, 0.0, 100.0, low_open=True)
+        check_range("friction.scale", self.scale, 0.0, 100.0, nominal=1.0, low_open=True)
 
 
 @dataclass(frozen=True)
@@ -111,47 +144,55 @@ class DisturbanceConfig:
     """
 
     constant_x: Range = Range.fixed(0.0)
-    """Constant axial force [N]."""
+    """Constant axial force [N], in [-1e5, 1e5]."""
     constant_theta: Range = Range.fixed(0.0)
-    """Constant arm torque [N m]."""
+    """Constant arm torque [N m], in [-1e4, 1e4]."""
     step_x: Range = Range.fixed(0.0)
-    """Axial force step [N], switched on at ``step_time``."""
+    """Axial force step [N], switched on at ``step_time``, in [-1e5, 1e5]."""
     step_theta: Range = Range.fixed(0.0)
-    """Arm torque step [N m], switched on at ``step_time``."""
+    """Arm torque step [N m], switched on at ``step_time``, in [-1e4, 1e4]."""
     step_time: Range = Range.fixed(2.0)
     """Time of the steps [s], >= 0."""
     sine_x: Range = Range.fixed(0.0)
-    """Amplitude of a sinusoidal axial force [N] (random phase)."""
+    """Amplitude of a sinusoidal axial force [N] (random phase), in [0, 1e5]."""
     sine_theta: Range = Range.fixed(0.0)
-    """Amplitude of a sinusoidal arm torque [N m] (random phase)."""
+    """Amplitude of a sinusoidal arm torque [N m] (random phase), in [0, 1e4]."""
     sine_frequency: Range = Range.fixed(1.0)
-    """Frequency of the sinusoids [Hz], >= 0."""
+    """Frequency of the sinusoids [Hz], in [0, 50]."""
     impact_rate: float = 0.0
-    """Mean rate of fluid impacts [1/s] (Poisson arrivals), >= 0."""
+    """Mean rate of fluid impacts [1/s] (Poisson arrivals), in [0, 1000], and at most 10,000
+    impacts per episode on average (``impact_rate * episode_time``)."""
     impact_x: Range = Range.fixed(0.0)
-    """Peak axial force of an impact [N], >= 0; the sign is random (flow either way)."""
+    """Peak axial force of an impact [N], in [0, 1e5]; the sign is random (flow either way)."""
     impact_theta: Range = Range.fixed(0.0)
-    """Peak arm torque of an impact [N m], >= 0; random sign."""
+    """Peak arm torque of an impact [N m], in [0, 1e4]; random sign."""
     impact_duration: Range = Range(0.02, 0.08)
-    """Duration of one half-sine impact pulse [s], > 0."""
+    """Duration of one half-sine impact pulse [s], in (0, 10]."""
     cable_base: Range = Range.fixed(0.0)
-    """Cable drag at the start position [N], >= 0, opposing the crawler's velocity."""
+    """Cable drag at the start position [N], in [0, 1e5], opposing the crawler's velocity."""
     cable_gain: Range = Range.fixed(0.0)
-    """Growth of cable drag with distance from the start [N/m], >= 0."""
+    """Growth of cable drag with distance from the start [N/m], in [0, 1e5]."""
     seam_force: Range = Range.fixed(0.0)
-    """Peak axial force of a weld seam [N], >= 0 (seams repeat along the pipe)."""
+    """Peak axial force of a weld seam [N], in [0, 1e5] (seams repeat along the pipe)."""
     seam_spacing: Range = Range.fixed(0.3)
     """Distance between seams [m], > 0; their phase along the pipe is random."""
     seam_width: float = 0.005
     """Half-width of a seam bump [m], > 0."""
 
     def __post_init__(self) -> None:
-        for name in ("step_time", "sine_frequency", "impact_x", "impact_theta", "cable_base",
-                     "cable_gain", "seam_force"):
-            check_range(f"disturbances.{name}", getattr(self, name), 0.0, math.inf)
-        check_range("disturbances.impact_duration", self.impact_duration, 0.0, math.inf, low_open=True)
+        for name in ("constant_x", "step_x"):
+            check_range(f"disturbances.{name}", getattr(self, name), -MAX_FORCE, MAX_FORCE)
+        for name in ("constant_theta", "step_theta"):
+            check_range(f"disturbances.{name}", getattr(self, name), -MAX_TORQUE, MAX_TORQUE)
+        for name in ("sine_x", "impact_x", "cable_base", "cable_gain", "seam_force"):
+            check_range(f"disturbances.{name}", getattr(self, name), 0.0, MAX_FORCE)
+        for name in ("sine_theta", "impact_theta"):
+            check_range(f"disturbances.{name}", getattr(self, name), 0.0, MAX_TORQUE)
+        check_range("disturbances.step_time", self.step_time, 0.0, math.inf)
+        check_range("disturbances.sine_frequency", self.sine_frequency, 0.0, MAX_FREQUENCY)
+        check_range("disturbances.impact_duration", self.impact_duration, 0.0, 10.0, low_open=True)
         check_range("disturbances.seam_spacing", self.seam_spacing, 0.0, math.inf, low_open=True)
-        check_value("disturbances.impact_rate", self.impact_rate, 0.0, math.inf)
+        check_value("disturbances.impact_rate", self.impact_rate, 0.0, MAX_IMPACT_RATE)
         check_value("disturbances.seam_width", self.seam_width, 0.0, math.inf, low_open=True)
         for name in _ABSOLUTE_DISTURBANCES:
             if getattr(self, name).kind != "absolute":
@@ -166,19 +207,20 @@ class SensorConfig:
     """Encoders: positions only, q_m = quantize(q + noise). Velocities are not measured."""
 
     noise_x: Range = Range.fixed(1e-5)
-    """Standard deviation of the axial encoder noise [m], >= 0."""
+    """Standard deviation of the axial encoder noise [m], in [0, 0.1] (the default tracking
+    envelope is 0.25 m: noisier encoders measure nothing)."""
     noise_theta: Range = Range.fixed(1e-5)
-    """Standard deviation of the arm encoder noise [rad], >= 0."""
+    """Standard deviation of the arm encoder noise [rad], in [0, 0.1]."""
     resolution_x: float = 0.0
-    """Axial quantization step [m], >= 0 (0: none)."""
+    """Axial quantization step [m], in [0, 0.1] (0: none)."""
     resolution_theta: float = 0.0
-    """Arm quantization step [rad], >= 0 (0: none)."""
+    """Arm quantization step [rad], in [0, 0.1] (0: none)."""
 
     def __post_init__(self) -> None:
-        check_range("sensors.noise_x", self.noise_x, 0.0, math.inf)
-        check_range("sensors.noise_theta", self.noise_theta, 0.0, math.inf)
-        check_value("sensors.resolution_x", self.resolution_x, 0.0, math.inf)
-        check_value("sensors.resolution_theta", self.resolution_theta, 0.0, math.inf)
+        check_range("sensors.noise_x", self.noise_x, 0.0, 0.1)
+        check_range("sensors.noise_theta", self.noise_theta, 0.0, 0.1)
+        check_value("sensors.resolution_x", self.resolution_x, 0.0, 0.1)
+        check_value("sensors.resolution_theta", self.resolution_theta, 0.0, 0.1)
 
 
 @dataclass(frozen=True)
@@ -186,13 +228,13 @@ class ActuatorConfig:
     """Actuators: the action in [-1, 1] is scaled by ``tau_max``, lagged, then saturated."""
 
     tau_max: tuple[float, float] = (250.0, 12.0)
-    """Torque limits [N, N m], > 0; also the action scale and what the controllers are told."""
+    """Torque limits [N, N m], in (0, 1e5] and (0, 1e4]; also the action scale and what the
+    controllers are told."""
     time_constant: Range = Range.fixed(0.0)
-    """First-order lag of the actuators [s], >= 0 (0: none)."""
+    """First-order lag of the actuators [s], in [0, 1] (0: none)."""
 
     def __post_init__(self) -> None:
-        for j in range(2):
-            check_value(f"actuators.tau_max[{j}]", self.tau_max[j], 0.0, math.inf, low_open=True)
+        _check_pair("actuators.tau_max", self.tau_max, 0.0, (MAX_FORCE, MAX_TORQUE), low_open=True)
         check_range("actuators.time_constant", self.time_constant, 0.0, 1.0)
 
 
@@ -204,23 +246,29 @@ class ReferenceConfig:
     """sinusoid | multisine | min_jerk (smooth point-to-point) | scan (rust removal: the crawler
     advances in stages while the arm sweeps) | mixed (one of the four, drawn per episode)."""
     amplitude_x: Range = Range.fixed(0.2)
-    """Axial amplitude [m] (sinusoids, point-to-point targets), >= 0."""
+    """Axial amplitude [m] (sinusoids, point-to-point targets), in [0, 10]."""
     amplitude_theta: Range = Range.fixed(0.5)
     """Arm amplitude [rad] (all kinds), in [0, pi/2]."""
     frequency_x: Range = Range.fixed(0.25)
-    """Axial frequency [Hz] (lowest component of a multisine), >= 0."""
+    """Axial frequency [Hz] (lowest component of a multisine), in [0, 50]."""
     frequency_theta: Range = Range.fixed(0.5)
-    """Arm frequency [Hz] (also the scan's sweep), >= 0."""
+    """Arm frequency [Hz] (also the scan's sweep), in [0, 50]."""
     random_phase: bool = False
     """Draw the sinusoids' phases uniformly (else zero: the reference starts at the origin)."""
     segment_time: Range = Range.fixed(2.0)
     """Duration of one point-to-point move plus dwell, or of one scan stage [s], >= 0.2."""
     scan_step: Range = Range.fixed(0.1)
-    """Crawler advance per scan stage [m], >= 0."""
+    """Crawler advance per scan stage [m], in [0, 10]."""
 
     def __post_init__(self) -> None:
-        for name in ("amplitude_x", "frequency_x", "frequency_theta", "scan_step"):
-            check_range(f"reference.{name}", getattr(self, name), 0.0, math.inf)
+        if not isinstance(self.random_phase, bool):
+            raise ValueError(f"reference.random_phase must be true or false, got {show(self.random_phase)}")
+        if self.kind not in (*REFERENCE_KINDS, "mixed"):
+            raise ValueError(f"reference.kind must be one of {[*REFERENCE_KINDS, 'mixed']}, got {show(self.kind)}")
+        for name in ("amplitude_x", "scan_step"):
+            check_range(f"reference.{name}", getattr(self, name), 0.0, 10.0)
+        for name in ("frequency_x", "frequency_theta"):
+            check_range(f"reference.{name}", getattr(self, name), 0.0, MAX_FREQUENCY)
         check_range("reference.amplitude_theta", self.amplitude_theta, 0.0, HALF_PI)
         check_range("reference.segment_time", self.segment_time, 0.2, math.inf)
 
@@ -234,15 +282,15 @@ class RewardConfig:
     scale_theta: float = 0.05
     """Arm error scale [rad] of the tracking term, > 0."""
     effort_weight: float = 0.01
-    """Weight of the mean squared normalized action, >= 0."""
+    """Weight of the mean squared normalized action, in [0, 1000]."""
     smoothness_weight: float = 0.01
-    """Weight of the squared change of the normalized action, >= 0."""
+    """Weight of the squared change of the normalized action, in [0, 1000]."""
 
     def __post_init__(self) -> None:
         check_value("reward.scale_x", self.scale_x, 0.0, math.inf, low_open=True)
         check_value("reward.scale_theta", self.scale_theta, 0.0, math.inf, low_open=True)
-        check_value("reward.effort_weight", self.effort_weight, 0.0, math.inf)
-        check_value("reward.smoothness_weight", self.smoothness_weight, 0.0, math.inf)
+        check_value("reward.effort_weight", self.effort_weight, 0.0, 1000.0)
+        check_value("reward.smoothness_weight", self.smoothness_weight, 0.0, 1000.0)
 
 
 @dataclass(frozen=True)
@@ -263,13 +311,14 @@ class Scenario:
     reference: ReferenceConfig = field(default_factory=ReferenceConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
     initial_error_x: Range = Range.fixed(0.0)
-    """Initial position error x(0) - x_d(0) [m], absolute; the robot starts at rest."""
+    """Initial position error x(0) - x_d(0) [m], absolute, in [-1, 1]; the robot starts at rest."""
     initial_error_theta: Range = Range.fixed(0.0)
-    """Initial arm error [rad], absolute."""
+    """Initial arm error [rad], absolute, in [-pi, pi]."""
     episode_time: float = 10.0
-    """Episode length [s] (truncation), > 0."""
+    """Episode length [s] (truncation), in (0, 3600]: the reference and impact tables grow with
+    it (see ``MAX_EPISODE_TIME``)."""
     control_dt: float = 1e-3
-    """Control tick [s], in (0, 0.1]."""
+    """Control tick [s], in [1e-5, 0.1]."""
     substeps: int = 10
     """Plant integration substeps per control tick, in [1, 1000]."""
     decision_period: int = 10
@@ -280,22 +329,34 @@ class Scenario:
     """Tracking envelope on |theta - theta_d| [rad], > 0."""
 
     def __post_init__(self) -> None:
+        for name, cls in _SECTIONS.items():
+            if not isinstance(getattr(self, name), cls):
+                raise ValueError(f"{name} must be a {cls.__name__}, got {show(getattr(self, name))}")
+        for name in ("name", "description"):
+            if not isinstance(getattr(self, name), str):
+                raise ValueError(f"{name} must be a string, got {show(getattr(self, name))}")
         robot = self.nominal.robot
-        for name in ("m_body", "m_arm", "l_com"):
-            check_range(f"plant.{name}", getattr(self.plant, name), 0.0, math.inf,
-                        nominal=float(getattr(robot, name)), low_open=True)
-        check_range("plant.inertia_arm", self.plant.inertia_arm, 0.0, math.inf, nominal=float(robot.inertia_arm))
+        for name in ("m_body", "m_arm", "inertia_arm", "l_com"):
+            low, high, _ = ROBOT_LIMITS[name]
+            check_range(f"plant.{name}", getattr(self.plant, name), low, high, nominal=float(getattr(robot, name)))
         check_range("plant.inclination", self.plant.inclination, -HALF_PI, HALF_PI,
                     nominal=float(robot.inclination))
         check_range("plant.inclination_error", self.plant.inclination_error, -HALF_PI / 2, HALF_PI / 2)
-        check_range("initial_error_x", self.initial_error_x, -math.inf, math.inf)
-        check_range("initial_error_theta", self.initial_error_theta, -math.inf, math.inf)
-        check_value("episode_time", self.episode_time, 0.0, math.inf, low_open=True)
-        check_value("control_dt", self.control_dt, 0.0, 0.1, low_open=True)
-        check_value("substeps", self.substeps, 1, 1000)
-        check_value("decision_period", self.decision_period, 1, math.inf)
+        check_range("initial_error_x", self.initial_error_x, -1.0, 1.0)
+        check_range("initial_error_theta", self.initial_error_theta, -math.pi, math.pi)
+        check_value("episode_time", self.episode_time, 0.0, MAX_EPISODE_TIME, low_open=True)
+        check_value("control_dt", self.control_dt, 1e-5, 0.1)
+        check_value("substeps", self.substeps, 1, 1000, integer=True)
+        check_value("decision_period", self.decision_period, 1, math.inf, integer=True)
         check_value("envelope_x", self.envelope_x, 0.0, math.inf, low_open=True)
         check_value("envelope_theta", self.envelope_theta, 0.0, math.inf, low_open=True)
+        impacts = self.disturbances.impact_rate * self.episode_time
+        if impacts > MAX_IMPACTS:
+            raise ValueError(
+                f"disturbances.impact_rate: at most {MAX_IMPACTS} impacts per episode on average, but "
+                f"impact_rate * episode_time = {self.disturbances.impact_rate:g} * {self.episode_time:g} s "
+                f"= {impacts:g}"
+            )
         if self.episode_ticks < self.decision_period:
             raise ValueError(
                 f"episode_time must hold at least one decision period ({self.decision_period} ticks), "
@@ -315,6 +376,11 @@ class Scenario:
 
     def to_dict(self) -> dict[str, Any]:
         return to_dict(self)  # type: ignore[no-any-return]
+
+
+_SECTIONS = {"nominal": NominalParams, "plant": PlantConfig, "friction": FrictionConfig,
+             "disturbances": DisturbanceConfig, "sensors": SensorConfig, "actuators": ActuatorConfig,
+             "reference": ReferenceConfig, "reward": RewardConfig}
 
 
 def _preset(name: str, description: str, **changes: Any) -> Scenario:
@@ -392,27 +458,58 @@ PRESETS: dict[str, Scenario] = {
 
 def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
     """A scenario from a mapping; ``base: PRESET`` starts from a preset and overrides its fields."""
+    if not isinstance(data, Mapping):
+        raise ValueError(f"a scenario must be a mapping of fields, got {type(data).__name__}")
     data = dict(data)
     base_name = data.pop("base", None)
+    if base_name is not None and not isinstance(base_name, str):
+        raise ValueError(f"base must be a preset name ({', '.join(PRESETS)}), got {show(base_name)}")
     base = get_preset(base_name) if base_name is not None else None
     return from_dict(Scenario, data, base=base)
 
 
-def load_scenario(path: str | Path) -> Scenario:
-    """A scenario from a YAML file (see ``scenario_from_dict``)."""
-    import yaml
+MAX_SCENARIO_FILE_BYTES = 1_000_000
+"""Largest scenario file read [bytes] (a real one is a few hundred)."""
 
+
+def load_scenario(path: str | Path) -> Scenario:
+    """A scenario from a YAML file (see ``scenario_from_dict``); every error is one line that
+    starts with the file's name."""
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"scenario file {str(path)!r} does not exist")
-    with path.open() as f:
-        data = yaml.safe_load(f)
-    if data is None:
-        data = {}
     try:
+        data = _read_yaml(path)
+        if data is None:
+            data = {}
+        if not isinstance(data, Mapping):
+            raise ValueError(f"a scenario file must be a mapping of fields (name: value), "
+                             f"got a {type(data).__name__}")
         return scenario_from_dict(data)
     except ValueError as err:
         raise ValueError(f"{path}: {err}") from None
+
+
+def _read_yaml(path: Path) -> Any:
+    """``yaml.safe_load`` of the file, its errors turned into one-line ValueErrors."""
+    import yaml
+
+    try:
+        if path.stat().st_size > MAX_SCENARIO_FILE_BYTES:
+            raise ValueError(f"larger than {MAX_SCENARIO_FILE_BYTES} bytes; not a scenario file")
+        text = path.read_bytes()
+    except OSError as err:
+        raise ValueError(f"cannot read: {err.strerror or err}") from None
+    try:
+        return yaml.safe_load(text)
+    except yaml.MarkedYAMLError as err:
+        mark = err.problem_mark or err.context_mark
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        raise ValueError(f"not valid YAML: {err.problem or err.context}{where}") from None
+    except yaml.YAMLError as err:
+        raise ValueError(f"not valid YAML: {' '.join(str(err).split())}") from None
+    except RecursionError:
+        raise ValueError("not valid YAML: nested too deeply") from None
 
 
 def get_preset(name: str) -> Scenario:
@@ -427,6 +524,9 @@ def resolve_scenario(scenario: Scenario | str | Path | Mapping[str, Any]) -> Sce
         return scenario
     if isinstance(scenario, Mapping):
         return scenario_from_dict(scenario)
+    if not isinstance(scenario, (str, Path)):
+        raise ValueError(f"scenario must be a preset name, a YAML path, a mapping or a Scenario, "
+                         f"got {show(scenario)}")
     text = str(scenario)
     if text.endswith((".yaml", ".yml")):
         return load_scenario(text)

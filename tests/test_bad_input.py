@@ -107,18 +107,19 @@ def test_leaving_the_envelope_terminates() -> None:
 @pytest.mark.parametrize(
     "make, message",
     [
-        (lambda: RobotParams(m_body=-1.0), r"RobotParams.m_body must be in \(0, inf\]"),
+        (lambda: RobotParams(m_body=-1.0), r"RobotParams.m_body must be in \[0.1, 10000\]"),
         (lambda: RobotParams(inclination=2.0), r"RobotParams.inclination must be in \[-1.5708, 1.5708\]"),
-        (lambda: ActuatorConfig(tau_max=(0.0, 12.0)), r"actuators.tau_max\[0\] must be in \(0, inf\]"),
+        (lambda: ActuatorConfig(tau_max=(0.0, 12.0)), r"actuators.tau_max\[0\] must be in \(0, 100000\]"),
         (lambda: Range(0.3, -0.3), "low must be <= high"),
         (lambda: Scenario(plant=PlantConfig(inclination=Range(-2.0, 0.0))),
          r"plant.inclination: values must stay in \[-1.5708, 1.5708\]"),
         (lambda: Scenario(plant=PlantConfig(m_body=Range.relative(-1.2, 0.0))),
-         r"plant.m_body: values must stay in \(0, inf\]"),
-        (lambda: Scenario(plant=PlantConfig(m_arm=Range(-1.0, 2.0))), r"plant.m_arm: values must stay in \(0, inf\]"),
+         r"plant.m_body: values must stay in \[0.1, 10000\]"),
+        (lambda: Scenario(plant=PlantConfig(m_arm=Range(-1.0, 2.0))),
+         r"plant.m_arm: values must stay in \[0.01, 1000\]"),
         (lambda: FrictionConfig(model="magic"), "friction.model must be one of"),
         (lambda: FrictionConfig(coulomb=(20.0, 0.5), static=(10.0, 0.75)), r"friction.static\[0\] must be in \[20"),
-        (lambda: NominalParams(v_eps=0.0), r"nominal.v_eps must be in \(0, inf\]"),
+        (lambda: NominalParams(v_eps=0.0), r"nominal.v_eps must be in \(0, 100\]"),
         (lambda: Scenario(substeps=0), r"substeps must be in \[1, 1000\]"),
         (lambda: Scenario(decision_period=20_000), "episode_time must hold at least one decision period"),
         (lambda: get_preset("moon"), "unknown scenario preset 'moon'; valid presets: nominal, inclined"),
@@ -146,7 +147,7 @@ def test_invalid_config_raises_at_env_construction() -> None:
         ({"plant": {"m_body": {"low": 0.3, "high": 0.1, "kind": "relative"}}}, "plant.m_body: low must be <= high"),
         ({"plant": {"m_body": {"low": 0.1, "high": 0.3, "kind": "percent"}}}, r"plant.m_body.kind must be one of"),
         ({"actuators": {"tau_max": [250]}}, r"actuators.tau_max must be a list of 2 numbers"),
-        ({"actuators": {"tau_max": [250, -1]}}, r"actuators.tau_max\[1\] must be in \(0, inf\]"),
+        ({"actuators": {"tau_max": [250, -1]}}, r"actuators.tau_max\[1\] must be in \(0, 10000\]"),
         ({"substeps": 2.5}, "substeps must be an integer"),
         ({"plant": {"m_arm": {"low": -0.1, "high": 0.1}}}, "plant.m_arm: say kind: absolute or kind: relative"),
         ({"friction": {"model": "coulomb"}}, "friction.model must be one of"),
@@ -211,3 +212,153 @@ def test_readme_lists_every_preset_with_its_description() -> None:
     readme = (Path(__file__).parents[1] / "README.md").read_text()
     for name, sc in PRESETS.items():
         assert f"| `{name}` | {sc.description} |" in readme, name
+
+
+# (file text, expected one-line message): each reaches the scenario layer through
+# load_scenario, gym.make and the CLI alike
+BAD_YAML = [
+    ("plant: [1,\n", r"not valid YAML: expected the node content.* at line 2, column 1"),
+    ("a: b: c\n", r"not valid YAML: mapping values are not allowed here at line 1, column 5"),
+    ("- 1\n- 2\n", r"a scenario file must be a mapping of fields \(name: value\), got a list"),
+    ("just a word\n", r"a scenario file must be a mapping of fields \(name: value\), got a str"),
+    ("episode_time: .inf\n", r"episode_time must be a finite number, got inf"),
+    ("episode_time: .nan\n", r"episode_time must be a finite number, got nan"),
+    ("plant:\n  m_body: -.inf\n", r"plant.m_body must be a finite number, got -inf"),
+    ("reward:\n  scale_x: .nan\n", r"reward.scale_x must be a finite number, got nan"),
+    ("plant:\n  m_arm: {low: .nan, high: 1.0, kind: absolute}\n", r"plant.m_arm.low must be a finite number"),
+    (f"substeps: {'9' * 400}\n", r"substeps must be a finite number, got an integer of 400 digits"),
+    (f"episode_time: {'9' * 400}\n", r"episode_time must be a finite number, got an integer of 400 digits"),
+    ('decision_period: "10"\n', r"decision_period must be an integer, got '10'"),
+    ('control_dt: "1e-3"\n', r"control_dt must be a number, got '1e-3'"),
+    ("base: [nominal]\n", r"base must be a preset name \(nominal, .*\), got \['nominal'\]"),
+    ("[" * 5000 + "\n", r"not valid YAML: nested too deeply"),
+    ("name: \x80\x81\n", r"not valid YAML: unacceptable character #x0080"),
+]
+
+
+@pytest.mark.parametrize("text, message", BAD_YAML)
+def test_bad_yaml_is_one_line_naming_the_field(tmp_path, text: str, message: str) -> None:  # type: ignore[no-untyped-def]
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(text.encode("latin-1"))
+    for load in (lambda: load_scenario(path), lambda: gym.make("PipeRobot-v0", scenario=str(path))):
+        with pytest.raises(ValueError, match=message) as err:
+            load()
+        assert "\n" not in str(err.value) and str(err.value).startswith(str(path))
+
+
+@pytest.mark.parametrize("text, message", BAD_YAML[::3])
+def test_cli_reports_a_bad_scenario_file_in_one_line(tmp_path, capsys, text: str, message: str) -> None:  # type: ignore[no-untyped-def]
+    from evaluation.cli import main
+
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(text.encode("latin-1"))
+    out = tmp_path / "out"
+    assert main(["evaluate", "--scenario", str(path), "--controllers", "pid", "--out", str(out),
+                 "--no-progress"]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("pipe-robot evaluate: error: "), lines
+    import re
+
+    assert re.search(message, lines[0]), lines[0]
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"decision_period": "10"}, r"decision_period must be an integer, got '10'"),
+        ({"decision_period": 2.5}, r"decision_period must be an integer, got 2.5"),
+        ({"decision_period": True}, r"decision_period must be an integer, got True"),
+        ({"decision_period": 10**400}, r"decision_period must be a finite number, got an integer of 401 digits"),
+        ({"episode_time": "10"}, r"episode_time must be a number, got '10'"),
+        ({"episode_time": float("nan")}, r"episode_time must be a finite number, got nan"),
+        ({"episode_time": float("inf")}, r"episode_time must be a finite number, got inf"),
+        ({"episode_time": 1e9}, r"episode_time must be in \(0, 3600\], got 1000000000.0"),
+        ({"scenario": 5}, r"scenario must be a preset name, a YAML path, a mapping or a Scenario, got 5"),
+        ({"scenario": {"substeps": "10"}}, r"substeps must be an integer, got '10'"),
+        ({"scenario": {"control_dt": "fast"}}, r"control_dt must be a number, got 'fast'"),
+        ({"scenario": {"reference": {"random_phase": "yes"}}}, r"reference.random_phase must be true or false"),
+        ({"scenario": {"friction": {"model": ["lugre"]}}}, r"friction.model must be one of"),
+        ({"scenario": {"friction": {"coulomb": [1.0, float("inf")]}}},
+         r"friction.coulomb\[1\] must be a finite number, got inf"),
+        ({"scenario": {"reward": {"effort_weight": 10**400}}}, r"reward.effort_weight must be a finite number"),
+        ({"scenario": {3: 4}}, r"unknown field\(s\) \[3\]"),
+    ],
+)
+def test_wrong_types_and_non_finite_numbers_through_gym_make(kwargs: dict, message: str) -> None:
+    with pytest.raises(ValueError, match=message) as err:
+        gym.make("PipeRobot-v0", **kwargs)
+    assert "\n" not in str(err.value)
+
+
+@pytest.mark.parametrize(
+    "make, message",
+    [
+        (lambda: Scenario(decision_period="10"), r"decision_period must be an integer, got '10'"),
+        (lambda: Scenario(episode_time=float("nan")), r"episode_time must be a finite number, got nan"),
+        (lambda: Scenario(plant=5), r"plant must be a PlantConfig, got 5"),
+        (lambda: Scenario(plant=PlantConfig(m_body=5.0)), r"plant.m_body must be a Range"),
+        (lambda: Range("0", 1.0), r"low must be a number, got '0'"),
+        (lambda: RobotParams(m_body="12"), r"RobotParams.m_body must be a number, got '12'"),
+        (lambda: ActuatorConfig(tau_max=250.0), r"actuators.tau_max must be a pair \(axial, arm\) of numbers"),
+    ],
+)
+def test_wrong_types_in_dataclasses_name_the_field(make, message: str) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(ValueError, match=message):
+        make()
+
+
+# absurd values that used to be accepted: refused up front, naming the field and its limit
+# (each limit is stated in the field's docstring)
+@pytest.mark.parametrize(
+    "data, message",
+    [
+        ({"episode_time": 1e9}, r"episode_time must be in \(0, 3600\]"),
+        ({"disturbances": {"impact_rate": 1e7}}, r"disturbances.impact_rate must be in \[0, 1000\]"),
+        ({"episode_time": 3600, "disturbances": {"impact_rate": 10}},
+         r"disturbances.impact_rate: at most 10000 impacts per episode on average, .* = 36000"),
+        ({"control_dt": 1e-9}, r"control_dt must be in \[1e-05, 0.1\]"),
+        ({"plant": {"m_arm": 1e-9}}, r"plant.m_arm: values must stay in \[0.01, 1000\]"),
+        ({"plant": {"m_body": {"low": -0.999, "high": 0.0, "kind": "relative"}}},
+         r"plant.m_body: values must stay in \[0.1, 10000\].*reaches \[0.012, 12\]"),
+        ({"plant": {"l_com": 0.0}}, r"plant.l_com: values must stay in \[0.001, 10\]"),
+        ({"nominal": {"robot": {"m_arm": 1e-6}}}, r"nominal.robot.m_arm must be in \[0.01, 1000\]"),
+        ({"nominal": {"robot": {"gravity": 1e6}}}, r"nominal.robot.gravity must be in \[0, 100\]"),
+        ({"sensors": {"noise_x": 1e6}}, r"sensors.noise_x: values must stay in \[0, 0.1\]"),
+        ({"sensors": {"noise_theta": {"low": 0.0, "high": 5.0, "kind": "absolute"}}},
+         r"sensors.noise_theta: values must stay in \[0, 0.1\]"),
+        ({"sensors": {"resolution_x": 3.0}}, r"sensors.resolution_x must be in \[0, 0.1\]"),
+        ({"actuators": {"tau_max": [1e9, 12]}}, r"actuators.tau_max\[0\] must be in \(0, 100000\]"),
+        ({"friction": {"coulomb": [1e9, 0.5], "static": [1e9, 0.75]}},
+         r"friction.coulomb\[0\] must be in \[0, 100000\]"),
+        ({"friction": {"bristle_stiffness": [1e20, 1]}}, r"friction.bristle_stiffness\[0\] must be in \(0, 1e\+10\]"),
+        ({"friction": {"scale": {"low": 0.0, "high": 1e6, "kind": "relative"}}},
+         r"friction.scale: values must stay in \(0, 100\]"),
+        ({"disturbances": {"constant_x": -1e9}}, r"disturbances.constant_x: values must stay in \[-100000, 100000\]"),
+        ({"disturbances": {"impact_theta": 1e9}}, r"disturbances.impact_theta: values must stay in \[0, 10000\]"),
+        ({"disturbances": {"sine_frequency": 1e6}}, r"disturbances.sine_frequency: values must stay in \[0, 50\]"),
+        ({"reference": {"amplitude_x": 1e30}}, r"reference.amplitude_x: values must stay in \[0, 10\]"),
+        ({"reference": {"frequency_theta": 1e4}}, r"reference.frequency_theta: values must stay in \[0, 50\]"),
+        ({"reward": {"smoothness_weight": 1e308}}, r"reward.smoothness_weight must be in \[0, 1000\]"),
+        ({"initial_error_x": 1e30}, r"initial_error_x: values must stay in \[-1, 1\]"),
+    ],
+)
+def test_absurd_configs_are_refused_naming_the_limit(data: dict, message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        scenario_from_dict(data)
+    with pytest.raises(ValueError, match=message):
+        gym.make("PipeRobot-v0", scenario=data)
+
+
+def test_largest_accepted_config_fits_a_memory_budget() -> None:
+    """At the limits (longest episode, shortest segments, most impacts) one env's tables stay
+    under 1.5 MB, so memory no longer grows with an unchecked field."""
+    from pipe_robot_env.core import BatchCore
+
+    sc = scenario_from_dict({
+        "episode_time": 3600, "reference": {"kind": "min_jerk", "segment_time": 0.2},
+        "disturbances": {"impact_rate": 10_000 / 3600, "impact_x": 10.0},
+    })
+    core = BatchCore(sc, 1)
+    assert core.refs.nbytes + core.impacts.nbytes < 1.5e6
+    assert core.impacts.shape[1] > 10_000  # the Poisson count's tail fits
