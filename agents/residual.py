@@ -24,6 +24,7 @@ from pipe_robot_env.env import PipeRobotEnv
 from pipe_robot_env.scenario import Scenario
 from pipe_robot_env.vector_env import PipeRobotVectorEnv
 
+_OBS_MAX = float(np.finfo(np.float32).max)  # the observation space's bound: beyond, float32 is inf
 DEFAULT_RESIDUAL_SCALE = 0.2
 """Residual torque at |a| = 1, as a fraction of tau_max: large enough to correct the base
 controller's errors (its steady torques are a few percent of the limits), small enough that a
@@ -69,7 +70,7 @@ class ResidualCore(BatchCore):
                             self.flags, self.out, self.model, sc.control_dt, sc.substeps, sc.episode_ticks,
                             self.base.kind, self.base._g, self.base._c, actions, self.residual_scale,
                             self._prev_residual, active, sc.decision_period, self._running, self._skip, self._extra,
-                            self._total, self._seen)
+                            self._total, self._seen, self.full_state)
         self.steps[active] += 1
         self._features(np.flatnonzero(active))
 
@@ -77,8 +78,15 @@ class ResidualCore(BatchCore):
         plant = self.plant_obs.shape[1]
         # the features see the observation as a float32 env returns it, as a LearnedController does
         seen = self.plant_obs[rows].astype(np.float32).astype(np.float64)
+        features = base_features(self.base._c[rows], seen, self.base.gains, self.scenario)
+        # a base controller whose signals overflow (or went NaN) ends the episode as diverged,
+        # and the observation keeps its last finite features, as the plant's keeps its state
+        bad = ~(np.abs(features) <= _OBS_MAX).all(axis=1)
+        if bad.any():
+            self.flags[rows[bad]] = L.DIVERGED
+            features[bad] = self.obs[rows[bad], plant:]
         self.obs[rows, :plant] = self.plant_obs[rows]
-        self.obs[rows, plant:] = base_features(self.base._c[rows], seen, self.base.gains, self.scenario)
+        self.obs[rows, plant:] = features
 
     def step_info(self, i: int) -> dict[str, Any]:
         info = super().step_info(i)
@@ -134,17 +142,23 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
 
     ## Observation Space
 
-    ``Box(-3.4e38, 3.4e38, (23,), float32)`` (27 with ``full_state``): entries 0-12 as in
-    ``PipeRobot-v0``, then the base controller's signals as its last tick left them (all zero
-    before its first tick):
+    ``Box(-3.4e38, 3.4e38, (23,), float32)`` (27 with ``full_state``): the observation of
+    ``PipeRobot-v0`` (entries 0-12, or 0-16 with ``full_state``), then the base controller's
+    signals as its last tick left them (all zero before its first tick), from index
+    ``b = 13`` (``b = 17`` with ``full_state``):
 
-    | Num    | Observation                                        | Scaling            |
-    |--------|----------------------------------------------------|--------------------|
-    | 13, 14 | tracking error on its estimates, qh - q_d          | / (1 cm, 0.05 rad) |
-    | 15, 16 | sliding variable s                                 | / phi              |
-    | 17, 18 | disturbance estimate d-hat                         | / tau_max          |
-    | 19, 20 | adaptive switching gain k-hat                      | / k_max            |
-    | 21, 22 | its own torque, before the residual and saturation | / tau_max          |
+    | Num        | Observation                                        | Scaling            |
+    |------------|----------------------------------------------------|--------------------|
+    | b, b+1     | tracking error on its estimates, qh - q_d          | / (1 cm, 0.05 rad) |
+    | b+2, b+3   | sliding variable s                                 | / phi              |
+    | b+4, b+5   | disturbance estimate d-hat                         | / tau_max          |
+    | b+6, b+7   | adaptive switching gain k-hat                      | / k_max            |
+    | b+8, b+9   | its own torque, before the residual and saturation | / tau_max          |
+
+    Entries 10, 11 (the previous action) hold what the plant was last given: the base torque
+    plus the residual, saturated, / tau_max. A base controller driven to a non-finite torque
+    or signal ends the episode
+    (``termination_reason`` ``"diverged"``) with the last finite observation.
 
     ## Rewards
 

@@ -362,3 +362,40 @@ def test_largest_accepted_config_fits_a_memory_budget() -> None:
     core = BatchCore(sc, 1)
     assert core.refs.nbytes + core.impacts.nbytes < 1.5e6
     assert core.impacts.shape[1] > 10_000  # the Poisson count's tail fits
+
+
+@pytest.mark.parametrize(
+    "column, value",
+    # 1e45 is finite, but k_hat / k_max is not a float32
+    [("C_QH", np.nan), ("C_VH", np.inf), ("C_DH", -np.inf), ("C_KH", 1e45)],
+)
+@pytest.mark.parametrize("vector", [False, True])
+def test_residual_env_ends_a_diverging_base_controller_with_the_last_finite_obs(
+        column: str, value: float, vector: bool) -> None:
+    """A base controller driven to NaN (its estimates poisoned here, as absurd plants do) ends
+    the episode as diverged; the observation and the reward stay finite."""
+    from baselines import _layout as B
+
+    n = 3 if vector else 1
+    if vector:
+        env = gym.make_vec("PipeRobotResidual-v0", num_envs=n, vectorization_mode="vector_entry_point",
+                           scenario="nominal")
+    else:
+        env = gym.make("PipeRobotResidual-v0", scenario="nominal")
+    action = np.zeros((n, 2) if vector else 2, np.float32)
+    env.reset(seed=0)
+    before, *_ = env.step(action)
+    core = env.unwrapped._core if not vector else env._core
+    col = getattr(B, column)
+    core.base._c[0, col : col + 2] = value
+    obs, reward, terminated, truncated, info = env.step(action)
+    obs0, features = (obs[0] if vector else obs), 13
+    assert np.isfinite(obs).all() and np.isfinite(reward).all()
+    assert (obs0 in env.single_observation_space) if vector else (obs in env.observation_space)
+    np.testing.assert_array_equal(obs0[features:], (before[0] if vector else before)[features:])
+    if vector:
+        assert terminated.tolist() == [True, False, False]
+        assert info["termination_reason"][0] == "diverged"
+        assert info["_termination_reason"].tolist() == [True, False, False]
+    else:
+        assert terminated and not truncated and info["termination_reason"] == "diverged"
