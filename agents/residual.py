@@ -88,10 +88,11 @@ class ResidualCore(BatchCore):
         self.obs[rows, :plant] = self.plant_obs[rows]
         self.obs[rows, plant:] = features
 
-    def step_info(self, i: int) -> dict[str, Any]:
-        info = super().step_info(i)
-        info["tau_residual"] = self.base._c[i, B.C_EXTRA : B.C_EXTRA + 2].copy()
-        info["tau_base"] = self.base._c[i, B.C_TAU : B.C_TAU + 2] - self.base._c[i, B.C_EXTRA : B.C_EXTRA + 2]
+    def info_arrays(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
+        info = super().info_arrays(rows)
+        c = self.base._c[rows]
+        info["tau_residual"] = np.array(c[..., B.C_EXTRA : B.C_EXTRA + 2])
+        info["tau_base"] = c[..., B.C_TAU : B.C_TAU + 2] - c[..., B.C_EXTRA : B.C_EXTRA + 2]
         return info
 
 
@@ -158,7 +159,7 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     Entries 10, 11 (the previous action) hold what the plant was last given: the base torque
     plus the residual, saturated, / tau_max. A base controller driven to a non-finite torque
     or signal ends the episode
-    (``termination_reason`` ``"diverged"``) with the last finite observation.
+    (``termination_reason`` the code of ``"diverged"``) with the last finite observation.
 
     ## Rewards
 

@@ -52,8 +52,8 @@ class PipeRobotSB3VecEnv(VecEnv):
     ``decision_period=1``, the kernel step takes about 1.4 ms, these dicts 0.17 ms, and the
     full ``BatchCore.step_info`` of every env 3.3 ms. A finished env's info holds the full
     per-step info of its final step (``time``, ``tracking_error``, ``q``, ``qd``, ``q_ref``,
-    ``tau_applied``, ``tau_ext``, ``disturbance``, ``friction``, and ``termination_reason``
-    if terminated), plus ``terminal_observation`` (float32) and ``TimeLimit.truncated``
+    ``tau_applied``, ``tau_ext``, ``disturbance``, ``friction``, the episode's draws and
+    ``termination_reason``), plus ``terminal_observation`` (float32) and ``TimeLimit.truncated``
     (True iff truncated and not terminated). The full info of any env's latest step is
     available on demand through ``env_method("step_info", indices=...)`` and the batched arrays
     through :attr:`core`.
@@ -143,7 +143,8 @@ class PipeRobotSB3VecEnv(VecEnv):
         self._closed = True
 
     def _reset_env(self, i: int) -> dict[str, Any]:
-        return {"time": 0.0, **self._core.reset_env(i, self._rngs[i])}
+        self._core.reset_env(i, self._rngs[i])
+        return self._core.step_info(i)
 
     def _check_open(self) -> None:
         if self._closed:

@@ -7,9 +7,17 @@ from gymnasium.envs.registration import register, registry
 
 from pipe_robot_env import _layout
 from pipe_robot_env.params import RobotParams
-from pipe_robot_env.scenario import PRESETS, Scenario, get_preset, load_scenario, resolve_scenario
+from pipe_robot_env.scenario import (
+    PRESETS,
+    REFERENCE_KINDS,
+    Scenario,
+    get_preset,
+    load_scenario,
+    resolve_scenario,
+)
 
-__all__ = ["OBS", "PRESETS", "RobotParams", "Scenario", "get_preset", "load_scenario", "resolve_scenario"]
+__all__ = ["OBS", "PARAMS", "PRESETS", "REFERENCE_KINDS", "TERMINATION_REASONS", "RobotParams", "Scenario",
+           "get_preset", "load_scenario", "resolve_scenario"]
 
 OBS = {
     "q_measured": _layout.OBS_Q_MEASURED, "ref": _layout.OBS_REF, "ref_vel": _layout.OBS_REF_VEL,
@@ -17,6 +25,13 @@ OBS = {
     "inclination": _layout.OBS_INCLINATION, "true_q": _layout.OBS_TRUE_Q, "true_qd": _layout.OBS_TRUE_QD,
 }
 """Index of the first entry of each observation field (pairs are (axial, arm))."""
+PARAMS = {name: i for i, name in enumerate(_layout.PARAMS_FIELDS)}
+"""Index of each true plant parameter in ``info["params"]`` (e.g. ``PARAMS["inclination"] == 4``)."""
+TERMINATION_REASONS = _layout.TERMINATION_REASONS
+"""``TERMINATION_REASONS[info["termination_reason"]]`` names why an episode ended: ``""`` (it did
+not), ``"left_envelope_x"``, ``"left_envelope_theta"`` or ``"diverged"``."""
+# REFERENCE_KINDS[info["reference_kind"]] names the episode's reference: sinusoid, multisine,
+# min_jerk or scan
 __version__ = "0.1.0"
 
 if "PipeRobot-v0" not in registry:

@@ -54,3 +54,6 @@ OBS_BASE = 13
 OBS_ERROR_SCALE_X, OBS_ERROR_SCALE_THETA = 0.01, 0.05
 OBS_TRUE_Q, OBS_TRUE_QD = 13, 15  # with full_state
 OBS_FULL = OBS_BASE + 4
+
+# info["params"]: the true plant's draws, in this order
+PARAMS_FIELDS = ("m_body", "m_arm", "inertia_arm", "l_com", "inclination", "gravity")

@@ -14,10 +14,14 @@ from numpy.typing import NDArray
 from pipe_robot_env import _kernel
 from pipe_robot_env import _layout as L
 from pipe_robot_env.draw import draw_episode, max_impacts, reference_width
-from pipe_robot_env.scenario import Scenario
+from pipe_robot_env.scenario import REFERENCE_KINDS, Scenario
 
 ObsArray = NDArray[np.float32]
-# the per-step info fields: (array, first column, width); single and vector envs read this one table
+# The info table, read by the single env, the native vector env and the SB3 adapter alike. Every
+# info, on reset and on step, holds every key, as numeric numpy scalars and arrays (so that
+# vector envs and TorchRL batch them into tensors; strings would not): "time", the step fields,
+# the episode's draws and "termination_reason" (a code, 0 while the episode runs).
+# step fields: (array, first column, width)
 STEP_INFO_FIELDS: dict[str, tuple[str, int, int]] = {
     "reward_tracking": ("out", L.O_TRACKING, 1), "reward_effort": ("out", L.O_EFFORT, 1),
     "reward_smoothness": ("out", L.O_SMOOTH, 1), "tracking_error": ("out", L.O_ERR, 2),
@@ -25,6 +29,21 @@ STEP_INFO_FIELDS: dict[str, tuple[str, int, int]] = {
     "tau_applied": ("out", L.O_TAU, 2), "tau_ext": ("out", L.O_EXT, 2), "disturbance": ("out", L.O_DIST, 2),
     "friction": ("out", L.O_FRICTION, 2),
 }
+# the episode's draws, fixed from reset on: name -> shape per env and dtype
+EPISODE_INFO_FIELDS: dict[str, tuple[tuple[int, ...], Any]] = {
+    "params": ((len(L.PARAMS_FIELDS),), np.float64), "inclination_told": ((), np.float64),
+    "friction_scale": ((), np.float64), "actuator_lag": ((), np.float64),
+    "encoder_noise": ((2,), np.float64), "reference_kind": ((), np.int64), "n_impacts": ((), np.int64),
+}
+PARAMS_FIELDS = L.PARAMS_FIELDS
+"""The entries of ``info["params"]``, the true plant's draws, in order (a flat array rather
+than a dict, so that every info batches into tensors)."""
+
+
+def _take(array: NDArray[Any], rows: NDArray[np.int64] | slice | int) -> Any:
+    """``array[rows]`` as a fresh value (a copy of an array, or a numpy scalar)."""
+    value = array[rows]
+    return value.copy() if isinstance(value, np.ndarray) else value
 
 
 def check_actions(actions: NDArray[Any], num_envs: int) -> NDArray[np.float64]:
@@ -65,11 +84,15 @@ class BatchCore:
         self.plant_obs = self.obs  # what the kernel writes; a subclass may extend ``obs`` beyond it
         self.flags = np.zeros(n, dtype=np.int64)
         self.steps = np.zeros(n, dtype=np.int64)
+        self._episode = {name: np.zeros((n, *shape), dtype=dtype)
+                         for name, (shape, dtype) in EPISODE_INFO_FIELDS.items()}
 
     def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
         """Draw a new episode for env ``i`` from ``rng``; its observation is left in ``obs[i]``."""
         seed, drawn = draw_episode(self.scenario, rng, self.params[i], self.state[i], self.refs[i], self.impacts[i])
         self.rng_state[i] = np.uint64(seed)
+        for name in EPISODE_INFO_FIELDS:
+            self._episode[name][i] = drawn[name] if name != "reference_kind" else REFERENCE_KINDS.index(drawn[name])
         self.out[i] = 0.0
         self.flags[i] = L.OK
         self.steps[i] = 0
@@ -104,9 +127,15 @@ class BatchCore:
             arrays[key] = block[..., col] if width == 1 else block[..., col : col + width]
         return arrays
 
-    def step_info(self, i: int) -> dict[str, Any]:
-        """The per-step ``info`` of env ``i`` (safe to keep)."""
-        info = self.info_arrays(i)
-        if self.flags[i] != L.OK:
-            info["termination_reason"] = L.TERMINATION_REASONS[self.flags[i]]
+    def infos(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
+        """The whole info of the envs in ``rows`` (the step fields, the episode's draws and the
+        termination reason), with a leading env axis unless ``rows`` is one index; safe to keep."""
+        info = self.info_arrays(rows)
+        for name, values in self._episode.items():
+            info[name] = _take(values, rows)
+        info["termination_reason"] = _take(self.flags, rows)
         return info
+
+    def step_info(self, i: int) -> dict[str, Any]:
+        """The ``info`` of env ``i`` as its last reset or step left it (safe to keep)."""
+        return self.infos(i)

@@ -113,11 +113,11 @@ def draw_episode(
     seed = int(rng.integers(0, 2**63))
 
     drawn = {
-        "params": dict(true, gravity=float(nominal.gravity)),
+        "params": np.array([true[name] if name in true else float(nominal.gravity) for name in L.PARAMS_FIELDS]),
         "inclination_told": told_inclination,
         "friction_scale": friction_scale,
         "actuator_lag": p[L.A_LAG],
-        "encoder_noise": (p[L.S_NOISE], p[L.S_NOISE + 1]),
+        "encoder_noise": np.array([p[L.S_NOISE], p[L.S_NOISE + 1]]),
         "reference_kind": kind,
         "n_impacts": n_impacts,
     }

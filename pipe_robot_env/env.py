@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, SupportsFloat
 
@@ -46,7 +47,29 @@ def observation_space(core: BatchCore) -> spaces.Box:
 ACTION_SPACE = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
 
 
-class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
+class ScenarioSpec:
+    """``spec.max_episode_steps`` is the scenario's: the steps after which the env truncates
+    itself. It depends on the ``scenario``, ``decision_period`` and ``episode_time`` arguments,
+    so the registry cannot hold it; ``gymnasium.make`` sets the spec after construction, and
+    this setter fills the number in. No ``TimeLimit`` is added: the env ends its episode itself,
+    at that very step (a ``TimeLimit`` built from this spec agrees with it)."""
+
+    scenario: Scenario
+    _spec: Any = None
+
+    @property
+    def spec(self) -> Any:
+        return self._spec
+
+    @spec.setter
+    def spec(self, value: Any) -> None:
+        steps = self.scenario.max_episode_steps
+        if value is not None and value.max_episode_steps != steps:
+            value = dataclasses.replace(value, max_episode_steps=steps)
+        self._spec = value
+
+
+class PipeRobotEnv(ScenarioSpec, gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     """
     ## Description
 
@@ -110,17 +133,25 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     Terminated when the true tracking error leaves the envelope (``|e_x| > envelope_x``,
     default 0.25 m; ``|e_theta| > envelope_theta``, default 1 rad) or the state diverges
     (non-finite or beyond 1e3 m/s or rad/s): the observation then holds the last finite state
-    and ``info["termination_reason"]`` says why. Truncated after ``episode_time`` (10 s); a last
-    step that would run past it is cut short at the episode's last tick.
+    and ``info["termination_reason"]`` says why: a code, named by
+    ``pipe_robot_env.TERMINATION_REASONS[code]`` (0, ``""``, while the episode runs; then
+    ``left_envelope_x``, ``left_envelope_theta`` or ``diverged``). Truncated after
+    ``episode_time`` (10 s), that is after ``spec.max_episode_steps`` steps (the env truncates
+    itself; no ``TimeLimit`` is added); a last step that would run past it is cut short at the
+    episode's last tick.
 
     ## Info
 
     ``time``, the reward terms, ``tracking_error``, true ``q`` and ``qd``, ``q_ref``,
     ``tau_applied`` (after lag and saturation), ``tau_ext`` (the external wrench),
     ``disturbance`` (the true lumped disturbance d of MODEL.md 3, for observer evaluation) and
-    ``friction``. ``reset`` returns the episode's draws: ``params`` (true plant),
-    ``inclination_told``, ``friction_scale``, ``actuator_lag``, ``encoder_noise``,
-    ``reference_kind``, ``n_impacts``.
+    ``friction``, the episode's draws (``params``, the true plant's ``m_body``, ``m_arm``,
+    ``inertia_arm``, ``l_com``, ``inclination``, ``gravity`` at the indices
+    ``pipe_robot_env.PARAMS``; ``inclination_told``, ``friction_scale``, ``actuator_lag``,
+    ``encoder_noise``, ``reference_kind`` (a code: ``pipe_robot_env.REFERENCE_KINDS[code]``),
+    ``n_impacts``) and ``termination_reason``. Every info, on reset and on step, has all these
+    keys, as numeric numpy scalars and arrays, so that vector envs and TorchRL batch them into
+    tensors; on reset the step fields describe the initial state (reward terms and torques zero).
 
     ## Arguments
 
@@ -164,9 +195,9 @@ class PipeRobotEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
               ) -> tuple[NDArray[np.float32], dict[str, Any]]:
         self._check_open()
         super().reset(seed=seed)
-        drawn = self._core.reset_env(0, self.np_random)
+        self._core.reset_env(0, self.np_random)
         self._needs_reset = False
-        info = {"time": 0.0, **drawn}
+        info = self._core.step_info(0)
         if self.render_mode == "human":
             self.render()
         return self._core.obs[0].astype(np.float32), info

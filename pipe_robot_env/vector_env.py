@@ -2,7 +2,8 @@
 
 Seeding follows ``SyncVectorEnv``: ``reset(seed=s)`` seeds env i with ``s + i``, so a batch
 reproduces exactly the episodes of N single envs seeded s, s+1, ..., s+N-1. Autoreset is
-``NEXT_STEP`` by default (as in ``SyncVectorEnv``); ``SAME_STEP`` is available.
+``NEXT_STEP`` by default (as in ``SyncVectorEnv``); ``SAME_STEP`` is available. In both modes
+the infos are those ``SyncVectorEnv`` returns over N single envs, key by key, masks included.
 """
 
 from __future__ import annotations
@@ -17,18 +18,32 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 from numpy.typing import NDArray
 
-from pipe_robot_env import _layout as L
 from pipe_robot_env.core import BatchCore, check_actions
-from pipe_robot_env.env import ACTION_SPACE, ScenarioLike, make_scenario, observation_space
+from pipe_robot_env.env import ACTION_SPACE, ScenarioLike, ScenarioSpec, make_scenario, observation_space
 from pipe_robot_env.scenario import Scenario
 
+# attributes every env of the batch shares: get_attr returns the same object for each env
+_SHARED_ATTRS = ("scenario", "observation_space", "action_space", "metadata", "render_mode", "spec", "full_state")
+_ENV_METHODS = ("step_info", "get_wrapper_attr")
 
-class PipeRobotVectorEnv(VectorEnv):  # type: ignore[type-arg]
+
+class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
     """``num_envs`` copies of :class:`~pipe_robot_env.env.PipeRobotEnv` over one batched core.
 
     Same arguments as the single env (``scenario``, ``decision_period``, ``episode_time``,
     ``full_state``), plus ``autoreset_mode`` (``NEXT_STEP`` or ``SAME_STEP``). Infos are
-    batched Gymnasium-style: each key holds an array over envs and ``_key`` its mask.
+    batched Gymnasium-style: each key holds an array over envs and ``_key`` its mask; every
+    env has every key (the single env's infos all have the same keys), so the masks are all
+    True, and in ``SAME_STEP`` mode a finished env's top-level info is its reset's, its last
+    step's is in ``final_info``, as ``SyncVectorEnv`` does.
+
+    The envs are rows of one core, not ``gym.Env`` objects; ``get_attr``, ``set_attr`` and
+    ``call`` (Gymnasium's ``VectorEnv`` API) serve what such rows have: ``get_attr`` the
+    attributes the envs share (``scenario``, ``observation_space``, ``action_space`` (the single
+    env's), ``metadata``, ``render_mode``, ``spec``, ``full_state``) and the per-env
+    ``np_random``; ``set_attr`` only ``np_random`` (one ``numpy.random.Generator`` per env, used
+    from the next reset of that env on); ``call`` those attributes and the methods
+    ``step_info`` (an env's latest info) and ``get_wrapper_attr``.
     """
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
@@ -52,6 +67,7 @@ class PipeRobotVectorEnv(VectorEnv):  # type: ignore[type-arg]
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.render_mode = None
+        self.full_state = full_state
         self._rngs = [seeding.np_random()[0] for _ in range(self.num_envs)]
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
         self._needs_reset = True
@@ -71,14 +87,13 @@ class PipeRobotVectorEnv(VectorEnv):  # type: ignore[type-arg]
             seeds = list(seed)
             if len(seeds) != self.num_envs:
                 raise ValueError(f"seed must be an int or a list of {self.num_envs} seeds, got {len(seeds)}")
-        infos: dict[str, Any] = {}
         for i, s in enumerate(seeds):
             if s is not None:
                 self._rngs[i] = seeding.np_random(s)[0]
-            infos = self._add_info(infos, self._reset_info(i), i)
+            self._reset_env(i)
         self._autoreset[:] = False
         self._needs_reset = False
-        return self._core.obs.astype(np.float32), infos
+        return self._core.obs.astype(np.float32), self._batch_infos()
 
     def step(self, actions: NDArray[np.float32]
              ) -> tuple[NDArray[np.float32], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_], dict[str, Any]]:
@@ -92,49 +107,99 @@ class PipeRobotVectorEnv(VectorEnv):  # type: ignore[type-arg]
         terminated = core.terminated() & active
         truncated = core.truncated() & active
         rewards = np.where(active, core.rewards(), 0.0)
-        infos = self._step_infos(active, terminated)
         if self.autoreset_mode == AutoresetMode.NEXT_STEP:
             for i in np.flatnonzero(self._autoreset):
-                infos = self._add_info(infos, self._reset_info(i), i)
+                self._reset_env(i)
             self._autoreset = terminated | truncated
-            obs = core.obs.astype(np.float32)
-        else:
-            done = np.flatnonzero(terminated | truncated)
-            obs = core.obs.astype(np.float32)
-            if done.size:
-                final_obs = np.full(self.num_envs, None, dtype=object)
-                final_info: dict[str, Any] = {}
-                for i in done:
-                    final_obs[i] = obs[i].copy()
-                    final_info = self._add_info(final_info, self._single_step_info(infos, i), i)
-                for i in done:
-                    infos = self._add_info(infos, self._reset_info(i), i)
-                    obs[i] = core.obs[i]
-                mask = np.zeros(self.num_envs, dtype=bool)
-                mask[done] = True
-                infos.update(final_obs=final_obs, _final_obs=mask, final_info=final_info, _final_info=mask)
-        return obs, rewards, terminated, truncated, infos
+            return core.obs.astype(np.float32), rewards, terminated, truncated, self._batch_infos()
+        done = np.flatnonzero(terminated | truncated)
+        final: dict[str, Any] = {}
+        if done.size:
+            final_obs = np.full(self.num_envs, None, dtype=object)
+            final_info: dict[str, Any] = {}
+            for i in done:
+                final_obs[i] = core.obs[i].astype(np.float32)
+                final_info = self._add_info(final_info, core.step_info(i), i)
+                self._reset_env(i)
+            mask = np.zeros(self.num_envs, dtype=bool)
+            mask[done] = True
+            final = {"final_obs": final_obs, "_final_obs": mask, "final_info": final_info, "_final_info": mask.copy()}
+        return core.obs.astype(np.float32), rewards, terminated, truncated, {**self._batch_infos(), **final}
 
     def close_extras(self, **kwargs: Any) -> None:
         self._closed = True
 
-    def _reset_info(self, i: int) -> dict[str, Any]:
-        return {"time": 0.0, **self._core.reset_env(i, self._rngs[i])}
+    def _reset_env(self, i: int) -> None:
+        self._core.reset_env(i, self._rngs[i])
 
-    def _step_infos(self, active: NDArray[np.bool_], terminated: NDArray[np.bool_]) -> dict[str, Any]:
-        core = self._core
-        infos: dict[str, Any] = dict(core.info_arrays(slice(None)))
-        for key in list(infos):
-            infos[f"_{key}"] = active.copy()
-        if terminated.any():
-            reasons = np.array([L.TERMINATION_REASONS[f] for f in core.flags], dtype=object)
-            infos["termination_reason"] = np.where(terminated, reasons, "")
-            infos["_termination_reason"] = terminated.copy()
+    def _batch_infos(self) -> dict[str, Any]:
+        """Every env's info as its last reset or step left it, batched as ``_add_info`` would."""
+        infos = self._core.infos(slice(None))
+        every = np.ones(self.num_envs, dtype=bool)
+        for name in list(infos):
+            if isinstance(infos[name], dict):
+                infos[name] = {**infos[name], **{f"_{k}": every.copy() for k in infos[name]}}
+            infos[f"_{name}"] = every.copy()
         return infos
 
-    @staticmethod
-    def _single_step_info(infos: dict[str, Any], i: int) -> dict[str, Any]:
-        return {k: v[i] for k, v in infos.items() if not k.startswith("_") and infos[f"_{k}"][i]}
+    # ------------------------------------------------------------------ Gymnasium's VectorEnv attribute API
+
+    def get_attr(self, name: str) -> tuple[Any, ...]:
+        """The attribute ``name`` of each env (see the class docstring for what is served)."""
+        if name in _SHARED_ATTRS:
+            value = {"observation_space": self.single_observation_space,
+                     "action_space": self.single_action_space}.get(name, None)
+            if value is None:
+                value = getattr(self, name)
+            return tuple(value for _ in range(self.num_envs))
+        if name == "np_random":
+            return tuple(self._rngs)
+        raise AttributeError(
+            f"the envs of {type(self).__name__} have no attribute {name!r} it can serve; known: "
+            f"{', '.join((*_SHARED_ATTRS, 'np_random'))} (they are rows of one batched core, not gym.Env objects)"
+        )
+
+    def set_attr(self, name: str, values: list[Any] | tuple[Any, ...] | Any) -> None:
+        """Set ``name`` in each env: ``values`` is one value per env (a list or tuple) or one value
+        for all. Only ``np_random`` can be set, one Generator per env."""
+        if name != "np_random":
+            raise AttributeError(
+                f"{type(self).__name__} cannot set {name!r} per env: its envs share one scenario and core; "
+                "make a new vector env to change the scenario. Only 'np_random' can be set."
+            )
+        if not isinstance(values, (list, tuple)):
+            values = [values] * self.num_envs
+        if len(values) != self.num_envs:
+            raise ValueError(f"values must be a list or tuple of {self.num_envs} values (one per env), "
+                             f"got {len(values)}")
+        for value in values:
+            if not isinstance(value, np.random.Generator):
+                raise TypeError(f"np_random must be a numpy.random.Generator, got {type(value).__name__}")
+        if self.num_envs > 1 and len({id(v) for v in values}) < self.num_envs:
+            raise ValueError("one Generator shared by several envs would make their episodes depend on each "
+                             "other; give one Generator per env")
+        self._rngs = list(values)
+
+    def call(self, name: str, *args: Any, **kwargs: Any) -> tuple[Any, ...]:
+        """Call the method ``name`` of each env (``step_info``, ``get_wrapper_attr``), or get an
+        attribute as ``get_attr`` does."""
+        if name == "step_info":
+            if args or kwargs:
+                raise TypeError("step_info takes no arguments")
+            self._check_open()
+            return tuple(self._core.step_info(i) for i in range(self.num_envs))
+        if name == "get_wrapper_attr":
+            if len(args) + len(kwargs) != 1:
+                raise TypeError("get_wrapper_attr takes one argument: the attribute name")
+            return self.get_attr(args[0] if args else kwargs["name"])
+        if name == "render":
+            raise NotImplementedError(f"{type(self).__name__} does not render; use a single env with render_mode")
+        if name in (*_SHARED_ATTRS, "np_random"):
+            return self.get_attr(name)
+        raise AttributeError(
+            f"{type(self).__name__} supports only the env methods {', '.join(_ENV_METHODS)} and the attributes "
+            f"{', '.join((*_SHARED_ATTRS, 'np_random'))}, not {name!r} (its envs are rows of one batched core)"
+        )
 
     def _check_open(self) -> None:
         if self._closed:

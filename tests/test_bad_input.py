@@ -9,6 +9,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
+from pipe_robot_env import PARAMS, TERMINATION_REASONS
 from pipe_robot_env.config import Range
 from pipe_robot_env.env import PipeRobotEnv
 from pipe_robot_env.params import RobotParams
@@ -88,7 +89,7 @@ def test_diverging_episode_terminates_with_reason_and_finite_obs() -> None:
     env.reset(seed=0)
     obs, reward, terminated, truncated, info = env.step(np.array([0.1, 0.1], np.float32))
     assert terminated and not truncated
-    assert info["termination_reason"] == "diverged"
+    assert TERMINATION_REASONS[info["termination_reason"]] == "diverged"
     assert np.isfinite(obs).all() and math.isfinite(reward)
     assert all(np.isfinite(v).all() for v in info.values() if isinstance(v, (float, np.ndarray)))
 
@@ -100,7 +101,7 @@ def test_leaving_the_envelope_terminates() -> None:
         _, _, terminated, truncated, info = env.step(np.array([-1.0, 0.0], np.float32))
         if terminated or truncated:
             break
-    assert terminated and info["termination_reason"] == "left_envelope_x"
+    assert terminated and TERMINATION_REASONS[info["termination_reason"]] == "left_envelope_x"
     assert abs(info["tracking_error"][0]) > 0.25
 
 
@@ -177,8 +178,8 @@ def test_yaml_scenario_loads_and_overrides_a_preset(tmp_path) -> None:  # type: 
     assert sc.friction.coulomb == get_preset("lugre").friction.coulomb
     env = gym.make("PipeRobot-v0", scenario=str(path))
     _, info = env.reset(seed=0)
-    assert 1.0 <= info["params"]["inclination"] <= 1.4
-    assert 0.9 * 12 <= info["params"]["m_body"] <= 1.1 * 12
+    assert 1.0 <= info["params"][PARAMS["inclination"]] <= 1.4
+    assert 0.9 * 12 <= info["params"][PARAMS["m_body"]] <= 1.1 * 12
     bad = tmp_path / "bad.yaml"
     bad.write_text("plant:\n  inclination: {low: 0.0, high: 3.0, kind: absolute}\n")
     with pytest.raises(ValueError, match=r"bad.yaml: plant.inclination: values must stay in"):
@@ -395,7 +396,6 @@ def test_residual_env_ends_a_diverging_base_controller_with_the_last_finite_obs(
     np.testing.assert_array_equal(obs0[features:], (before[0] if vector else before)[features:])
     if vector:
         assert terminated.tolist() == [True, False, False]
-        assert info["termination_reason"][0] == "diverged"
-        assert info["_termination_reason"].tolist() == [True, False, False]
+        assert info["termination_reason"].tolist() == [TERMINATION_REASONS.index("diverged"), 0, 0]
     else:
-        assert terminated and not truncated and info["termination_reason"] == "diverged"
+        assert terminated and not truncated and TERMINATION_REASONS[info["termination_reason"]] == "diverged"

@@ -11,7 +11,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
 from gymnasium.vector import AutoresetMode
 
-from pipe_robot_env import OBS
+from pipe_robot_env import OBS, PARAMS
 from pipe_robot_env.config import Range
 from pipe_robot_env.scenario import PlantConfig, get_preset
 
@@ -68,7 +68,7 @@ def test_same_seed_same_rollout_different_seed_different_draws(env_id: str, rng:
     second = rollout(gym.make(env_id, **SHORT), 7, 120, actions)
     assert_same(first, second)
     other = rollout(gym.make(env_id, **SHORT), 8, 120, actions)
-    assert first[1] != other[1], "a different seed must draw a different plant"
+    assert not np.array_equal(first[1], other[1]), "a different seed must draw a different plant"
 
 
 @pytest.mark.parametrize("env_id", OUR_IDS)
@@ -282,5 +282,5 @@ def test_vector_wrappers_over_native_env() -> None:
 def test_inclination_is_drawn_per_episode() -> None:
     scenario = get_preset("nominal").replace(plant=PlantConfig(inclination=Range(-1.5, 1.5)))
     env = gym.make("PipeRobot-v0", scenario=scenario)
-    drawn = {env.reset(seed=s)[1]["params"]["inclination"] for s in range(5)}
+    drawn = {env.reset(seed=s)[1]["params"][PARAMS["inclination"]] for s in range(5)}
     assert len(drawn) == 5 and all(-1.5 <= a <= 1.5 for a in drawn)

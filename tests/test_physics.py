@@ -8,7 +8,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from pipe_robot_env import OBS
+from pipe_robot_env import OBS, PARAMS
 from pipe_robot_env import _layout as L
 from pipe_robot_env.config import Range
 from pipe_robot_env.core import BatchCore
@@ -142,7 +142,7 @@ def test_true_lumped_disturbance_matches_its_definition() -> None:
     """d = M0 qdd + C0 qd + G0 + F0(qd) - tau, with qdd of the true plant (MODEL.md 3)."""
     env = gym.make("PipeRobot-v0", scenario="paper")
     _, reset_info = env.reset(seed=1)
-    true = RobotParams(**reset_info["params"])
+    true = RobotParams(**{name: reset_info["params"][k] for name, k in PARAMS.items()})
     nominal = RobotParams(inclination=reset_info["inclination_told"])
     sc = env.unwrapped.scenario
     for _ in range(30):
@@ -228,7 +228,7 @@ def test_inclination_told_differs_by_the_configured_error() -> None:
     sc = get_preset("nominal").replace(plant=PlantConfig(inclination_error=Range(0.05, 0.1)))
     env = gym.make("PipeRobot-v0", scenario=sc)
     obs, info = env.reset(seed=4)
-    error = info["inclination_told"] - info["params"]["inclination"]
+    error = info["inclination_told"] - info["params"][PARAMS["inclination"]]
     assert 0.05 <= error <= 0.1
     assert obs[OBS["inclination"]] == pytest.approx(info["inclination_told"])
 

@@ -10,6 +10,7 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize
 
 from agents.vec_env import PipeRobotSB3VecEnv
+from pipe_robot_env import TERMINATION_REASONS
 from pipe_robot_env.env import PipeRobotEnv
 
 SHORT = {"episode_time": 0.5, "decision_period": 10}  # 50 steps per episode
@@ -60,7 +61,7 @@ def test_reproduces_single_envs_with_autoreset(scenario):
     assert obs.dtype == np.float32 and obs.shape == (N, 13)
     np.testing.assert_array_equal(obs, first_obs)
     for i in range(N):
-        assert venv.reset_infos[i]["params"] == first_infos[i]["params"]
+        np.testing.assert_array_equal(venv.reset_infos[i]["params"], first_infos[i]["params"])
         assert venv.reset_infos[i]["reference_kind"] == first_infos[i]["reference_kind"]
 
     n_terminated = n_truncated = 0
@@ -85,7 +86,7 @@ def test_reproduces_single_envs_with_autoreset(scenario):
             assert info.get("termination_reason") == last_info.get("termination_reason")
             np.testing.assert_array_equal(info["q"], last_info["q"])
             assert info["time"] == last_info["time"]
-            assert venv.reset_infos[i]["params"] == reset_info["params"]
+            np.testing.assert_array_equal(venv.reset_infos[i]["params"], reset_info["params"])
             n_terminated += term
             n_truncated += trunc and not term
     if scenario == "randomized":
@@ -109,7 +110,7 @@ def test_terminated_at_the_time_limit_is_not_a_timeout():
     assert dones.all()
     for info in infos:
         assert info["TimeLimit.truncated"] is False
-        assert info["termination_reason"] == "left_envelope_x"
+        assert TERMINATION_REASONS[info["termination_reason"]] == "left_envelope_x"
 
 
 def test_seeds_are_used_once_and_unseeded_resets_are_random():
