@@ -311,9 +311,9 @@ def _measure(p, s, rng, i, out):  # type: ignore[no-untyped-def]
     q_x = s[X_POS] + p[S_NOISE] * n_x
     q_th = s[X_TH] + p[S_NOISE + 1] * n_th
     if p[S_RES] > 0.0:
-        q_x = p[S_RES] * math.floor(q_x / p[S_RES] + 0.5)
+        q_x = p[S_RES] * np.floor(q_x / p[S_RES] + 0.5)  # np: a float, where an int64 could overflow
     if p[S_RES + 1] > 0.0:
-        q_th = p[S_RES + 1] * math.floor(q_th / p[S_RES + 1] + 0.5)
+        q_th = p[S_RES + 1] * np.floor(q_th / p[S_RES + 1] + 0.5)
     out[O_QM] = q_x
     out[O_QM + 1] = q_th
 

@@ -83,6 +83,8 @@ def check_range(
     """Refuse a range whose draws can leave [low, high] (or (low, high] if ``low_open``)."""
     if not isinstance(r, Range):
         raise ValueError(f"{path} must be a Range (a number, or low, high and kind), got {show(r)}")
+    if r.kind == "relative" and nominal is None:
+        raise ValueError(f"{path}: kind must be 'absolute' (this field has no nominal value to be relative to)")
     lo, hi = r.bounds(nominal)
     bad_low = lo <= low if low_open else lo < low
     if bad_low or hi > high:
@@ -160,6 +162,8 @@ def _convert(hint: Any, value: Any, path: str, base: Any) -> Any:
             return Range.fixed(float(value))
         if isinstance(value, Mapping) and "kind" not in value:
             raise ValueError(f"{path}: say kind: absolute or kind: relative (to the nominal value)")
+        if not isinstance(value, Mapping):
+            raise ValueError(f"{path} must be a number or a mapping of low, high and kind, got {show(value)}")
         return from_dict(Range, value, path)
     if dataclasses.is_dataclass(hint):
         return from_dict(hint, value, path, base)  # type: ignore[arg-type]

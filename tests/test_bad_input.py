@@ -399,3 +399,14 @@ def test_residual_env_ends_a_diverging_base_controller_with_the_last_finite_obs(
         assert info["termination_reason"].tolist() == [TERMINATION_REASONS.index("diverged"), 0, 0]
     else:
         assert terminated and not truncated and TERMINATION_REASONS[info["termination_reason"]] == "diverged"
+
+
+def test_a_fine_quantization_measures_the_true_position() -> None:
+    """q / resolution beyond 2**63 once overflowed an integer floor into a garbage (but finite)
+    measurement of -1.8e14 m."""
+    env = gym.make("PipeRobot-v0", scenario={"base": "nominal", "sensors": {
+        "noise_x": 0.0, "noise_theta": 0.0, "resolution_x": 1e-300, "resolution_theta": 1e-300}})
+    env.reset(seed=0)
+    for _ in range(3):
+        obs, _, _, _, info = env.step(np.array([0.2, 0.1], np.float32))
+        np.testing.assert_allclose(obs[:2], info["q"], rtol=1e-6, atol=1e-9)
