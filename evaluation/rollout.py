@@ -21,7 +21,7 @@ import numpy as np
 from gymnasium.vector import AutoresetMode
 from numpy.typing import NDArray
 
-import pipe_robot_env  # noqa: F401  (registers PipeRobot-v0)
+from pipe_robot_env import TERMINATION_REASONS  # importing the package registers PipeRobot-v0
 from pipe_robot_env.scenario import Scenario, resolve_scenario
 
 POLICY_NON_FINITE = "policy_non_finite"
@@ -123,7 +123,7 @@ def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int],
             tau_cmd[k, rows] = tau[k, rows]
         ended = terminated & alive
         for i in np.flatnonzero(ended):
-            reasons[i] = str(info["termination_reason"][i])
+            reasons[i] = TERMINATION_REASONS[int(info["termination_reason"][i])]
         failed |= ended
         alive &= ~(terminated | truncated)
         if not alive.any():
