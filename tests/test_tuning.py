@@ -11,7 +11,7 @@ import pytest
 from baselines import ControllerGains, make_controller
 from evaluation.cli import main
 from evaluation.results import read_results
-from evaluation.tuning import GAMMA_RANGE, RUNG_GAINS, search_space, tune
+from evaluation.tuning import GAMMA_RANGE, RUNG_GAINS, plot_fronts, search_space, tune
 from pipe_robot_env.scenario import get_preset
 
 TINY = get_preset("randomized").replace(episode_time=0.3)
@@ -83,6 +83,15 @@ def test_a_pareto_study_writes_its_front(tmp_path) -> None:  # type: ignore[no-u
     points = np.array([[p["nrmse"], p["chattering"]] for p in summary["front"]])
     for a in points:  # no point of the front is dominated by another
         assert not any((b <= a).all() and (b < a).any() for b in points)
+    # ... and every trial not on it is dominated by one that is
+    trials = np.genfromtxt(tmp_path / "trials.csv", delimiter=",", names=True)
+    on_front = {p["trial"] for p in summary["front"]}
+    for t in trials:
+        if int(t["trial"]) not in on_front:
+            assert any((p <= (t["nrmse"], t["chattering"])).all() for p in points)
+    plot_fronts({"ctc": tmp_path}, {"ctc": (summary["validation"]["chattering"], summary["validation"]["nrmse"])},
+                tmp_path / "fronts.png")
+    assert (tmp_path / "fronts.png").stat().st_size > 10_000
 
 
 def test_evaluate_takes_gains_files_per_rung(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
