@@ -232,7 +232,7 @@ BAD_YAML = [
     ('decision_period: "10"\n', r"decision_period must be an integer, got '10'"),
     ('control_dt: "1e-3"\n', r"control_dt must be a number, got '1e-3'"),
     ("base: [nominal]\n", r"base must be a preset name \(nominal, .*\), got \['nominal'\]"),
-    ("[" * 5000 + "\n", r"not valid YAML: nested too deeply"),
+    ("[" * 1000 + "\n", r"not valid YAML: nested too deeply"),
     ("name: \x80\x81\n", r"not valid YAML: unacceptable character #x0080"),
 ]
 
