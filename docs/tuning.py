@@ -28,6 +28,13 @@ def coverage(a: list[dict], b: list[dict]) -> float:
     return float(np.mean([bool(((pa <= (q["nrmse"], q["chattering"])).all(axis=1)).any()) for q in b]))
 
 
+def _edge(value: float, low: float, high: float, kind: str) -> str:
+    """A mark on a tuned gain within 5% of its range's span from an edge: the range may have cut it."""
+    scale = np.log if kind == "log" else (lambda x: x)
+    where = (scale(value) - scale(low)) / (scale(high) - scale(low))
+    return " (at the lower edge)" if where < 0.05 else " (at the upper edge)" if where > 0.95 else ""
+
+
 def _gain_cell(value: object) -> str:
     if isinstance(value, list):
         return "(" + ", ".join(f"{v:.3g}" for v in value) + ")"
@@ -80,7 +87,8 @@ def report(single: dict[str, dict], pareto: dict[str, dict], trials: int, pareto
             tuned = s["best"][group][key]
             if joint:
                 start, tuned = start[int(joint[0])], tuned[int(joint[0])]
-            lines.append(f"| {name} | {_gain_cell(start)} | [{low:.3g}, {high:.3g}] {kind} | {_gain_cell(tuned)} |")
+            lines.append(f"| {name} | {_gain_cell(start)} | [{low:.3g}, {high:.3g}] {kind} | {_gain_cell(tuned)}"
+                         f"{_edge(tuned, low, high, kind)} |")
         lines.append("")
     if pareto:
         lines += ["## RMSE against chattering: the fronts", "",
