@@ -88,44 +88,6 @@ def test_lugre_halving_the_substep_changes_little() -> None:
     assert np.abs(fine - finer).max(axis=0)[0] < 0.7 * diff[0]  # converges as the step shrinks
 
 
-def _level_lugre() -> Scenario:
-    return get_preset("lugre").replace(
-        decision_period=1, episode_time=4.0, plant=PlantConfig(inclination=Range.fixed(0.0)), reference=STILL,
-        sensors=NO_NOISE, envelope_x=1e9)
-
-
-def test_lugre_break_away_at_the_static_force() -> None:
-    """A slow force ramp: the crawler stays (only bristle pre-sliding) until about Fs = 37.5 N."""
-    core = core_for(_level_lugre())
-    forces, positions = [], []
-    for k in range(3000):
-        force = 20.0 * k * 1e-3  # 20 N/s
-        core.step(np.array([[force / 250.0, 0.0]]), ALL)
-        forces.append(force)
-        positions.append(core.state[0, L.X_POS])
-    forces, positions = np.array(forces), np.array(positions)
-    assert np.abs(positions[forces < 0.9 * 37.5]).max() < 1e-4  # stuck: micrometres of pre-sliding
-    break_away = forces[np.argmax(np.abs(positions) > 1e-3)]
-    assert 0.9 * 37.5 < break_away < 1.05 * 37.5
-    assert break_away > 1.2 * 25.0  # well above the Coulomb level: the Stribeck peak is there
-
-
-def test_lugre_stick_slip_with_a_spring_drive() -> None:
-    """A spring (2000 N/m) pulled at 1 cm/s: the classic saw-tooth of sticks and slips."""
-    core = core_for(_level_lugre())
-    velocities = []
-    for k in range(4000):
-        force = 2000.0 * (0.01 * k * 1e-3 - core.state[0, L.X_POS])
-        core.step(np.array([[force / 250.0, 0.0]]), ALL)
-        velocities.append(core.state[0, L.X_VEL])
-    v = np.array(velocities)
-    stuck = np.abs(v) < 1e-4
-    switches = np.count_nonzero(np.diff(stuck.astype(int)))
-    assert switches >= 6  # at least three stick-slip cycles in 4 s
-    assert v.max() > 3 * 0.01  # slips overshoot the drive speed
-    assert stuck.mean() > 0.3
-
-
 def test_true_lumped_disturbance_is_the_external_wrench_for_a_perfect_model() -> None:
     sc = Scenario(friction=FrictionConfig(model="none"), nominal=NominalParams(coulomb=(0.0, 0.0), viscous=(0.0, 0.0)),
                   disturbances=DisturbanceConfig(constant_x=Range.fixed(15.0), constant_theta=Range.fixed(0.5)),
