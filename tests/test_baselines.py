@@ -143,23 +143,28 @@ def test_adaptive_gain_grows_only_outside_the_layer_and_unsaturated() -> None:
     np.testing.assert_array_equal(saturated, [5.0, 5.0])
 
 
-# RMSE bounds after the first second, on the nominal preset (measured on 4 seeds:
-# pid 11 mm / 157 mrad, ctc 0.13 / 0.64, smc 0.049 / 0.24, ntsmc 0.018 / 0.079,
-# ntsmc_ndo 0.017 / 0.075, antsmc_ndo 0.020 / 0.11)
+# RMSE bounds after the first second (measured on 2 seeds). nominal: pid 11 mm / 151 mrad,
+# ctc 0.14 / 0.64, smc 0.053 / 0.24, ntsmc 0.020 / 0.082, ntsmc_ndo 0.018 / 0.080, antsmc_ndo 0.021 / 0.11;
+# paper (wrong masses and friction, a wrench): pid 15 / 254, ctc 8.6 / 77, smc 2.3 / 17, ntsmc 0.56 / 7.8,
+# ntsmc_ndo 0.077 / 0.64, antsmc_ndo 0.087 / 0.98. On paper each bound lies below the rung beneath's
+# error, so a rung that lost its layer (the NDO's compensation, the terminal term) fails it.
 TRACKING_BOUNDS = {
-    "pid": (0.02, 0.25), "ctc": (3e-4, 1.5e-3), "smc": (1e-4, 5e-4), "ntsmc": (4e-5, 2e-4),
-    "ntsmc_ndo": (4e-5, 2e-4), "antsmc_ndo": (5e-5, 3e-4),
+    "nominal": {"pid": (0.02, 0.25), "ctc": (3e-4, 1.5e-3), "smc": (1e-4, 5e-4), "ntsmc": (4e-5, 2e-4),
+                "ntsmc_ndo": (4e-5, 2e-4), "antsmc_ndo": (5e-5, 3e-4)},
+    "paper": {"pid": (0.03, 0.5), "ctc": (0.012, 0.15), "smc": (4e-3, 0.03), "ntsmc": (1e-3, 0.012),
+              "ntsmc_ndo": (2e-4, 2e-3), "antsmc_ndo": (2e-4, 2e-3)},
 }
 
 
+@pytest.mark.parametrize("preset", sorted(TRACKING_BOUNDS))
 @pytest.mark.parametrize("name", list(CONTROLLERS))
-def test_each_controller_tracks_the_nominal_reference(name: str) -> None:
+def test_each_controller_tracks_the_reference(name: str, preset: str) -> None:
     seeds = [0, 1]
-    controller = make_controller(name, "nominal", num_envs=len(seeds))
-    traces = run_episodes(controller, "nominal", seeds, episode_time=4.0)
+    controller = make_controller(name, preset, num_envs=len(seeds))
+    traces = run_episodes(controller, preset, seeds, episode_time=4.0)
     assert not traces.failed.any()
     rmse = np.sqrt(np.mean(traces.error[1000:] ** 2, axis=(0, 1)))
-    assert (rmse < TRACKING_BOUNDS[name]).all(), rmse
+    assert (rmse < TRACKING_BOUNDS[preset][name]).all(), rmse
 
 
 def test_closed_loop_is_deterministic() -> None:
