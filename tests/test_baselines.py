@@ -147,12 +147,13 @@ def test_adaptive_gain_grows_only_outside_the_layer_and_unsaturated() -> None:
 # ctc 0.14 / 0.64, smc 0.053 / 0.24, ntsmc 0.020 / 0.082, ntsmc_ndo 0.018 / 0.080, antsmc_ndo 0.021 / 0.11;
 # paper (wrong masses and friction, a wrench): pid 15 / 254, ctc 8.6 / 77, smc 2.3 / 17, ntsmc 0.56 / 7.8,
 # ntsmc_ndo 0.077 / 0.64, antsmc_ndo 0.087 / 0.98. On paper each bound lies below the rung beneath's
-# error, so a rung that lost its layer (the NDO's compensation, the terminal term) fails it.
+# error, so a rung that lost its layer fails it: without the NDO's compensation (its estimate still
+# feeding the state observer) ntsmc_ndo gives 0.17 / 0.93 and antsmc_ndo 0.18 / 1.2.
 TRACKING_BOUNDS = {
     "nominal": {"pid": (0.02, 0.25), "ctc": (3e-4, 1.5e-3), "smc": (1e-4, 5e-4), "ntsmc": (4e-5, 2e-4),
                 "ntsmc_ndo": (4e-5, 2e-4), "antsmc_ndo": (5e-5, 3e-4)},
     "paper": {"pid": (0.03, 0.5), "ctc": (0.012, 0.15), "smc": (4e-3, 0.03), "ntsmc": (1e-3, 0.012),
-              "ntsmc_ndo": (2e-4, 2e-3), "antsmc_ndo": (2e-4, 2e-3)},
+              "ntsmc_ndo": (1.2e-4, 1.5e-3), "antsmc_ndo": (1.3e-4, 1.5e-3)},
 }
 
 
