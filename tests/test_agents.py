@@ -157,5 +157,8 @@ def test_registry_loads_each_shipped_agent_and_runs_an_episode(name: str) -> Non
     assert name in all_controllers(), f"{name} is not shipped in agents/pretrained"
     controller = make_controller(name, "randomized", num_envs=2)
     traces = run_episodes(controller, "randomized", [10_000, 10_001], episode_time=1.0)
-    assert np.isfinite(traces.q[~np.isnan(traces.q)]).all()
     assert traces.q.shape == (1000, 2, 2)
+    for i, failed in enumerate(traces.failed):  # finite while it runs; NaN only after a recorded failure
+        ran = np.isfinite(traces.q[:, i]).all(axis=1) & np.isfinite(traces.tau[:, i]).all(axis=1)
+        end = int(np.argmin(ran)) if failed else ran.size
+        assert end > 0 and ran[:end].all() and np.isnan(traces.q[end:, i]).all(), (i, failed, end)

@@ -181,9 +181,29 @@ def test_actuators_lag_and_saturate() -> None:
     applied = np.array(applied)
     # first-order lag, exact per tick: 1 - exp(-t / 20 ms)
     np.testing.assert_allclose(applied[19], [100 * (1 - np.exp(-20 / 20)), -5 * (1 - np.exp(-1))], rtol=1e-9)
-    assert np.all(np.abs(applied) <= [100.0, 5.0])
-    _, _, _, _, info = env.step(np.array([3.0, -7.0], np.float32))  # outside the box: clipped to +-1
-    assert np.all(np.abs(info["tau_applied"]) <= [100.0, 5.0])
+    # outside the box the action is clipped to +-1 before the lag: the lag goes on as for (1, -1)
+    _, _, _, _, info = env.step(np.array([3.0, -7.0], np.float32))
+    keep = np.exp(-1 / 20)
+    np.testing.assert_allclose(info["tau_applied"], keep * applied[-1] + (1 - keep) * np.array([100.0, -5.0]),
+                               rtol=1e-12)
+
+
+def test_torque_saturates_after_the_lag() -> None:
+    """The kernel saturates the lagged torque: commands beyond tau_max (a residual added to a base
+    controller's torque reaches the kernel unclipped) give exactly tau_max once the lag passes it."""
+    sc = get_preset("nominal").replace(actuators=ActuatorConfig(tau_max=(100.0, 5.0), time_constant=Range.fixed(0.02)),
+                                       decision_period=1, sensors=NO_NOISE)
+    core = core_for(sc)
+    applied = []
+    for _ in range(40):
+        core.step(np.array([[3.0, -2.0]]), ALL)
+        applied.append(core.out[0, L.O_TAU : L.O_TAU + 2].copy())
+    applied = np.array(applied)
+    lagged = np.array([300.0, -10.0]) * (1 - np.exp(-np.arange(1, 41) / 20))[:, None]
+    below = np.abs(lagged) < [100.0, 5.0]
+    np.testing.assert_allclose(applied[below], lagged[below], rtol=1e-9)
+    np.testing.assert_array_equal(applied[~below], np.broadcast_to([100.0, -5.0], applied.shape)[~below])
+    assert below[0].all() and not below[-1].any()  # both regimes were seen on both joints
 
 
 def test_inclination_told_differs_by_the_configured_error() -> None:
