@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -40,6 +41,16 @@ def test_bootstrap_interval_is_the_exact_percentile_interval(level: float, sampl
     np.testing.assert_allclose(got, expected, rtol=1e-12)
 
 
+def test_bootstrap_defaults_are_2000_resamples_seeded_0() -> None:
+    """The defaults fix every published interval: changing them changes every report."""
+    assert (BOOTSTRAP_SAMPLES, BOOTSTRAP_SEED) == (2000, 0)
+    x = np.array([3.0, 1.0, 4.0, 1.0, 5.0, 9.0, 2.0, 6.0])
+    assert bootstrap_ci(x) == pytest.approx(bootstrap_by_hand(x, 0.95, 2000, 0), rel=1e-12)
+    two = np.array([1.0, 3.0])  # the smallest sample that is resampled
+    assert bootstrap_ci(two) == pytest.approx(bootstrap_by_hand(two, 0.95, 2000, 0), rel=1e-12)
+    assert bootstrap_ci(two) != (1.0, 1.0)
+
+
 def test_bootstrap_interval_has_the_width_of_its_level() -> None:
     """On normal data the percentile interval is mean +- z sigma / sqrt(n): z = 1.96 at 95%,
     1.645 at 90%. A 90% interval reported as 95% is 16% too narrow."""
@@ -64,6 +75,7 @@ def test_bootstrap_interval_covers_the_true_mean_at_its_level() -> None:
 
 
 def test_bootstrap_ignores_non_finite_values_and_degenerate_inputs() -> None:
+    warnings.simplefilter("error")  # an empty input is answered, not averaged ("mean of empty slice")
     x = np.array([1.0, 5.0, 2.0, 8.0, 3.0])
     with_gaps = np.array([1.0, np.nan, 5.0, 2.0, np.inf, 8.0, -np.inf, 3.0])
     assert bootstrap_ci(with_gaps) == bootstrap_ci(x)
@@ -88,6 +100,9 @@ def test_summarize_reports_the_finite_values() -> None:
     assert s["std"] == pytest.approx(math.sqrt(((finite - 3.5) ** 2).sum() / 3))  # sample std, ddof = 1
     assert s["median"] == pytest.approx(3.0)
     assert (s["ci_low"], s["ci_high"]) == bootstrap_ci(finite, level=0.95)
+    pair = summarize([1.0, 4.0])
+    assert pair["std"] == pytest.approx(math.sqrt(4.5)) and pair["median"] == 2.5
+    assert (pair["ci_low"], pair["ci_high"]) == bootstrap_ci([1.0, 4.0])
     one = summarize([2.5])
     assert one["n"] == 1 and one["std"] == 0.0 and one["mean"] == one["median"] == one["ci_low"] == 2.5
     empty = summarize([np.nan])
@@ -96,16 +111,21 @@ def test_summarize_reports_the_finite_values() -> None:
 
 
 def test_paired_comparison_of_the_same_seeds() -> None:
-    ours = [1.0, 3.0, 2.0, 4.0, np.nan, 5.0, 1.0]
-    reference = [2.0, 2.0, 4.0, 4.0, 1.0, np.inf, 0.0]
-    # kept: the first four pairs (NaN, inf and a zero reference are dropped)
-    change = np.array([1 / 2, 3 / 2, 2 / 4, 4 / 4]) - 1.0
+    warnings.simplefilter("error")
+    ours = [1.0, 3.0, 2.0, 4.0, np.nan, 5.0, 1.0, -3.0]
+    reference = [2.0, 2.0, 4.0, 4.0, 1.0, np.inf, 0.0, -2.0]
+    # kept: the first four pairs and the last (NaN, inf and a zero reference are dropped; a negative
+    # reference is a number like any other)
+    change = np.array([1 / 2, 3 / 2, 2 / 4, 4 / 4, 3 / 2]) - 1.0
     p = paired(ours, reference)
-    assert p["n"] == 4
-    assert p["win_rate"] == pytest.approx(0.5)  # 1 < 2 and 2 < 4; a tie (4, 4) is not a win
+    assert p["n"] == 5
+    assert p["win_rate"] == pytest.approx(0.6)  # 1 < 2, 2 < 4, -3 < -2; a tie (4, 4) is not a win
     assert p["relative_median"] == pytest.approx(np.median(change))
     assert p["relative_mean"] == pytest.approx(change.mean())
     assert (p["relative_ci_low"], p["relative_ci_high"]) == bootstrap_ci(change)
     assert p["relative_ci_low"] < p["relative_mean"] < p["relative_ci_high"]
+    single = paired([1.0], [4.0])
+    assert single["n"] == 1 and single["win_rate"] == 1.0 and single["relative_mean"] == -0.75
+    assert (single["relative_ci_low"], single["relative_ci_high"]) == (-0.75, -0.75)
     none = paired([np.nan], [1.0])
     assert none["n"] == 0 and math.isnan(none["win_rate"]) and math.isnan(none["relative_ci_high"])
