@@ -98,6 +98,11 @@ EQUIVALENT: dict[tuple[str, str, str], str] = {
     ("stats", 'return {"n": int(x.size), "mean": float(x.mean()), "std": float(x.std(ddof=1)) if x.size > 1 else 0.0,',
      'return {"n": int(x.size), "mean": float(x.mean()), "std": float(x.std(ddof=1)) if x.size != 1 else 0.0,'):
         "size 0 has returned already",
+    ("reference", "if a != 0.0:", "if a != -1.0:"): "a zero amplitude adds zero anyway; amplitudes are >= 0",
+    ("reference", "break", "continue"): "segments are sorted: every later one starts later still",
+    ("reference", "for k in range((ref.shape[0] - REF_SEGMENTS) // 3):",
+     "for k in range((ref.shape[0] - REF_SEGMENTS) // 2):"):
+        "reference_width leaves an unused segment (t0 = inf) that ends the loop first",
 }
 
 OPERATORS_EXCLUDED = (
