@@ -62,7 +62,8 @@ TARGETS: dict[str, Target] = {
     "reference": Target("pipe_robot_env/_kernel.py", ("tests/test_references.py",), ("reference",),
                         KERNEL_DEPENDENTS, float_code=True),
     "friction": Target(
-        "pipe_robot_env/_kernel.py", ("tests/test_friction_symmetry.py", "tests/test_physics.py"),
+        "pipe_robot_env/_kernel.py",
+        ("tests/test_friction_laws.py", "tests/test_friction_symmetry.py", "tests/test_physics.py"),
         ("stribeck_level", "_exp_neg", "_one_minus_exp_neg", "smooth_sign", "static_friction", "lugre_substep",
          "lugre_force", "true_acceleration"), KERNEL_DEPENDENTS, float_code=True),
     "plant": Target(
@@ -103,6 +104,8 @@ EQUIVALENT: dict[tuple[str, str, str], str] = {
     ("reference", "for k in range((ref.shape[0] - REF_SEGMENTS) // 3):",
      "for k in range((ref.shape[0] - REF_SEGMENTS) // 2):"):
         "reference_width leaves an unused segment (t0 = inf) that ends the loop first",
+    ("friction", "if abs(r) > 20.0:", "if abs(r) > 21.0:"): "beyond 19, tanh is within an ulp of +-1",
+    ("friction", "if abs(r) > 20.0:", "if abs(r) > 19.0:"): "beyond 19, tanh is within an ulp of +-1",
 }
 
 OPERATORS_EXCLUDED = (
@@ -210,6 +213,15 @@ def run(name: str, out: Path) -> None:
     report(name, out)
 
 
+def forget_survivors(session: Path) -> None:
+    """Drop the survivors' results so that ``cosmic-ray exec`` runs them again."""
+    import sqlite3
+
+    with sqlite3.connect(session) as db:
+        gone = db.execute("DELETE FROM work_results WHERE test_outcome = 'SURVIVED'").rowcount
+    print(f"{session.stem}: {gone} survivors to run again")
+
+
 def report(name: str, out: Path) -> dict[str, int]:
     """Write ``<out>/<name>.md`` and return the counts."""
     from cosmic_ray.work_db import WorkDB, use_db
@@ -267,6 +279,8 @@ def main() -> None:
     parser.add_argument("--all", action="store_true", help="every target")
     parser.add_argument("--list", action="store_true", help="list the targets and exit")
     parser.add_argument("--report", action="store_true", help="only rewrite the reports of finished sessions")
+    parser.add_argument("--retest-survivors", action="store_true",
+                        help="run the survivors of finished sessions again (after adding tests)")
     parser.add_argument("--out", type=Path, default=ROOT / "mutation-results", help="sessions, reports, scratch tree")
     args = parser.parse_args()
     if args.list:
@@ -285,6 +299,9 @@ def main() -> None:
             report(name, args.out)
         return
     scratch_tree(args.out)  # afresh: an interrupted run may have left a mutant on disk
+    if args.retest_survivors:
+        for name in names:
+            forget_survivors(args.out / f"{name}.sqlite")
     for name in names:
         run(name, args.out)
 

@@ -59,6 +59,45 @@ def test_reference_velocity_and_acceleration_are_derivatives_of_the_position(kin
         assert err_a < 1e-6 * scale_a, (j, err_a, scale_a)
 
 
+@pytest.mark.parametrize("seed", [0, 1])
+def test_min_jerk_moves_reach_their_targets_and_dwell(seed: int) -> None:
+    """Each of the episode's moves ends on its target (the sum of the deltas so far) and rests
+    there, at zero velocity and acceleration, until the next move starts."""
+    for row in drawn_rows("min_jerk", seed):
+        t0, dur, delta = (row[L.REF_SEGMENTS + i :: 3] for i in range(3))
+        used = np.isfinite(t0)
+        assert used.sum() >= 3 and not used.all()
+        targets = np.cumsum(delta[used])
+        for k in range(used.sum()):
+            end = t0[k] + dur[k]
+            for t in (end + 1e-9, end + 0.4 * (t0[k + 1] - end) if k + 1 < used.sum() else end + 0.1):
+                pos, vel, acc = reference(row, t)
+                assert pos == pytest.approx(targets[k], abs=1e-9) and abs(vel) < 1e-7 and abs(acc) < 1e-4
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_scan_advances_a_step_per_stage_while_the_arm_sweeps(seed: int) -> None:
+    x_row, theta_row = drawn_rows("scan", seed)
+    t0, dur, step = (x_row[L.REF_SEGMENTS + i :: 3] for i in range(3))
+    used = np.isfinite(t0)
+    for k in range(used.sum()):
+        assert reference(x_row, t0[k] + dur[k] + 1e-9)[0] == pytest.approx((k + 1) * step[0], abs=1e-9)
+    sweep = [reference(theta_row, t)[0] for t in np.linspace(0.0, 8.0, 801)]
+    assert 0.0 < np.ptp(sweep) <= 2 * 0.6 + 1e-12  # within twice the largest arm amplitude
+
+
+@pytest.mark.parametrize("kind", ["sinusoid", "multisine", "min_jerk"])
+def test_references_stay_within_their_amplitude(kind: str) -> None:
+    """The randomized preset draws amplitudes up to 0.2 m and 0.6 rad; sinusoids' shares sum to one
+    and min-jerk targets lie within +-amplitude, so no reference leaves that band."""
+    for seed in range(4):
+        rows = drawn_rows(kind, seed)
+        for j, bound in enumerate((0.2, 0.6)):
+            values = np.array([reference(rows[j], t)[0] for t in np.linspace(0.0, 8.0, 1601)])
+            assert np.abs(values).max() <= bound + 1e-12, (seed, j)
+            assert np.abs(values).max() > 0.05 * bound
+
+
 def test_min_jerk_moves_have_durations_other_than_one_second() -> None:
     """The derivative test above is blind to powers of the duration when it is 1 s: make sure it is not."""
     rows = drawn_rows("min_jerk", 0)
