@@ -188,7 +188,8 @@ def cosmic(tool: str, *args: str | Path, cwd: Path) -> None:
     subprocess.run([str(exe), *map(str, args)], cwd=cwd, check=True)
 
 
-def run(name: str, out: Path) -> None:
+def init_session(name: str, out: Path) -> tuple[Path, Path]:
+    """The target's config and session (created and filtered on first use)."""
     target = TARGETS[name]
     tree = out / "tree"
     runner = write_runner(tree, name, target)
@@ -199,6 +200,13 @@ def run(name: str, out: Path) -> None:
         cosmic("cr-filter-operators", session, config, cwd=tree)
         if target.functions:
             cosmic("cr-filter-lines", session, "--config", config, cwd=tree)
+    return config, session
+
+
+def run(name: str, out: Path) -> None:
+    target = TARGETS[name]
+    tree = out / "tree"
+    config, session = init_session(name, out)
     # the baseline must pass; it also fills the template cache every mutant starts from
     template = tree / ".numba-template"
     template.mkdir(exist_ok=True)
@@ -211,6 +219,25 @@ def run(name: str, out: Path) -> None:
     print(f"{name}: baseline passed in {time.perf_counter() - started:.0f} s; running the mutants", flush=True)
     cosmic("cosmic-ray", "exec", config, session, cwd=tree)
     report(name, out)
+
+
+SAMPLED_OUT = "sampled out"
+
+
+def sample_pending(session: Path, fraction: float) -> None:
+    """Mark all but a seeded random ``fraction`` of the pending mutants as skipped ("sampled out")."""
+    import random
+
+    from cosmic_ray.work_db import use_db
+    from cosmic_ray.work_item import WorkerOutcome, WorkResult
+
+    with use_db(str(session)) as db:
+        pending = sorted(item.job_id for item in db.pending_work_items)
+        keep = set(random.Random(0).sample(pending, round(fraction * len(pending))))
+        dropped = [job for job in pending if job not in keep]
+        if dropped:
+            db.set_multiple_results(dropped, WorkResult(output=SAMPLED_OUT, worker_outcome=WorkerOutcome.SKIPPED))
+    print(f"{session.stem}: {len(keep)} of {len(pending)} pending mutants kept in the sample")
 
 
 def forget_survivors(session: Path) -> None:
@@ -227,7 +254,8 @@ def report(name: str, out: Path) -> dict[str, int]:
     from cosmic_ray.work_db import WorkDB, use_db
     from cosmic_ray.work_item import TestOutcome, WorkerOutcome
 
-    counts = {"killed": 0, "survived": 0, "equivalent": 0, "incompetent": 0, "skipped": 0, "pending": 0}
+    counts = {"killed": 0, "survived": 0, "equivalent": 0, "incompetent": 0, "skipped": 0, "sampled out": 0,
+              "pending": 0}
     survivors = []
     with use_db(str(out / f"{name}.sqlite"), WorkDB.Mode.open) as db:
         results = dict(db.results)
@@ -236,7 +264,7 @@ def report(name: str, out: Path) -> dict[str, int]:
             if result is None:
                 counts["pending"] += 1
             elif result.worker_outcome == WorkerOutcome.SKIPPED:
-                counts["skipped"] += 1
+                counts["sampled out" if result.output == SAMPLED_OUT else "skipped"] += 1
             elif result.test_outcome == TestOutcome.SURVIVED:
                 key = _diff_key(name, result.diff or "")
                 if key in EQUIVALENT:
@@ -253,7 +281,8 @@ def report(name: str, out: Path) -> dict[str, int]:
     lines = [f"# Mutation testing: {name} ({TARGETS[name].module})", "",
              f"killed {counts['killed']} of {relevant} non-equivalent mutants ({100 * score:.1f}%); "
              f"{counts['equivalent']} equivalent, {counts['incompetent']} incompetent, "
-             f"{counts['pending']} not run, {counts['skipped']} filtered out", ""]
+             f"{counts['pending']} not run, {counts['sampled out']} sampled out, {counts['skipped']} filtered out",
+             ""]
     for item, result, reason in survivors:
         mutation = item.mutations[0]
         lines.append(f"## {'equivalent' if reason else 'SURVIVED'}: {mutation.operator_name} "
@@ -281,6 +310,9 @@ def main() -> None:
     parser.add_argument("--report", action="store_true", help="only rewrite the reports of finished sessions")
     parser.add_argument("--retest-survivors", action="store_true",
                         help="run the survivors of finished sessions again (after adding tests)")
+    parser.add_argument("--sample", type=float, default=None, metavar="FRACTION",
+                        help="run only a seeded random FRACTION of the pending mutants (an unbiased estimate "
+                             "of the score when the whole module would take too long)")
     parser.add_argument("--out", type=Path, default=ROOT / "mutation-results", help="sessions, reports, scratch tree")
     args = parser.parse_args()
     if args.list:
@@ -302,6 +334,10 @@ def main() -> None:
     if args.retest_survivors:
         for name in names:
             forget_survivors(args.out / f"{name}.sqlite")
+    if args.sample is not None:
+        for name in names:
+            init_session(name, args.out)
+            sample_pending(args.out / f"{name}.sqlite", args.sample)
     for name in names:
         run(name, args.out)
 
