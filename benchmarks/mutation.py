@@ -83,6 +83,8 @@ TARGETS: dict[str, Target] = {
 # Survivors that no test can tell from the original, keyed by (target, original line, mutated line)
 # as the report prints them (stripped), with the reason.
 _SIZE_0 = "sizes are never negative"
+_TAYLOR = "the Taylor branch and the library agree to rounding on both sides of 1e-3: a shortcut, not a law"
+_BELOW_ROUNDING = "(Fs - Fc) exp(-40) is below the rounding of Fc"
 _SIZE_1 = "one value resampled is that value: the bootstrap returns (x0, x0) too"
 EQUIVALENT: dict[tuple[str, str, str], str] = {
     ("stats", "keep = np.isfinite(a) & np.isfinite(b) & (b != 0)",
@@ -104,6 +106,15 @@ EQUIVALENT: dict[tuple[str, str, str], str] = {
     ("reference", "for k in range((ref.shape[0] - REF_SEGMENTS) // 3):",
      "for k in range((ref.shape[0] - REF_SEGMENTS) // 2):"):
         "reference_width leaves an unused segment (t0 = inf) that ends the loop first",
+    ("friction", "if x < 1e-3:", "if x == 1e-3:"): _TAYLOR,
+    ("friction", "if x < 1e-3:", "if x <= 1e-3:"): _TAYLOR,
+    ("friction", "if x < 1e-3:", "if x != 1e-3:"): _TAYLOR,
+    ("friction", "if x < 1e-3:", "if x > 1e-3:"): _TAYLOR,
+    ("friction", "if x < 1e-3:", "if x >= 1e-3:"): _TAYLOR,
+    ("friction", "if r2 > 40.0:  # exp(-40) < 5e-18: below the rounding of coulomb",
+     "if r2 > 41.0:  # exp(-40) < 5e-18: below the rounding of coulomb"): _BELOW_ROUNDING,
+    ("friction", "if r2 > 40.0:  # exp(-40) < 5e-18: below the rounding of coulomb",
+     "if r2 > 39.0:  # exp(-40) < 5e-18: below the rounding of coulomb"): _BELOW_ROUNDING,
     ("friction", "if abs(r) > 20.0:", "if abs(r) > 21.0:"): "beyond 19, tanh is within an ulp of +-1",
     ("friction", "if abs(r) > 20.0:", "if abs(r) > 19.0:"): "beyond 19, tanh is within an ulp of +-1",
 }

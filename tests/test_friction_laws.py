@@ -93,7 +93,7 @@ def test_lugre_substep_is_the_exact_bristle_update(j: int) -> None:
             z_new, force = K.lugre_substep(P, j, v, z, h)
             want_z, want_force = lugre_exact(j, v, z, h)
             assert z_new == pytest.approx(want_z, rel=1e-9, abs=1e-12 * z_scale), (v, z)
-            assert force == pytest.approx(want_force, rel=1e-7, abs=1e-9 * column("F_STATIC", j)), (v, z)
+            assert force == pytest.approx(want_force, rel=1e-7, abs=1e-16), (v, z)
 
 
 @pytest.mark.parametrize("j", [0, 1])
