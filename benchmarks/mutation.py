@@ -119,6 +119,8 @@ EQUIVALENT: dict[tuple[str, str, str], str] = {
     ("friction", "if r2 > 40.0:  # exp(-40) < 5e-18: below the rounding of coulomb",
      "if r2 >= 40.0:  # exp(-40) < 5e-18: below the rounding of coulomb"): _BELOW_ROUNDING,
     ("friction", "if rate_h < 1e-12:", "if rate_h <= 1e-12:"): "at rate_h = 1e-12 both branches agree to 1e-12",
+    ("friction", "if model == FRICTION_COULOMB_VISCOUS:", "if model is FRICTION_COULOMB_VISCOUS:"):
+        "compiled, `is` on integers is ==",
     ("friction", "if abs(r) > 20.0:", "if abs(r) > 21.0:"): "beyond 19, tanh is within an ulp of +-1",
     ("friction", "if abs(r) > 20.0:", "if abs(r) > 19.0:"): "beyond 19, tanh is within an ulp of +-1",
 }

@@ -15,7 +15,7 @@ from pipe_robot_env.params import RobotParams
 # every column distinct (a law that reads the wrong column or the other joint's is off by far),
 # then the friction of both joints, per joint different
 P = 1000.0 + np.arange(L.P_SIZE, dtype=float)
-P[L.F_COULOMB : L.F_COULOMB + 2] = 25.0, 0.6
+P[L.F_COULOMB : L.F_COULOMB + 2] = 25.0, 0.35  # the arm's Fs > 2 Fc: Fs - Fc differs from Fs % Fc
 P[L.F_STATIC : L.F_STATIC + 2] = 37.5, 0.9
 P[L.F_VS : L.F_VS + 2] = 1e-3, 2e-3
 P[L.F_VISCOUS : L.F_VISCOUS + 2] = 10.0, 0.1
