@@ -102,6 +102,11 @@ EQUIVALENT: dict[tuple[str, str, str], str] = {
      'return {"n": int(x.size), "mean": float(x.mean()), "std": float(x.std(ddof=1)) if x.size != 1 else 0.0,'):
         "size 0 has returned already",
     ("reference", "if a != 0.0:", "if a != -1.0:"): "a zero amplitude adds zero anyway; amplitudes are >= 0",
+    ("reference", "if t <= t0:", "if t < t0:"): "at t = t0 the move adds delta * 0",
+    ("reference", "if tau >= 1.0:", "if tau > 1.0:"): "at tau = 1 the polynomial is delta, its slopes zero",
+    ("reference", "for k in range((ref.shape[0] - REF_SEGMENTS) // 3):",
+     "for k in range((ref.shape[ -1] - REF_SEGMENTS) // 3):"): "a row is one-dimensional",
+    ("control", "if kind == CTC:", "if kind <= CTC:"): "PID, the only kind below CTC, took its own branch before",
     ("reference", "break", "continue"): "segments are sorted: every later one starts later still",
     ("reference", "for k in range((ref.shape[0] - REF_SEGMENTS) // 3):",
      "for k in range((ref.shape[0] - REF_SEGMENTS) // 2):"):

@@ -124,11 +124,12 @@ def test_sinusoid_matches_its_closed_form() -> None:
     row = np.zeros(L.REF_SEGMENTS + 3)
     row[L.REF_SEGMENTS] = np.inf  # no segment
     row[L.REF_OFFSET] = 0.1
-    row[L.REF_SINES : L.REF_SINES + 6] = (0.2, 3.0, 0.4, -0.05, 7.0, -1.0)  # a negative amplitude counts too
+    # all three slots, a negative amplitude and one of exactly 1 among them
+    row[L.REF_SINES : L.REF_SINES + 9] = (0.2, 3.0, 0.4, -0.05, 7.0, -1.0, 1.0, 0.5, 0.3)
     for t in np.linspace(0.0, 2.0, 41):
-        pos = 0.1 + 0.2 * np.sin(3 * t + 0.4) - 0.05 * np.sin(7 * t - 1)
-        vel = 0.6 * np.cos(3 * t + 0.4) - 0.35 * np.cos(7 * t - 1)
-        acc = -1.8 * np.sin(3 * t + 0.4) + 2.45 * np.sin(7 * t - 1)
+        pos = 0.1 + 0.2 * np.sin(3 * t + 0.4) - 0.05 * np.sin(7 * t - 1) + np.sin(0.5 * t + 0.3)
+        vel = 0.6 * np.cos(3 * t + 0.4) - 0.35 * np.cos(7 * t - 1) + 0.5 * np.cos(0.5 * t + 0.3)
+        acc = -1.8 * np.sin(3 * t + 0.4) + 2.45 * np.sin(7 * t - 1) - 0.25 * np.sin(0.5 * t + 0.3)
         np.testing.assert_allclose(reference(row, t), (pos, vel, acc), atol=1e-12)
 
 
