@@ -107,6 +107,8 @@ EQUIVALENT: dict[tuple[str, str, str], str] = {
     ("reference", "for k in range((ref.shape[0] - REF_SEGMENTS) // 3):",
      "for k in range((ref.shape[ -1] - REF_SEGMENTS) // 3):"): "a row is one-dimensional",
     ("control", "if kind == CTC:", "if kind <= CTC:"): "PID, the only kind below CTC, took its own branch before",
+    ("control", "terminal = kind == NTSMC or kind == NTSMC_NDO or kind == ANTSMC_NDO",
+     "terminal = kind >= NTSMC or kind == NTSMC_NDO or kind == ANTSMC_NDO"): "the kinds from NTSMC up are those three",
     ("reference", "break", "continue"): "segments are sorted: every later one starts later still",
     ("reference", "for k in range((ref.shape[0] - REF_SEGMENTS) // 3):",
      "for k in range((ref.shape[0] - REF_SEGMENTS) // 2):"):
@@ -124,8 +126,6 @@ EQUIVALENT: dict[tuple[str, str, str], str] = {
     ("friction", "if r2 > 40.0:  # exp(-40) < 5e-18: below the rounding of coulomb",
      "if r2 >= 40.0:  # exp(-40) < 5e-18: below the rounding of coulomb"): _BELOW_ROUNDING,
     ("friction", "if rate_h < 1e-12:", "if rate_h <= 1e-12:"): "at rate_h = 1e-12 both branches agree to 1e-12",
-    ("friction", "if model == FRICTION_COULOMB_VISCOUS:", "if model is FRICTION_COULOMB_VISCOUS:"):
-        "compiled, `is` on integers is ==",
     ("friction", "if abs(r) > 20.0:", "if abs(r) > 21.0:"): "beyond 19, tanh is within an ulp of +-1",
     ("friction", "if abs(r) > 20.0:", "if abs(r) > 19.0:"): "beyond 19, tanh is within an ulp of +-1",
 }
@@ -288,12 +288,9 @@ def report(name: str, out: Path) -> dict[str, int]:
             elif result.worker_outcome == WorkerOutcome.SKIPPED:
                 counts["sampled out" if result.output == SAMPLED_OUT else "skipped"] += 1
             elif result.test_outcome == TestOutcome.SURVIVED:
-                key = _diff_key(name, result.diff or "")
-                if key in EQUIVALENT:
-                    counts["equivalent"] += 1
-                else:
-                    counts["survived"] += 1
-                survivors.append((item, result, EQUIVALENT.get(key)))
+                reason = equivalence(name, result.diff or "")
+                counts["equivalent" if reason else "survived"] += 1
+                survivors.append((item, result, reason))
             elif result.test_outcome == TestOutcome.INCOMPETENT:
                 counts["incompetent"] += 1
             else:
@@ -314,6 +311,18 @@ def report(name: str, out: Path) -> dict[str, int]:
     (out / f"{name}.md").write_text("\n".join(lines))
     print(lines[2])
     return counts
+
+
+def equivalence(name: str, diff: str) -> str | None:
+    """Why a survivor is equivalent, or None if it is a gap in the tests."""
+    key = _diff_key(name, diff)
+    if key in EQUIVALENT:
+        return EQUIVALENT[key]
+    _, minus, plus = key
+    compiled_is = any(plus == minus.replace(f" {a} ", f" {b} ", 1) for a, b in (("==", "is"), ("!=", "is not")))
+    if TARGETS[name].float_code and compiled_is:
+        return "compiled by Numba, `is` between integers is `==`"
+    return None
 
 
 def _diff_key(name: str, diff: str) -> tuple[str, str, str]:
