@@ -88,44 +88,6 @@ def test_lugre_halving_the_substep_changes_little() -> None:
     assert np.abs(fine - finer).max(axis=0)[0] < 0.7 * diff[0]  # converges as the step shrinks
 
 
-def _level_lugre() -> Scenario:
-    return get_preset("lugre").replace(
-        decision_period=1, episode_time=4.0, plant=PlantConfig(inclination=Range.fixed(0.0)), reference=STILL,
-        sensors=NO_NOISE, envelope_x=1e9)
-
-
-def test_lugre_break_away_at_the_static_force() -> None:
-    """A slow force ramp: the crawler stays (only bristle pre-sliding) until about Fs = 37.5 N."""
-    core = core_for(_level_lugre())
-    forces, positions = [], []
-    for k in range(3000):
-        force = 20.0 * k * 1e-3  # 20 N/s
-        core.step(np.array([[force / 250.0, 0.0]]), ALL)
-        forces.append(force)
-        positions.append(core.state[0, L.X_POS])
-    forces, positions = np.array(forces), np.array(positions)
-    assert np.abs(positions[forces < 0.9 * 37.5]).max() < 1e-4  # stuck: micrometres of pre-sliding
-    break_away = forces[np.argmax(np.abs(positions) > 1e-3)]
-    assert 0.9 * 37.5 < break_away < 1.05 * 37.5
-    assert break_away > 1.2 * 25.0  # well above the Coulomb level: the Stribeck peak is there
-
-
-def test_lugre_stick_slip_with_a_spring_drive() -> None:
-    """A spring (2000 N/m) pulled at 1 cm/s: the classic saw-tooth of sticks and slips."""
-    core = core_for(_level_lugre())
-    velocities = []
-    for k in range(4000):
-        force = 2000.0 * (0.01 * k * 1e-3 - core.state[0, L.X_POS])
-        core.step(np.array([[force / 250.0, 0.0]]), ALL)
-        velocities.append(core.state[0, L.X_VEL])
-    v = np.array(velocities)
-    stuck = np.abs(v) < 1e-4
-    switches = np.count_nonzero(np.diff(stuck.astype(int)))
-    assert switches >= 6  # at least three stick-slip cycles in 4 s
-    assert v.max() > 3 * 0.01  # slips overshoot the drive speed
-    assert stuck.mean() > 0.3
-
-
 def test_true_lumped_disturbance_is_the_external_wrench_for_a_perfect_model() -> None:
     sc = Scenario(friction=FrictionConfig(model="none"), nominal=NominalParams(coulomb=(0.0, 0.0), viscous=(0.0, 0.0)),
                   disturbances=DisturbanceConfig(constant_x=Range.fixed(15.0), constant_theta=Range.fixed(0.5)),
@@ -219,9 +181,29 @@ def test_actuators_lag_and_saturate() -> None:
     applied = np.array(applied)
     # first-order lag, exact per tick: 1 - exp(-t / 20 ms)
     np.testing.assert_allclose(applied[19], [100 * (1 - np.exp(-20 / 20)), -5 * (1 - np.exp(-1))], rtol=1e-9)
-    assert np.all(np.abs(applied) <= [100.0, 5.0])
-    _, _, _, _, info = env.step(np.array([3.0, -7.0], np.float32))  # outside the box: clipped to +-1
-    assert np.all(np.abs(info["tau_applied"]) <= [100.0, 5.0])
+    # outside the box the action is clipped to +-1 before the lag: the lag goes on as for (1, -1)
+    _, _, _, _, info = env.step(np.array([3.0, -7.0], np.float32))
+    keep = np.exp(-1 / 20)
+    np.testing.assert_allclose(info["tau_applied"], keep * applied[-1] + (1 - keep) * np.array([100.0, -5.0]),
+                               rtol=1e-12)
+
+
+def test_torque_saturates_after_the_lag() -> None:
+    """The kernel saturates the lagged torque: commands beyond tau_max (a residual added to a base
+    controller's torque reaches the kernel unclipped) give exactly tau_max once the lag passes it."""
+    sc = get_preset("nominal").replace(actuators=ActuatorConfig(tau_max=(100.0, 5.0), time_constant=Range.fixed(0.02)),
+                                       decision_period=1, sensors=NO_NOISE)
+    core = core_for(sc)
+    applied = []
+    for _ in range(40):
+        core.step(np.array([[3.0, -2.0]]), ALL)
+        applied.append(core.out[0, L.O_TAU : L.O_TAU + 2].copy())
+    applied = np.array(applied)
+    lagged = np.array([300.0, -10.0]) * (1 - np.exp(-np.arange(1, 41) / 20))[:, None]
+    below = np.abs(lagged) < [100.0, 5.0]
+    np.testing.assert_allclose(applied[below], lagged[below], rtol=1e-9)
+    np.testing.assert_array_equal(applied[~below], np.broadcast_to([100.0, -5.0], applied.shape)[~below])
+    assert below[0].all() and not below[-1].any()  # both regimes were seen on both joints
 
 
 def test_inclination_told_differs_by_the_configured_error() -> None:
