@@ -25,6 +25,14 @@ from pipe_robot_env.config import Range
 from pipe_robot_env.params import RobotParams
 from pipe_robot_env.scenario import DisturbanceConfig, FrictionConfig, NominalParams, Scenario, SensorConfig
 
+
+@pytest.fixture(autouse=True)
+def design_rule_gains(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The control laws are checked at the documented design-rule gains (``ControllerGains()``),
+    not at the shipped tuned ones, which a new tuning may move."""
+    monkeypatch.setattr("baselines.controllers.default_gains", lambda rung: ControllerGains())
+
+
 QUIET = SensorConfig(noise_x=Range.fixed(0.0), noise_theta=Range.fixed(0.0))
 # the plant equals the nominal model exactly: no friction on either side
 PERFECT = Scenario(friction=FrictionConfig(model="none"), nominal=NominalParams(coulomb=(0.0, 0.0), viscous=(0.0, 0.0)),

@@ -1,4 +1,4 @@
-"""The plant's friction laws, one function at a time, against their closed forms (MODEL.md 2)."""
+"""The plant's friction laws, one function at a time, against their closed forms (docs/model.md section 2)."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 """The disturbance observer earns its place: where the model is wrong, its estimate follows the true
-lumped disturbance and compensating it cuts the tracking error several times (MODEL.md 5-7)."""
+lumped disturbance and compensating it cuts the tracking error several times (docs/model.md sections 5-7)."""
 
 from __future__ import annotations
 
@@ -8,8 +8,11 @@ import functools
 import numpy as np
 import pytest
 
-from baselines import make_controller
-from baselines.rollout import Traces, run_episodes
+from baselines import ControllerGains, make_controller
+from evaluation.rollout import Traces, run_episodes
+
+DESIGN = ControllerGains()
+"""The control laws are checked at the documented design-rule gains, not at the shipped tuned ones."""
 
 SEEDS = [0, 1]
 EPISODE_TIME = 3.0
@@ -18,7 +21,7 @@ SETTLED = 500  # ticks: after the observers' and the sliding surfaces' transient
 
 @functools.cache
 def closed_loop(name: str, preset: str) -> Traces:
-    traces = run_episodes(make_controller(name, preset, num_envs=len(SEEDS)), preset, SEEDS,
+    traces = run_episodes(make_controller(name, preset, num_envs=len(SEEDS), gains=DESIGN), preset, SEEDS,
                           episode_time=EPISODE_TIME)
     assert not traces.failed.any(), (name, preset)
     return traces
@@ -68,7 +71,7 @@ def test_disturbance_estimate_follows_the_true_lumped_disturbance(preset: str) -
     """In closed loop under ntsmc_ndo, d_hat against the env's true d (info["disturbance"]): within
     30% rms of d's size from the ideal first-order lag of d (measured 3-18%), within 50% of d itself
     (measured 8-37%: impacts and friction reversals are faster than the observer), mean bias below 10%."""
-    controller = make_controller("ntsmc_ndo", preset)
+    controller = make_controller("ntsmc_ndo", preset, gains=DESIGN)
     traces = closed_loop("ntsmc_ndo", preset)
     d, d_hat = traces.disturbance, traces.d_hat
     lagged = first_order_lag(d, controller.gains.ndo.gain, 1e-3)
