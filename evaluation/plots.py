@@ -86,8 +86,8 @@ def _traces(out: Path, scenario: str, figures: Path) -> Path | None:
             axes[row, j].grid(alpha=0.3)
     axes[0, 0].legend(fontsize=7, ncol=3, loc="upper right")
     axes[3, 0].legend(fontsize=7, loc="upper right")
-    axes[0, 0].set_title(f"{scenario}: the first seed (error axes clipped at the median controller's peak; "
-                         "x and dotted line: an episode's failure)", fontsize=9)
+    fig.suptitle(f"{scenario}: the first seed (error axes clipped at the median controller's peak; "
+                 "x and dotted line: an episode's failure)", fontsize=10)
     fig.tight_layout()
     path = figures / f"traces_{safe_name(scenario)}.png"
     fig.savefig(path, dpi=90)
