@@ -73,9 +73,11 @@ TARGETS: dict[str, Target] = {
         float_code=True),
     "dynamics": Target("pipe_robot_env/dynamics.py", ("tests/test_dynamics_symbolic.py", "tests/test_physics.py"),
                        stale=("pipe_robot_env", "baselines", "agents"), float_code=True),
-    "control": Target("baselines/_kernel.py", ("tests/test_baselines.py", "tests/test_ndo_efficacy.py"),
+    "control": Target("baselines/_kernel.py",
+                      ("tests/test_control_laws.py", "tests/test_baselines.py", "tests/test_ndo_efficacy.py",
+                       "tests/test_agents.py::test_residual_is_added_before_saturation_and_seen_by_the_base"),
                       stale=("baselines", "agents"), float_code=True),
-    "observers": Target("baselines/observers.py", ("tests/test_baselines.py", "-k", "observer")),
+    "observers": Target("baselines/observers.py", ("tests/test_control_laws.py", "tests/test_baselines.py")),
     "runner": Target("evaluation/runner.py", ("tests/test_evaluation.py",), timeout=600,
                      note="supported; the runner is being rewritten, so its score is not kept yet"),
 }
@@ -107,6 +109,10 @@ EQUIVALENT: dict[tuple[str, str, str], str] = {
     ("reference", "for k in range((ref.shape[0] - REF_SEGMENTS) // 3):",
      "for k in range((ref.shape[ -1] - REF_SEGMENTS) // 3):"): "a row is one-dimensional",
     ("control", "if kind == CTC:", "if kind <= CTC:"): "PID, the only kind below CTC, took its own branch before",
+    ("control", "if kind == PID and not saturated:", "if kind >= PID and not saturated:"):
+        "only PID reads its integrator, which no signal shows",
+    ("control", "saturated = abs(tau) > limit", "saturated = abs(tau) >= limit"):
+        "at |tau| = limit the clipped torque is tau either way",
     ("control", "terminal = kind == NTSMC or kind == NTSMC_NDO or kind == ANTSMC_NDO",
      "terminal = kind >= NTSMC or kind == NTSMC_NDO or kind == ANTSMC_NDO"): "the kinds from NTSMC up are those three",
     ("reference", "break", "continue"): "segments are sorted: every later one starts later still",
