@@ -9,7 +9,7 @@ import pytest
 
 from pipe_robot_env import _kernel as K
 from pipe_robot_env import _layout as L
-from pipe_robot_env.dynamics import forward_dynamics
+from pipe_robot_env.dynamics import forward_dynamics, nominal_friction
 from pipe_robot_env.params import RobotParams
 
 # every column distinct (a law that reads the wrong column or the other joint's is off by far),
@@ -120,3 +120,11 @@ def test_plant_acceleration_subtracts_the_static_friction(model: int) -> None:
                               x_dot, theta_dot, f_x, f_theta)
     want = forward_dynamics([0.0, theta], [x_dot, theta_dot], np.array([f_x, f_theta]) - friction, ROBOT)
     np.testing.assert_allclose(got, want, rtol=1e-12)
+
+
+def test_nominal_friction_is_the_smooth_model_the_controllers_know() -> None:
+    """F0(v) = Fc tanh(v / v_eps) + Fv v per joint (the public, batched function)."""
+    v = np.array([[0.0, 0.0], [3e-3, -0.02], [-0.5, 2.0], [1e-6, -1e-6]])
+    coulomb, viscous, v_eps = np.array([20.0, 0.5]), np.array([10.0, 0.1]), 0.01
+    np.testing.assert_allclose(nominal_friction(v, coulomb, viscous, v_eps),
+                               coulomb * np.tanh(v / v_eps) + viscous * v, rtol=1e-14, atol=1e-300)
