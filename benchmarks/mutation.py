@@ -286,6 +286,7 @@ def report(name: str, out: Path) -> dict[str, int]:
     counts = {"killed": 0, "survived": 0, "equivalent": 0, "incompetent": 0, "skipped": 0, "sampled out": 0,
               "pending": 0}
     survivors = []
+    annotations = annotation_spans(out / "tree" / TARGETS[name].module)
     with use_db(str(out / f"{name}.sqlite"), WorkDB.Mode.open) as db:
         results = dict(db.results)
         for item in db.work_items:
@@ -295,7 +296,8 @@ def report(name: str, out: Path) -> dict[str, int]:
             elif result.worker_outcome == WorkerOutcome.SKIPPED:
                 counts["sampled out" if result.output == SAMPLED_OUT else "skipped"] += 1
             elif result.test_outcome == TestOutcome.SURVIVED:
-                reason = equivalence(name, result.diff or "")
+                start = tuple(item.mutations[0].start_pos)
+                reason = equivalence(name, result.diff or "", start, annotations)  # type: ignore[arg-type]
                 counts["equivalent" if reason else "survived"] += 1
                 survivors.append((item, result, reason))
             elif result.test_outcome == TestOutcome.INCOMPETENT:
@@ -320,11 +322,31 @@ def report(name: str, out: Path) -> dict[str, int]:
     return counts
 
 
-def equivalence(name: str, diff: str) -> str | None:
+def annotation_spans(path: Path) -> list[tuple[tuple[int, int], tuple[int, int]]]:
+    """(start, end) positions of the annotations of a module that postpones them (PEP 563): their
+    text is never evaluated, so a mutant inside one cannot change behaviour."""
+    source = path.read_text()
+    if "from __future__ import annotations" not in source:
+        return []
+    spans = []
+    for node in ast.walk(ast.parse(source)):
+        annotations = []
+        if isinstance(node, ast.arg | ast.AnnAssign) and node.annotation is not None:
+            annotations.append(node.annotation)
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef) and node.returns is not None:
+            annotations.append(node.returns)
+        spans += [((a.lineno, a.col_offset), (a.end_lineno, a.end_col_offset)) for a in annotations]
+    return spans
+
+
+def equivalence(name: str, diff: str, position: tuple[int, int] | None = None,
+                annotations: list[tuple[tuple[int, int], tuple[int, int]]] | None = None) -> str | None:
     """Why a survivor is equivalent, or None if it is a gap in the tests."""
     key = _diff_key(name, diff)
     if key in EQUIVALENT:
         return EQUIVALENT[key]
+    if position is not None and any(start <= position < end for start, end in annotations or ()):
+        return "inside an annotation, which `from __future__ import annotations` never evaluates"
     _, minus, plus = key
     compiled_is = any(plus == minus.replace(f" {a} ", f" {b} ", 1) for a, b in (("==", "is"), ("!=", "is not")))
     if TARGETS[name].float_code and compiled_is:

@@ -22,11 +22,15 @@ Y = np.array([0.013, -0.21])  # measured q: not the origin, so a start that drop
 REF, REF_VEL, REF_ACC, ALPHA = np.array([0.01, -0.2]), np.array([0.05, 0.3]), np.array([0.4, -1.1]), 0.35
 
 
-def observation() -> np.ndarray:
+# a second case inside the boundary layers (|s| < phi on both joints), where each joint's phi counts
+NEAR = {"y": REF + 1.5e-3, "ref_vel": np.array([0.03, 0.03])}
+
+
+def observation(y: np.ndarray = Y, ref_vel: np.ndarray = REF_VEL) -> np.ndarray:
     obs = np.zeros((1, 13))
-    obs[0, OBS["q_measured"] : OBS["q_measured"] + 2] = Y
+    obs[0, OBS["q_measured"] : OBS["q_measured"] + 2] = y
     obs[0, OBS["ref"] : OBS["ref"] + 2] = REF
-    obs[0, OBS["ref_vel"] : OBS["ref_vel"] + 2] = REF_VEL
+    obs[0, OBS["ref_vel"] : OBS["ref_vel"] + 2] = ref_vel
     obs[0, OBS["ref_acc"] : OBS["ref_acc"] + 2] = REF_ACC
     obs[0, OBS["inclination"]] = ALPHA
     return obs
@@ -37,10 +41,11 @@ def beta_power(e: np.ndarray, gamma: float) -> tuple[np.ndarray, np.ndarray]:
     return np.sign(e) * np.abs(e) ** gamma, gamma * np.abs(e) ** (gamma - 1.0)
 
 
-def first_tick_torque(name: str, gains) -> np.ndarray:  # type: ignore[no-untyped-def]
+def first_tick_torque(name: str, gains, y: np.ndarray = Y, ref_vel: np.ndarray = REF_VEL  # type: ignore[no-untyped-def]
+                      ) -> np.ndarray:
     """The first tick starts the observer at qh = q_m, vh = 0, dh = 0, kh = k_init: then
     tau = M0(qh) v + G0(qh) (C0 vh and F0(vh) vanish), or PID's -(kp e + kd ed)."""
-    e, ed = Y - REF, -REF_VEL
+    e, ed = y - REF, -ref_vel
     if name == "pid":
         return -(np.array(gains.pid.kp) * e + np.array(gains.pid.kd) * ed)
     if name == "ctc":
@@ -57,19 +62,22 @@ def first_tick_torque(name: str, gains) -> np.ndarray:  # type: ignore[no-untype
             s, a_eq = ed + k1 * e + k2 * b, REF_ACC - k1 * ed - k2 * slope * ed
         k = np.array(gains.adaptive.k_init if name == "antsmc_ndo" else sl.switching)
         v = a_eq - np.array(sl.reaching) * s - k * np.clip(s / np.array(sl.phi), -1.0, 1.0)
+        if (y == NEAR["y"]).all():
+            assert (np.abs(s) < np.array(sl.phi)).all(), s
     robot = RobotParams(inclination=ALPHA)
-    return mass_matrix(Y, robot) @ v + gravity_vector(Y, robot)
+    return mass_matrix(y, robot) @ v + gravity_vector(y, robot)
 
 
+@pytest.mark.parametrize("case", [{"y": Y, "ref_vel": REF_VEL}, NEAR], ids=["far", "in_the_layer"])
 @pytest.mark.parametrize("name", ["pid", "ctc", "smc", "ntsmc", "ntsmc_ndo", "antsmc_ndo"])
-def test_first_tick_torque_is_the_control_law(name: str) -> None:
+def test_first_tick_torque_is_the_control_law(name: str, case: dict) -> None:
     controller = make_controller(name, "nominal")
-    tau = first_tick_torque(name, controller.gains)
+    tau = first_tick_torque(name, controller.gains, **case)
     assert (np.abs(tau) < TAU_MAX).all() and (np.abs(tau) > 1e-3 * TAU_MAX).all(), tau
-    action = controller.act(observation())
+    action = controller.act(observation(**case))
     np.testing.assert_allclose(controller.signals["tau"][0], tau, rtol=1e-10)
     np.testing.assert_allclose(action[0], tau / TAU_MAX, rtol=1e-6)
-    np.testing.assert_array_equal(controller.signals["q_hat"][0], Y)
+    np.testing.assert_array_equal(controller.signals["q_hat"][0], case["y"])
     np.testing.assert_array_equal(controller.signals["v_hat"][0], 0.0)
 
 
@@ -143,3 +151,19 @@ def test_observer_update_is_the_predict_correct_step(observer_cls: type[HighGain
     if observer_cls is DisturbanceObserver:
         np.testing.assert_allclose(est["d_hat"][0], dh, rtol=1e-9)
         assert np.abs(dh).min() > 1e-3
+
+
+@pytest.mark.parametrize("observer_cls", [HighGainObserver, DisturbanceObserver])
+def test_observer_refuses_non_finite_input_and_restarts_after_reset(observer_cls: type[HighGainObserver]) -> None:
+    observer = observer_cls("nominal")
+    good_y, good_tau = Y[None], np.zeros((1, 2))
+    for y, tau, alpha in ((np.array([[np.nan, 0.0]]), good_tau, ALPHA), (good_y, np.array([[0.0, np.inf]]), ALPHA),
+                          (good_y, good_tau, np.nan)):
+        with pytest.raises(ValueError, match="must be finite"):
+            observer.update(y, tau, alpha)
+    observer.update(good_y, good_tau, ALPHA)
+    observer.update(good_y + 0.01, np.array([[50.0, 2.0]]), ALPHA)
+    observer.reset()
+    est = observer.update(good_y - 0.02, good_tau, ALPHA)  # starts again at the measurement, at rest
+    np.testing.assert_array_equal(est["q_hat"][0], Y - 0.02)
+    np.testing.assert_array_equal(est["v_hat"][0], 0.0)
