@@ -10,6 +10,7 @@ import pytest
 
 from baselines import make_controller
 from baselines._kernel import beta
+from baselines.gains import gains_from_dict
 from baselines.observers import DisturbanceObserver, HighGainObserver
 from pipe_robot_env import OBS
 from pipe_robot_env.dynamics import coriolis_matrix, gravity_vector, mass_matrix, nominal_friction
@@ -24,6 +25,8 @@ REF, REF_VEL, REF_ACC, ALPHA = np.array([0.01, -0.2]), np.array([0.05, 0.3]), np
 
 # a second case inside the boundary layers (|s| < phi on both joints), where each joint's phi counts
 NEAR = {"y": REF + 1.5e-3, "ref_vel": np.array([0.03, 0.03])}
+# and one far outside them on the positive side
+ABOVE = {"y": REF + np.array([0.01, 0.02]), "ref_vel": np.array([-0.02, -0.05])}
 
 
 def observation(y: np.ndarray = Y, ref_vel: np.ndarray = REF_VEL) -> np.ndarray:
@@ -68,7 +71,7 @@ def first_tick_torque(name: str, gains, y: np.ndarray = Y, ref_vel: np.ndarray =
     return mass_matrix(y, robot) @ v + gravity_vector(y, robot)
 
 
-@pytest.mark.parametrize("case", [{"y": Y, "ref_vel": REF_VEL}, NEAR], ids=["far", "in_the_layer"])
+@pytest.mark.parametrize("case", [{"y": Y, "ref_vel": REF_VEL}, NEAR, ABOVE], ids=["far", "in_the_layer", "above"])
 @pytest.mark.parametrize("name", ["pid", "ctc", "smc", "ntsmc", "ntsmc_ndo", "antsmc_ndo"])
 def test_first_tick_torque_is_the_control_law(name: str, case: dict) -> None:
     controller = make_controller(name, "nominal")
@@ -79,6 +82,20 @@ def test_first_tick_torque_is_the_control_law(name: str, case: dict) -> None:
     np.testing.assert_allclose(action[0], tau / TAU_MAX, rtol=1e-6)
     np.testing.assert_array_equal(controller.signals["q_hat"][0], case["y"])
     np.testing.assert_array_equal(controller.signals["v_hat"][0], 0.0)
+
+
+@pytest.mark.parametrize("case", [NEAR, ABOVE], ids=["in_the_layer", "above"])
+def test_adaptive_gain_starts_at_k_init_and_grows_by_eta_s_dt(case: dict) -> None:
+    """kh = k_init per joint at the start; one unsaturated tick outside the layer adds dt eta |s|."""
+    controller = make_controller("antsmc_ndo", "nominal", gains={"adaptive": {"k_init": [5.0, 7.0]}})
+    tau = first_tick_torque("antsmc_ndo", controller.gains, **case)
+    assert (np.abs(tau) < TAU_MAX).all()
+    controller.act(observation(**case))
+    s = controller.signals["s"][0]
+    outside = np.abs(s) > np.array(controller.gains.sliding.phi)
+    assert outside.all() or not outside.any()
+    growth = controller.dt * controller.gains.adaptive.eta * np.abs(s) * outside
+    np.testing.assert_allclose(controller.signals["k_hat"][0], np.array([5.0, 7.0]) + growth, rtol=1e-12)
 
 
 def test_extra_torque_is_added_per_joint_before_saturation() -> None:
@@ -163,7 +180,15 @@ def test_observer_refuses_non_finite_input_and_restarts_after_reset(observer_cls
             observer.update(y, tau, alpha)
     observer.update(good_y, good_tau, ALPHA)
     observer.update(good_y + 0.01, np.array([[50.0, 2.0]]), ALPHA)
-    observer.reset()
-    est = observer.update(good_y - 0.02, good_tau, ALPHA)  # starts again at the measurement, at rest
-    np.testing.assert_array_equal(est["q_hat"][0], Y - 0.02)
-    np.testing.assert_array_equal(est["v_hat"][0], 0.0)
+    for indices in (None, [0]):
+        observer.reset(indices)
+        est = observer.update(good_y - 0.02, good_tau, ALPHA)  # starts again at the measurement, at rest
+        np.testing.assert_array_equal(est["q_hat"][0], Y - 0.02)
+        np.testing.assert_array_equal(est["v_hat"][0], 0.0)
+        observer.update(good_y + 0.01, np.array([[50.0, 2.0]]), ALPHA)
+
+
+def test_disturbance_observer_checks_its_gain() -> None:
+    with pytest.raises(ValueError, match="ndo.gain must be <"):
+        DisturbanceObserver("nominal", gains=gains_from_dict({"ndo": {"gain": 600.0}}))
+    HighGainObserver("nominal", gains=gains_from_dict({"ndo": {"gain": 600.0}}))  # it has no NDO
