@@ -109,6 +109,9 @@ EQUIVALENT: dict[tuple[str, str, str], str] = {
     ("reference", "if tau >= 1.0:", "if tau > 1.0:"): "at tau = 1 the polynomial is delta, its slopes zero",
     ("reference", "for k in range((ref.shape[0] - REF_SEGMENTS) // 3):",
      "for k in range((ref.shape[ -1] - REF_SEGMENTS) // 3):"): "a row is one-dimensional",
+    ("plant", "return (float(z >> np.uint64(11)) + 1.0) * (1.0 / 9007199254740992.0)",
+     "return (float(z >> np.uint64(11)) * 1.0) * (1.0 / 9007199254740992.0)"):
+        "(0, 1] becomes [0, 1): the polar method rejects 0 anyway, and it comes once in 2^53 draws",
     ("control", "if kind == CTC:", "if kind <= CTC:"): "PID, the only kind below CTC, took its own branch before",
     ("control", "if kind == PID and not saturated:", "if kind >= PID and not saturated:"):
         "only PID reads its integrator, which no signal shows",

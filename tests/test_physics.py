@@ -232,3 +232,40 @@ def test_reference_kinds_are_smooth_and_consistent(kind: str) -> None:
     midpoint_velocity = 0.5 * (velocities[1:] + velocities[:-1])
     np.testing.assert_allclose(finite_difference, midpoint_velocity, atol=1e-4)
     assert np.ptp(positions, axis=0).max() > 0.01
+
+
+def test_cable_drag_grows_with_the_distance_from_the_start() -> None:
+    """tau_ext_x = -(base + gain |x - x_start|) tanh(xd / 1 cm/s), evaluated at the tick's start, with
+    the crawler started away from the origin (x_start = 0.3 m) and pushed along the pipe."""
+    sc = Scenario(friction=FrictionConfig(model="none"), reference=STILL, sensors=NO_NOISE,
+                  disturbances=DisturbanceConfig(cable_base=Range.fixed(4.0), cable_gain=Range.fixed(50.0)),
+                  plant=PlantConfig(inclination=Range.fixed(0.0)), initial_error_x=Range.fixed(0.3),
+                  decision_period=1, episode_time=1.0, envelope_x=1e9, envelope_theta=1e9)
+    core = core_for(sc)
+    x, v = core.state[0, L.X_POS], core.state[0, L.X_VEL]
+    assert x == 0.3
+    for _ in range(400):
+        core.step(np.array([[0.4, 0.0]]), ALL)
+        expected = -(4.0 + 50.0 * abs(x - 0.3)) * np.tanh(v / 0.01)
+        assert core.out[0, L.O_EXT] == pytest.approx(expected, rel=1e-12, abs=1e-12)
+        x, v = core.state[0, L.X_POS], core.state[0, L.X_VEL]
+    assert x > 0.35 and core.out[0, L.O_EXT] < -6.0  # it moved and the drag grew
+
+
+def test_a_constant_wrench_does_work_on_both_joints() -> None:
+    """No friction, no torque, a constant external wrench (8 N, -0.3 N m): E(t) - E(0) equals its work
+    f . (q(t) - q(0)), to 1e-6 of the energy moved, on both joints."""
+    sc = free_motion(0.4, 0.8).replace(disturbances=DisturbanceConfig(constant_x=Range.fixed(8.0),
+                                                                      constant_theta=Range.fixed(-0.3)))
+    core = core_for(sc)
+    p = RobotParams(inclination=0.4)
+    q0 = core.state[0, 0:2].copy()
+    e0 = total_energy(q0, core.state[0, 2:4], p)
+    wrench = np.array([8.0, -0.3])
+    for _ in range(30):
+        core.step(np.zeros((1, 2)), ALL)
+        q = core.state[0, 0:2]
+        work = wrench * (q - q0)
+        gained = total_energy(q, core.state[0, 2:4], p) - e0
+        assert gained == pytest.approx(work.sum(), abs=1e-6 * max(1.0, np.abs(work).sum()))
+    assert np.abs(work).min() > 0.01  # each joint's force really did work
