@@ -71,11 +71,14 @@ TARGETS: dict[str, Target] = {
         ("rotate", "external_wrench", "_next_uniform", "_normal_pair", "_measure", "_track", "_observe",
          "observe_batch", "_lumped_disturbance", "_integrate_tick", "step_batch"), KERNEL_DEPENDENTS,
         float_code=True),
-    "dynamics": Target("pipe_robot_env/dynamics.py", ("tests/test_dynamics_symbolic.py", "tests/test_physics.py"),
+    "dynamics": Target("pipe_robot_env/dynamics.py",
+                       ("tests/test_friction_laws.py", "tests/test_dynamics_symbolic.py", "tests/test_physics.py"),
                        stale=("pipe_robot_env", "baselines", "agents"), float_code=True),
-    "control": Target("baselines/_kernel.py", ("tests/test_baselines.py", "tests/test_ndo_efficacy.py"),
+    "control": Target("baselines/_kernel.py",
+                      ("tests/test_control_laws.py", "tests/test_baselines.py", "tests/test_ndo_efficacy.py",
+                       "tests/test_agents.py::test_residual_is_added_before_saturation_and_seen_by_the_base"),
                       stale=("baselines", "agents"), float_code=True),
-    "observers": Target("baselines/observers.py", ("tests/test_baselines.py", "-k", "observer")),
+    "observers": Target("baselines/observers.py", ("tests/test_control_laws.py", "tests/test_baselines.py")),
     "runner": Target("evaluation/runner.py", ("tests/test_evaluation.py",), timeout=600,
                      note="supported; the runner is being rewritten, so its score is not kept yet"),
 }
@@ -106,7 +109,14 @@ EQUIVALENT: dict[tuple[str, str, str], str] = {
     ("reference", "if tau >= 1.0:", "if tau > 1.0:"): "at tau = 1 the polynomial is delta, its slopes zero",
     ("reference", "for k in range((ref.shape[0] - REF_SEGMENTS) // 3):",
      "for k in range((ref.shape[ -1] - REF_SEGMENTS) // 3):"): "a row is one-dimensional",
+    ("plant", "return (float(z >> np.uint64(11)) + 1.0) * (1.0 / 9007199254740992.0)",
+     "return (float(z >> np.uint64(11)) * 1.0) * (1.0 / 9007199254740992.0)"):
+        "(0, 1] becomes [0, 1): the polar method rejects 0 anyway, and it comes once in 2^53 draws",
     ("control", "if kind == CTC:", "if kind <= CTC:"): "PID, the only kind below CTC, took its own branch before",
+    ("control", "if kind == PID and not saturated:", "if kind >= PID and not saturated:"):
+        "only PID reads its integrator, which no signal shows",
+    ("control", "saturated = abs(tau) > limit", "saturated = abs(tau) >= limit"):
+        "at |tau| = limit the clipped torque is tau either way",
     ("control", "terminal = kind == NTSMC or kind == NTSMC_NDO or kind == ANTSMC_NDO",
      "terminal = kind >= NTSMC or kind == NTSMC_NDO or kind == ANTSMC_NDO"): "the kinds from NTSMC up are those three",
     ("reference", "break", "continue"): "segments are sorted: every later one starts later still",
@@ -279,6 +289,7 @@ def report(name: str, out: Path) -> dict[str, int]:
     counts = {"killed": 0, "survived": 0, "equivalent": 0, "incompetent": 0, "skipped": 0, "sampled out": 0,
               "pending": 0}
     survivors = []
+    annotations = annotation_spans(out / "tree" / TARGETS[name].module)
     with use_db(str(out / f"{name}.sqlite"), WorkDB.Mode.open) as db:
         results = dict(db.results)
         for item in db.work_items:
@@ -288,7 +299,8 @@ def report(name: str, out: Path) -> dict[str, int]:
             elif result.worker_outcome == WorkerOutcome.SKIPPED:
                 counts["sampled out" if result.output == SAMPLED_OUT else "skipped"] += 1
             elif result.test_outcome == TestOutcome.SURVIVED:
-                reason = equivalence(name, result.diff or "")
+                start = tuple(item.mutations[0].start_pos)
+                reason = equivalence(name, result.diff or "", start, annotations)  # type: ignore[arg-type]
                 counts["equivalent" if reason else "survived"] += 1
                 survivors.append((item, result, reason))
             elif result.test_outcome == TestOutcome.INCOMPETENT:
@@ -313,11 +325,31 @@ def report(name: str, out: Path) -> dict[str, int]:
     return counts
 
 
-def equivalence(name: str, diff: str) -> str | None:
+def annotation_spans(path: Path) -> list[tuple[tuple[int, int], tuple[int, int]]]:
+    """(start, end) positions of the annotations of a module that postpones them (PEP 563): their
+    text is never evaluated, so a mutant inside one cannot change behaviour."""
+    source = path.read_text()
+    if "from __future__ import annotations" not in source:
+        return []
+    spans = []
+    for node in ast.walk(ast.parse(source)):
+        annotations = []
+        if isinstance(node, ast.arg | ast.AnnAssign) and node.annotation is not None:
+            annotations.append(node.annotation)
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef) and node.returns is not None:
+            annotations.append(node.returns)
+        spans += [((a.lineno, a.col_offset), (a.end_lineno, a.end_col_offset)) for a in annotations]
+    return spans
+
+
+def equivalence(name: str, diff: str, position: tuple[int, int] | None = None,
+                annotations: list[tuple[tuple[int, int], tuple[int, int]]] | None = None) -> str | None:
     """Why a survivor is equivalent, or None if it is a gap in the tests."""
     key = _diff_key(name, diff)
     if key in EQUIVALENT:
         return EQUIVALENT[key]
+    if position is not None and any(start <= position < end for start, end in annotations or ()):
+        return "inside an annotation, which `from __future__ import annotations` never evaluates"
     _, minus, plus = key
     compiled_is = any(plus == minus.replace(f" {a} ", f" {b} ", 1) for a, b in (("==", "is"), ("!=", "is not")))
     if TARGETS[name].float_code and compiled_is:
