@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from baselines import make_controller
+from baselines import ControllerGains, make_controller
 from baselines._kernel import beta
 from baselines.gains import gains_from_dict
 from baselines.observers import DisturbanceObserver, HighGainObserver
@@ -21,6 +21,13 @@ NOMINAL = get_preset("nominal").nominal
 TAU_MAX = np.array([250.0, 12.0])
 Y = np.array([0.013, -0.21])  # measured q: not the origin, so a start that drops a joint shows
 REF, REF_VEL, REF_ACC, ALPHA = np.array([0.01, -0.2]), np.array([0.05, 0.3]), np.array([0.4, -1.1]), 0.35
+
+
+@pytest.fixture(autouse=True)
+def design_rule_gains(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The control laws are checked at the documented design-rule gains (``ControllerGains()``),
+    not at the shipped tuned ones, which a new tuning may move."""
+    monkeypatch.setattr("baselines.controllers.default_gains", lambda rung: ControllerGains())
 
 
 # a second case inside the boundary layers (|s| < phi on both joints), where each joint's phi counts

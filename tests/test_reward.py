@@ -8,6 +8,7 @@ import pytest
 
 import agents  # noqa: F401  (registers PipeRobotResidual-v0)
 from baselines import make_controller
+from pipe_robot_env import TERMINATION_REASONS
 from pipe_robot_env.config import Range
 from pipe_robot_env.scenario import DisturbanceConfig, ReferenceConfig, Scenario, SensorConfig, get_preset
 
@@ -45,7 +46,8 @@ def test_an_early_end_pays_only_the_ticks_it_survived() -> None:
     for info in ticks:
         assert info["reward_tracking"] == pytest.approx(tick_tracking(info["tracking_error"], PUSHED), rel=1e-12)
     survived = len(ticks) % PERIOD
-    assert ticks[-1]["termination_reason"] == "left_envelope_x" and 1 <= survived <= PERIOD - 2  # mid-period
+    reason = TERMINATION_REASONS[int(ticks[-1]["termination_reason"])]
+    assert reason == "left_envelope_x" and 1 <= survived <= PERIOD - 2  # mid-period
 
     env = gym.make("PipeRobot-v0", scenario=PUSHED)
     env.reset(seed=0)

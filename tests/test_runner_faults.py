@@ -193,7 +193,7 @@ def test_workers_exit_when_their_parent_is_killed(tmp_path: Path) -> None:
 
 def test_ctrl_c_ends_in_one_line_and_keeps_the_finished_jobs(tmp_path: Path) -> None:
     out = tmp_path / "run"
-    proc = _cli(out, "--episode-time", "3")
+    proc = _cli(out, "--episode-time", "10")  # seconds of work left after the first job
     assert _wait(lambda: any((out / "parts").glob("*.jsonl")) if (out / "parts").exists() else False, 120)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
