@@ -16,6 +16,7 @@ runs whatever they hold, so a run folder is trusted input. Share the weights-onl
 from __future__ import annotations
 
 import ast
+import copy
 import csv
 import dataclasses
 import time
@@ -102,7 +103,8 @@ def load_hyperparams(algo: str, env: str, overrides: dict[str, Any] | None = Non
     env_id = ENV_IDS[env]
     if env_id not in table:
         raise ValueError(f"{path} has no entry for {env_id}")
-    params = {**table[env_id], **(overrides or {})}
+    # a deep copy: SB3 writes into policy_kwargs, which must not reach the caller's mapping
+    params = copy.deepcopy({**table[env_id], **(overrides or {})})
     # rl-zoo3's env and callback entries: TrainConfig builds the same env and start (tests check)
     params.pop("env_kwargs", None)
     params.pop("callback", None)

@@ -224,3 +224,12 @@ def test_hyperparameter_files_give_rl_zoo3_the_env_and_start_of_pipe_robot_train
         if terminated or truncated:
             break
         np.testing.assert_array_equal(obs_s, obs_v[0])
+
+
+def test_hyperparameter_overrides_are_copied_not_shared() -> None:
+    from agents.train import load_hyperparams
+
+    overrides = {"policy_kwargs": {"net_arch": [16]}}
+    params = load_hyperparams("td3", "residual", overrides)
+    params["policy_kwargs"]["use_sde"] = False  # what SB3 does to the mapping it is given
+    assert overrides == {"policy_kwargs": {"net_arch": [16]}}
