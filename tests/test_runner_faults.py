@@ -136,8 +136,10 @@ def _cli(out: Path, *extra: str) -> subprocess.Popen:
     argv = [sys.executable, "-m", "evaluation.cli", "evaluate", "--scenario", "nominal", "--controllers",
             "pid,ctc,smc,ntsmc,ntsmc_ndo,antsmc_ndo", "--seeds", "2", "--workers", "2", "--no-progress",
             "--out", str(out), *extra]
+    # a terminal's default SIGINT: a CI job run in the background may hand its children SIGINT ignored
     return subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            env={**os.environ, "PYTHONPATH": os.getcwd()})
+                            env={**os.environ, "PYTHONPATH": os.getcwd()},
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
 def _children(pid: int) -> set[int]:
