@@ -32,7 +32,7 @@ def main(folders: list[str]) -> None:
     base = metrics("antsmc_ndo")
     rows = []
     for folder in folders:
-        mine = metrics(LearnedController(folder, f"{folder}/model.zip", "randomized", len(VALIDATION)))
+        mine = metrics(LearnedController(folder, folder, "randomized", len(VALIDATION)))
         change = {k: paired([r[k] for r in mine], [r[k] for r in base])["relative_mean"]
                   for k in ("rmse_x", "rmse_theta", "chattering")}
         rows.append((folder, change, sum(r["failed"] for r in mine)))

@@ -113,7 +113,7 @@ def _parser() -> argparse.ArgumentParser:
                       help="seeds the result is checked on afterwards (default 31000-31019)")
     tune.add_argument("--trials", type=int, default=100,
                       help="the budget: trials, each one batch of the seeds (default 100)")
-    tune.add_argument("--pareto", action="store_true", help="two objectives (RMSE, chattering) with NSGA-II")
+    tune.add_argument("--pareto", action="store_true", help="two objectives (RMSE, chattering), multi-objective TPE")
     tune.add_argument("--sampler-seed", type=int, default=0, help="seed of the sampler (default 0)")
     tune.add_argument("--storage", default=None, help="Optuna storage URL (default: SQLite in --out)")
     tune.add_argument("--out", required=True, help="study folder: gains.yaml, trials.csv, progress.png, summary.json")
