@@ -268,10 +268,3 @@ def plot_curve(csv_path: Path, png_path: Path, title: str) -> None:
     fig.savefig(png_path, dpi=100)
     plt.close(fig)
 
-
-def config_from_dict(data: dict[str, Any]) -> TrainConfig:
-    fields = {f.name for f in dataclasses.fields(TrainConfig)}
-    unknown = sorted(set(data) - fields)
-    if unknown:
-        raise ValueError(f"unknown training option(s) {unknown}; allowed: {sorted(fields)}")
-    return TrainConfig(**data)

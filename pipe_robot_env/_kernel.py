@@ -118,7 +118,6 @@ FRICTION_NONE, FRICTION_COULOMB_VISCOUS, FRICTION_STRIBECK, FRICTION_LUGRE = 0, 
 MAX_SPEED = 1e3
 MAX_POSITION = 1e4
 CABLE_V_EPS = 0.01  # [m/s] smoothing of the cable drag's sign
-_TWO_PI = 2.0 * math.pi
 
 
 @_jit

@@ -15,7 +15,6 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, Literal, TypeVar
 
-import numpy as np
 from numpy.typing import ArrayLike
 
 T = TypeVar("T")
@@ -51,10 +50,6 @@ class Range:
     def relative(cls, low: float, high: float) -> Range:
         return cls(low, high, "relative")
 
-    @property
-    def is_fixed(self) -> bool:
-        return self.low == self.high
-
     def at(self, u: float, nominal: float | None = None) -> float:
         """The value at quantile ``u`` in [0, 1) of the range (a uniform u gives a uniform draw)."""
         value = self.low + (self.high - self.low) * u
@@ -63,9 +58,6 @@ class Range:
         if nominal is None:
             raise ValueError("a relative range needs a nominal value")
         return nominal * (1.0 + value)
-
-    def draw(self, rng: np.random.Generator, nominal: float | None = None) -> float:
-        return self.at(float(rng.random()), nominal)
 
     def bounds(self, nominal: float | None = None) -> tuple[float, float]:
         """The smallest and largest value a draw can take."""

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import typing
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -199,7 +200,8 @@ class DisturbanceConfig:
                 raise ValueError(f"disturbances.{name}: kind must be 'absolute' (there is no nominal)")
 
 
-_ABSOLUTE_DISTURBANCES = tuple(f.name for f in dataclasses.fields(DisturbanceConfig) if f.type == "Range")
+_ABSOLUTE_DISTURBANCES = tuple(name for name, hint in typing.get_type_hints(DisturbanceConfig).items()
+                               if hint is Range)
 
 
 @dataclass(frozen=True)

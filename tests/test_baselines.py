@@ -250,7 +250,7 @@ def test_gains_load_from_yaml(tmp_path) -> None:  # type: ignore[no-untyped-def]
 
 
 def test_default_ladder_gains_share_the_sliding_poles() -> None:
-    """PID and CTC defaults come from the pole design of baselines.tuning."""
+    """The design-rule PID and CTC gains come from the pole design of ``baselines.gains``."""
     sliding = SlidingGains()
     robot = RobotParams()
     inertia = (float(robot.total_mass), float(robot.inertia_pivot))
