@@ -14,7 +14,8 @@ from evaluation.suites import ERROR_BOUND, STRESS_AXES
 JOINTS = (("x", 1e3, "mm"), ("θ", 1e3, "mrad"))
 
 
-def _pyplot() -> Any:
+def pyplot() -> Any:
+    """matplotlib's pyplot on the headless Agg backend."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -48,7 +49,7 @@ def _traces(out: Path, scenario: str, figures: Path) -> Path | None:
     parts = traces_of(out, scenario)
     if not parts:
         return None
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(5, 2, figsize=(12, 13), sharex=True)
     for c, (name, tr) in enumerate(parts.items()):
         colour = f"C{c}"
@@ -96,7 +97,7 @@ def _traces(out: Path, scenario: str, figures: Path) -> Path | None:
 
 
 def _boxplots(rows: list[dict[str, Any]], scenarios: list[str], key: str, joint: int, figures: Path) -> Path:
-    plt = _pyplot()
+    plt = pyplot()
     groups = group(rows)
     controllers = list(dict.fromkeys(r["controller"] for r in rows))
     cols = min(len(scenarios), 5)
@@ -130,7 +131,7 @@ def _boxplots(rows: list[dict[str, Any]], scenarios: list[str], key: str, joint:
 
 
 def _robustness(axis: str, rows: list[dict[str, Any]], figures: Path) -> Path:
-    plt = _pyplot()
+    plt = pyplot()
     description, values, _ = STRESS_AXES[axis]
     controllers = list(dict.fromkeys(r["controller"] for r in rows))
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))

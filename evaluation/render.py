@@ -14,6 +14,7 @@ import numpy as np
 
 import pipe_robot_env  # noqa: F401  (registers PipeRobot-v0)
 from agents.registry import make_controller
+from evaluation.plots import pyplot
 from pipe_robot_env.scenario import resolve_scenario
 
 
@@ -52,11 +53,9 @@ def render_rollout(controller: str, scenario: str, seed: int, seconds: float, fp
     except ImportError:
         raise ValueError('MP4 needs imageio-ffmpeg: pip install "pipe-robot-gym[eval]"; or write a .gif') from None
     import matplotlib
-
-    matplotlib.use("Agg")
     from matplotlib import animation
-    from matplotlib import pyplot as plt
 
+    plt = pyplot()
     fig = plt.figure(figsize=(frames[0].shape[1] / 100, frames[0].shape[0] / 100), dpi=100)
     image = fig.figimage(frames[0])
     # yuv420p: the pixel format every player decodes

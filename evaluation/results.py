@@ -58,7 +58,7 @@ def part_problem(parts: Path, key: str, controller: str, seeds: tuple[int, ...])
     if not rows_path.exists():
         return "missing"
     try:
-        rows = read_rows(rows_path)
+        rows = read_results(rows_path)
     except ValueError as err:
         return str(err)
     if [r.get("seed") for r in rows] != list(seeds) or any(r.get("controller") != controller for r in rows):
@@ -71,7 +71,7 @@ def part_problem(parts: Path, key: str, controller: str, seeds: tuple[int, ...])
     return None
 
 
-def read_rows(path: Path) -> list[dict[str, Any]]:
+def read_results(path: Path) -> list[dict[str, Any]]:
     """The rows of a .jsonl file; a damaged line is a ValueError naming the file and line."""
     rows = []
     with path.open() as f:
@@ -83,10 +83,6 @@ def read_rows(path: Path) -> list[dict[str, Any]]:
             except json.JSONDecodeError as err:
                 raise ValueError(f"{path}:{number}: not a complete JSON row ({err.msg})") from None
     return rows
-
-
-def read_results(path: Path) -> list[dict[str, Any]]:
-    return read_rows(path)
 
 
 def group(rows: list[dict[str, Any]]) -> dict[tuple[str, str], list[dict[str, Any]]]:

@@ -66,11 +66,6 @@ class Traces:
     def error(self) -> NDArray[np.float64]:
         return self.q - self.q_ref
 
-    @property
-    def survived_ticks(self) -> NDArray[np.int64]:
-        """(N,) ticks recorded before the episode ended."""
-        return np.isfinite(self.q[:, :, 0]).sum(axis=0)
-
 
 def has_disturbance_observer(policy: Any) -> bool:
     """The one test of whether a policy carries a disturbance observer: it says so."""

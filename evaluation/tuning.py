@@ -28,6 +28,7 @@ import yaml
 
 from baselines import CONTROLLERS, ControllerGains, gains_from_dict
 from evaluation.episodes import episode_rows
+from evaluation.plots import pyplot
 from evaluation.results import write_text_atomic
 from pipe_robot_env.scenario import Scenario, resolve_scenario
 
@@ -232,17 +233,8 @@ def _write_trials(finished: list[Any], dims: list[Dimension], path: Path) -> Non
     write_text_atomic(path, "\n".join(lines) + "\n")
 
 
-def _pyplot() -> Any:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def plot_progress(finished: list[Any], pareto: bool, rung: str, path: Path) -> None:
-    plt = _pyplot()
+    plt = pyplot()
     number = np.array([t.number for t in finished])
     if pareto:
         fig, ax = plt.subplots(figsize=(6, 4.5))
@@ -269,7 +261,7 @@ def plot_progress(finished: list[Any], pareto: bool, rung: str, path: Path) -> N
 def plot_fronts(studies: dict[str, Path], operating: dict[str, tuple[float, float]], path: Path) -> None:
     """Every rung's Pareto front (``front.csv`` of its study folder) on one set of axes, with the
     shipped operating points (chattering, normalized RMSE) marked."""
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 5.5))
     for c, (rung, folder) in enumerate(studies.items()):
         front = np.genfromtxt(folder / "front.csv", delimiter=",", names=True, ndmin=1)

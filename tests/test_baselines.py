@@ -25,12 +25,7 @@ from pipe_robot_env.config import Range
 from pipe_robot_env.params import RobotParams
 from pipe_robot_env.scenario import DisturbanceConfig, FrictionConfig, NominalParams, Scenario, SensorConfig
 
-
-@pytest.fixture(autouse=True)
-def design_rule_gains(monkeypatch: pytest.MonkeyPatch) -> None:
-    """The control laws are checked at the documented design-rule gains (``ControllerGains()``),
-    not at the shipped tuned ones, which a new tuning may move."""
-    monkeypatch.setattr("baselines.controllers.default_gains", lambda rung: ControllerGains())
+pytestmark = pytest.mark.usefixtures("design_rule_gains")  # the control laws at the design-rule gains
 
 
 QUIET = SensorConfig(noise_x=Range.fixed(0.0), noise_theta=Range.fixed(0.0))

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from baselines import ControllerGains, make_controller
+from baselines import make_controller
 from baselines._kernel import beta
 from baselines.gains import gains_from_dict
 from baselines.observers import DisturbanceObserver, HighGainObserver
@@ -23,11 +23,7 @@ Y = np.array([0.013, -0.21])  # measured q: not the origin, so a start that drop
 REF, REF_VEL, REF_ACC, ALPHA = np.array([0.01, -0.2]), np.array([0.05, 0.3]), np.array([0.4, -1.1]), 0.35
 
 
-@pytest.fixture(autouse=True)
-def design_rule_gains(monkeypatch: pytest.MonkeyPatch) -> None:
-    """The control laws are checked at the documented design-rule gains (``ControllerGains()``),
-    not at the shipped tuned ones, which a new tuning may move."""
-    monkeypatch.setattr("baselines.controllers.default_gains", lambda rung: ControllerGains())
+pytestmark = pytest.mark.usefixtures("design_rule_gains")  # the control laws at the design-rule gains
 
 
 # a second case inside the boundary layers (|s| < phi on both joints), where each joint's phi counts
