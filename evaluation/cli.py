@@ -37,7 +37,8 @@ EXAMPLES = {
 # the optional dependencies (pyproject.toml's extras) each command needs, checked before it runs
 _EVAL = ("eval", ("matplotlib", "tqdm"))
 EXTRAS = {"train": [("rl", ("stable_baselines3", "torch", "tensorboard", "matplotlib", "tqdm", "rich"))],
-          "render": [("eval", ("matplotlib",))], "plot": [_EVAL], "evaluate": [_EVAL], "benchmark": [_EVAL]}
+          "render": [("eval", ("matplotlib",))], "plot": [_EVAL], "evaluate": [_EVAL], "benchmark": [_EVAL],
+          "tune": [("eval", ("optuna", "matplotlib"))]}
 
 
 def _installed(module: str) -> bool:

@@ -62,6 +62,7 @@ def test_package_data_ships_weights_only_agents() -> None:
     (["render", "--out", "{tmp}/x.gif"], "matplotlib", "eval"),
     (["plot", "{tmp}"], "matplotlib", "eval"),
     (["benchmark", "--quick", "--out", "{tmp}/bench"], "tqdm", "eval"),
+    (["tune", "pid", "--out", "{tmp}/tune"], "optuna", "eval"),
     (["evaluate", "--scenario", "nominal", "--controllers", "pid", "--seeds", "1", "--out", "{tmp}/ray",
       "--backend", "ray"], "ray", "ray"),
 ])
