@@ -11,20 +11,20 @@ from __future__ import annotations
 
 from typing import Any
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from agents._kernel import residual_step_batch
-from baselines import _layout as B
+from agents import _kernel
+from baselines import layout as B
 from baselines.controllers import ClassicalController, make_controller
 from baselines.gains import ControllerGains, gains_from_dict
-from pipe_robot_env import _layout as L
 from pipe_robot_env.core import BatchCore
 from pipe_robot_env.env import PipeRobotEnv
+from pipe_robot_env.kernel import bind
 from pipe_robot_env.scenario import Scenario
 from pipe_robot_env.vector_env import PipeRobotVectorEnv
 
-_OBS_MAX = float(np.finfo(np.float32).max)  # the observation space's bound: beyond, float32 is inf
 DEFAULT_RESIDUAL_SCALE = 0.2
 """Residual torque at |a| = 1, as a fraction of tau_max: large enough to correct the base
 controller's errors (its steady torques are a few percent of the limits), small enough that a
@@ -39,10 +39,11 @@ class ResidualCore(BatchCore):
     """The plant's batched core with a batched base controller inside."""
 
     def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, base: str = "antsmc_ndo",
-                 residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | None = None):
+                 residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | None = None,
+                 num_threads: int | None = None):
         if not 0.0 < residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
-        super().__init__(scenario, num_envs, full_state)
+        super().__init__(scenario, num_envs, full_state, num_threads)
         controller = make_controller(base, scenario, num_envs, gains=gains)
         if not isinstance(controller, ClassicalController):
             raise ValueError(f"base must be a classical controller, got {base!r}")
@@ -50,65 +51,50 @@ class ResidualCore(BatchCore):
         self.residual_scale = float(residual_scale)
         self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES)
         self.obs = np.zeros((num_envs, self.obs_dim))
-        self._prev_residual = np.zeros((num_envs, 2))
-        self._running = np.zeros(num_envs, dtype=bool)
-        self._skip = np.zeros(num_envs, dtype=bool)
-        self._extra = np.zeros((num_envs, 2))
-        self._total = np.zeros((num_envs, 2))
-        self._seen = np.zeros_like(self.plant_obs)
+        self.residual = _kernel.Residual(self.residual_scale, np.zeros((num_envs, 2)), np.zeros_like(self.plant_obs),
+                                         self.obs)
+        self._bind()
+
+    _BOUND = (*BatchCore._BOUND, "_residual_step", "_residual_observe")
+
+    def _bind(self) -> None:
+        super()._bind()
+        if not hasattr(self, "residual"):  # the plant's core binds before the residual's arrays exist
+            return
+        step = _kernel.residual_step_batch_parallel if self.parallel else _kernel.residual_step_batch
+        self._residual_step = bind(step, self.plant, self.settings, self.base.arrays, self.residual,
+                                   np.zeros((self.num_envs, 2)), self._all)
+        self._residual_observe = bind(_kernel.observe_env, self.plant, self.base.arrays, self.residual, 0)
 
     def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
         drawn = super().reset_env(i, rng)
         self.base.reset([i])
-        self._prev_residual[i] = 0.0
-        self._features(np.array([i]))
+        self.residual.previous[i] = 0.0
+        self._residual_observe(self.plant, self.base.arrays, self.residual, i)
         return drawn
 
     def step(self, actions: NDArray[np.float64], active: NDArray[np.bool_]) -> None:
-        sc = self.scenario
-        residual_step_batch(self.params, self.state, self.refs, self.impacts, self.rng_state, self.plant_obs,
-                            self.flags, self.out, self.model, sc.control_dt, sc.substeps, sc.episode_ticks,
-                            self.base.kind, self.base._g, self.base._c, actions, self.residual_scale,
-                            self._prev_residual, active, sc.decision_period, self._running, self._skip, self._extra,
-                            self._total, self._seen, self.full_state)
+        actions, active = self._kernel_arrays(actions, active)
+        if self.parallel:
+            numba.set_num_threads(self.num_threads)
+        self._residual_step(self.plant, self.settings, self.base.arrays, self.residual, actions, active)
         self.steps[active] += 1
-        self._features(np.flatnonzero(active))
-
-    def _features(self, rows: NDArray[np.int64]) -> None:
-        plant = self.plant_obs.shape[1]
-        # the features see the observation as a float32 env returns it, as a LearnedController does
-        seen = self.plant_obs[rows].astype(np.float32).astype(np.float64)
-        features = base_features(self.base._c[rows], seen, self.base.gains, self.scenario)
-        # a base controller whose signals overflow (or went NaN) ends the episode as diverged,
-        # and the observation keeps its last finite features, as the plant's keeps its state
-        bad = ~(np.abs(features) <= _OBS_MAX).all(axis=1)
-        if bad.any():
-            self.flags[rows[bad]] = L.DIVERGED
-            features[bad] = self.obs[rows[bad], plant:]
-        self.obs[rows, :plant] = self.plant_obs[rows]
-        self.obs[rows, plant:] = features
 
     def info_arrays(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         info = super().info_arrays(rows)
-        c = self.base._c[rows]
+        c = self.base.state[rows]
         info["tau_residual"] = np.array(c[..., B.C_EXTRA : B.C_EXTRA + 2])
         info["tau_base"] = c[..., B.C_TAU : B.C_TAU + 2] - c[..., B.C_EXTRA : B.C_EXTRA + 2]
         return info
 
 
-def base_features(ctrl: NDArray[np.float64], plant_obs: NDArray[np.float64], gains: ControllerGains,
-                  scenario: Scenario) -> NDArray[np.float64]:
-    """The observation entries ``BASE_FEATURES`` (N, 10) from the base controller's state rows
-    ``ctrl`` (as its last tick left them) and the plant observations of the same envs."""
-    tau_max = np.array(scenario.actuators.tau_max)
-    scale = np.concatenate([[L.OBS_ERROR_SCALE_X, L.OBS_ERROR_SCALE_THETA], gains.sliding.phi, tau_max,
-                            [max(gains.adaptive.k_max, 1e-9)] * 2, tau_max])
-    ref = plant_obs[:, L.OBS_REF : L.OBS_REF + 2]
-    base_tau = ctrl[:, B.C_TAU : B.C_TAU + 2] - ctrl[:, B.C_EXTRA : B.C_EXTRA + 2]
-    raw = np.concatenate([ctrl[:, B.C_QH : B.C_QH + 2] - ref, ctrl[:, B.C_S : B.C_S + 2], ctrl[:, B.C_DH : B.C_DH + 2],
-                          ctrl[:, B.C_KH : B.C_KH + 2], base_tau], axis=1)
-    started = ctrl[:, B.C_STARTED : B.C_STARTED + 1] > 0  # before the first tick there is nothing to show
-    return np.where(started, raw / scale, 0.0)
+def base_features(controller: ClassicalController, plant_obs: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The observation entries ``BASE_FEATURES`` (N, 10) from the base controller's state (as its
+    last tick left it) and the plant observations (N, plant obs dim) of the same envs, as the
+    residual env computes them."""
+    features = np.empty((plant_obs.shape[0], _kernel.N_FEATURES))
+    _kernel.base_features(controller.arrays, np.ascontiguousarray(plant_obs, dtype=np.float64), features)
+    return features
 
 
 class _ResidualShell:
@@ -123,8 +109,10 @@ class _ResidualShell:
         self._residual_scale = residual_scale
         self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
 
-    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool) -> BatchCore:
-        return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains)
+    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
+                   ) -> BatchCore:
+        return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains,
+                            num_threads)
 
 
 class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):

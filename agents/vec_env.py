@@ -11,13 +11,12 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
-from gymnasium.utils import seeding
 from numpy.typing import NDArray
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvStepReturn
 
 from agents.residual import DEFAULT_RESIDUAL_SCALE, _ResidualShell
 from baselines.gains import ControllerGains
-from pipe_robot_env import _layout as L
+from pipe_robot_env import layout as L
 from pipe_robot_env.core import BatchCore, check_actions
 from pipe_robot_env.env import ACTION_SPACE, ScenarioLike, make_scenario, observation_space
 from pipe_robot_env.scenario import Scenario
@@ -31,7 +30,8 @@ class PipeRobotSB3VecEnv(VecEnv):
     """``num_envs`` copies of :class:`~pipe_robot_env.env.PipeRobotEnv` as one SB3 ``VecEnv``.
 
     Arguments as the single env (``scenario``: preset name, YAML path, mapping or ``Scenario``;
-    ``decision_period`` and ``episode_time`` override the scenario's; ``full_state``); same
+    ``decision_period`` and ``episode_time`` override the scenario's; ``full_state``), plus
+    ``num_threads`` (as the native vector env's: Numba's current count by default); same
     observation and action spaces, same action check (clip to [-1, 1], NaN or inf raises
     ``ValueError``).
 
@@ -68,14 +68,13 @@ class PipeRobotSB3VecEnv(VecEnv):
 
     def __init__(self, num_envs: int, scenario: ScenarioLike = "randomized", *,
                  decision_period: int | None = None, episode_time: float | None = None,
-                 full_state: bool = False):
+                 full_state: bool = False, num_threads: int | None = None):
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)):
             raise TypeError(f"num_envs must be an int, got {num_envs!r}")
         self.scenario = make_scenario(scenario, decision_period, episode_time)
         self.full_state = bool(full_state)
-        self._core = self._make_core(self.scenario, int(num_envs), self.full_state)
+        self._core = self._make_core(self.scenario, int(num_envs), self.full_state, num_threads)
         self.render_mode: str | None = None
-        self._rngs = [seeding.np_random()[0] for _ in range(self._core.num_envs)]
         self._all = np.ones(self._core.num_envs, dtype=bool)
         self._actions: NDArray[np.float64] | None = None
         self._needs_reset = True
@@ -83,8 +82,9 @@ class PipeRobotSB3VecEnv(VecEnv):
         # the base class reads render_mode through get_attr, so everything above comes first
         super().__init__(self._core.num_envs, observation_space(self._core), ACTION_SPACE)
 
-    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool) -> BatchCore:
-        return BatchCore(scenario, num_envs, full_state=full_state)
+    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
+                   ) -> BatchCore:
+        return BatchCore(scenario, num_envs, full_state=full_state, num_threads=num_threads)
 
     @property
     def core(self) -> BatchCore:
@@ -96,8 +96,7 @@ class PipeRobotSB3VecEnv(VecEnv):
     def reset(self) -> NDArray[np.float32]:
         self._check_open()
         for i, seed in enumerate(self._seeds):
-            if seed is not None:
-                self._rngs[i] = seeding.np_random(int(seed))[0]
+            self._core.reseed(i, seed)
             self.reset_infos[i] = self._reset_env(i)
         # seeds and options are used once, as in DummyVecEnv
         self._reset_seeds()
@@ -143,7 +142,7 @@ class PipeRobotSB3VecEnv(VecEnv):
         self._closed = True
 
     def _reset_env(self, i: int) -> dict[str, Any]:
-        self._core.reset_env(i, self._rngs[i])
+        self._core.next_episode(i)
         return self._core.step_info(i)
 
     def _check_open(self) -> None:
@@ -163,7 +162,7 @@ class PipeRobotSB3VecEnv(VecEnv):
                 value = getattr(self, attr_name)
             return [value for _ in idx]
         if attr_name == "np_random":
-            return [self._rngs[i] for i in idx]
+            return [self._core.rngs[i] for i in idx]
         raise AttributeError(
             f"the envs of PipeRobotSB3VecEnv have no attribute {attr_name!r} it can serve; "
             f"known: {', '.join((*_SHARED_ATTRS, 'np_random'))} (they are rows of one batched core, "
@@ -178,13 +177,10 @@ class PipeRobotSB3VecEnv(VecEnv):
                 "core; make a new adapter to change the scenario, or call seed() before reset(). "
                 "Only 'np_random' can be set."
             )
-        if not isinstance(value, np.random.Generator):
-            raise TypeError(f"np_random must be a numpy.random.Generator, got {type(value).__name__}")
         if len(idx) > 1:
             raise ValueError("one Generator for several envs would make their episodes depend on each other; "
                              "set np_random one env at a time")
-        for i in idx:
-            self._rngs[i] = value
+        self._core.set_rngs(idx, [value])
 
     def env_method(self, method_name: str, *method_args: Any, indices: VecEnvIndices = None,
                    **method_kwargs: Any) -> list[Any]:

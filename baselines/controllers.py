@@ -16,13 +16,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from baselines import _layout as B
-from baselines._kernel import control_batch
+from baselines import layout as B
 from baselines.gains import ControllerGains, default_gains, gains_from_dict, load_gains
+from baselines.kernel import Control, control_batch, control_batch_parallel
 from pipe_robot_env import OBS
+from pipe_robot_env.core import resolve_num_threads
 from pipe_robot_env.scenario import Scenario, resolve_scenario
 
 InvalidPolicy = Literal["raise", "hold"]
@@ -44,12 +46,13 @@ class ClassicalController:
     says otherwise: call it every tick (an env with ``decision_period=1``), as the paper does.
     ``on_invalid``: a non-finite measurement or
     reference raises ``ValueError`` (``"raise"``) or makes that env hold its last saturated
-    torque without updating its state (``"hold"``).
+    torque without updating its state (``"hold"``). ``num_threads`` (default: Numba's current count)
+    share a batch's envs among threads, with the same results bit for bit.
     """
 
     def __init__(self, name: str, kind: int, scenario: Scenario | str | Path, num_envs: int = 1,
                  gains: ControllerGains | None = None, on_invalid: InvalidPolicy = "raise",
-                 control_period: float | None = None):
+                 control_period: float | None = None, num_threads: int | None = None):
         if on_invalid not in ("raise", "hold"):
             raise ValueError(f"on_invalid must be 'raise' or 'hold', got {on_invalid!r}")
         if num_envs < 1:
@@ -65,8 +68,10 @@ class ClassicalController:
             raise ValueError(f"control_period must be > 0, got {control_period}")
         self.tau_max = np.array(self.scenario.actuators.tau_max)
         self._check_sampling()
-        self._g = self._gain_row()
-        self._c = np.zeros((num_envs, B.C_SIZE))
+        self.num_threads = resolve_num_threads(num_threads)
+        self.arrays = Control(kind, self._gain_row(), np.zeros((num_envs, B.C_SIZE)))
+        """The arrays the control kernel reads and writes (``baselines.kernel.Control``), for
+        kernels that fuse this controller with a plant; ``state`` is their read-only view."""
         self._actions = np.zeros((num_envs, 2))
         self._no_extra = np.zeros((num_envs, 2))
         self._all_valid = np.zeros(num_envs, dtype=bool)
@@ -111,9 +116,9 @@ class ClassicalController:
         """Start new episodes (all envs, or those in ``indices``): observers restart from the
         next measurement, integrators and adaptive gains from their initial values."""
         if indices is None:
-            self._c[:] = 0.0
+            self.arrays.state[:] = 0.0
         else:
-            self._c[np.asarray(indices, dtype=np.int64)] = 0.0
+            self.arrays.state[np.asarray(indices, dtype=np.int64)] = 0.0
 
     def act(self, observations: NDArray[Any], extra: NDArray[Any] | None = None) -> NDArray[np.float32]:
         """Normalized torques (N, 2) for a batch of observations (N, obs_dim); ``extra`` (N, 2) is
@@ -124,7 +129,11 @@ class ClassicalController:
                              f"got {obs.shape}")
         skip = self._invalid(obs)
         added = self._no_extra if extra is None else np.asarray(extra, dtype=np.float64).reshape(self.num_envs, 2)
-        control_batch(self.kind, self._g, self._c, obs, skip, added, self._actions)
+        if self.num_envs > 1 and self.num_threads > 1:
+            numba.set_num_threads(self.num_threads)
+            control_batch_parallel(self.arrays, obs, skip, added, self._actions)
+        else:
+            control_batch(self.arrays, obs, skip, added, self._actions)
         return self._actions.astype(np.float32)
 
     def _invalid(self, obs: NDArray[np.float64]) -> NDArray[np.bool_]:
@@ -159,9 +168,9 @@ class ClassicalController:
 
     @property
     def state(self) -> NDArray[np.float64]:
-        """The per-env state and signals (N, ``baselines._layout.C_SIZE``) as the last tick left
-        them, laid out as the ``C_`` columns of ``baselines._layout``: a read-only view."""
-        view = self._c.view()
+        """The per-env state and signals (N, ``baselines.layout.C_SIZE``) as the last tick left
+        them, laid out as the ``C_`` columns of ``baselines.layout``: a read-only view."""
+        view = self.arrays.state.view()
         view.flags.writeable = False
         return view
 
@@ -171,7 +180,7 @@ class ClassicalController:
         ``v_hat``, disturbance estimate ``d_hat`` (zero without an NDO), sliding variable ``s``,
         adaptive gain ``k_hat``, unsaturated torque ``tau`` (with any residual added) and applied
         torque ``tau_s``."""
-        c = self._c
+        c = self.arrays.state
         return {
             "q_hat": c[:, B.C_QH : B.C_QH + 2].copy(), "v_hat": c[:, B.C_VH : B.C_VH + 2].copy(),
             "d_hat": c[:, B.C_DH : B.C_DH + 2].copy(), "s": c[:, B.C_S : B.C_S + 2].copy(),
@@ -182,8 +191,9 @@ class ClassicalController:
 
 def _rung(name: str, kind: int, description: str) -> tuple[str, ControllerSpec]:
     def build(scenario: Scenario | str | Path, num_envs: int = 1, gains: ControllerGains | None = None,
-              on_invalid: InvalidPolicy = "raise", control_period: float | None = None) -> ClassicalController:
-        return ClassicalController(name, kind, scenario, num_envs, gains, on_invalid, control_period)
+              on_invalid: InvalidPolicy = "raise", control_period: float | None = None,
+              num_threads: int | None = None) -> ClassicalController:
+        return ClassicalController(name, kind, scenario, num_envs, gains, on_invalid, control_period, num_threads)
 
     return name, ControllerSpec(description, build)
 
@@ -201,7 +211,8 @@ CONTROLLERS: dict[str, ControllerSpec] = dict([
 
 def make_controller(name: str, scenario: Scenario | str | Path = "nominal", num_envs: int = 1,
                     gains: ControllerGains | dict[str, Any] | str | Path | None = None,
-                    on_invalid: InvalidPolicy = "raise", control_period: float | None = None) -> Any:
+                    on_invalid: InvalidPolicy = "raise", control_period: float | None = None,
+                    num_threads: int | None = None) -> Any:
     """A controller from the registry for ``scenario``'s nominal model, control period (its
     tick, unless ``control_period`` is given) and torque limits. ``gains``: a
     ``ControllerGains``, or a mapping or a YAML file overriding the rung's shipped gains
@@ -213,4 +224,4 @@ def make_controller(name: str, scenario: Scenario | str | Path = "nominal", num_
     elif isinstance(gains, (str, Path)):
         gains = load_gains(gains, default_gains(name))
     return CONTROLLERS[name].build(scenario, num_envs=num_envs, gains=gains, on_invalid=on_invalid,
-                                   control_period=control_period)
+                                   control_period=control_period, num_threads=num_threads)

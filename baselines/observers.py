@@ -12,10 +12,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from baselines import _layout as B
-from baselines._kernel import observe_batch
+from baselines import layout as B
 from baselines.controllers import ClassicalController
 from baselines.gains import ControllerGains
+from baselines.kernel import observe_batch
 from pipe_robot_env.scenario import Scenario
 
 
@@ -37,7 +37,7 @@ class HighGainObserver:
         host = ClassicalController("observer", kind, scenario, num_envs, gains, control_period=control_period)
         self.num_envs = num_envs
         self.dt = host.dt
-        self._g = host._g
+        self._g = host.arrays.gains
         self._c = np.zeros((num_envs, B.C_SIZE))
 
     def reset(self, indices: NDArray[np.int64] | list[int] | None = None) -> None:

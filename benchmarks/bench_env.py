@@ -1,28 +1,37 @@
 """Speed of PipeRobot-v0 against Gymnasium's Pendulum-v1 and SyncVectorEnv, in one process.
 
-Targets: a single step() with LuGre friction and all disturbances on (the
-``randomized`` preset) costs at most 2x a Pendulum-v1 step; the native vector env reaches
-5e5 env-steps/s at N = 1024 on one core and 20x SyncVectorEnv of the same id.
-A step here is one control tick (``decision_period=1``) unless said otherwise.
+Targets (ratios measured in this one process, so a loaded machine moves both sides):
+- a ``PipeRobot-v0`` step at its default decision period (10 control ticks) costs at most 2x a
+  Pendulum-v1 step, and a ``PipeRobotResidual-v0`` step at most 3x;
+- the native vector env (N = 1024, one tick per step) runs at least 1.6x faster on two threads
+  than on one, reaches 1.2e6 env-ticks/s, and is at least 20x ``SyncVectorEnv`` of the same id.
+All on the ``randomized`` preset: LuGre friction and every disturbance on.
 
-    python benchmarks/bench_env.py [--quick]
+The last table puts the kernel against the machine: floating-point operations per RK4 substep
+(counted by hand from ``pipe_robot_env.kernel``), substeps per second on one thread, and the
+fraction of one core's peak that makes.
+
+    python benchmarks/bench_env.py [--quick] [--num-envs N]
 """
 
 from __future__ import annotations
 
 import argparse
-import os
 from collections.abc import Callable
+from pathlib import Path
 
-# one core, as the target says; must be set before NumPy loads its BLAS
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+import gymnasium as gym
+import numba
+import numpy as np
+from timing import per_call
 
-import gymnasium as gym  # noqa: E402
-import numpy as np  # noqa: E402
-from timing import per_call  # noqa: E402
+import agents  # noqa: F401  (registers PipeRobotResidual-v0)
 
-import pipe_robot_env  # noqa: E402, F401
+# Per RK4 substep with LuGre friction, from the code (before the compiler's common
+# subexpressions): 2 bristle updates (23 each), 4 accelerations (36 each), 3 incremental
+# rotations (18 each), the stages' velocities and the update (about 45), the forces (4).
+FLOPS_PER_SUBSTEP = 2 * 23 + 4 * 36 + 3 * 18 + 45 + 4
+LIBM_CALLS_PER_SUBSTEP = 6  # exp and expm1 per bristle, cos and sin of theta
 
 
 def single_stepper(env: gym.Env, action: np.ndarray) -> Callable[[], object]:
@@ -45,40 +54,88 @@ def vector_stepper(env: gym.vector.VectorEnv, n: int) -> Callable[[], object]:
     return lambda: env.step(actions)
 
 
+def native(env_id: str, n: int, threads: int, decision_period: int | None = 1) -> Callable[[], object]:
+    env = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", scenario="randomized",
+                       decision_period=decision_period, num_threads=threads)
+    return vector_stepper(env, n)
+
+
+def core_peak() -> tuple[float, str] | None:
+    """(peak double-precision flop/s of one core, how it was found), from /proc/cpuinfo."""
+    try:
+        info = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return None
+    mhz = [float(line.split(":")[1]) for line in info.splitlines() if line.startswith("cpu MHz")]
+    flags = next((line.split(":")[1].split() for line in info.splitlines() if line.startswith("flags")), [])
+    if not mhz:
+        return None
+    # two fused multiply-add units, each 4 (AVX2) or 8 (AVX-512) doubles wide, 2 flops per FMA
+    width, unit = (8, "AVX-512") if "avx512f" in flags else (4, "AVX2") if "avx2" in flags else (2, "SSE2")
+    per_cycle = 2 * width * 2 if "fma" in flags or width == 8 else 2 * width
+    return mhz[0] * 1e6 * per_cycle, f"{mhz[0] / 1e3:.2f} GHz x {per_cycle} flop/cycle ({unit}, FMA)"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="fewer repeats (a smoke run)")
     parser.add_argument("--num-envs", type=int, default=1024)
     args = parser.parse_args()
-    repeats, calls = (2, 500) if args.quick else (7, 4000)
+    repeats, calls = (2, 300) if args.quick else (7, 4000)
     n = args.num_envs
+    threads = numba.config.NUMBA_NUM_THREADS
 
     pendulum = single_stepper(gym.make("Pendulum-v1"), np.zeros(1, np.float32))
-    ours_tick = single_stepper(gym.make("PipeRobot-v0", scenario="randomized", decision_period=1),
-                               np.zeros(2, np.float32))
-    ours_default = single_stepper(gym.make("PipeRobot-v0", scenario="randomized"), np.zeros(2, np.float32))
+    zero = np.zeros(2, np.float32)
+    steppers = {
+        "tick": single_stepper(gym.make("PipeRobot-v0", scenario="randomized", decision_period=1), zero),
+        "default": single_stepper(gym.make("PipeRobot-v0", scenario="randomized"), zero),
+        "residual": single_stepper(gym.make("PipeRobotResidual-v0", scenario="randomized"), zero),
+    }
     t_pendulum = per_call(pendulum, calls, repeats)
-    t_tick = per_call(ours_tick, calls, repeats)
-    t_default = per_call(ours_default, calls, repeats)
+    t = {name: per_call(step, calls, repeats) for name, step in steppers.items()}
 
-    native = vector_stepper(gym.make_vec("PipeRobot-v0", num_envs=n, vectorization_mode="vector_entry_point",
-                                         scenario="randomized", decision_period=1), n)
-    sync = vector_stepper(gym.make_vec("PipeRobot-v0", num_envs=n, vectorization_mode="sync",
-                                       scenario="randomized", decision_period=1), n)
-    t_native = per_call(native, max(calls // 200, 5), repeats)
-    t_sync = per_call(sync, max(calls // 1000, 2), repeats)
+    vector_calls = max(calls // 200, 5)
+    t_one = per_call(native("PipeRobot-v0", n, 1), vector_calls, repeats)
+    t_all = per_call(native("PipeRobot-v0", n, threads), vector_calls, repeats)
+    t_res_one = per_call(native("PipeRobotResidual-v0", n, 1, None), max(vector_calls // 5, 2), repeats)
+    t_res_all = per_call(native("PipeRobotResidual-v0", n, threads, None), max(vector_calls // 5, 2), repeats)
+    sync = gym.make_vec("PipeRobot-v0", num_envs=n, vectorization_mode="sync", scenario="randomized",
+                        decision_period=1)
+    t_sync = per_call(vector_stepper(sync, n), max(calls // 1000, 2), repeats)
+    # the kernel's own pace: long decisions amortize the step's Python and its per-decision work
+    t_ticks = per_call(native("PipeRobot-v0", n, 1, 10), vector_calls, repeats)
 
     print("| measurement (randomized preset: LuGre + all disturbances) | time per call | figure |")
     print("|---|---|---|")
     print(f"| Pendulum-v1 step (gym.make) | {t_pendulum * 1e6:.1f} us | 1.00x |")
-    print(f"| PipeRobot-v0 step, 1 control tick (10 substeps) | {t_tick * 1e6:.1f} us | "
-          f"{t_tick / t_pendulum:.2f}x Pendulum (target <= 2x) |")
-    print(f"| PipeRobot-v0 step, default decision period (10 ticks) | {t_default * 1e6:.1f} us | "
-          f"{t_default / t_pendulum:.2f}x Pendulum |")
-    print(f"| native vector env, N={n}, 1 tick | {t_native * 1e3:.2f} ms | "
-          f"{n / t_native:.3g} env-steps/s (target >= 5e5) |")
-    print(f"| SyncVectorEnv, N={n}, 1 tick | {t_sync * 1e3:.1f} ms | {n / t_sync:.3g} env-steps/s; "
-          f"native is {t_sync / t_native:.1f}x (target >= 20x) |")
+    print(f"| PipeRobot-v0 step, 1 control tick (10 substeps) | {t['tick'] * 1e6:.1f} us | "
+          f"{t['tick'] / t_pendulum:.2f}x Pendulum |")
+    print(f"| PipeRobot-v0 step, default decision period (10 ticks) | {t['default'] * 1e6:.1f} us | "
+          f"{t['default'] / t_pendulum:.2f}x Pendulum (target <= 2x) |")
+    print(f"| PipeRobotResidual-v0 step, default decision period | {t['residual'] * 1e6:.1f} us | "
+          f"{t['residual'] / t_pendulum:.2f}x Pendulum (target <= 3x) |")
+    print(f"| native vector env, N={n}, 1 tick, 1 thread | {t_one * 1e3:.2f} ms | {n / t_one:.3g} env-ticks/s |")
+    print(f"| native vector env, N={n}, 1 tick, {threads} threads | {t_all * 1e3:.2f} ms | {n / t_all:.3g} "
+          f"env-ticks/s (target >= 1.2e6); {t_one / t_all:.2f}x one thread (target >= 1.6x on 2) |")
+    print(f"| residual native vector env, N={n}, 10 ticks, 1 / {threads} threads | {t_res_one * 1e3:.1f} / "
+          f"{t_res_all * 1e3:.1f} ms | {10 * n / t_res_all:.3g} env-ticks/s; {t_res_one / t_res_all:.2f}x |")
+    print(f"| SyncVectorEnv, N={n}, 1 tick | {t_sync * 1e3:.1f} ms | {n / t_sync:.3g} env-ticks/s; "
+          f"native is {t_sync / t_all:.1f}x (target >= 20x) |")
+
+    substeps = gym.make("PipeRobot-v0", scenario="randomized").unwrapped.scenario.substeps
+    per_substep = t_ticks / (n * 10 * substeps)
+    rate = FLOPS_PER_SUBSTEP / per_substep
+    print()
+    print("| the kernel against one core (N envs x 10 ticks per call, 1 thread) | figure |")
+    print("|---|---|")
+    print(f"| substeps per control tick | {substeps} |")
+    print(f"| flops per substep (hand count, LuGre) / libm calls | {FLOPS_PER_SUBSTEP} / {LIBM_CALLS_PER_SUBSTEP} |")
+    print(f"| time per substep, incl. the tick's reference, disturbances and reward | {per_substep * 1e9:.0f} ns |")
+    print(f"| flop rate | {rate / 1e9:.2f} GFLOP/s |")
+    peak = core_peak()
+    if peak is not None:
+        print(f"| fraction of one core's peak ({peak[1]}) | {rate / peak[0]:.1%} |")
 
 
 if __name__ == "__main__":

@@ -59,22 +59,22 @@ class Target:
 KERNEL_DEPENDENTS = ("pipe_robot_env", "agents")  # agents' fused kernel inlines the plant's step
 TARGETS: dict[str, Target] = {
     "stats": Target("evaluation/stats.py", ("tests/test_stats.py",), timeout=120),
-    "reference": Target("pipe_robot_env/_kernel.py", ("tests/test_references.py",), ("reference",),
+    "reference": Target("pipe_robot_env/kernel.py", ("tests/test_references.py",), ("reference",),
                         KERNEL_DEPENDENTS, float_code=True),
     "friction": Target(
-        "pipe_robot_env/_kernel.py",
+        "pipe_robot_env/kernel.py",
         ("tests/test_friction_laws.py", "tests/test_friction_symmetry.py", "tests/test_physics.py"),
         ("stribeck_level", "_exp_neg", "_one_minus_exp_neg", "smooth_sign", "static_friction", "lugre_substep",
          "lugre_force", "true_acceleration"), KERNEL_DEPENDENTS, float_code=True),
     "plant": Target(
-        "pipe_robot_env/_kernel.py", ("tests/test_physics.py", "tests/test_reward.py", "tests/test_env.py"),
+        "pipe_robot_env/kernel.py", ("tests/test_physics.py", "tests/test_reward.py", "tests/test_env.py"),
         ("rotate", "external_wrench", "_next_uniform", "_normal_pair", "_measure", "_track", "_observe",
          "observe_batch", "_lumped_disturbance", "_integrate_tick", "step_batch"), KERNEL_DEPENDENTS,
         float_code=True),
     "dynamics": Target("pipe_robot_env/dynamics.py",
                        ("tests/test_friction_laws.py", "tests/test_dynamics_symbolic.py", "tests/test_physics.py"),
                        stale=("pipe_robot_env", "baselines", "agents"), float_code=True),
-    "control": Target("baselines/_kernel.py",
+    "control": Target("baselines/kernel.py",
                       ("tests/test_control_laws.py", "tests/test_baselines.py", "tests/test_ndo_efficacy.py",
                        "tests/test_agents.py::test_residual_is_added_before_saturation_and_seen_by_the_base"),
                       stale=("baselines", "agents"), float_code=True),

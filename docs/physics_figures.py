@@ -16,7 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from pipe_robot_env import _layout as L  # noqa: E402
+from pipe_robot_env import layout as L  # noqa: E402
 from pipe_robot_env.config import Range  # noqa: E402
 from pipe_robot_env.core import BatchCore  # noqa: E402
 from pipe_robot_env.scenario import PlantConfig, ReferenceConfig, SensorConfig, get_preset  # noqa: E402

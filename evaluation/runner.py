@@ -27,6 +27,7 @@ from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
+import numba
 import numpy as np
 
 from agents.registry import all_controllers
@@ -173,14 +174,22 @@ def _run(jobs: list[Job], backend: str, workers: int | None, address: str | None
         pool.join()
 
 
+def _single_threaded_job(job: Job) -> JobResult:
+    """``run_job`` in a Ray worker, which has one CPU: its kernels keep to one thread."""
+    numba.set_num_threads(1)
+    return run_job(job)
+
+
 def _keyed_job(job: Job) -> tuple[str, JobResult]:
     return job.key, run_job(job)
 
 
 def _worker_init(parent: int) -> None:
-    """Leave Ctrl-C to the parent (it stops the pool), and exit when the parent dies, even by
-    ``kill -9``, instead of waiting forever on its pipe."""
+    """Leave Ctrl-C to the parent (it stops the pool), exit when the parent dies, even by
+    ``kill -9``, instead of waiting forever on its pipe, and keep to one thread: the workers
+    already fill the cores."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    numba.set_num_threads(1)
 
     def watch() -> None:
         while os.getppid() == parent:
@@ -205,7 +214,7 @@ def _run_ray(jobs: list[Job], address: str | None) -> Generator[tuple[Job, JobRe
         ray.init(address=address, include_dashboard=False, log_to_driver=False,
                  runtime_env={"working_dir": None} if address else None)
     try:
-        remote = ray.remote(run_job)
+        remote = ray.remote(_single_threaded_job)
         refs = {remote.remote(job): job for job in jobs}
         while refs:
             done, _ = ray.wait(list(refs), num_returns=1)

@@ -5,7 +5,7 @@ Importing this package registers ``PipeRobot-v0`` (with a native vector entry po
 
 from gymnasium.envs.registration import register, registry
 
-from pipe_robot_env import _layout
+from pipe_robot_env import layout
 from pipe_robot_env.params import RobotParams
 from pipe_robot_env.scenario import (
     PRESETS,
@@ -20,14 +20,14 @@ __all__ = ["OBS", "PARAMS", "PRESETS", "REFERENCE_KINDS", "TERMINATION_REASONS",
            "get_preset", "load_scenario", "resolve_scenario"]
 
 OBS = {
-    "q_measured": _layout.OBS_Q_MEASURED, "ref": _layout.OBS_REF, "ref_vel": _layout.OBS_REF_VEL,
-    "ref_acc": _layout.OBS_REF_ACC, "error": _layout.OBS_ERROR, "prev_action": _layout.OBS_PREV_ACTION,
-    "inclination": _layout.OBS_INCLINATION, "true_q": _layout.OBS_TRUE_Q, "true_qd": _layout.OBS_TRUE_QD,
+    "q_measured": layout.OBS_Q_MEASURED, "ref": layout.OBS_REF, "ref_vel": layout.OBS_REF_VEL,
+    "ref_acc": layout.OBS_REF_ACC, "error": layout.OBS_ERROR, "prev_action": layout.OBS_PREV_ACTION,
+    "inclination": layout.OBS_INCLINATION, "true_q": layout.OBS_TRUE_Q, "true_qd": layout.OBS_TRUE_QD,
 }
 """Index of the first entry of each observation field (pairs are (axial, arm))."""
-PARAMS = {name: i for i, name in enumerate(_layout.PARAMS_FIELDS)}
+PARAMS = {name: i for i, name in enumerate(layout.PARAMS_FIELDS)}
 """Index of each true plant parameter in ``info["params"]`` (e.g. ``PARAMS["inclination"] == 4``)."""
-TERMINATION_REASONS = _layout.TERMINATION_REASONS
+TERMINATION_REASONS = layout.TERMINATION_REASONS
 """``TERMINATION_REASONS[info["termination_reason"]]`` names why an episode ended: ``""`` (it did
 not), ``"left_envelope_x"``, ``"left_envelope_theta"`` or ``"diverged"``."""
 # REFERENCE_KINDS[info["reference_kind"]] names the episode's reference: sinusoid, multisine,

@@ -8,11 +8,13 @@ from __future__ import annotations
 
 from typing import Any
 
+import numba
 import numpy as np
+from gymnasium.utils import seeding
 from numpy.typing import NDArray
 
-from pipe_robot_env import _kernel
-from pipe_robot_env import _layout as L
+from pipe_robot_env import kernel
+from pipe_robot_env import layout as L
 from pipe_robot_env.draw import draw_episode, max_impacts, reference_width
 from pipe_robot_env.scenario import REFERENCE_KINDS, Scenario
 
@@ -48,31 +50,48 @@ def _take(array: NDArray[Any], rows: NDArray[np.int64] | slice | int) -> Any:
 
 def check_actions(actions: NDArray[Any], num_envs: int) -> NDArray[np.float64]:
     """Validate normalized actions of shape (N, 2): refuse NaN/inf, clip to [-1, 1]."""
-    a = np.asarray(actions, dtype=np.float64)
+    a = np.array(actions, dtype=np.float64)  # a copy: clipped in place below
     if a.shape != (num_envs, 2) and not (num_envs == 1 and a.shape == (2,)):
         expected = "(2,)" if num_envs == 1 else f"({num_envs}, 2)"
         raise ValueError(f"action must have shape {expected} (2 normalized torques per env), got {a.shape}")
     a = a.reshape(num_envs, 2)
-    if not np.isfinite(a).all():
-        bad = np.argwhere(~np.isfinite(a))[0]
+    bad = kernel.clip_actions(a)
+    if bad >= 0:
         raise ValueError(
-            f"action must be finite (normalized torques in [-1, 1]); got {a[tuple(bad)]} "
-            f"for env {bad[0]}, joint {('x', 'theta')[bad[1]]}"
+            f"action must be finite (normalized torques in [-1, 1]); got {a[bad // 2, bad % 2]} "
+            f"for env {bad // 2}, joint {('x', 'theta')[bad % 2]}"
         )
-    return np.clip(a, -1.0, 1.0)
+    return a
+
+
+def resolve_num_threads(num_threads: int | None) -> int:
+    """The threads a batched kernel may use: ``None`` means Numba's current count (by default
+    ``NUMBA_NUM_THREADS``, one per core; ``numba.set_num_threads`` lowers it)."""
+    limit = numba.config.NUMBA_NUM_THREADS  # type: ignore[attr-defined]  # numba's stubs omit its config
+    if num_threads is None:
+        return int(numba.get_num_threads())
+    if isinstance(num_threads, bool) or not isinstance(num_threads, (int, np.integer)) or not 1 <= num_threads <= limit:
+        raise ValueError(f"num_threads must be an int in [1, {limit}] (NUMBA_NUM_THREADS caps it), got {num_threads!r}")
+    return int(num_threads)
 
 
 class BatchCore:
-    """State, parameters and outputs of ``num_envs`` envs of one scenario."""
+    """State, parameters and outputs of ``num_envs`` envs of one scenario.
 
-    def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False):
+    ``num_threads`` (default: Numba's current count, one per core unless lowered) share the envs
+    of a step among threads; a single env, or one thread, takes the serial kernel. The results
+    are the same bit for bit.
+    """
+
+    def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, num_threads: int | None = None):
         if num_envs < 1:
             raise ValueError(f"num_envs must be >= 1, got {num_envs}")
         self.scenario = scenario
         self.num_envs = num_envs
         self.full_state = full_state
+        self.num_threads = resolve_num_threads(num_threads)
+        self.parallel = num_envs > 1 and self.num_threads > 1
         self.obs_dim = L.OBS_FULL if full_state else L.OBS_BASE
-        self.model = L.FRICTION_MODELS.index(scenario.friction.model)
         n = num_envs
         self.params = np.zeros((n, L.P_SIZE))
         self.state = np.zeros((n, L.S_SIZE))
@@ -84,8 +103,34 @@ class BatchCore:
         self.plant_obs = self.obs  # what the kernel writes; a subclass may extend ``obs`` beyond it
         self.flags = np.zeros(n, dtype=np.int64)
         self.steps = np.zeros(n, dtype=np.int64)
+        self.plant = kernel.Plant(self.params, self.state, self.refs, self.impacts, self.rng_state, self.out,
+                                  self.plant_obs, self.flags)
+        self.settings = kernel.Settings(L.FRICTION_MODELS.index(scenario.friction.model), scenario.control_dt,
+                                        scenario.substeps, scenario.decision_period, scenario.episode_ticks,
+                                        full_state)
+        self._all = np.ones(n, dtype=bool)
         self._episode = {name: np.zeros((n, *shape), dtype=dtype)
                          for name, (shape, dtype) in EPISODE_INFO_FIELDS.items()}
+        self._episode_info: list[dict[str, Any]] = [{} for _ in range(n)]
+        self.rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(n)]
+        """Each env's own Generator, which ``next_episode`` draws from (OS entropy until seeded)."""
+        self._bind()
+
+    def _bind(self) -> None:
+        """The kernels' entry points for this core's arrays (see ``kernel.bind``)."""
+        step = kernel.step_batch_parallel if self.parallel else kernel.step_batch
+        self._step = kernel.bind(step, self.plant, np.zeros((self.num_envs, 2)), self._all, self.settings)
+        self._observe = kernel.bind(kernel.observe_env, self.plant, 0, self.settings)
+
+    # compiled entry points do not pickle: a copy binds its own
+    _BOUND: tuple[str, ...] = ("_step", "_observe")
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {k: v for k, v in self.__dict__.items() if k not in self._BOUND}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__dict__.update(state)
+        self._bind()
 
     def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
         """Draw a new episode for env ``i`` from ``rng``; its observation is left in ``obs[i]``."""
@@ -93,20 +138,53 @@ class BatchCore:
         self.rng_state[i] = np.uint64(seed)
         for name in EPISODE_INFO_FIELDS:
             self._episode[name][i] = drawn[name] if name != "reference_kind" else REFERENCE_KINDS.index(drawn[name])
+        self._episode_info[i] = {name: _take(values, i) for name, values in self._episode.items()}
         self.out[i] = 0.0
         self.flags[i] = L.OK
         self.steps[i] = 0
-        idx = np.array([i])
-        _kernel.observe_batch(self.params, self.state, self.refs, self.rng_state, self.out, self.plant_obs, idx,
-                              self.scenario.control_dt, self.full_state)
+        self._observe(self.plant, i, self.settings)
         return drawn
 
+    def reseed(self, i: int, seed: int | None) -> None:
+        """Give env ``i`` the Generator ``seeding.np_random(seed)``, as a Gymnasium env reset with
+        ``seed`` does (nothing if ``seed`` is None)."""
+        if seed is not None:
+            self.rngs[i] = seeding.np_random(int(seed))[0]
+
+    def next_episode(self, i: int) -> None:
+        """Draw env ``i``'s next episode from its own Generator, ``rngs[i]``."""
+        self.reset_env(i, self.rngs[i])
+
+    def set_rngs(self, rows: list[int], values: list[Any]) -> None:
+        """``rngs[rows[k]] = values[k]``, each a distinct ``numpy.random.Generator`` (one shared by
+        several envs would make their episodes depend on each other)."""
+        for value in values:
+            if not isinstance(value, np.random.Generator):
+                raise TypeError(f"np_random must be a numpy.random.Generator, got {type(value).__name__}")
+        if len({id(v) for v in values}) < len(values):
+            raise ValueError("one Generator shared by several envs would make their episodes depend on each "
+                             "other; give one Generator per env")
+        for i, value in zip(rows, values, strict=True):
+            self.rngs[i] = value
+
     def step(self, actions: NDArray[np.float64], active: NDArray[np.bool_]) -> None:
-        sc = self.scenario
-        _kernel.step_batch(self.params, self.state, self.refs, self.impacts, self.rng_state, actions, active,
-                           self.out, self.plant_obs, self.flags, self.model, sc.control_dt, sc.substeps,
-                           sc.decision_period, sc.episode_ticks, self.full_state)
+        """Advance the ``active`` envs by one decision period under ``actions`` (N, 2), normalized
+        torques in [-1, 1] (see ``check_actions``)."""
+        actions, active = self._kernel_arrays(actions, active)
+        if self.parallel:
+            numba.set_num_threads(self.num_threads)
+        self._step(self.plant, actions, active, self.settings)
         self.steps[active] += 1
+
+    def _kernel_arrays(self, actions: NDArray[Any], active: NDArray[Any]
+                       ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+        """``actions`` and ``active`` as the bound kernels take them (C-ordered float64 and bool)."""
+        actions = np.ascontiguousarray(actions, dtype=np.float64)
+        active = np.ascontiguousarray(active, dtype=bool)
+        if actions.shape != (self.num_envs, 2) or active.shape != (self.num_envs,):
+            raise ValueError(f"actions must have shape ({self.num_envs}, 2) and active ({self.num_envs},), "
+                             f"got {actions.shape} and {active.shape}")
+        return actions, active
 
     def terminated(self) -> NDArray[np.bool_]:
         return self.flags != L.OK
@@ -117,14 +195,20 @@ class BatchCore:
     def rewards(self) -> NDArray[np.float64]:
         return self.out[:, L.O_TRACKING] + self.out[:, L.O_EFFORT] + self.out[:, L.O_SMOOTH]
 
+    def reward(self, i: int) -> float:
+        """Env ``i``'s reward, as ``rewards()[i]`` (without the batch's arrays)."""
+        out = self.out[i]
+        return float(out[L.O_TRACKING] + out[L.O_EFFORT] + out[L.O_SMOOTH])
+
     def info_arrays(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         """The per-step info fields of the envs in ``rows`` (a leading env axis unless ``rows`` is
         one index); views of fresh copies of the buffers, so they are safe to keep."""
-        out, state = np.array(self.out[rows]), np.array(self.state[rows])
-        arrays: dict[str, Any] = {"time": state[..., L.X_TICK] * self.scenario.control_dt}
+        out, state = self.out[rows].copy(), self.state[rows].copy()
+        blocks = {"out": out.T, "state": state.T}  # fields first: one index serves a row or a batch
+        arrays: dict[str, Any] = {"time": state.T[L.X_TICK] * self.settings.dt}
         for key, (source, col, width) in STEP_INFO_FIELDS.items():
-            block = out if source == "out" else state
-            arrays[key] = block[..., col] if width == 1 else block[..., col : col + width]
+            block = blocks[source]
+            arrays[key] = block[col] if width == 1 else block[col : col + width].T
         return arrays
 
     def infos(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
@@ -138,4 +222,8 @@ class BatchCore:
 
     def step_info(self, i: int) -> dict[str, Any]:
         """The ``info`` of env ``i`` as its last reset or step left it (safe to keep)."""
-        return self.infos(i)
+        info = self.info_arrays(i)
+        for name, value in self._episode_info[i].items():
+            info[name] = value.copy() if isinstance(value, np.ndarray) else value
+        info["termination_reason"] = self.flags[i]
+        return info

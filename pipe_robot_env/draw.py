@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pipe_robot_env import _layout as L
+from pipe_robot_env import layout as L
 from pipe_robot_env.scenario import REFERENCE_KINDS, ReferenceConfig, Scenario
 
 # multisine: frequency ratios and amplitude shares of the components (shares sum to 1)
@@ -96,9 +96,9 @@ def draw_episode(
     p[L.D_SEAM_WIDTH] = d.seam_width
     n_impacts = _draw_impacts(sc, rng, impacts)
 
-    p[L.C_COS_ALPHA], p[L.C_SIN_ALPHA] = math.cos(p[L.P_ALPHA]), math.sin(p[L.P_ALPHA])
-    p[L.C_COS_TOLD], p[L.C_SIN_TOLD] = math.cos(p[L.N_ALPHA]), math.sin(p[L.N_ALPHA])
-    p[L.C_LAG_KEEP] = math.exp(-sc.control_dt / p[L.A_LAG]) if p[L.A_LAG] > 0.0 else 0.0
+    p[L.K_COS_ALPHA], p[L.K_SIN_ALPHA] = math.cos(p[L.P_ALPHA]), math.sin(p[L.P_ALPHA])
+    p[L.K_COS_TOLD], p[L.K_SIN_TOLD] = math.cos(p[L.N_ALPHA]), math.sin(p[L.N_ALPHA])
+    p[L.K_LAG_KEEP] = math.exp(-sc.control_dt / p[L.A_LAG]) if p[L.A_LAG] > 0.0 else 0.0
     p[L.E_ENV : L.E_ENV + 2] = sc.envelope_x, sc.envelope_theta
     p[L.R_SCALE : L.R_SCALE + 2] = sc.reward.scale_x, sc.reward.scale_theta
     p[L.R_W_EFFORT], p[L.R_W_SMOOTH] = sc.reward.effort_weight, sc.reward.smoothness_weight

@@ -11,7 +11,7 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import NDArray
 
-from pipe_robot_env import _layout as L
+from pipe_robot_env import layout as L
 from pipe_robot_env.config import from_dict
 from pipe_robot_env.core import BatchCore, check_actions
 from pipe_robot_env.scenario import Scenario, resolve_scenario
@@ -40,11 +40,11 @@ def make_scenario(scenario: ScenarioLike, decision_period: int | None = None,
 _OBS_BOUND = float(np.finfo(np.float32).max)
 
 
-def observation_space(core: BatchCore) -> spaces.Box:
+def observation_space(core: BatchCore) -> spaces.Box[np.float32]:
     return spaces.Box(-_OBS_BOUND, _OBS_BOUND, shape=(core.obs_dim,), dtype=np.float32)
 
 
-ACTION_SPACE = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+ACTION_SPACE: spaces.Box[np.float32] = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
 
 
 class ScenarioSpec:
@@ -187,9 +187,10 @@ class PipeRobotEnv(ScenarioSpec, gym.Env[NDArray[np.float32], NDArray[np.float32
         self._closed = False
         self._renderer: PipeRobotRenderer | None = None
 
-    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool) -> BatchCore:
+    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
+                   ) -> BatchCore:
         """The batched core this shell steps (subclasses put a controller inside, say)."""
-        return BatchCore(scenario, num_envs, full_state=full_state)
+        return BatchCore(scenario, num_envs, full_state=full_state, num_threads=num_threads)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
               ) -> tuple[NDArray[np.float32], dict[str, Any]]:
@@ -212,7 +213,7 @@ class PipeRobotEnv(ScenarioSpec, gym.Env[NDArray[np.float32], NDArray[np.float32
         terminated = bool(core.flags[0] != L.OK)
         truncated = bool(core.state[0, L.X_TICK] >= self.scenario.episode_ticks)
         self._needs_reset = terminated or truncated
-        reward = float(core.rewards()[0])
+        reward = core.reward(0)
         if self.render_mode == "human":
             self.render()
         return core.obs[0].astype(np.float32), reward, terminated, truncated, core.step_info(0)

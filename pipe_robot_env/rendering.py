@@ -28,7 +28,7 @@ import numpy as np
 from gymnasium.error import DependencyNotInstalled
 from numpy.typing import ArrayLike, NDArray
 
-from pipe_robot_env import _layout as L
+from pipe_robot_env import layout as L
 from pipe_robot_env.core import BatchCore
 from pipe_robot_env.scenario import Scenario
 
@@ -277,7 +277,7 @@ class PipeRobotRenderer:
             label.set_text(f"{round(mark, 6) + 0.0:g} m")  # + 0.0 turns -0.0 into 0.0
             label.set_rotation(rotation)
 
-        # weld seams: the bumps are centred at phase + (k + 1/2) spacing (see _kernel.external_wrench)
+        # weld seams: the bumps are centred at phase + (k + 1/2) spacing (see kernel.external_wrench)
         seams = np.zeros((0, 2, 2))
         if params[L.D_SEAM_FORCE] > 0.0:
             spacing, phase = float(params[L.D_SEAM_SPACING]), float(params[L.D_SEAM_PHASE])

@@ -17,9 +17,9 @@ from pathlib import Path
 from typing import Any, Literal
 
 from pipe_robot_env.config import Range, check_range, check_value, from_dict, show, to_dict
+from pipe_robot_env.layout import FRICTION_MODELS, FrictionModel
 from pipe_robot_env.params import ROBOT_LIMITS, RobotParams, validate_robot_params
 
-FrictionModel = Literal["none", "coulomb_viscous", "stribeck", "lugre"]
 ReferenceKind = Literal["sinusoid", "multisine", "min_jerk", "scan", "mixed"]
 REFERENCE_KINDS = ("sinusoid", "multisine", "min_jerk", "scan")
 HALF_PI = math.pi / 2
@@ -99,7 +99,7 @@ class FrictionConfig:
     """True friction per joint (axial, arm), docs/model.md section 2. Parameters are (axial [N..], arm [N m..])."""
 
     model: FrictionModel = "coulomb_viscous"
-    """none | coulomb_viscous | stribeck | lugre."""
+    """One of ``pipe_robot_env.layout.FRICTION_MODELS``: none, coulomb_viscous, stribeck, lugre."""
     coulomb: tuple[float, float] = (20.0, 0.5)
     """Fc, Coulomb level [N, N m], in [0, 1e5] and [0, 1e4]."""
     static: tuple[float, float] = (30.0, 0.75)
@@ -120,10 +120,8 @@ class FrictionConfig:
     """Factor on coulomb, static and viscous, relative to the values above; draws in (0, 100]."""
 
     def __post_init__(self) -> None:
-        if self.model not in ("none", "coulomb_viscous", "stribeck", "lugre"):
-            raise ValueError(
-                f"friction.model must be one of none, coulomb_viscous, stribeck, lugre; got {self.model!r}"
-            )
+        if self.model not in FRICTION_MODELS:
+            raise ValueError(f"friction.model must be one of {', '.join(FRICTION_MODELS)}; got {self.model!r}")
         gains = (MAX_FRICTION_GAIN, MAX_FRICTION_GAIN)
         _check_pair("friction.coulomb", self.coulomb, 0.0, (MAX_FORCE, MAX_TORQUE))
         _check_pair("friction.stribeck_velocity", self.stribeck_velocity, 0.0, (100.0, 100.0), low_open=True)

@@ -13,7 +13,6 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
-from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 from numpy.typing import NDArray
@@ -31,7 +30,9 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
     """``num_envs`` copies of :class:`~pipe_robot_env.env.PipeRobotEnv` over one batched core.
 
     Same arguments as the single env (``scenario``, ``decision_period``, ``episode_time``,
-    ``full_state``), plus ``autoreset_mode`` (``NEXT_STEP`` or ``SAME_STEP``). Infos are
+    ``full_state``), plus ``autoreset_mode`` (``NEXT_STEP`` or ``SAME_STEP``) and
+    ``num_threads``: the envs of a step are shared among that many threads (default: Numba's
+    current count, one per core unless lowered), with the same results bit for bit. Infos are
     batched Gymnasium-style: each key holds an array over envs and ``_key`` its mask; every
     env has every key (the single env's infos all have the same keys), so the masks are all
     True, and in ``SAME_STEP`` mode a finished env's top-level info is its reset's, its last
@@ -51,7 +52,7 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
     def __init__(self, num_envs: int = 1, scenario: ScenarioLike = "randomized", *,
                  decision_period: int | None = None, episode_time: float | None = None,
                  full_state: bool = False, autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
-                 render_mode: str | None = None):
+                 render_mode: str | None = None, num_threads: int | None = None):
         if render_mode is not None:
             raise ValueError("the native vector env does not render; use a single env with render_mode")
         mode = AutoresetMode(autoreset_mode)
@@ -59,7 +60,7 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
             raise ValueError(f"autoreset_mode must be NEXT_STEP or SAME_STEP, got {mode}")
         self.scenario = make_scenario(scenario, decision_period, episode_time)
         self.num_envs = int(num_envs)
-        self._core = self._make_core(self.scenario, self.num_envs, full_state)
+        self._core = self._make_core(self.scenario, self.num_envs, full_state, num_threads)
         self.autoreset_mode = mode
         self.metadata = {**self.metadata, "autoreset_mode": mode}
         self.single_observation_space = observation_space(self._core)
@@ -68,13 +69,13 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.render_mode = None
         self.full_state = full_state
-        self._rngs = [seeding.np_random()[0] for _ in range(self.num_envs)]
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
         self._needs_reset = True
         self._closed = False
 
-    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool) -> BatchCore:
-        return BatchCore(scenario, num_envs, full_state=full_state)
+    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
+                   ) -> BatchCore:
+        return BatchCore(scenario, num_envs, full_state=full_state, num_threads=num_threads)
 
     def reset(self, *, seed: int | Sequence[int | None] | None = None, options: dict[str, Any] | None = None
               ) -> tuple[NDArray[np.float32], dict[str, Any]]:
@@ -88,9 +89,8 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
             if len(seeds) != self.num_envs:
                 raise ValueError(f"seed must be an int or a list of {self.num_envs} seeds, got {len(seeds)}")
         for i, s in enumerate(seeds):
-            if s is not None:
-                self._rngs[i] = seeding.np_random(s)[0]
-            self._reset_env(i)
+            self._core.reseed(i, s)
+            self._core.next_episode(i)
         self._autoreset[:] = False
         self._needs_reset = False
         return self._core.obs.astype(np.float32), self._batch_infos()
@@ -108,8 +108,8 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
         truncated = core.truncated() & active
         rewards = np.where(active, core.rewards(), 0.0)
         if self.autoreset_mode == AutoresetMode.NEXT_STEP:
-            for i in np.flatnonzero(self._autoreset):
-                self._reset_env(i)
+            for i in np.flatnonzero(self._autoreset).tolist():
+                self._core.next_episode(i)
             self._autoreset = terminated | truncated
             return core.obs.astype(np.float32), rewards, terminated, truncated, self._batch_infos()
         done = np.flatnonzero(terminated | truncated)
@@ -117,10 +117,10 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
         if done.size:
             final_obs = np.full(self.num_envs, None, dtype=object)
             final_info: dict[str, Any] = {}
-            for i in done:
+            for i in done.tolist():
                 final_obs[i] = core.obs[i].astype(np.float32)
                 final_info = self._add_info(final_info, core.step_info(i), i)
-                self._reset_env(i)
+                self._core.next_episode(i)
             mask = np.zeros(self.num_envs, dtype=bool)
             mask[done] = True
             final = {"final_obs": final_obs, "_final_obs": mask, "final_info": final_info, "_final_info": mask.copy()}
@@ -128,9 +128,6 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
 
     def close_extras(self, **kwargs: Any) -> None:
         self._closed = True
-
-    def _reset_env(self, i: int) -> None:
-        self._core.reset_env(i, self._rngs[i])
 
     def _batch_infos(self) -> dict[str, Any]:
         """Every env's info as its last reset or step left it, batched as ``_add_info`` would."""
@@ -153,7 +150,7 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
                 value = getattr(self, name)
             return tuple(value for _ in range(self.num_envs))
         if name == "np_random":
-            return tuple(self._rngs)
+            return tuple(self._core.rngs)
         raise AttributeError(
             f"the envs of {type(self).__name__} have no attribute {name!r} it can serve; known: "
             f"{', '.join((*_SHARED_ATTRS, 'np_random'))} (they are rows of one batched core, not gym.Env objects)"
@@ -172,13 +169,7 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
         if len(values) != self.num_envs:
             raise ValueError(f"values must be a list or tuple of {self.num_envs} values (one per env), "
                              f"got {len(values)}")
-        for value in values:
-            if not isinstance(value, np.random.Generator):
-                raise TypeError(f"np_random must be a numpy.random.Generator, got {type(value).__name__}")
-        if self.num_envs > 1 and len({id(v) for v in values}) < self.num_envs:
-            raise ValueError("one Generator shared by several envs would make their episodes depend on each "
-                             "other; give one Generator per env")
-        self._rngs = list(values)
+        self._core.set_rngs(list(range(self.num_envs)), list(values))
 
     def call(self, name: str, *args: Any, **kwargs: Any) -> tuple[Any, ...]:
         """Call the method ``name`` of each env (``step_info``, ``get_wrapper_attr``), or get an

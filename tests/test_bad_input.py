@@ -375,7 +375,7 @@ def test_residual_env_ends_a_diverging_base_controller_with_the_last_finite_obs(
         column: str, value: float, vector: bool) -> None:
     """A base controller driven to NaN (its estimates poisoned here, as absurd plants do) ends
     the episode as diverged; the observation and the reward stay finite."""
-    from baselines import _layout as B
+    from baselines import layout as B
 
     n = 3 if vector else 1
     if vector:
@@ -388,7 +388,7 @@ def test_residual_env_ends_a_diverging_base_controller_with_the_last_finite_obs(
     before, *_ = env.step(action)
     core = env.unwrapped._core if not vector else env._core
     col = getattr(B, column)
-    core.base._c[0, col : col + 2] = value
+    core.base.arrays.state[0, col : col + 2] = value
     obs, reward, terminated, truncated, info = env.step(action)
     obs0, features = (obs[0] if vector else obs), 13
     assert np.isfinite(obs).all() and np.isfinite(reward).all()

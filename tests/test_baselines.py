@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 
 from baselines import CONTROLLERS, make_controller
-from baselines._kernel import beta
 from baselines.gains import (
     INTEGRATOR_RATE,
     AdaptiveGains,
@@ -18,6 +17,7 @@ from baselines.gains import (
     gains_from_dict,
     pid_from_poles,
 )
+from baselines.kernel import beta
 from baselines.observers import DisturbanceObserver, HighGainObserver
 from evaluation.rollout import run_episodes
 from pipe_robot_env import OBS

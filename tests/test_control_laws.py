@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from baselines import make_controller
-from baselines._kernel import beta
 from baselines.gains import gains_from_dict
+from baselines.kernel import beta
 from baselines.observers import DisturbanceObserver, HighGainObserver
 from pipe_robot_env import OBS
 from pipe_robot_env.dynamics import coriolis_matrix, gravity_vector, mass_matrix, nominal_friction
@@ -130,7 +130,7 @@ def test_fixed_gain_controllers_do_not_adapt(name: str) -> None:
 
 def observer_by_hand(measurements: list[np.ndarray], torques: list[np.ndarray], gains, dt: float,  # type: ignore[no-untyped-def]
                      with_ndo: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The observers' explicit-Euler predict-correct step (see baselines._kernel._observe) with
+    """The observers' explicit-Euler predict-correct step (see baselines.kernel._observe) with
     the model's matrices: qh' = vh + h1 (y - q_pred), vh' = M0^-1 (tau + dh - F0 - C0 vh - G0) + h2 (...),
     z' = L (-C0^T vh + G0 + F0 - tau - dh), dh = z + L M0 vh."""
     robot = RobotParams(inclination=ALPHA)

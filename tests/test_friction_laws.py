@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from pipe_robot_env import _kernel as K
-from pipe_robot_env import _layout as L
+from pipe_robot_env import kernel as K
+from pipe_robot_env import layout as L
 from pipe_robot_env.dynamics import forward_dynamics, nominal_friction
 from pipe_robot_env.params import RobotParams
 
@@ -60,12 +60,12 @@ def test_static_friction_models_match_their_closed_forms(j: int) -> None:
     for v in SIGNED:
         coulomb_viscous = fc * math.tanh(v / eps) + fv * v
         stribeck_viscous = stribeck(v, j) * math.tanh(v / eps) + fv * v
-        assert K.static_friction(K.FRICTION_COULOMB_VISCOUS, P, j, v) == pytest.approx(coulomb_viscous, rel=1e-13,
+        assert K.static_friction(L.FRICTION_COULOMB_VISCOUS, P, j, v) == pytest.approx(coulomb_viscous, rel=1e-13,
                                                                                       abs=1e-300)
-        assert K.static_friction(K.FRICTION_STRIBECK, P, j, v) == pytest.approx(stribeck_viscous, rel=1e-13,
+        assert K.static_friction(L.FRICTION_STRIBECK, P, j, v) == pytest.approx(stribeck_viscous, rel=1e-13,
                                                                                abs=1e-300)
-        assert K.static_friction(K.FRICTION_NONE, P, j, v) == 0.0
-        assert K.static_friction(K.FRICTION_LUGRE, P, j, v) == 0.0  # LuGre's force comes from its bristles
+        assert K.static_friction(L.FRICTION_NONE, P, j, v) == 0.0
+        assert K.static_friction(L.FRICTION_LUGRE, P, j, v) == 0.0  # LuGre's force comes from its bristles
 
 
 def lugre_exact(j: int, v: float, z: float, h: float) -> tuple[float, float]:
@@ -106,15 +106,15 @@ def test_lugre_force_is_sigma0_z_plus_sigma1_zdot_plus_sigma2_v(j: int) -> None:
             assert K.lugre_force(P, j, v, z) == pytest.approx(s0 * z + s1 * z_dot + s2 * v, rel=1e-12, abs=1e-300)
 
 
-@pytest.mark.parametrize("model", [K.FRICTION_NONE, K.FRICTION_COULOMB_VISCOUS, K.FRICTION_STRIBECK,
-                                   K.FRICTION_LUGRE])
+@pytest.mark.parametrize("model", [L.FRICTION_NONE, L.FRICTION_COULOMB_VISCOUS, L.FRICTION_STRIBECK,
+                                   L.FRICTION_LUGRE])
 def test_plant_acceleration_subtracts_the_static_friction(model: int) -> None:
     """The static models' friction at the joint velocities is subtracted from the forces; LuGre's
     (and no friction) arrives in the forces already."""
     theta, x_dot, theta_dot, f_x, f_theta = 0.7, 0.004, -0.3, 40.0, -1.5
     alpha = float(ROBOT.inclination)
     friction = np.array([K.static_friction(model, P, 0, x_dot), K.static_friction(model, P, 1, theta_dot)])
-    if model in (K.FRICTION_COULOMB_VISCOUS, K.FRICTION_STRIBECK):
+    if model in (L.FRICTION_COULOMB_VISCOUS, L.FRICTION_STRIBECK):
         assert np.abs(friction).min() > 0.05
     got = K.true_acceleration(P, model, math.cos(alpha), math.sin(alpha), math.cos(theta), math.sin(theta),
                               x_dot, theta_dot, f_x, f_theta)

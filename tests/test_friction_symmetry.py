@@ -7,7 +7,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from pipe_robot_env import _layout as L
+from pipe_robot_env import layout as L
 from pipe_robot_env.config import Range
 from pipe_robot_env.core import BatchCore
 from pipe_robot_env.scenario import PlantConfig, ReferenceConfig, Scenario, SensorConfig, get_preset

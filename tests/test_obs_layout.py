@@ -14,7 +14,7 @@ import pytest
 
 import agents  # noqa: F401  (registers PipeRobotResidual-v0)
 from agents.residual import BASE_FEATURES
-from baselines import _layout as B
+from baselines import layout as B
 from pipe_robot_env import OBS
 
 IDS = sorted(env_id for env_id, spec in gym.registry.items()
@@ -89,7 +89,7 @@ def test_residual_feature_layout(full_state: bool) -> None:
         obs, _, _, _, info = env.step(ACTION)
         f = obs[b:].astype(np.float64)
         np.testing.assert_allclose(f[0:2], (info["q"] - info["q_ref"]) / ERROR_SCALE, atol=0.1)  # observer error
-        np.testing.assert_allclose(f[2:4], core.base._c[0, B.C_S : B.C_S + 2] / np.array(gains.sliding.phi),
+        np.testing.assert_allclose(f[2:4], core.base.state[0, B.C_S : B.C_S + 2] / np.array(gains.sliding.phi),
                                    rtol=1e-6, atol=1e-6)
         assert np.all(f[6:8] >= gains.adaptive.k_min / gains.adaptive.k_max - 1e-6) and np.all(f[6:8] <= 1 + 1e-6)
         np.testing.assert_allclose(f[8:10], info["tau_base"] / tau_max, rtol=1e-6, atol=1e-7)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from pipe_robot_env import OBS, PARAMS
-from pipe_robot_env import _layout as L
+from pipe_robot_env import layout as L
 from pipe_robot_env.config import Range
 from pipe_robot_env.core import BatchCore
 from pipe_robot_env.dynamics import forward_dynamics, nominal_friction, total_energy

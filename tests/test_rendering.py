@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import pipe_robot_env
-from pipe_robot_env import _layout as L
+from pipe_robot_env import layout as L
 from pipe_robot_env.config import Range
 from pipe_robot_env.core import BatchCore
 from pipe_robot_env.rendering import SCENE_FRACTION, PipeFrame, PipeRobotRenderer

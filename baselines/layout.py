@@ -1,4 +1,4 @@
-"""Column layout of the controllers' arrays (Numba reads these as compile-time constants).
+"""Column layout of the controllers' arrays (the kernels read these as ``B.NAME``, compiled as constants).
 
 Pairs take two consecutive columns: ``COL + 0`` (axial) and ``COL + 1`` (arm).
 """
@@ -18,3 +18,10 @@ G_SIZE = 40
 # C: per-env controller state and signals
 C_QH, C_VH, C_Z, C_DH, C_KH, C_INT, C_TAU_S, C_TAU, C_S, C_STARTED, C_EXTRA = 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 19
 C_SIZE = 21
+
+PAIRED = frozenset({
+    "G_K1", "G_K2", "G_REACH", "G_PHI", "G_SWITCH", "G_K_INIT", "G_KP", "G_KI", "G_KD", "G_COULOMB", "G_VISCOUS",
+    "G_TAU_MAX",
+    "C_QH", "C_VH", "C_Z", "C_DH", "C_KH", "C_INT", "C_TAU_S", "C_TAU", "C_S", "C_EXTRA",
+})
+"""The columns above that hold a pair (axial, arm); every other holds one value."""

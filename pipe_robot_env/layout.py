@@ -1,8 +1,15 @@
-"""Column layout of the batched arrays shared by the Python shell and the Numba kernel.
+"""Column layout of the plant's batched arrays, shared by the Python shells and the kernels.
 
-Numba reads these module-level integers as compile-time constants. Per-joint quantities take
-two consecutive columns: ``COL + 0`` (axial) and ``COL + 1`` (arm).
+The kernels read these module-level integers as ``L.NAME``, which Numba compiles as
+constants. Per-joint quantities take two consecutive columns: ``COL + 0`` (axial) and
+``COL + 1`` (arm). Prefixes name the array: ``P_``/``N_``/``F_``/``A_``/``S_``/``D_``/``E_``/``R_``
+and ``K_`` are columns of the parameters (true plant, nominal model, friction, actuators,
+sensors, disturbances, envelope, reward, kernel constants), ``X_`` of the state, ``REF_`` of a
+reference row, ``IMP_`` of an impact row, ``O_`` of the step outputs, ``OBS_`` of the
+observation.
 """
+
+import typing
 
 # P: per-env parameters, shape (N, P_SIZE)
 P_M_BODY, P_M_ARM, P_INERTIA, P_L_COM, P_GRAVITY, P_ALPHA = 0, 1, 2, 3, 4, 5
@@ -17,10 +24,10 @@ D_CONST, D_STEP, D_STEP_TIME, D_SINE, D_SINE_OMEGA, D_SINE_PHASE = 37, 39, 41, 4
 D_CABLE_BASE, D_CABLE_GAIN, D_X_START = 47, 48, 49
 D_SEAM_FORCE, D_SEAM_SPACING, D_SEAM_PHASE, D_SEAM_WIDTH = 50, 51, 52, 53
 E_ENV, R_SCALE, R_W_EFFORT, R_W_SMOOTH = 54, 56, 58, 59
-# per-episode constants of the kernel, written by draw_episode beside the values they come from
-# (this private cache never outlives a draw): cos/sin of the true and told inclination, and
-# the actuator lag's decay per tick exp(-dt / lag)
-C_COS_ALPHA, C_SIN_ALPHA, C_COS_TOLD, C_SIN_TOLD, C_LAG_KEEP = 60, 61, 62, 63, 64
+# kernel constants of the episode, written by draw_episode beside the values they come from
+# (so they never outlive a draw): cos/sin of the true and told inclination, and the actuator
+# lag's decay per tick exp(-dt / lag)
+K_COS_ALPHA, K_SIN_ALPHA, K_COS_TOLD, K_SIN_TOLD, K_LAG_KEEP = 60, 61, 62, 63, 64
 P_SIZE = 65
 
 # S: per-env state, shape (N, S_SIZE)
@@ -45,7 +52,13 @@ OUT_SIZE = 22
 OK, LEFT_ENVELOPE_X, LEFT_ENVELOPE_THETA, DIVERGED = 0, 1, 2, 3
 TERMINATION_REASONS = ("", "left_envelope_x", "left_envelope_theta", "diverged")
 
-FRICTION_MODELS = ("none", "coulomb_viscous", "stribeck", "lugre")
+FrictionModel = typing.Literal["none", "coulomb_viscous", "stribeck", "lugre"]
+FRICTION_MODELS: tuple[str, ...] = typing.get_args(FrictionModel)
+"""The friction models by kernel code: ``FRICTION_MODELS[code]`` is the model's name."""
+FRICTION_NONE = FRICTION_MODELS.index("none")
+FRICTION_COULOMB_VISCOUS = FRICTION_MODELS.index("coulomb_viscous")
+FRICTION_STRIBECK = FRICTION_MODELS.index("stribeck")
+FRICTION_LUGRE = FRICTION_MODELS.index("lugre")
 
 # observation: pairs (axial, arm) except the told inclination; see PipeRobotEnv's docstring
 OBS_Q_MEASURED, OBS_REF, OBS_REF_VEL, OBS_REF_ACC, OBS_ERROR, OBS_PREV_ACTION, OBS_INCLINATION = 0, 2, 4, 6, 8, 10, 12
@@ -57,3 +70,13 @@ OBS_FULL = OBS_BASE + 4
 
 # info["params"]: the true plant's draws, in this order
 PARAMS_FIELDS = ("m_body", "m_arm", "inertia_arm", "l_com", "inclination", "gravity")
+
+PAIRED = frozenset({
+    "N_COULOMB", "N_VISCOUS", "F_COULOMB", "F_STATIC", "F_VS", "F_VISCOUS", "F_SIGMA0", "F_SIGMA1", "A_TAU_MAX",
+    "S_NOISE", "S_RES", "D_CONST", "D_STEP", "D_SINE", "D_SINE_PHASE", "E_ENV", "R_SCALE",
+    "X_Z", "X_TAU", "X_PREV_A",
+    "O_TAU", "O_EXT", "O_DIST", "O_FRICTION", "O_REF", "O_REF_VEL", "O_ERR", "O_QM", "O_REF_ACC",
+    "OBS_Q_MEASURED", "OBS_REF", "OBS_REF_VEL", "OBS_REF_ACC", "OBS_ERROR", "OBS_PREV_ACTION", "OBS_TRUE_Q",
+    "OBS_TRUE_QD",
+})
+"""The columns above that hold a pair (axial, arm); every other holds one value."""

@@ -1,0 +1,80 @@
+"""The batched kernels give the same numbers bit for bit whatever the number of threads."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numba
+import numpy as np
+import pytest
+
+import agents  # noqa: F401  (registers the residual env)
+from agents.vec_env import PipeRobotResidualSB3VecEnv
+from baselines import make_controller
+
+pytestmark = pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs 2 Numba threads")
+N = 12
+STEPS = 70  # episodes of 30 steps: autoresets included
+SHORT = {"scenario": "randomized", "episode_time": 0.3}
+
+
+def vector_rollout(env_id: str, num_threads: int) -> list[Any]:
+    env = gym.make_vec(env_id, num_envs=N, vectorization_mode="vector_entry_point", num_threads=num_threads, **SHORT)
+    rng = np.random.default_rng(0)
+    record: list[Any] = [env.reset(seed=5)]
+    for _ in range(STEPS):
+        record.append(env.step(rng.uniform(-1.2, 1.2, (N, 2)).astype(np.float32)))
+    env.close()
+    return record
+
+
+def assert_identical(a: Any, b: Any) -> None:
+    if isinstance(a, dict):
+        assert a.keys() == b.keys()
+        for key in a:
+            assert_identical(a[key], b[key])
+    elif isinstance(a, (tuple, list)):
+        assert len(a) == len(b)
+        for x, y in zip(a, b, strict=True):
+            assert_identical(x, y)
+    else:
+        np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("env_id", ["PipeRobot-v0", "PipeRobotResidual-v0"])
+def test_vector_env_is_bit_identical_on_one_and_two_threads(env_id: str) -> None:
+    one, two = vector_rollout(env_id, 1), vector_rollout(env_id, 2)
+    assert sum((step[2] | step[3]).sum() for step in one[1:]) >= N, "too few autoresets to test that path"
+    assert_identical(one, two)
+
+
+def test_sb3_residual_vec_env_is_bit_identical_on_one_and_two_threads() -> None:
+    runs = []
+    for threads in (1, 2):
+        env = PipeRobotResidualSB3VecEnv(N, num_threads=threads, **SHORT)
+        env.seed(2)
+        rng = np.random.default_rng(1)
+        record = [env.reset()]
+        for _ in range(STEPS):
+            obs, rewards, dones, _ = env.step(rng.uniform(-1, 1, (N, 2)).astype(np.float32))
+            record.append((obs, rewards, dones))
+        runs.append(record)
+    assert_identical(*runs)
+
+
+def test_controller_batch_is_bit_identical_on_one_and_two_threads() -> None:
+    rng = np.random.default_rng(3)
+    obs = rng.normal(0.0, 0.1, (40, N, 13))
+    actions = []
+    for threads in (1, 2):
+        controller = make_controller("antsmc_ndo", "randomized", num_envs=N, num_threads=threads)
+        actions.append([controller.act(o) for o in obs] + [controller.state.copy()])
+    assert_identical(*actions)
+
+
+@pytest.mark.parametrize("bad", [0, -1, 10_000, 1.5, True])
+def test_a_thread_count_out_of_range_is_refused_in_one_line(bad: Any) -> None:
+    with pytest.raises(ValueError, match=r"num_threads must be an int in \[1, \d+\]") as error:
+        gym.make_vec("PipeRobot-v0", num_envs=2, vectorization_mode="vector_entry_point", num_threads=bad)
+    assert "\n" not in str(error.value)
