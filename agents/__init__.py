@@ -2,7 +2,8 @@
 classical controller) and pure RL.
 
 Importing this package registers ``PipeRobotResidual-v0`` (``agents.residual``: the paper's
-controller inside the env, the agent adds a residual torque), so that
+controller inside the env, the agent adds a residual torque) and ``PipeRobotGains-v0``
+(``agents.gain_scheduling``: the agent scales a sliding-mode controller's gains), so that
 ``gymnasium.make("agents:PipeRobotResidual-v0")`` works in any codebase.
 ``agents.vec_env`` holds the stable-baselines3 ``VecEnv`` adapters over the batched cores. Neither
 is imported here, so that importing ``agents`` pulls in neither torch nor stable-baselines3.
@@ -17,4 +18,10 @@ if "PipeRobotResidual-v0" not in registry:
         id="PipeRobotResidual-v0",
         entry_point="agents.residual:PipeRobotResidualEnv",
         vector_entry_point="agents.residual:PipeRobotResidualVectorEnv",
+    )
+if "PipeRobotGains-v0" not in registry:
+    register(
+        id="PipeRobotGains-v0",
+        entry_point="agents.gain_scheduling:PipeRobotGainsEnv",
+        vector_entry_point="agents.gain_scheduling:PipeRobotGainsVectorEnv",
     )

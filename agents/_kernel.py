@@ -1,4 +1,5 @@
-"""The residual env's step: the base controller and the plant, tick by tick, in one Numba call."""
+"""The learned envs' steps: the base controller and the plant, tick by tick, in one Numba call
+(the residual env adds a torque, the gain-scheduling env scales the base controller's gains)."""
 
 from __future__ import annotations
 
@@ -78,26 +79,24 @@ def observe_env(plant, control, res, i):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-untyped-def]
-    """One decision of env i: the residual (r_x, r_th) is held for the decision period; each
-    tick the base controller acts on the newest measurement, the residual torque is added
-    before saturation, the plant steps one tick.
+def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th):  # type: ignore[no-untyped-def]
+    """One decision period of env i under a base controller of ``kind`` with the gain row ``g``
+    and state row ``c``: each tick it acts on the newest measurement, (extra_x, extra_th) is
+    added to its torque before saturation, the plant steps one tick. Leaves the period's mean
+    tracking term in the plant's outputs (ticks after a termination count zero).
 
-    The reward's tracking term is the mean over the period's ticks (zero after a termination);
-    effort and smoothness are on the residual, the agent's own action. The base controller
-    reads the observation rounded to float32 and its action is rounded to float32, as through
-    ``PipeRobot-v0``'s spaces, so that a zero residual reproduces the base controller on the
-    plain env bit for bit. A base controller driven to a non-finite torque ends the episode as
-    ``DIVERGED`` before the plant sees the torque, so the plant keeps its last finite state.
+    The base controller reads the observation rounded to float32 (into the scratch row
+    ``seen``) and its action is rounded to float32, as through ``PipeRobot-v0``'s spaces, so
+    that it reproduces the base controller on the plain env bit for bit. A base controller
+    driven to a non-finite torque ends the episode as ``DIVERGED`` before the plant sees the
+    torque, so the plant keeps its last finite state.
     """
-    p, o, seen = plant.params[i], plant.obs[i], res.seen[i]
-    extra_x = r_x * res.scale * p[L.A_TAU_MAX]
-    extra_th = r_th * res.scale * p[L.A_TAU_MAX + 1]
+    o = plant.obs[i]
     tracking = 0.0
     for _ in range(cfg.decision_period):
         for k in range(o.shape[0]):
             seen[k] = np.float32(o[k])
-        a_x, a_th = control_env(control.kind, control.gains, control.state[i], seen, extra_x, extra_th)
+        a_x, a_th = control_env(kind, g, c, seen, extra_x, extra_th)
         a_x, a_th = float(np.float32(a_x)), float(np.float32(a_th))
         if not (np.isfinite(a_x) and np.isfinite(a_th)):
             plant.flags[i] = L.DIVERGED
@@ -106,8 +105,20 @@ def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-unt
         tracking += plant.out[i, L.O_TRACKING]
         if plant.flags[i] != L.OK or plant.state[i, L.X_TICK] >= cfg.episode_ticks:
             break
-    d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
     plant.out[i, L.O_TRACKING] = tracking / cfg.decision_period
+
+
+@_jit
+def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-untyped-def]
+    """One decision of env i: the residual (r_x, r_th), a torque ``r * scale * tau_max``, is
+    held for the decision period and added to the base controller's before saturation
+    (``base_ticks``). Effort and smoothness are on the residual, the agent's own action.
+    """
+    p = plant.params[i]
+    extra_x = r_x * res.scale * p[L.A_TAU_MAX]
+    extra_th = r_th * res.scale * p[L.A_TAU_MAX + 1]
+    base_ticks(plant, cfg, control.kind, control.gains, control.state[i], res.seen[i], i, extra_x, extra_th)
+    d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
     plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * (r_x * r_x + r_th * r_th)
     plant.out[i, L.O_SMOOTH] = -p[L.R_W_SMOOTH] * (d_x * d_x + d_th * d_th)
     res.previous[i, 0], res.previous[i, 1] = r_x, r_th
@@ -132,3 +143,70 @@ def residual_step_batch_parallel(plant, cfg, control, res, residual, active):  #
     for i in numba.prange(residual.shape[0]):
         if active[i]:
             residual_env(plant, cfg, control, res, i, residual[i, 0], residual[i, 1])
+
+
+N_GAIN_ACTIONS = 6
+"""Entries of the gain-scheduling env's action: exponents of the multipliers on the reaching
+rate, the boundary layer and the switching gain, each a pair (axial, arm)."""
+
+
+class Gains(NamedTuple):
+    """The gain-scheduling env's own arrays, beside the plant's and the base controller's."""
+
+    gain_range: float
+    """The multiplier at a = 1 (its inverse at a = -1): a multiplier is ``gain_range ** a``."""
+    multipliers: NDArray[np.float64]
+    """(N, N_GAIN_ACTIONS): the multipliers in effect, in the action's order."""
+    previous: NDArray[np.float64]
+    """(N, N_GAIN_ACTIONS): the previous action (the smoothness reward's reference)."""
+    rows: NDArray[np.float64]
+    """(N, G_SIZE): each env's gain row, the base controller's with the multipliers applied."""
+    seen: NDArray[np.float64]
+    """(N, plant obs dim): scratch, the plant's observation as the base controller reads it."""
+    obs: NDArray[np.float64]
+    """(N, plant obs dim + N_FEATURES): the agent's observation."""
+
+
+@_jit
+def gains_env(plant, cfg, control, gs, i, a):  # type: ignore[no-untyped-def]
+    """One decision of env i: the action ``a`` (N_GAIN_ACTIONS,) sets the multipliers
+    ``gain_range ** a`` on the base controller's reaching rates, boundary layers and switching
+    gains (``G_K_SCALE``: k_hat in the law, not its adaptation), held for the decision period
+    (``base_ticks``, with nothing added to the torque). A zero action gives multipliers of
+    exactly 1, so the base controller's numbers. Effort and smoothness are on the action.
+    """
+    p, base, row, m = plant.params[i], control.gains, gs.rows[i], gs.multipliers[i]
+    row[:] = base
+    for k in range(N_GAIN_ACTIONS):
+        m[k] = gs.gain_range ** a[k]
+    for j in range(2):
+        row[B.G_REACH + j] = base[B.G_REACH + j] * m[j]
+        row[B.G_PHI + j] = base[B.G_PHI + j] * m[2 + j]
+        row[B.G_K_SCALE + j] = base[B.G_K_SCALE + j] * m[4 + j]
+    base_ticks(plant, cfg, control.kind, row, control.state[i], gs.seen[i], i, 0.0, 0.0)
+    effort = 0.0
+    smooth = 0.0
+    for k in range(N_GAIN_ACTIONS):
+        d = a[k] - gs.previous[i, k]
+        effort += a[k] * a[k]
+        smooth += d * d
+        gs.previous[i, k] = a[k]
+    plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * effort / N_GAIN_ACTIONS
+    plant.out[i, L.O_SMOOTH] = -p[L.R_W_SMOOTH] * smooth
+    observe_env(plant, control, gs, i)
+
+
+@_jit
+def gains_step_batch(plant, cfg, control, gs, actions, active):  # type: ignore[no-untyped-def]
+    """``gains_env`` for the active envs, one after the other."""
+    for i in range(actions.shape[0]):
+        if active[i]:
+            gains_env(plant, cfg, control, gs, i, actions[i])
+
+
+@_jit_parallel
+def gains_step_batch_parallel(plant, cfg, control, gs, actions, active):  # type: ignore[no-untyped-def]
+    """``gains_step_batch`` with the envs shared among Numba's threads."""
+    for i in numba.prange(actions.shape[0]):
+        if active[i]:
+            gains_env(plant, cfg, control, gs, i, actions[i])

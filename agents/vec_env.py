@@ -14,11 +14,12 @@ import numpy as np
 from numpy.typing import NDArray
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvStepReturn
 
+from agents.gain_scheduling import DEFAULT_GAIN_RANGE, _GainsShell
 from agents.residual import DEFAULT_RESIDUAL_SCALE, _ResidualShell
 from baselines.gains import ControllerGains
 from pipe_robot_env import layout as L
-from pipe_robot_env.core import BatchCore, check_actions
-from pipe_robot_env.env import ACTION_SPACE, ScenarioLike, make_scenario, observation_space
+from pipe_robot_env.core import BatchCore
+from pipe_robot_env.env import ScenarioLike, action_space, make_scenario, observation_space
 from pipe_robot_env.scenario import Scenario
 
 # attributes every env of the batch shares (get_attr returns the same object for each index)
@@ -80,7 +81,7 @@ class PipeRobotSB3VecEnv(VecEnv):
         self._needs_reset = True
         self._closed = False
         # the base class reads render_mode through get_attr, so everything above comes first
-        super().__init__(self._core.num_envs, observation_space(self._core), ACTION_SPACE)
+        super().__init__(self._core.num_envs, observation_space(self._core), action_space(self._core))
 
     def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
                    ) -> BatchCore:
@@ -109,7 +110,7 @@ class PipeRobotSB3VecEnv(VecEnv):
         self._check_open()
         if self._needs_reset:
             raise gym.error.ResetNeeded("call reset() before step()")
-        self._actions = check_actions(actions, self.num_envs)
+        self._actions = self._core.check_actions(actions)
 
     def step_wait(self) -> VecEnvStepReturn:
         self._check_open()
@@ -157,7 +158,7 @@ class PipeRobotSB3VecEnv(VecEnv):
             if attr_name == "observation_space":
                 value: Any = observation_space(self._core)
             elif attr_name == "action_space":
-                value = ACTION_SPACE
+                value = action_space(self._core)
             else:
                 value = getattr(self, attr_name)
             return [value for _ in idx]
@@ -227,4 +228,15 @@ class PipeRobotResidualSB3VecEnv(_ResidualShell, PipeRobotSB3VecEnv):
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  **kwargs: Any):
         self._set_residual(base, residual_scale, gains)
+        super().__init__(num_envs, scenario, **kwargs)
+
+
+class PipeRobotGainsSB3VecEnv(_GainsShell, PipeRobotSB3VecEnv):
+    """``PipeRobotGains-v0`` as a stable-baselines3 ``VecEnv`` over one batched core (same
+    arguments as :class:`~agents.gain_scheduling.PipeRobotGainsEnv`)."""
+
+    def __init__(self, num_envs: int, scenario: ScenarioLike = "randomized", *, base: str = "antsmc_ndo",
+                 gain_range: float = DEFAULT_GAIN_RANGE, gains: ControllerGains | dict | None = None,
+                 **kwargs: Any):
+        self._set_gains(base, gain_range, gains)
         super().__init__(num_envs, scenario, **kwargs)

@@ -110,6 +110,7 @@ class ClassicalController:
         g[B.G_V_EPS] = sc.nominal.v_eps
         g[B.G_TAU_MAX : B.G_TAU_MAX + 2] = self.tau_max
         g[B.G_DT] = self.dt
+        g[B.G_K_SCALE : B.G_K_SCALE + 2] = 1.0  # x * 1.0 == x: the law's numbers are unchanged
         return g
 
     def reset(self, indices: NDArray[np.int64] | list[int] | None = None) -> None:

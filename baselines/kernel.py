@@ -131,8 +131,8 @@ def control_env(kind, g, c, o, extra_x, extra_th):  # type: ignore[no-untyped-de
             s0, a0 = _surface(g, 0, e0, ed0, o[L.OBS_REF_ACC], terminal)
             s1, a1 = _surface(g, 1, e1, ed1, o[L.OBS_REF_ACC + 1], terminal)
             c[B.C_S], c[B.C_S + 1] = s0, s1
-            k0 = c[B.C_KH] if kind == B.ANTSMC_NDO else g[B.G_SWITCH]
-            k1 = c[B.C_KH + 1] if kind == B.ANTSMC_NDO else g[B.G_SWITCH + 1]
+            k0 = (c[B.C_KH] if kind == B.ANTSMC_NDO else g[B.G_SWITCH]) * g[B.G_K_SCALE]
+            k1 = (c[B.C_KH + 1] if kind == B.ANTSMC_NDO else g[B.G_SWITCH + 1]) * g[B.G_K_SCALE + 1]
             v0 = a0 - g[B.G_REACH] * s0 - k0 * boundary_sat(s0 / g[B.G_PHI])
             v1 = a1 - g[B.G_REACH + 1] * s1 - k1 * boundary_sat(s1 / g[B.G_PHI + 1])
         cos_th, sin_th = math.cos(qth), math.sin(qth)

@@ -13,7 +13,10 @@ G_ETA, G_K_MIN, G_K_MAX, G_K_INIT = 16, 17, 18, 19
 G_KP, G_KI, G_KD = 21, 23, 25  # PID gains, or CTC's kp, kd
 G_M_BODY, G_M_ARM, G_INERTIA, G_L_COM, G_GRAVITY = 27, 28, 29, 30, 31
 G_COULOMB, G_VISCOUS, G_V_EPS, G_TAU_MAX, G_DT = 32, 34, 36, 37, 39
-G_SIZE = 40
+# multiplier on the switching gain (k_hat for antsmc_ndo) in the control law only, not in the
+# adaptation; 1.0 unless a gain-scheduling agent modulates it
+G_K_SCALE = 40
+G_SIZE = 42
 
 # C: per-env controller state and signals
 C_QH, C_VH, C_Z, C_DH, C_KH, C_INT, C_TAU_S, C_TAU, C_S, C_STARTED, C_EXTRA = 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 19
@@ -21,7 +24,7 @@ C_SIZE = 21
 
 PAIRED = frozenset({
     "G_K1", "G_K2", "G_REACH", "G_PHI", "G_SWITCH", "G_K_INIT", "G_KP", "G_KI", "G_KD", "G_COULOMB", "G_VISCOUS",
-    "G_TAU_MAX",
+    "G_TAU_MAX", "G_K_SCALE",
     "C_QH", "C_VH", "C_Z", "C_DH", "C_KH", "C_INT", "C_TAU_S", "C_TAU", "C_S", "C_EXTRA",
 })
 """The columns above that hold a pair (axial, arm); every other holds one value."""

@@ -48,18 +48,25 @@ def _take(array: NDArray[Any], rows: NDArray[np.int64] | slice | int) -> Any:
     return value.copy() if isinstance(value, np.ndarray) else value
 
 
-def check_actions(actions: NDArray[Any], num_envs: int) -> NDArray[np.float64]:
-    """Validate normalized actions of shape (N, 2): refuse NaN/inf, clip to [-1, 1]."""
+PLANT_ACTIONS = ("joint x", "joint theta")
+"""The entries of the plant's action, as its errors name them."""
+
+
+def check_actions(actions: NDArray[Any], num_envs: int, entries: tuple[str, ...] = PLANT_ACTIONS,
+                  meaning: str = "normalized torques") -> NDArray[np.float64]:
+    """Validate actions of shape (N, len(entries)) (an even count: the kernel clips pairs):
+    refuse NaN/inf, clip to [-1, 1]. ``entries`` and ``meaning`` name them in the errors."""
+    dim = len(entries)
     a = np.array(actions, dtype=np.float64)  # a copy: clipped in place below
-    if a.shape != (num_envs, 2) and not (num_envs == 1 and a.shape == (2,)):
-        expected = "(2,)" if num_envs == 1 else f"({num_envs}, 2)"
-        raise ValueError(f"action must have shape {expected} (2 normalized torques per env), got {a.shape}")
-    a = a.reshape(num_envs, 2)
-    bad = kernel.clip_actions(a)
+    if a.shape != (num_envs, dim) and not (num_envs == 1 and a.shape == (dim,)):
+        expected = f"({dim},)" if num_envs == 1 else f"({num_envs}, {dim})"
+        raise ValueError(f"action must have shape {expected} ({dim} {meaning} per env), got {a.shape}")
+    a = a.reshape(num_envs, dim)
+    bad = kernel.clip_actions(a.reshape(-1, 2))  # a view of the same C-ordered entries, in pairs
     if bad >= 0:
         raise ValueError(
-            f"action must be finite (normalized torques in [-1, 1]); got {a[bad // 2, bad % 2]} "
-            f"for env {bad // 2}, joint {('x', 'theta')[bad % 2]}"
+            f"action must be finite ({meaning} in [-1, 1]); got {a.flat[bad]} "
+            f"for env {bad // dim}, {entries[bad % dim]}"
         )
     return a
 
@@ -82,6 +89,20 @@ class BatchCore:
     of a step among threads; a single env, or one thread, takes the serial kernel. The results
     are the same bit for bit.
     """
+
+    action_entries: tuple[str, ...] = PLANT_ACTIONS
+    """What each entry of one env's action is, as errors name it (a subclass may act otherwise)."""
+    action_meaning = "normalized torques"
+    """What the actions are, as errors say it."""
+
+    @property
+    def action_dim(self) -> int:
+        """Entries of one env's action, each in [-1, 1]."""
+        return len(self.action_entries)
+
+    def check_actions(self, actions: NDArray[Any]) -> NDArray[np.float64]:
+        """``actions`` for this core's envs, validated and clipped by ``check_actions``."""
+        return check_actions(actions, self.num_envs, self.action_entries, self.action_meaning)
 
     def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, num_threads: int | None = None):
         if num_envs < 1:
@@ -168,8 +189,8 @@ class BatchCore:
             self.rngs[i] = value
 
     def step(self, actions: NDArray[np.float64], active: NDArray[np.bool_]) -> None:
-        """Advance the ``active`` envs by one decision period under ``actions`` (N, 2), normalized
-        torques in [-1, 1] (see ``check_actions``)."""
+        """Advance the ``active`` envs by one decision period under ``actions`` (N, action_dim),
+        here normalized torques in [-1, 1] (see ``check_actions``)."""
         actions, active = self._kernel_arrays(actions, active)
         if self.parallel:
             numba.set_num_threads(self.num_threads)
@@ -181,8 +202,9 @@ class BatchCore:
         """``actions`` and ``active`` as the bound kernels take them (C-ordered float64 and bool)."""
         actions = np.ascontiguousarray(actions, dtype=np.float64)
         active = np.ascontiguousarray(active, dtype=bool)
-        if actions.shape != (self.num_envs, 2) or active.shape != (self.num_envs,):
-            raise ValueError(f"actions must have shape ({self.num_envs}, 2) and active ({self.num_envs},), "
+        if actions.shape != (self.num_envs, self.action_dim) or active.shape != (self.num_envs,):
+            raise ValueError(f"actions must have shape ({self.num_envs}, {self.action_dim}) and active "
+                             f"({self.num_envs},), "
                              f"got {actions.shape} and {active.shape}")
         return actions, active
 

@@ -13,7 +13,7 @@ from numpy.typing import NDArray
 
 from pipe_robot_env import layout as L
 from pipe_robot_env.config import from_dict
-from pipe_robot_env.core import BatchCore, check_actions
+from pipe_robot_env.core import BatchCore
 from pipe_robot_env.scenario import Scenario, resolve_scenario
 
 if TYPE_CHECKING:
@@ -45,6 +45,13 @@ def observation_space(core: BatchCore) -> spaces.Box[np.float32]:
 
 
 ACTION_SPACE: spaces.Box[np.float32] = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+"""The plant's action space (a core whose agent acts otherwise says so in ``action_dim``)."""
+
+
+def action_space(core: BatchCore) -> spaces.Box[np.float32]:
+    if core.action_dim == ACTION_SPACE.shape[0]:
+        return ACTION_SPACE
+    return spaces.Box(-1.0, 1.0, shape=(core.action_dim,), dtype=np.float32)
 
 
 class ScenarioSpec:
@@ -181,7 +188,7 @@ class PipeRobotEnv(ScenarioSpec, gym.Env[NDArray[np.float32], NDArray[np.float32
                                                                      * self.scenario.control_dt))}
         self._core = self._make_core(self.scenario, 1, full_state)
         self.observation_space = observation_space(self._core)
-        self.action_space = ACTION_SPACE
+        self.action_space = action_space(self._core)
         self._all = np.ones(1, dtype=bool)
         self._needs_reset = True
         self._closed = False
@@ -209,7 +216,7 @@ class PipeRobotEnv(ScenarioSpec, gym.Env[NDArray[np.float32], NDArray[np.float32
         if self._needs_reset:
             raise gym.error.ResetNeeded("call reset() before step() (and after an episode ends)")
         core = self._core
-        core.step(check_actions(action, 1), self._all)
+        core.step(core.check_actions(action), self._all)
         terminated = bool(core.flags[0] != L.OK)
         truncated = bool(core.state[0, L.X_TICK] >= self.scenario.episode_ticks)
         self._needs_reset = terminated or truncated

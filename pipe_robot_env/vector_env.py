@@ -17,8 +17,8 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 from numpy.typing import NDArray
 
-from pipe_robot_env.core import BatchCore, check_actions
-from pipe_robot_env.env import ACTION_SPACE, ScenarioLike, ScenarioSpec, make_scenario, observation_space
+from pipe_robot_env.core import BatchCore
+from pipe_robot_env.env import ScenarioLike, ScenarioSpec, action_space, make_scenario, observation_space
 from pipe_robot_env.scenario import Scenario
 
 # attributes every env of the batch shares: get_attr returns the same object for each env
@@ -64,7 +64,7 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
         self.autoreset_mode = mode
         self.metadata = {**self.metadata, "autoreset_mode": mode}
         self.single_observation_space = observation_space(self._core)
-        self.single_action_space = ACTION_SPACE
+        self.single_action_space = action_space(self._core)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.render_mode = None
@@ -101,7 +101,7 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
         if self._needs_reset:
             raise gym.error.ResetNeeded("call reset() before step()")
         core = self._core
-        a = check_actions(actions, self.num_envs)
+        a = core.check_actions(actions)
         active = ~self._autoreset
         core.step(a, active)
         terminated = core.terminated() & active

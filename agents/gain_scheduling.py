@@ -1,0 +1,192 @@
+"""``PipeRobotGains-v0``: a sliding-mode controller inside the env, the agent schedules its gains.
+
+Every control tick the base controller (``antsmc_ndo`` by default) acts on the newest
+measurement, as in ``PipeRobotResidual-v0``; the agent adds no torque but scales, per joint,
+the base controller's reaching rate, boundary layer and switching gain by ``gain_range ** a``
+for ``a`` in [-1, 1], held for the decision period. The torque stays a sliding-mode law with
+gains within ``[1 / gain_range, gain_range]`` times the tuned ones, so the agent cannot add
+chattering of its own. With a zero action the env reproduces the base controller exactly.
+"""
+
+from __future__ import annotations
+
+from numbers import Real
+from typing import Any
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+from agents import _kernel
+from agents.residual import BASE_FEATURES
+from baselines.controllers import ClassicalController, make_controller
+from baselines.gains import ControllerGains, gains_from_dict
+from pipe_robot_env.core import BatchCore
+from pipe_robot_env.env import PipeRobotEnv
+from pipe_robot_env.kernel import bind
+from pipe_robot_env.scenario import Scenario
+from pipe_robot_env.vector_env import PipeRobotVectorEnv
+
+DEFAULT_GAIN_RANGE = 3.0
+"""The multiplier at a = 1 (its inverse at a = -1): a factor of 3 either way covers the spread
+of the tuned gains across the ladder's scenarios, and keeps the reaching rate far from the
+control tick's stability limit."""
+MAX_GAIN_RANGE = 100.0
+SLIDING_BASES = ("smc", "ntsmc", "ntsmc_ndo", "antsmc_ndo")
+"""The base controllers whose gains the agent can scale: those with a sliding surface."""
+GAIN_ACTIONS = ("reaching x", "reaching theta", "boundary layer x", "boundary layer theta",
+                "switching x", "switching theta")
+"""The entries of the action, in order: the exponent of each multiplier."""
+
+
+class GainsCore(BatchCore):
+    """The plant's batched core with a batched sliding-mode controller inside, whose gains each
+    env's action scales."""
+
+    action_entries = GAIN_ACTIONS
+    action_meaning = "gain exponents"
+
+    def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, base: str = "antsmc_ndo",
+                 gain_range: float = DEFAULT_GAIN_RANGE, gains: ControllerGains | None = None,
+                 num_threads: int | None = None):
+        if base not in SLIDING_BASES:
+            raise ValueError(f"base must be one of {', '.join(SLIDING_BASES)} (a sliding-mode controller), "
+                             f"got {base!r}")
+        if (isinstance(gain_range, bool) or not isinstance(gain_range, Real)
+                or not 1.0 < gain_range <= MAX_GAIN_RANGE):
+            raise ValueError(f"gain_range must be a number in (1, {MAX_GAIN_RANGE:g}] (the multiplier at a = 1), "
+                             f"got {gain_range!r}")
+        super().__init__(scenario, num_envs, full_state, num_threads)
+        controller = make_controller(base, scenario, num_envs, gains=gains)
+        assert isinstance(controller, ClassicalController)  # every sliding base is
+        self.base: ClassicalController = controller
+        self.gain_range = float(gain_range)
+        self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES)
+        self.obs = np.zeros((num_envs, self.obs_dim))
+        n, k = num_envs, _kernel.N_GAIN_ACTIONS
+        self.gain_arrays = _kernel.Gains(self.gain_range, np.ones((n, k)), np.zeros((n, k)),
+                                         np.tile(controller.arrays.gains, (n, 1)), np.zeros_like(self.plant_obs),
+                                         self.obs)
+        self._bind()
+
+    _BOUND = (*BatchCore._BOUND, "_gains_step", "_gains_observe")
+
+    def _bind(self) -> None:
+        super()._bind()
+        if not hasattr(self, "gain_arrays"):  # the plant's core binds before the gains' arrays exist
+            return
+        step = _kernel.gains_step_batch_parallel if self.parallel else _kernel.gains_step_batch
+        self._gains_step = bind(step, self.plant, self.settings, self.base.arrays, self.gain_arrays,
+                                np.zeros((self.num_envs, self.action_dim)), self._all)
+        self._gains_observe = bind(_kernel.observe_env, self.plant, self.base.arrays, self.gain_arrays, 0)
+
+    def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
+        drawn = super().reset_env(i, rng)
+        self.base.reset([i])
+        self.gain_arrays.multipliers[i] = 1.0
+        self.gain_arrays.previous[i] = 0.0
+        self.gain_arrays.rows[i] = self.base.arrays.gains
+        self._gains_observe(self.plant, self.base.arrays, self.gain_arrays, i)
+        return drawn
+
+    def step(self, actions: NDArray[np.float64], active: NDArray[np.bool_]) -> None:
+        actions, active = self._kernel_arrays(actions, active)
+        if self.parallel:
+            numba.set_num_threads(self.num_threads)
+        self._gains_step(self.plant, self.settings, self.base.arrays, self.gain_arrays, actions, active)
+        self.steps[active] += 1
+
+    def info_arrays(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
+        info = super().info_arrays(rows)
+        info["gain_multipliers"] = self.gain_arrays.multipliers[rows].copy()
+        return info
+
+
+class _GainsShell:
+    """What the three shells share: the gain-scheduling options and their core."""
+
+    _base: str
+    _gain_range: float
+    _gains: ControllerGains | None
+
+    def _set_gains(self, base: str, gain_range: float, gains: ControllerGains | dict | None) -> None:
+        self._base = base
+        self._gain_range = gain_range
+        self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
+
+    def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
+                   ) -> BatchCore:
+        return GainsCore(scenario, num_envs, full_state, self._base, self._gain_range, self._gains, num_threads)
+
+
+class PipeRobotGainsEnv(_GainsShell, PipeRobotEnv):
+    """
+    ## Description
+
+    ``PipeRobot-v0`` (see its docstring for the plant, the reference and the episode end) with
+    a sliding-mode base controller inside, ``antsmc_ndo`` by default, acting every 1 ms control
+    tick on the newest measurement, as in ``PipeRobotResidual-v0``. The agent adds no torque:
+    it schedules the base controller's gains online, within ``[1 / gain_range, gain_range]``
+    times the base ones, so the torque stays the sliding-mode law.
+
+    ## Action Space
+
+    ``Box(-1, 1, (6,), float32)``: exponents; each entry sets a multiplier ``gain_range ** a``
+    (default ``gain_range = 3``: from 1/3 to 3) on one gain of the base controller, held for
+    ``decision_period`` ticks. A zero action is the base controller alone, bit for bit.
+
+    | Num  | Multiplier on                        | Min            | Max        | Unit |
+    |------|--------------------------------------|----------------|------------|------|
+    | 0, 1 | reaching rate (x, theta)             | 1 / gain_range | gain_range | 1    |
+    | 2, 3 | boundary layer phi (x, theta)        | 1 / gain_range | gain_range | 1    |
+    | 4, 5 | switching gain (x, theta)            | 1 / gain_range | gain_range | 1    |
+
+    The boundary layer is also the adaptation's dead zone, so it scales both. For
+    ``antsmc_ndo`` the switching gain is the adapted k-hat: the multiplier scales it in the
+    control law only, not its adaptation (``baselines.layout.G_K_SCALE``).
+
+    ## Observation Space
+
+    ``Box(-3.4e38, 3.4e38, (23,), float32)`` (27 with ``full_state``): as
+    ``PipeRobotResidual-v0``'s, the plant's observation and then the base controller's
+    ``BASE_FEATURES`` (tracking error on its estimates, sliding variable, disturbance estimate,
+    adaptive gain and torque), scaled by its base gains, not the modulated ones (so an entry
+    does not jump when the agent changes a gain). Entries 10, 11 (the previous action) hold
+    what the plant was last given: the base torque, saturated, / tau_max. A base controller
+    driven to a non-finite torque or signal ends the episode (``termination_reason`` the code
+    of ``"diverged"``) with the last finite observation.
+
+    ## Rewards
+
+    As ``PipeRobot-v0``'s tracking term; ``reward_effort`` is ``-effort_weight * mean(a^2)``
+    over the six entries (zero for the base controller's gains) and ``reward_smoothness``
+    ``-smoothness_weight * |a - a_prev|^2``, both on the agent's action.
+
+    ## Arguments
+
+    Those of ``PipeRobot-v0``, plus ``base`` (one of ``smc``, ``ntsmc``, ``ntsmc_ndo``,
+    ``antsmc_ndo``), ``gain_range`` (the multiplier at a = 1, in (1, 100], default 3; a large
+    one can push the reaching rate past what the 1 ms tick keeps stable) and ``gains`` (the
+    base controller's, a ``ControllerGains`` or a mapping; default its shipped tuned gains).
+    Info adds ``gain_multipliers`` (6,), the multipliers in effect, in the action's order.
+
+    ## Version History
+
+    * v0: initial version.
+    """
+
+    def __init__(self, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
+                 gain_range: float = DEFAULT_GAIN_RANGE, gains: ControllerGains | dict | None = None,
+                 **kwargs: Any):
+        self._set_gains(base, gain_range, gains)
+        super().__init__(scenario, **kwargs)
+
+
+class PipeRobotGainsVectorEnv(_GainsShell, PipeRobotVectorEnv):
+    """The native vector env of ``PipeRobotGains-v0`` (same seeding as ``PipeRobot-v0``'s)."""
+
+    def __init__(self, num_envs: int = 1, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
+                 gain_range: float = DEFAULT_GAIN_RANGE, gains: ControllerGains | dict | None = None,
+                 **kwargs: Any):
+        self._set_gains(base, gain_range, gains)
+        super().__init__(num_envs, scenario, **kwargs)
