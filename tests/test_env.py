@@ -63,7 +63,7 @@ def test_sb3_check_env_no_warnings(env_id: str) -> None:
 
 @pytest.mark.parametrize("env_id", OUR_IDS)
 def test_same_seed_same_rollout_different_seed_different_draws(env_id: str, rng: np.random.Generator) -> None:
-    actions = rng.uniform(-1, 1, (30, 2)).astype(np.float32)
+    actions = rng.uniform(-1, 1, (30, *gym.spec(env_id).make().action_space.shape)).astype(np.float32)
     first = rollout(gym.make(env_id, **SHORT), 7, 120, actions)
     second = rollout(gym.make(env_id, **SHORT), 7, 120, actions)
     assert_same(first, second)
@@ -75,7 +75,7 @@ def test_same_seed_same_rollout_different_seed_different_draws(env_id: str, rng:
 def test_pickle_round_trip_continues_identically(env_id: str, rng: np.random.Generator) -> None:
     env = gym.make(env_id, **SHORT)
     env.reset(seed=3)
-    action = rng.uniform(-1, 1, 2).astype(np.float32)
+    action = rng.uniform(-1, 1, env.action_space.shape).astype(np.float32)
     env.step(action)
     clone = pickle.loads(pickle.dumps(env))
     for _ in range(5):

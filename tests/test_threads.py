@@ -9,8 +9,8 @@ import numba
 import numpy as np
 import pytest
 
-import agents  # noqa: F401  (registers the residual env)
-from agents.vec_env import PipeRobotResidualSB3VecEnv
+import agents  # noqa: F401  (registers the residual and gain-scheduling envs)
+from agents.vec_env import PipeRobotGainsSB3VecEnv, PipeRobotResidualSB3VecEnv
 from baselines import make_controller
 
 pytestmark = pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs 2 Numba threads")
@@ -24,7 +24,7 @@ def vector_rollout(env_id: str, num_threads: int) -> list[Any]:
     rng = np.random.default_rng(0)
     record: list[Any] = [env.reset(seed=5)]
     for _ in range(STEPS):
-        record.append(env.step(rng.uniform(-1.2, 1.2, (N, 2)).astype(np.float32)))
+        record.append(env.step(rng.uniform(-1.2, 1.2, env.action_space.shape).astype(np.float32)))
     env.close()
     return record
 
@@ -42,22 +42,23 @@ def assert_identical(a: Any, b: Any) -> None:
         np.testing.assert_array_equal(a, b)
 
 
-@pytest.mark.parametrize("env_id", ["PipeRobot-v0", "PipeRobotResidual-v0"])
+@pytest.mark.parametrize("env_id", ["PipeRobot-v0", "PipeRobotResidual-v0", "PipeRobotGains-v0"])
 def test_vector_env_is_bit_identical_on_one_and_two_threads(env_id: str) -> None:
     one, two = vector_rollout(env_id, 1), vector_rollout(env_id, 2)
     assert sum((step[2] | step[3]).sum() for step in one[1:]) >= N, "too few autoresets to test that path"
     assert_identical(one, two)
 
 
-def test_sb3_residual_vec_env_is_bit_identical_on_one_and_two_threads() -> None:
+@pytest.mark.parametrize("adapter", [PipeRobotResidualSB3VecEnv, PipeRobotGainsSB3VecEnv])
+def test_sb3_learned_vec_envs_are_bit_identical_on_one_and_two_threads(adapter: Any) -> None:
     runs = []
     for threads in (1, 2):
-        env = PipeRobotResidualSB3VecEnv(N, num_threads=threads, **SHORT)
+        env = adapter(N, num_threads=threads, **SHORT)
         env.seed(2)
         rng = np.random.default_rng(1)
         record = [env.reset()]
         for _ in range(STEPS):
-            obs, rewards, dones, _ = env.step(rng.uniform(-1, 1, (N, 2)).astype(np.float32))
+            obs, rewards, dones, _ = env.step(rng.uniform(-1, 1, (N, *env.action_space.shape)).astype(np.float32))
             record.append((obs, rewards, dones))
         runs.append(record)
     assert_identical(*runs)
