@@ -45,6 +45,8 @@ class GainsCore(BatchCore):
 
     action_entries = GAIN_ACTIONS
     action_meaning = "gain exponents"
+    gain_arrays: _kernel.Gains
+    """The gain-scheduling kernel's own arrays (``agents._kernel.Gains``)."""
 
     def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, base: str = "antsmc_ndo",
                  gain_range: float = DEFAULT_GAIN_RANGE, gains: ControllerGains | None = None,

@@ -194,3 +194,22 @@ def test_the_switching_multiplier_scales_k_hat_in_the_law_not_its_adaptation() -
     assert plain.signals["k_hat"][0, 1] > k_before[0, 1] and np.all(k_before > 0)
     np.testing.assert_array_equal(scaled.signals["k_hat"], plain.signals["k_hat"])
     assert np.all(scaled.signals["tau"] != plain.signals["tau"])
+
+
+@pytest.mark.parametrize("base", SLIDING_BASES)
+def test_extreme_gains_end_episodes_with_a_reason_and_finite_numbers(base: str) -> None:
+    """At gain_range 100, corners of the action box, held or switched each step: the observation
+    and reward stay finite, and an episode that ends early says why (smc and antsmc_ndo leave
+    their envelope in some of these episodes)."""
+    env = gym.make("PipeRobotGains-v0", scenario="hard", base=base, gain_range=100.0, episode_time=0.5)
+    rng = np.random.default_rng(7)
+    for episode in range(6):
+        env.reset(seed=episode)
+        held = rng.choice([-1.0, 1.0], 6).astype(np.float32)
+        for _ in range(50):
+            action = held if episode % 2 else rng.choice([-1.0, 1.0], 6).astype(np.float32)
+            obs, reward, terminated, truncated, info = env.step(action)
+            assert np.all(np.isfinite(obs)) and np.isfinite(reward)
+            assert terminated == (info["termination_reason"] != 0)
+            if terminated or truncated:
+                break
