@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import pickle
 from typing import Any
 
 import gymnasium as gym
@@ -213,3 +214,19 @@ def test_extreme_gains_end_episodes_with_a_reason_and_finite_numbers(base: str) 
             assert terminated == (info["termination_reason"] != 0)
             if terminated or truncated:
                 break
+
+
+def test_pickled_vector_envs_rebind_their_kernels_and_continue_identically(rng: np.random.Generator) -> None:
+    vec = gym.make_vec("PipeRobotGains-v0", num_envs=3, vectorization_mode="vector_entry_point", num_threads=2,
+                       episode_time=0.3)
+    sb3 = PipeRobotGainsSB3VecEnv(3, num_threads=2, episode_time=0.3)
+    vec.reset(seed=0)
+    sb3.seed(0)
+    sb3.reset()
+    actions = rng.uniform(-1, 1, (8, 3, 6)).astype(np.float32)
+    vec.step(actions[0])
+    sb3.step(actions[0])
+    vec_clone, sb3_clone = pickle.loads(pickle.dumps(vec)), pickle.loads(pickle.dumps(sb3))
+    for a in actions[1:]:
+        np.testing.assert_array_equal(vec.step(a)[0], vec_clone.step(a)[0])
+        np.testing.assert_array_equal(sb3.step(a)[0], sb3_clone.step(a)[0])
