@@ -80,12 +80,10 @@ class ResidualCore(BatchCore):
         self._residual_step(self.plant, self.settings, self.base.arrays, self.residual, actions, active)
         self.steps[active] += 1
 
-    def info_arrays(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
-        info = super().info_arrays(rows)
+    def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         c = self.base.state[rows]
-        info["tau_residual"] = np.array(c[..., B.C_EXTRA : B.C_EXTRA + 2])
-        info["tau_base"] = c[..., B.C_TAU : B.C_TAU + 2] - c[..., B.C_EXTRA : B.C_EXTRA + 2]
-        return info
+        return {"tau_residual": np.array(c[..., B.C_EXTRA : B.C_EXTRA + 2]),
+                "tau_base": c[..., B.C_TAU : B.C_TAU + 2] - c[..., B.C_EXTRA : B.C_EXTRA + 2]}
 
 
 def base_features(controller: ClassicalController, plant_obs: NDArray[np.float64]) -> NDArray[np.float64]:

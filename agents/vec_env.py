@@ -118,12 +118,10 @@ class PipeRobotSB3VecEnv(VecEnv):
         core = self._core
         actions, self._actions = self._actions, None
         core.step(actions, self._all)
-        terminated = core.terminated()
-        truncated = core.truncated()
-        dones = terminated | truncated
-        rewards = core.rewards().astype(np.float32)
-        obs = core.obs.astype(np.float32)
-        out = core.out
+        ret = core.returns()
+        dones = ret.terminated | ret.truncated
+        obs = ret.obs
+        out = ret.out
         infos: list[dict[str, Any]] = [
             {"reward_tracking": a, "reward_effort": b, "reward_smoothness": c}
             for a, b, c in zip(out[:, L.O_TRACKING].tolist(), out[:, L.O_EFFORT].tolist(),
@@ -133,9 +131,10 @@ class PipeRobotSB3VecEnv(VecEnv):
             info = infos[i]
             info.update(core.step_info(i))
             info["terminal_observation"] = obs[i].copy()
-            info["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
+            info["TimeLimit.truncated"] = bool(ret.truncated[i] and not ret.terminated[i])
             self.reset_infos[i] = self._reset_env(i)
             obs[i] = core.obs[i]
+        rewards = ret.reward.astype(np.float32)
         return obs, rewards, dones, infos
 
     def close(self) -> None:

@@ -121,9 +121,13 @@ class BatchCore:
         step = kernel.step_batch_parallel if self.parallel else kernel.step_batch
         self._step = kernel.bind(step, self.plant, np.zeros((self.num_envs, 2)), self._all, self.settings)
         self._observe = kernel.bind(kernel.observe_env, self.plant, 0, self.settings)
+        copy = kernel.copy_returns_parallel if self.parallel else kernel.copy_returns
+        example = self._new_returns()
+        self._copy_returns = kernel.bind(copy, self.plant, self.obs, self.settings, example)
+        self._copy_returns_env = kernel.bind(kernel.copy_returns_env, self.plant, self.obs, self.settings, example, 0)
 
     # compiled entry points do not pickle: a copy binds its own
-    _BOUND: tuple[str, ...] = ("_step", "_observe")
+    _BOUND: tuple[str, ...] = ("_step", "_observe", "_copy_returns", "_copy_returns_env")
 
     def __getstate__(self) -> dict[str, Any]:
         return {k: v for k, v in self.__dict__.items() if k not in self._BOUND}
@@ -200,10 +204,40 @@ class BatchCore:
         out = self.out[i]
         return float(out[L.O_TRACKING] + out[L.O_EFFORT] + out[L.O_SMOOTH])
 
+    def returns(self) -> kernel.Returns:
+        """Every env's returns of the last step (or reset), in fresh arrays (see ``kernel.Returns``)."""
+        ret = self._new_returns()
+        self._copy_returns(self.plant, self.obs, self.settings, ret)
+        return ret
+
+    def refresh_returns(self, ret: kernel.Returns, i: int) -> None:
+        """Env ``i``'s row of ``ret`` anew, after a reset."""
+        self._copy_returns_env(self.plant, self.obs, self.settings, ret, i)
+
+    def _new_returns(self) -> kernel.Returns:
+        n = self.num_envs
+        return kernel.Returns(np.empty((n, self.obs_dim), np.float32), np.empty(n), np.empty(n, bool),
+                              np.empty(n, bool), np.empty_like(self.out), np.empty_like(self.state))
+
+    def infos_from(self, ret: kernel.Returns) -> dict[str, Any]:
+        """``infos(slice(None))`` with the step fields read from ``ret`` (views of its arrays)."""
+        info = {**self._step_fields(ret.out, ret.state), **self._extra_fields(slice(None))}
+        for name, values in self._episode.items():
+            info[name] = values.copy()
+        info["termination_reason"] = self.flags.copy()
+        return info
+
     def info_arrays(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         """The per-step info fields of the envs in ``rows`` (a leading env axis unless ``rows`` is
         one index); views of fresh copies of the buffers, so they are safe to keep."""
-        out, state = self.out[rows].copy(), self.state[rows].copy()
+        return {**self._step_fields(self.out[rows].copy(), self.state[rows].copy()), **self._extra_fields(rows)}
+
+    def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
+        """Step fields a subclass adds (fresh arrays), for the envs in ``rows``."""
+        return {}
+
+    def _step_fields(self, out: NDArray[np.float64], state: NDArray[np.float64]) -> dict[str, Any]:
+        """The step fields as views of ``out`` and ``state`` rows (one env's or a batch's)."""
         blocks = {"out": out.T, "state": state.T}  # fields first: one index serves a row or a batch
         arrays: dict[str, Any] = {"time": state.T[L.X_TICK] * self.settings.dt}
         for key, (source, col, width) in STEP_INFO_FIELDS.items():

@@ -58,6 +58,25 @@ class Plant(NamedTuple):
     """(N,): termination reason, ``L.OK`` while the episode runs."""
 
 
+class Returns(NamedTuple):
+    """What a step hands back for every env, copied out of the batch's buffers by the threads
+    that wrote them: read by the caller's thread instead, each row would first cross from the
+    other core's cache. Fresh arrays every step, so callers may keep them."""
+
+    obs: NDArray[np.float32]
+    """(N, obs dim): the observation as the env returns it."""
+    reward: NDArray[np.float64]
+    """(N,): the sum of the reward terms."""
+    terminated: NDArray[np.bool_]
+    """(N,): the episode ended (``flags != OK``)."""
+    truncated: NDArray[np.bool_]
+    """(N,): the episode reached its last tick."""
+    out: NDArray[np.float64]
+    """(N, OUT_SIZE): a copy of the step outputs."""
+    state: NDArray[np.float64]
+    """(N, S_SIZE): a copy of the state."""
+
+
 class Settings(NamedTuple):
     """What a scenario fixes for every env of the batch."""
 
@@ -461,3 +480,31 @@ def step_batch_parallel(plant, actions, active, cfg):  # type: ignore[no-untyped
     for i in numba.prange(actions.shape[0]):
         if active[i]:
             advance_env(plant, i, actions[i, 0], actions[i, 1], cfg.decision_period, cfg)
+
+
+@_jit
+def copy_returns_env(plant, obs, cfg, ret, i):  # type: ignore[no-untyped-def]
+    """Env i's row of ``ret`` from the buffers (``obs``: the observation the env returns)."""
+    o = plant.out[i]
+    for k in range(obs.shape[1]):
+        ret.obs[i, k] = np.float32(obs[i, k])
+    ret.reward[i] = o[L.O_TRACKING] + o[L.O_EFFORT] + o[L.O_SMOOTH]
+    ret.terminated[i] = plant.flags[i] != L.OK
+    ret.truncated[i] = plant.state[i, L.X_TICK] >= cfg.episode_ticks
+    ret.out[i] = o
+    ret.state[i] = plant.state[i]
+
+
+@_jit
+def copy_returns(plant, obs, cfg, ret):  # type: ignore[no-untyped-def]
+    """``copy_returns_env`` for every env."""
+    for i in range(obs.shape[0]):
+        copy_returns_env(plant, obs, cfg, ret, i)
+
+
+@_jit_parallel
+def copy_returns_parallel(plant, obs, cfg, ret):  # type: ignore[no-untyped-def]
+    """``copy_returns`` on Numba's threads, each env by the thread that stepped it (the same
+    static split of the envs as ``step_batch_parallel``'s)."""
+    for i in numba.prange(obs.shape[0]):
+        copy_returns_env(plant, obs, cfg, ret, i)

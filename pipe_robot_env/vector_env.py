@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from pipe_robot_env.core import BatchCore, check_actions
 from pipe_robot_env.env import ACTION_SPACE, ScenarioLike, ScenarioSpec, make_scenario, observation_space
+from pipe_robot_env.kernel import Returns
 from pipe_robot_env.scenario import Scenario
 
 # attributes every env of the batch shares: get_attr returns the same object for each env
@@ -93,7 +94,8 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
             self._core.next_episode(i)
         self._autoreset[:] = False
         self._needs_reset = False
-        return self._core.obs.astype(np.float32), self._batch_infos()
+        ret = self._core.returns()
+        return ret.obs, self._batch_infos(ret)
 
     def step(self, actions: NDArray[np.float32]
              ) -> tuple[NDArray[np.float32], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_], dict[str, Any]]:
@@ -104,34 +106,38 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
         a = check_actions(actions, self.num_envs)
         active = ~self._autoreset
         core.step(a, active)
-        terminated = core.terminated() & active
-        truncated = core.truncated() & active
-        rewards = np.where(active, core.rewards(), 0.0)
+        ret = core.returns()
+        terminated = ret.terminated & active
+        truncated = ret.truncated & active
+        rewards = np.where(active, ret.reward, 0.0)
         if self.autoreset_mode == AutoresetMode.NEXT_STEP:
             for i in np.flatnonzero(self._autoreset).tolist():
-                self._core.next_episode(i)
+                core.next_episode(i)
+                core.refresh_returns(ret, i)
             self._autoreset = terminated | truncated
-            return core.obs.astype(np.float32), rewards, terminated, truncated, self._batch_infos()
+            return ret.obs, rewards, terminated, truncated, self._batch_infos(ret)
         done = np.flatnonzero(terminated | truncated)
         final: dict[str, Any] = {}
         if done.size:
             final_obs = np.full(self.num_envs, None, dtype=object)
             final_info: dict[str, Any] = {}
             for i in done.tolist():
-                final_obs[i] = core.obs[i].astype(np.float32)
+                final_obs[i] = ret.obs[i].copy()
                 final_info = self._add_info(final_info, core.step_info(i), i)
-                self._core.next_episode(i)
+                core.next_episode(i)
+                core.refresh_returns(ret, i)
             mask = np.zeros(self.num_envs, dtype=bool)
             mask[done] = True
             final = {"final_obs": final_obs, "_final_obs": mask, "final_info": final_info, "_final_info": mask.copy()}
-        return core.obs.astype(np.float32), rewards, terminated, truncated, {**self._batch_infos(), **final}
+        return ret.obs, rewards, terminated, truncated, {**self._batch_infos(ret), **final}
 
     def close_extras(self, **kwargs: Any) -> None:
         self._closed = True
 
-    def _batch_infos(self) -> dict[str, Any]:
-        """Every env's info as its last reset or step left it, batched as ``_add_info`` would."""
-        infos = self._core.infos(slice(None))
+    def _batch_infos(self, ret: Returns) -> dict[str, Any]:
+        """Every env's info as its last reset or step left it (``ret``: the step's returns),
+        batched as ``_add_info`` would."""
+        infos = self._core.infos_from(ret)
         every = np.ones(self.num_envs, dtype=bool)
         for name in list(infos):
             if isinstance(infos[name], dict):
