@@ -15,7 +15,7 @@ pick: under rl-zoo3 the warm-up samples uniform actions, as plain SB3 does.
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 import torch
@@ -51,25 +51,40 @@ ALGOS: dict[tuple[str, bool], type[BaseAlgorithm]] = {
 
 def zero_residual(model: BaseAlgorithm) -> None:
     """Make the policy's output exactly zero (the base controller alone) with small exploration."""
-    policy = model.policy
     with torch.no_grad():
         if isinstance(model, SAC):
-            actor = policy.actor
-            for layer in (actor.mu, actor.log_std):
-                layer.weight.zero_()
-            actor.mu.bias.zero_()
-            actor.log_std.bias.fill_(math.log(INITIAL_RESIDUAL_STD))
+            mu = _submodule(model.actor, "mu", torch.nn.Linear)
+            log_std = _submodule(model.actor, "log_std", torch.nn.Linear)
+            mu.weight.zero_()
+            mu.bias.zero_()
+            log_std.weight.zero_()
+            log_std.bias.fill_(math.log(INITIAL_RESIDUAL_STD))
         elif isinstance(model, TD3):
-            for actor in (policy.actor, policy.actor_target):
-                last = [m for m in actor.mu if isinstance(m, torch.nn.Linear)][-1]
+            for actor in (model.actor, model.actor_target):
+                net = _submodule(actor, "mu", torch.nn.Sequential)
+                last = [m for m in net if isinstance(m, torch.nn.Linear)][-1]
                 last.weight.zero_()
                 last.bias.zero_()
         elif isinstance(model, PPO):
-            policy.action_net.weight.zero_()
-            policy.action_net.bias.zero_()
-            policy.log_std.fill_(math.log(INITIAL_RESIDUAL_STD))
+            action_net = _submodule(model.policy, "action_net", torch.nn.Linear)
+            action_net.weight.zero_()
+            action_net.bias.zero_()
+            model.policy.log_std.fill_(math.log(INITIAL_RESIDUAL_STD))
         else:
             raise TypeError(f"no residual initialization for {type(model).__name__}")
+
+
+ModuleT = TypeVar("ModuleT", bound=torch.nn.Module)
+
+
+def _submodule(owner: torch.nn.Module, name: str, cls: type[ModuleT]) -> ModuleT:
+    """``owner.name``, checked to be a ``cls``: torch types any submodule as ``Tensor | Module``, and
+    SB3 builds other heads under other options (gSDE), which the zero start does not know."""
+    module = getattr(owner, name)
+    if not isinstance(module, cls):
+        raise TypeError(f"no residual initialization for a {type(owner).__name__} whose {name} is a "
+                        f"{type(module).__name__} (expected {cls.__name__})")
+    return module
 
 
 class ZeroResidualStart(BaseCallback):

@@ -116,8 +116,7 @@ def load_hyperparams(algo: str, env: str, overrides: dict[str, Any] | None = Non
 def _parse_dict_call(text: str) -> dict[str, Any]:
     """rl-zoo3 writes policy_kwargs as "dict(net_arch=[64, 64])": read its literals, run nothing."""
     node = ast.parse(text, mode="eval").body
-    is_dict_call = isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "dict"
-    if not is_dict_call or node.args:
+    if not (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "dict") or node.args:
         raise ValueError(f"policy_kwargs must be a mapping or 'dict(key=literal, ...)', got {text!r}")
     return {kw.arg: ast.literal_eval(kw.value) for kw in node.keywords if kw.arg is not None}
 
@@ -130,7 +129,7 @@ def training_scenario(config: TrainConfig) -> Scenario:
     return scenario.replace(reward=reward)
 
 
-def make_vec_env(config: TrainConfig, num_envs: int) -> VecEnv:
+def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
     kwargs: dict[str, Any] = {"scenario": training_scenario(config), "decision_period": config.decision_period}
     if config.env == "residual":
         return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale, **kwargs)

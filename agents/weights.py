@@ -379,7 +379,10 @@ def convert_run(folder: str | Path, base_gains: Any = None) -> Path:
     run = record["config"]
     model = ALGOS[run["algo"], run["env"] == "residual"].load(model_path, device="cpu")
     residual = run["env"] == "residual"
-    plant = model.observation_space.shape[0] - (2 * len(BASE_FEATURES) if residual else 0)
+    shape = model.observation_space.shape
+    if shape is None or len(shape) != 1:
+        raise ValueError(f"{model_path}: expected a flat observation space, got {model.observation_space}")
+    plant = shape[0] - (2 * len(BASE_FEATURES) if residual else 0)
     training = {key: record[key] for key in ("command", "total_timesteps", "wall_seconds") if key in record}
     training.update(scenario=run["scenario"], seed=run["seed"], reward_scale=list(run["reward_scale"]),
                     smoothness_weight=run["smoothness_weight"])

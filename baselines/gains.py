@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from pipe_robot_env.config import check_value, from_dict, to_dict
-from pipe_robot_env.params import RobotParams
+from pipe_robot_env.params import RobotParams, as_float
 
 Pair = tuple[float, float]
 
@@ -120,7 +120,7 @@ INTEGRATOR_RATE = (2.0, 2.0)
 
 def _nominal_inertia() -> Pair:
     robot = RobotParams()
-    return float(robot.total_mass), float(robot.inertia_pivot)
+    return as_float(robot.total_mass), as_float(robot.inertia_pivot)
 
 
 def pid_from_poles(inertia: Pair, surface: Pair, reaching: Pair, integrator: Pair) -> PidGains:

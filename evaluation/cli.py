@@ -35,10 +35,13 @@ EXAMPLES = {
 
 
 # the optional dependencies (pyproject.toml's extras) each command needs, checked before it runs
-_EVAL = ("eval", ("matplotlib", "tqdm"))
-EXTRAS = {"train": [("rl", ("stable_baselines3", "torch", "tensorboard", "matplotlib", "tqdm", "rich"))],
-          "render": [("eval", ("matplotlib",))], "plot": [_EVAL], "evaluate": [_EVAL], "benchmark": [_EVAL],
-          "tune": [("eval", ("optuna", "matplotlib"))]}
+Extra = tuple[str, tuple[str, ...]]
+"""(extra's name, the modules it brings)."""
+_EVAL: Extra = ("eval", ("matplotlib", "tqdm"))
+EXTRAS: dict[str, list[Extra]] = {
+    "train": [("rl", ("stable_baselines3", "torch", "tensorboard", "matplotlib", "tqdm", "rich"))],
+    "render": [("eval", ("matplotlib",))], "plot": [_EVAL], "evaluate": [_EVAL], "benchmark": [_EVAL],
+    "tune": [("eval", ("optuna", "matplotlib"))]}
 
 
 def _installed(module: str) -> bool:

@@ -11,11 +11,20 @@ from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
+from numpy.typing import NDArray
 
 import pipe_robot_env  # noqa: F401  (registers PipeRobot-v0)
 from agents.registry import make_controller
 from evaluation.plots import pyplot
 from pipe_robot_env.scenario import resolve_scenario
+
+
+def _frame(env: gym.Env) -> NDArray[np.uint8]:
+    """The env's RGB frame: ``Env.render`` is typed for every render mode, narrowed here to rgb_array's."""
+    frame = env.render()
+    if not isinstance(frame, np.ndarray):
+        raise TypeError(f"PipeRobot-v0 rendered a {type(frame).__name__}, not an RGB array")
+    return frame
 
 
 def render_rollout(controller: str, scenario: str, seed: int, seconds: float, fps: int, out: Path) -> Path:
@@ -30,14 +39,14 @@ def render_rollout(controller: str, scenario: str, seed: int, seconds: float, fp
     env = gym.make("PipeRobot-v0", scenario=sc, render_mode="rgb_array")
     obs, _ = env.reset(seed=seed)
     every = max(1, round(1.0 / (fps * sc.control_dt)))
-    frames = [env.render()]
+    frames = [_frame(env)]
     start = np.array([True])
     for tick in range(sc.episode_ticks):
         action, _ = policy.predict(obs, episode_start=start)
         start[:] = False
         obs, _, terminated, truncated, _ = env.step(action)
         if (tick + 1) % every == 0 or terminated:
-            frames.append(env.render())
+            frames.append(_frame(env))
         if terminated or truncated:
             break
     env.close()

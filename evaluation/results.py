@@ -28,8 +28,9 @@ FILE_MODE = 0o666 & ~_umask()
 """What ``open()`` would give a new file: mkstemp's private 0600 is widened to it."""
 
 
-def write_atomic(path: Path, write: Callable[[Path], None]) -> None:
-    """Write ``path`` through ``write(tmp)`` and a rename: a crash never leaves it half-written."""
+def write_atomic(path: Path, write: Callable[[Path], object]) -> None:
+    """Write ``path`` through ``write(tmp)`` (its return value is ignored) and a rename: a crash
+    never leaves it half-written."""
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
     os.close(fd)
     try:
@@ -46,9 +47,14 @@ def write_text_atomic(path: Path, text: str) -> None:
 
 
 def save_part(parts: Path, key: str, rows: list[dict[str, Any]], traces: dict[str, np.ndarray]) -> None:
-    write_atomic(parts / f"{key}.npz", lambda p: np.savez_compressed(p.open("wb"), **traces))
+    write_atomic(parts / f"{key}.npz", lambda p: _save_npz(p, traces))
     # the rows last: a job counts as done when its .jsonl exists and checks out
     write_text_atomic(parts / f"{key}.jsonl", "".join(json.dumps(r) + "\n" for r in rows))
+
+
+def _save_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
+    with path.open("wb") as f:  # a file, so numpy appends no suffix to the temporary's name
+        np.savez_compressed(f, allow_pickle=False, **arrays)
 
 
 def part_problem(parts: Path, key: str, controller: str, seeds: tuple[int, ...]) -> str | None:

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
 import gymnasium as gym
 import numpy as np
@@ -83,7 +83,8 @@ def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int],
     # left alone (its later actions are ignored) because only one episode per env is recorded
     env = gym.make_vec("PipeRobot-v0", num_envs=n, vectorization_mode="vector_entry_point", scenario=sc,
                        autoreset_mode=AutoresetMode.NEXT_STEP)
-    obs, _ = env.reset(seed=list(seeds))
+    # VectorEnv.reset is annotated seed: int | None, but vector envs take a list: one seed per env
+    obs, _ = env.reset(seed=cast(Any, list(seeds)))
     ticks = sc.episode_ticks
     shape = (ticks, n, 2)
     q, q_ref, tau, tau_cmd, dist, d_hat, k_hat = (np.full(shape, np.nan) for _ in range(7))
@@ -124,7 +125,7 @@ def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int],
         if not alive.any():
             break
     env.close()
-    times = sc.control_dt * np.arange(1, ticks + 1)
+    times = np.arange(1, ticks + 1, dtype=np.float64) * sc.control_dt
     return Traces(times, q, q_ref, tau, tau_cmd, dist, d_hat, k_hat, failed, reasons, list(seeds), tick_seconds,
                   sc.actuators.tau_max, sc.control_dt, (sc.envelope_x, sc.envelope_theta),
                   has_disturbance_observer(policy))

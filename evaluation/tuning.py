@@ -21,7 +21,7 @@ import time
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import yaml
@@ -147,7 +147,7 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = 100,
     name = f"{rung}-{'pareto' if pareto else 'single'}"
     # TPE for both: at a budget of a few generations it finds more of the front than NSGA-II
     sampler = optuna.samplers.TPESampler(seed=sampler_seed, multivariate=True, n_startup_trials=STARTUP_TRIALS)
-    directions = ["minimize", "minimize"] if pareto else ["minimize"]
+    directions: list[Literal["minimize", "maximize"]] = ["minimize", "minimize"] if pareto else ["minimize"]
     study = optuna.create_study(study_name=name, storage=rdb, sampler=sampler, load_if_exists=True,
                                 directions=directions)
     recorded = {"scenario": sc.name, "seeds": list(seeds), "chatter_weight": CHATTER_WEIGHT, "decades": DECADES}

@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipe_robot_env import _layout as L
+from pipe_robot_env.params import as_float
 from pipe_robot_env.scenario import REFERENCE_KINDS, ReferenceConfig, Scenario
 
 # multisine: frequency ratios and amplitude shares of the components (shares sum to 1)
@@ -58,10 +59,10 @@ def draw_episode(
     told_inclination = true["inclination"] + plant.inclination_error.at(next(u))
     p = [0.0] * L.P_SIZE  # a list: item assignment is several times cheaper than into the array
     p[L.P_M_BODY], p[L.P_M_ARM], p[L.P_INERTIA] = true["m_body"], true["m_arm"], true["inertia_arm"]
-    p[L.P_L_COM], p[L.P_GRAVITY], p[L.P_ALPHA] = true["l_com"], float(nominal.gravity), true["inclination"]
-    p[L.N_M_BODY], p[L.N_M_ARM] = float(nominal.m_body), float(nominal.m_arm)
-    p[L.N_INERTIA], p[L.N_L_COM] = float(nominal.inertia_arm), float(nominal.l_com)
-    p[L.N_GRAVITY], p[L.N_ALPHA] = float(nominal.gravity), told_inclination
+    p[L.P_L_COM], p[L.P_GRAVITY], p[L.P_ALPHA] = true["l_com"], as_float(nominal.gravity), true["inclination"]
+    p[L.N_M_BODY], p[L.N_M_ARM] = as_float(nominal.m_body), as_float(nominal.m_arm)
+    p[L.N_INERTIA], p[L.N_L_COM] = as_float(nominal.inertia_arm), as_float(nominal.l_com)
+    p[L.N_GRAVITY], p[L.N_ALPHA] = as_float(nominal.gravity), told_inclination
     p[L.N_COULOMB : L.N_COULOMB + 2] = sc.nominal.coulomb
     p[L.N_VISCOUS : L.N_VISCOUS + 2] = sc.nominal.viscous
     p[L.N_V_EPS] = sc.nominal.v_eps
@@ -113,7 +114,7 @@ def draw_episode(
     seed = int(rng.integers(0, 2**63))
 
     drawn = {
-        "params": np.array([true[name] if name in true else float(nominal.gravity) for name in L.PARAMS_FIELDS]),
+        "params": np.array([true[name] if name in true else as_float(nominal.gravity) for name in L.PARAMS_FIELDS]),
         "inclination_told": told_inclination,
         "friction_scale": friction_scale,
         "actuator_lag": p[L.A_LAG],
@@ -153,7 +154,7 @@ def _reference_start(row: NDArray[np.float64]) -> float:
 
 def _draw_reference(cfg: ReferenceConfig, episode_time: float, rng: np.random.Generator, u: Iterator[float],
                     ref: NDArray[np.float64]) -> str:
-    kind = cfg.kind
+    kind: str = cfg.kind  # mixed becomes one of the others
     kind_u = next(u)
     if kind == "mixed":
         kind = REFERENCE_KINDS[int(kind_u * len(REFERENCE_KINDS))]

@@ -48,6 +48,14 @@ class RobotParams:
         return dataclasses.replace(self, **changes)
 
 
+def as_float(value: ArrayLike) -> float:
+    """A scalar field as a float. The fields are typed ArrayLike (a batch holds arrays), which
+    also admits strings and nested sequences, so the type checker refuses a bare ``float()``."""
+    if isinstance(value, (int, float)):  # the usual case, without an array round trip
+        return float(value)
+    return float(np.asarray(value, dtype=np.float64))
+
+
 # closed ranges: lighter bodies or shorter arms than these make the plant too stiff for any
 # sensible integration step (the controllers divide by these masses), heavier ones are not a robot
 ROBOT_LIMITS = {

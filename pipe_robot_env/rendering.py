@@ -30,12 +30,12 @@ from numpy.typing import ArrayLike, NDArray
 
 from pipe_robot_env import _layout as L
 from pipe_robot_env.core import BatchCore
+from pipe_robot_env.params import as_float
 from pipe_robot_env.scenario import Scenario
 
 if TYPE_CHECKING:
     from matplotlib.artist import Artist
     from matplotlib.axes import Axes
-    from matplotlib.backends.backend_agg import BufferRegion
     from matplotlib.figure import Figure
     from matplotlib.image import AxesImage
 
@@ -113,7 +113,7 @@ class PipeRobotRenderer:
         from matplotlib.figure import Figure
 
         self.scenario = scenario
-        self.unit = float(scenario.nominal.robot.l_com)  # metres per geometry unit
+        self.unit = as_float(scenario.nominal.robot.l_com)  # metres per geometry unit
         self.ruler_step = nice_step(VIEW_HALF_WIDTH * self.unit / 5.0)
         self.human = human
         self.figure = Figure(figsize=(WIDTH_PX / DPI, HEIGHT_PX / DPI), dpi=DPI)
@@ -122,7 +122,7 @@ class PipeRobotRenderer:
         self._build_scene(self.figure.add_axes((0.0, 0.0, SCENE_FRACTION, 1.0)))
         self._build_panel()
         self._moving.sort(key=lambda artist: artist.get_zorder())
-        self._background: BufferRegion | None = None
+        self._background: object | None = None  # Agg's BufferRegion, a type its stubs do not name
         self._window: Figure | None = None
         self._window_image: AxesImage | None = None
 
@@ -143,6 +143,20 @@ class PipeRobotRenderer:
         self._moving.append(artist)
         return artist
 
+    def _add(self, ax: Axes, artist: ArtistT) -> ArtistT:
+        """Add a patch or a collection to ``ax`` and register it as moving; returned with its
+        own type (``Axes.add_patch`` returns it typed as a plain ``Patch``, without ``set_xy``)."""
+        from matplotlib.collections import Collection
+        from matplotlib.patches import Patch
+
+        if isinstance(artist, Patch):
+            ax.add_patch(artist)
+        elif isinstance(artist, Collection):
+            ax.add_collection(artist)
+        else:
+            raise TypeError(f"not a patch or a collection: {type(artist).__name__}")
+        return self._moves(artist)
+
     def _build_scene(self, ax: Axes) -> None:
         from matplotlib.collections import LineCollection
         from matplotlib.patches import Circle, Polygon
@@ -153,38 +167,38 @@ class PipeRobotRenderer:
         ax.set_aspect("equal")
         ax.set_axis_off()
         corners = np.zeros((4, 2))  # every shape is placed on each frame
-        moves = self._moves
+        moves, add = self._moves, self._add
 
-        self.pipe_inside = moves(ax.add_patch(Polygon(corners, facecolor=COLOR_PIPE, linewidth=0, zorder=0)))
-        self.walls = [moves(ax.add_patch(Polygon(corners, facecolor=COLOR_WALL, linewidth=0, zorder=1)))
+        self.pipe_inside = add(ax, Polygon(corners, facecolor=COLOR_PIPE, linewidth=0, zorder=0))
+        self.walls = [add(ax, Polygon(corners, facecolor=COLOR_WALL, linewidth=0, zorder=1))
                       for _ in range(2)]
-        self.seams = moves(ax.add_collection(LineCollection([], colors=COLOR_SEAM, linewidths=4, zorder=2)))
-        self.ruler = moves(ax.add_collection(LineCollection([], colors=COLOR_WALL, linewidths=1, zorder=1)))
+        self.seams = add(ax, LineCollection([], colors=COLOR_SEAM, linewidths=4, zorder=2))
+        self.ruler = add(ax, LineCollection([], colors=COLOR_WALL, linewidths=1, zorder=1))
         n_labels = int(PIPE_HALF_LENGTH * self.unit / self.ruler_step) + 2  # one label per two ticks
         self.ruler_labels = [moves(ax.text(0, 0, "", fontsize=7, color=COLOR_LABEL, ha="center", va="center",
                                            clip_on=True, zorder=1)) for _ in range(n_labels)]
 
-        self.legs = moves(ax.add_collection(LineCollection([], colors=COLOR_WHEEL, linewidths=2, zorder=4)))
-        self.wheels = [moves(ax.add_patch(Circle((0, 0), WHEEL_RADIUS * self.unit, facecolor="#9aa3ab",
-                                                 edgecolor=COLOR_WHEEL, linewidth=1.5, zorder=5)))
+        self.legs = add(ax, LineCollection([], colors=COLOR_WHEEL, linewidths=2, zorder=4))
+        self.wheels = [add(ax, Circle((0, 0), WHEEL_RADIUS * self.unit, facecolor="#9aa3ab",
+                                                 edgecolor=COLOR_WHEEL, linewidth=1.5, zorder=5))
                        for _ in range(4)]
-        self.spokes = moves(ax.add_collection(LineCollection([], colors=COLOR_WHEEL, linewidths=1, zorder=6)))
-        self.body = moves(ax.add_patch(Polygon(corners, facecolor=COLOR_BODY, edgecolor=COLOR_EDGE,
-                                               linewidth=1.5, zorder=7)))
+        self.spokes = add(ax, LineCollection([], colors=COLOR_WHEEL, linewidths=1, zorder=6))
+        self.body = add(ax, Polygon(corners, facecolor=COLOR_BODY, edgecolor=COLOR_EDGE,
+                                               linewidth=1.5, zorder=7))
         (self.arm,) = ax.plot([], [], color=COLOR_ARM, linewidth=6, solid_capstyle="round", zorder=8,
                               label="arm (true)")
         (self.pivot,) = ax.plot([0.0], [0.0], "o", color="white", markeredgecolor=COLOR_EDGE, markersize=5,
                                 zorder=9)
         (self.com,) = ax.plot([], [], "o", color=COLOR_COM, markersize=7, zorder=9, label="arm CoM")
         # the ghost goes on top: the reference is often only millimetres off the crawler
-        ghost = {"color": COLOR_REFERENCE, "alpha": 0.85, "linestyle": "--", "zorder": 10}
-        self.ghost_body = moves(ax.add_patch(Polygon(corners, fill=False, linewidth=1.5, **ghost)))
+        ghost: dict[str, Any] = {"color": COLOR_REFERENCE, "alpha": 0.85, "linestyle": "--", "zorder": 10}
+        self.ghost_body = add(ax, Polygon(corners, fill=False, linewidth=1.5, **ghost))
         (self.ghost_arm,) = ax.plot([], [], linewidth=2, label="reference pose", **ghost)
         for line in (self.arm, self.pivot, self.com, self.ghost_arm):
             moves(line)
 
         # gravity and inclination, in axes coordinates (the corner is chosen per frame)
-        on_axes = {"transform": ax.transAxes, "zorder": 11}
+        on_axes: dict[str, Any] = {"transform": ax.transAxes, "zorder": 11}
         (self.gravity_shaft,) = ax.plot([], [], color="black", linewidth=1.5, **on_axes)
         (self.gravity_head,) = ax.plot([], [], "v", color="black", markersize=7, **on_axes)
         self.gravity_label = ax.text(0, 0, "g", fontsize=11, fontweight="bold", ha="center", va="bottom",
@@ -200,7 +214,7 @@ class PipeRobotRenderer:
         fig.text(left, 0.915, f"scenario: {self.scenario.name}", fontsize=8, va="top", color=COLOR_LABEL)
         # the readout: names and units are static, only the numbers are redrawn
         top, size, spacing = 0.85, 8, 1.35
-        readout = {"fontsize": size, "family": "monospace", "va": "top", "linespacing": spacing}
+        readout: dict[str, Any] = {"fontsize": size, "family": "monospace", "va": "top", "linespacing": spacing}
         fig.text(left, top, "\n".join(name for name, _, _ in READOUT), **readout)
         fig.text(left + 0.17, top, "\n".join(unit for _, _, unit in READOUT), **readout)
         self.readout = self._moves(fig.text(left + 0.16, top, "", ha="right", **readout))
@@ -267,7 +281,8 @@ class PipeRobotRenderer:
         labelled = (first_label + np.arange(len(self.ruler_labels))) * 2.0 * step
         ticks = np.concatenate([labelled, labelled + step]) - x
         outer = -radius - WALL_THICKNESS * u
-        self.ruler.set_segments(np.stack([place(ticks, outer), place(ticks, outer - RULER_TICK * u)], axis=1))
+        # set_segments takes a (n, 2, 2) array, but its stubs ask for a sequence: one list() of views
+        self.ruler.set_segments(list(np.stack([place(ticks, outer), place(ticks, outer - RULER_TICK * u)], axis=1)))
         rotation = math.degrees(alpha)
         label_positions = place(labelled - x, outer - 3.0 * RULER_TICK * u)
         shown = np.all(np.abs(label_positions) < 1.05 * VIEW_HALF_WIDTH * u, axis=1)  # skip the unseen
@@ -287,7 +302,7 @@ class PipeRobotRenderer:
             seams = np.concatenate([np.stack([place(along, side * radius),
                                               place(along, side * (radius - SEAM_HEIGHT * u))], axis=1)
                                     for side in (1.0, -1.0)])
-        self.seams.set_segments(seams)
+        self.seams.set_segments(list(seams))
 
         # gravity in an upper corner the pipe leaves free: the left one when uphill is to the right
         corner = 0.09 if alpha >= 0.0 else 0.91
@@ -303,13 +318,14 @@ class PipeRobotRenderer:
         wall_side = np.array([1.0, 1.0, -1.0, -1.0])  # two wheels on the upper wall, two on the lower
         axle_along = WHEEL_OFFSET * u * np.array([-1.0, 1.0, -1.0, 1.0])
         axles = place(axle_along, wall_side * (PIPE_RADIUS - WHEEL_RADIUS) * u)
-        self.legs.set_segments(np.stack([place(axle_along, wall_side * BODY_HALF_HEIGHT * u), axles], axis=1))
+        self.legs.set_segments(list(np.stack([place(axle_along, wall_side * BODY_HALF_HEIGHT * u), axles], axis=1)))
         for wheel, axle in zip(self.wheels, axles, strict=True):
             wheel.set_center(axle)
         # two crossed spokes per wheel; rolling without slip turns the two walls' wheels oppositely
         turn = (x / (WHEEL_RADIUS * u) * wall_side)[:, None] + np.array([0.0, 0.5 * math.pi])
         spoke = place(WHEEL_RADIUS * u * np.cos(turn), WHEEL_RADIUS * u * np.sin(turn))  # (wheel, spoke, 2)
-        self.spokes.set_segments(np.stack([axles[:, None] - spoke, axles[:, None] + spoke], axis=2).reshape(-1, 2, 2))
+        spokes = np.stack([axles[:, None] - spoke, axles[:, None] + spoke], axis=2).reshape(-1, 2, 2)
+        self.spokes.set_segments(list(spokes))
 
     def _update_panel(self, core: BatchCore, i: int, x: float, theta: float, x_ref: float, theta_ref: float
                       ) -> None:

@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from pipe_robot_env.config import Range, check_range, check_value, from_dict, show, to_dict
-from pipe_robot_env.params import ROBOT_LIMITS, RobotParams, validate_robot_params
+from pipe_robot_env.params import ROBOT_LIMITS, RobotParams, as_float, validate_robot_params
 
 FrictionModel = Literal["none", "coulomb_viscous", "stribeck", "lugre"]
 ReferenceKind = Literal["sinusoid", "multisine", "min_jerk", "scan", "mixed"]
@@ -340,9 +340,9 @@ class Scenario:
         robot = self.nominal.robot
         for name in ("m_body", "m_arm", "inertia_arm", "l_com"):
             low, high, _ = ROBOT_LIMITS[name]
-            check_range(f"plant.{name}", getattr(self.plant, name), low, high, nominal=float(getattr(robot, name)))
+            check_range(f"plant.{name}", getattr(self.plant, name), low, high, nominal=as_float(getattr(robot, name)))
         check_range("plant.inclination", self.plant.inclination, -HALF_PI, HALF_PI,
-                    nominal=float(robot.inclination))
+                    nominal=as_float(robot.inclination))
         check_range("plant.inclination_error", self.plant.inclination_error, -HALF_PI / 2, HALF_PI / 2)
         check_range("initial_error_x", self.initial_error_x, -1.0, 1.0)
         check_range("initial_error_theta", self.initial_error_theta, -math.pi, math.pi)
