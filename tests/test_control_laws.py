@@ -1,5 +1,5 @@
 """Each rung's control law and the observers' update, one tick at a time, against their closed forms
-written with the public model functions (MODEL.md 4-7)."""
+written with the public model functions (docs/model.md sections 4-7)."""
 
 from __future__ import annotations
 
