@@ -26,7 +26,8 @@ from agents.residual import BASE_FEATURES, base_features
 from agents.weights import load_policy
 from baselines.controllers import ClassicalController, make_controller
 from pipe_robot_env import OBS
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 PLANT_OBS_DIM = {False: OBS["true_q"], True: OBS["true_qd"] + 2}
 """Size of PipeRobot-v0's observation without and with ``full_state`` (the true state follows

@@ -36,7 +36,8 @@ from agents.residual import DEFAULT_RESIDUAL_SCALE
 from agents.vec_env import PipeRobotResidualSB3VecEnv, PipeRobotSB3VecEnv
 from agents.weights import export_policy
 from pipe_robot_env.config import to_dict
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 HYPERPARAMS = Path(__file__).with_name("hyperparams")
 ENV_IDS = {"residual": "PipeRobotResidual-v0", "pure": "PipeRobot-v0"}

@@ -23,7 +23,8 @@ from baselines import _layout as B
 from baselines._kernel import control_batch
 from baselines.gains import ControllerGains, default_gains, gains_from_dict, load_gains
 from pipe_robot_env import OBS
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 InvalidPolicy = Literal["raise", "hold"]
 # observation fields the controllers read: a non-finite value in one of them is refused or held

@@ -16,7 +16,7 @@ import numpy as np
 
 from baselines import CONTROLLERS
 from evaluation.episodes import episode_rows
-from pipe_robot_env.scenario import get_preset
+from pipe_robot_env.presets import get_preset
 
 SCENARIOS = ("nominal", "mismatch", "inclined", "lugre", "disturbed")
 NDO_RUNGS = ("ntsmc_ndo", "antsmc_ndo")

@@ -19,7 +19,8 @@ import numpy as np  # noqa: E402
 from pipe_robot_env import _layout as L  # noqa: E402
 from pipe_robot_env.config import Range  # noqa: E402
 from pipe_robot_env.core import BatchCore  # noqa: E402
-from pipe_robot_env.scenario import PlantConfig, ReferenceConfig, SensorConfig, get_preset  # noqa: E402
+from pipe_robot_env.presets import get_preset  # noqa: E402
+from pipe_robot_env.scenario import PlantConfig, ReferenceConfig, SensorConfig  # noqa: E402
 
 HERE = Path(__file__).parent
 QUIET = SensorConfig(noise_x=Range.fixed(0.0), noise_theta=Range.fixed(0.0))

@@ -12,7 +12,8 @@ from baselines import CONTROLLERS as CLASSICAL
 from baselines import ControllerGains
 from evaluation.metrics import episode_metrics
 from evaluation.rollout import Traces, run_episodes
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 GainsLike = ControllerGains | dict[str, Any] | str | None
 

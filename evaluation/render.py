@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 import pipe_robot_env  # noqa: F401  (registers PipeRobot-v0)
 from agents.registry import make_controller
 from evaluation.plots import pyplot
-from pipe_robot_env.scenario import resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
 
 
 def _frame(env: gym.Env) -> NDArray[np.uint8]:

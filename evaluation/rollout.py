@@ -22,7 +22,8 @@ from gymnasium.vector import AutoresetMode
 from numpy.typing import NDArray
 
 from pipe_robot_env import TERMINATION_REASONS  # importing the package registers PipeRobot-v0
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 POLICY_NON_FINITE = "policy_non_finite"
 """``termination_reason`` of an episode whose policy emitted a NaN or infinite action."""

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from pipe_robot_env.config import Range
-from pipe_robot_env.scenario import PRESETS, PlantConfig, Scenario, get_preset, load_scenario
+from pipe_robot_env.presets import PRESETS, get_preset, load_scenario
+from pipe_robot_env.scenario import PlantConfig, Scenario
 
 
 @dataclass(frozen=True)

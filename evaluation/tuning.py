@@ -30,7 +30,8 @@ from baselines import CONTROLLERS, ControllerGains, gains_from_dict
 from evaluation.episodes import episode_rows
 from evaluation.plots import pyplot
 from evaluation.results import write_text_atomic
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 CHATTER_WEIGHT = 0.1
 """[s] on the mean chattering [1/s] in the objective: 10 /s of chattering cost as much as one

@@ -7,14 +7,8 @@ from gymnasium.envs.registration import register, registry
 
 from pipe_robot_env import _layout
 from pipe_robot_env.params import RobotParams
-from pipe_robot_env.scenario import (
-    PRESETS,
-    REFERENCE_KINDS,
-    Scenario,
-    get_preset,
-    load_scenario,
-    resolve_scenario,
-)
+from pipe_robot_env.presets import PRESETS, get_preset, load_scenario, resolve_scenario
+from pipe_robot_env.scenario import REFERENCE_KINDS, Scenario
 
 __all__ = ["OBS", "PARAMS", "PRESETS", "REFERENCE_KINDS", "TERMINATION_REASONS", "RobotParams", "Scenario",
            "get_preset", "load_scenario", "resolve_scenario"]

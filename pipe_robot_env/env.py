@@ -14,7 +14,8 @@ from numpy.typing import NDArray
 from pipe_robot_env import _layout as L
 from pipe_robot_env.config import from_dict
 from pipe_robot_env.core import BatchCore, check_actions
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 if TYPE_CHECKING:
     from pipe_robot_env.rendering import PipeRobotRenderer

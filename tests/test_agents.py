@@ -197,7 +197,7 @@ def test_hyperparameter_files_give_rl_zoo3_the_env_and_start_of_pipe_robot_train
 
     import yaml
 
-    from pipe_robot_env.scenario import resolve_scenario
+    from pipe_robot_env.presets import resolve_scenario
 
     entry = yaml.safe_load((HYPERPARAMS / f"{algo}.yml").read_text())[ENV_IDS[env]]
     config = TrainConfig(algo=algo, env=env)

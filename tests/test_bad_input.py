@@ -13,16 +13,8 @@ from pipe_robot_env import PARAMS, TERMINATION_REASONS
 from pipe_robot_env.config import Range
 from pipe_robot_env.env import PipeRobotEnv
 from pipe_robot_env.params import RobotParams
-from pipe_robot_env.scenario import (
-    ActuatorConfig,
-    FrictionConfig,
-    NominalParams,
-    PlantConfig,
-    Scenario,
-    get_preset,
-    load_scenario,
-    scenario_from_dict,
-)
+from pipe_robot_env.presets import get_preset, load_scenario, scenario_from_dict
+from pipe_robot_env.scenario import ActuatorConfig, FrictionConfig, NominalParams, PlantConfig, Scenario
 
 
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
@@ -189,7 +181,7 @@ def test_yaml_scenario_loads_and_overrides_a_preset(tmp_path) -> None:  # type: 
 
 
 def test_every_preset_round_trips_through_a_dict() -> None:
-    from pipe_robot_env.scenario import PRESETS
+    from pipe_robot_env.presets import PRESETS
 
     for name, sc in PRESETS.items():
         assert scenario_from_dict(sc.to_dict()) == sc, name
@@ -208,7 +200,7 @@ def test_render_after_close_raises() -> None:
 def test_readme_lists_every_preset_with_its_description() -> None:
     from pathlib import Path
 
-    from pipe_robot_env.scenario import PRESETS
+    from pipe_robot_env.presets import PRESETS
 
     readme = (Path(__file__).parents[1] / "README.md").read_text()
     for name, sc in PRESETS.items():

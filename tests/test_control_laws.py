@@ -15,7 +15,7 @@ from baselines.observers import DisturbanceObserver, HighGainObserver
 from pipe_robot_env import OBS
 from pipe_robot_env.dynamics import coriolis_matrix, gravity_vector, mass_matrix, nominal_friction
 from pipe_robot_env.params import RobotParams
-from pipe_robot_env.scenario import get_preset
+from pipe_robot_env.presets import get_preset
 
 NOMINAL = get_preset("nominal").nominal
 TAU_MAX = np.array([250.0, 12.0])

@@ -13,7 +13,8 @@ from gymnasium.vector import AutoresetMode
 
 from pipe_robot_env import OBS, PARAMS
 from pipe_robot_env.config import Range
-from pipe_robot_env.scenario import PlantConfig, get_preset
+from pipe_robot_env.presets import get_preset
+from pipe_robot_env.scenario import PlantConfig
 
 OUR_IDS = sorted(i for i, spec in gym.registry.items()
                  if isinstance(spec.entry_point, str) and spec.entry_point.startswith(("pipe_robot_env", "agents")))

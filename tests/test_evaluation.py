@@ -15,7 +15,7 @@ from evaluation.rollout import Traces
 from evaluation.runner import Job, evaluate, run_job
 from evaluation.stats import bootstrap_ci, paired, summarize
 from evaluation.suites import SuiteScenario, parse_seeds, stress_scenarios, suite_scenarios
-from pipe_robot_env.scenario import get_preset
+from pipe_robot_env.presets import get_preset
 
 SHORT = 0.5  # [s] episodes of the tests
 

@@ -10,7 +10,8 @@ import pytest
 from pipe_robot_env import _layout as L
 from pipe_robot_env.config import Range
 from pipe_robot_env.core import BatchCore
-from pipe_robot_env.scenario import PlantConfig, ReferenceConfig, Scenario, SensorConfig, get_preset
+from pipe_robot_env.presets import get_preset
+from pipe_robot_env.scenario import PlantConfig, ReferenceConfig, Scenario, SensorConfig
 
 STILL = ReferenceConfig(amplitude_x=Range.fixed(0.0), amplitude_theta=Range.fixed(0.0))
 NO_NOISE = SensorConfig(noise_x=Range.fixed(0.0), noise_theta=Range.fixed(0.0))

@@ -22,7 +22,8 @@ from hypothesis import strategies as st
 
 import agents  # noqa: F401  (registers PipeRobotResidual-v0)
 from pipe_robot_env.config import Range
-from pipe_robot_env.scenario import PRESETS, Scenario
+from pipe_robot_env.presets import PRESETS
+from pipe_robot_env.scenario import Scenario
 
 IDS = ["PipeRobot-v0", "PipeRobotResidual-v0"]
 FUZZ = settings(derandomize=True, deadline=None, database=None,

@@ -14,6 +14,7 @@ from pipe_robot_env.config import Range
 from pipe_robot_env.core import BatchCore
 from pipe_robot_env.dynamics import forward_dynamics, nominal_friction, total_energy
 from pipe_robot_env.params import RobotParams
+from pipe_robot_env.presets import get_preset
 from pipe_robot_env.scenario import (
     ActuatorConfig,
     DisturbanceConfig,
@@ -23,7 +24,6 @@ from pipe_robot_env.scenario import (
     ReferenceConfig,
     Scenario,
     SensorConfig,
-    get_preset,
 )
 
 STILL = ReferenceConfig(amplitude_x=Range.fixed(0.0), amplitude_theta=Range.fixed(0.0))

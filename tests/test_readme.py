@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from evaluation.cli import COMMANDS, _parser
-from pipe_robot_env.scenario import scenario_from_dict
+from pipe_robot_env.presets import scenario_from_dict
 
 ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()

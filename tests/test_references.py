@@ -12,7 +12,8 @@ from pipe_robot_env import OBS
 from pipe_robot_env import _layout as L
 from pipe_robot_env._kernel import reference
 from pipe_robot_env.core import BatchCore
-from pipe_robot_env.scenario import REFERENCE_KINDS, Scenario, get_preset
+from pipe_robot_env.presets import get_preset
+from pipe_robot_env.scenario import REFERENCE_KINDS, Scenario
 
 H = 1e-5  # [s] central-difference step: truncation ~ H^2 q''' / 6, rounding ~ 1e-16 q / H, both < 1e-8 here
 

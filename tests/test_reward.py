@@ -10,7 +10,8 @@ import agents  # noqa: F401  (registers PipeRobotResidual-v0)
 from baselines import make_controller
 from pipe_robot_env import TERMINATION_REASONS
 from pipe_robot_env.config import Range
-from pipe_robot_env.scenario import DisturbanceConfig, ReferenceConfig, Scenario, SensorConfig, get_preset
+from pipe_robot_env.presets import get_preset
+from pipe_robot_env.scenario import DisturbanceConfig, ReferenceConfig, Scenario, SensorConfig
 
 PERIOD = 10
 # at rest on a level pipe with a still reference, until a 3 kN push (above the 250 N actuator) at

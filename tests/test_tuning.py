@@ -12,7 +12,7 @@ from baselines import ControllerGains, make_controller
 from evaluation.cli import main
 from evaluation.results import read_results
 from evaluation.tuning import GAMMA_RANGE, RUNG_GAINS, plot_fronts, search_space, tune
-from pipe_robot_env.scenario import get_preset
+from pipe_robot_env.presets import get_preset
 
 TINY = get_preset("randomized").replace(episode_time=0.3)
 
