@@ -20,9 +20,8 @@ import copy
 import csv
 import dataclasses
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 import yaml
@@ -32,7 +31,8 @@ from stable_baselines3.common.noise import NormalActionNoise
 from stable_baselines3.common.vec_env import VecEnv, VecMonitor
 
 from agents.algos import ALGOS, ZeroResidualStart
-from agents.residual import DEFAULT_RESIDUAL_SCALE
+from agents.flags import command_line
+from agents.train_config import ENV_IDS, EVAL_SEED, TrainConfig
 from agents.vec_env import PipeRobotResidualSB3VecEnv, PipeRobotSB3VecEnv
 from agents.weights import export_policy
 from pipe_robot_env.config import to_dict
@@ -40,61 +40,8 @@ from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.scenario import Scenario
 
 HYPERPARAMS = Path(__file__).with_name("hyperparams")
-ENV_IDS = {"residual": "PipeRobotResidual-v0", "pure": "PipeRobot-v0"}
-EVAL_SEED = 20_000
-"""Held-out seeds of the evaluations during training (training uses seed + i, i < n_envs,
-then continues each env's stream; the final comparison uses 10_000 + k)."""
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    """One training run."""
-
-    algo: Literal["sac", "td3", "ppo"] = "sac"
-    """stable-baselines3 algorithm."""
-    env: Literal["residual", "pure"] = "residual"
-    """residual: on top of antsmc_ndo (PipeRobotResidual-v0); pure: from scratch (PipeRobot-v0)."""
-    scenario: str = "randomized"
-    """Preset name or YAML file of the training scenario."""
-    out: str = "runs/residual_sac"
-    """Run folder."""
-    seed: int = 0
-    """Seed of the envs (env i: seed + i), of the algorithm and of torch."""
-    total_timesteps: int | None = None
-    """Env steps (decisions) to train for; None: the hyperparameter file's n_timesteps."""
-    residual_scale: float = DEFAULT_RESIDUAL_SCALE
-    """Residual torque at |a| = 1 as a fraction of tau_max (residual env only)."""
-    decision_period: int = 10
-    """Control ticks per agent decision (10: 100 Hz)."""
-    reward_scale: tuple[float, float] = (0.003, 0.015)
-    """Error scales [m, rad] of the tracking reward exp(-(e/scale)^2) while training: tighter than
-    the env's default (1 cm, 0.05 rad), where the base controller's millimetre errors all earn
-    about 1 and leave nothing to learn. Observations do not depend on it."""
-    smoothness_weight: float = 1.0
-    """Weight of the squared change of the action per decision in the training reward (the env's
-    default is 0.01): a residual that dithers adds chattering the base controller avoids."""
-    eval_freq: int = 10_000
-    """Env steps between evaluations on held-out seeds (0: none)."""
-    eval_episodes: int = 5
-    """Episodes per evaluation (seeds EVAL_SEED ...)."""
-    checkpoint_freq: int = 20_000
-    """Env steps between checkpoints (0: none)."""
-    resume: bool = False
-    """Continue from the newest checkpoint in ``out``."""
-    progress_bar: bool = True
-    device: str = "cpu"
-    hyperparams: dict[str, Any] = field(default_factory=dict)
-    """Overrides of the hyperparameter file's entries."""
-
-    def __post_init__(self) -> None:
-        if self.algo not in ("sac", "td3", "ppo"):
-            raise ValueError(f"algo must be one of sac, td3, ppo; got {self.algo!r}")
-        if self.env not in ENV_IDS:
-            raise ValueError(f"env must be one of {', '.join(ENV_IDS)}; got {self.env!r}")
-        if self.total_timesteps is not None and self.total_timesteps < 1:
-            raise ValueError(f"total_timesteps must be >= 1, got {self.total_timesteps}")
-        if not 0.0 < self.residual_scale <= 1.0:
-            raise ValueError(f"residual_scale must be in (0, 1], got {self.residual_scale}")
+TRAIN_COMMAND = "pipe-robot train"
+"""The command the recorded command line starts with (its flags come from ``agents.flags``)."""
 
 
 def load_hyperparams(algo: str, env: str, overrides: dict[str, Any] | None = None) -> dict[str, Any]:
@@ -217,7 +164,7 @@ def train(config: TrainConfig) -> Path:
     path = out / "model.zip"
     model.save(path)
     record = yaml.safe_load((out / "config.yaml").read_text())
-    record.update(command=cli_command(config), wall_seconds=round(time.perf_counter() - started, 1))
+    record.update(command=command_line(TRAIN_COMMAND, config), wall_seconds=round(time.perf_counter() - started, 1))
     (out / "config.yaml").write_text(yaml.safe_dump(record, sort_keys=False))
     base = getattr(train_env.core, "base", None)  # the residual env's base controller
     export_policy(model, out, env=config.env, decision_period=config.decision_period, full_state=train_env.full_state,
@@ -229,24 +176,6 @@ def train(config: TrainConfig) -> Path:
     if (out / "evaluations.csv").exists():
         plot_curve(out / "evaluations.csv", out / "curve.png", title=f"{config.algo} on {ENV_IDS[config.env]}")
     return path
-
-
-def cli_command(config: TrainConfig) -> str:
-    """The ``pipe-robot train`` command line that reproduces ``config``."""
-    parts = [f"pipe-robot train --algo {config.algo} --env {config.env} --scenario {config.scenario}",
-             f"--out {config.out} --seed {config.seed}"]
-    if config.total_timesteps is not None:
-        parts.append(f"--timesteps {config.total_timesteps}")
-    defaults = TrainConfig()
-    if config.residual_scale != defaults.residual_scale:
-        parts.append(f"--residual-scale {config.residual_scale}")
-    if config.smoothness_weight != defaults.smoothness_weight:
-        parts.append(f"--smoothness-weight {config.smoothness_weight}")
-    if config.reward_scale != defaults.reward_scale:
-        parts.append(f"--reward-scale {config.reward_scale[0]:g} {config.reward_scale[1]:g}")
-    if config.eval_freq != defaults.eval_freq:
-        parts.append(f"--eval-freq {config.eval_freq}")
-    return " ".join(parts)
 
 
 def plot_curve(csv_path: Path, png_path: Path, title: str) -> None:

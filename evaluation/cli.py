@@ -83,6 +83,9 @@ def _evaluation_options(p: argparse.ArgumentParser, out_default: str | None) -> 
 
 
 def _parser() -> argparse.ArgumentParser:
+    from agents.flags import add_flags
+    from agents.train_config import TrainConfig
+
     parser = _Parser(prog="pipe-robot", description="pipe-robot-gym: environments, controllers, training and "
                      "robustness evaluation of a 2-DOF in-pipe robot.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
@@ -125,21 +128,7 @@ def _parser() -> argparse.ArgumentParser:
     add("scenarios", "list the scenario presets")
     add("controllers", "list the controller registry")
     train = add("train", "train an RL agent (stable-baselines3)")
-    train.add_argument("--algo", choices=("sac", "td3", "ppo"), default="sac")
-    train.add_argument("--env", choices=("residual", "pure"), default="residual",
-                       help="residual: on top of antsmc_ndo; pure: from scratch (default: residual)")
-    train.add_argument("--scenario", default="randomized", help="preset name or YAML file (default: randomized)")
-    train.add_argument("--out", required=True, help="run folder (model, config, curves, checkpoints, TensorBoard)")
-    train.add_argument("--seed", type=int, default=0)
-    train.add_argument("--timesteps", type=int, default=None, help="env steps (default: the hyperparameter file's)")
-    train.add_argument("--residual-scale", type=float, default=None, help="fraction of tau_max at |a| = 1")
-    train.add_argument("--eval-freq", type=int, default=None, help="env steps between held-out evaluations")
-    train.add_argument("--smoothness-weight", type=float, default=None,
-                       help="weight of the action-change penalty in the training reward (default 1.0)")
-    train.add_argument("--reward-scale", type=float, nargs=2, default=None, metavar=("M", "RAD"),
-                       help="error scales of the training reward's tracking term (default 0.003 0.015)")
-    train.add_argument("--resume", action="store_true", help="continue from the newest checkpoint in --out")
-    train.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_flags(train, TrainConfig)  # one flag per TrainConfig field, help from its docstring
     return parser
 
 
@@ -260,16 +249,10 @@ def _controllers(args: argparse.Namespace) -> int:
 
 
 def _train(args: argparse.Namespace) -> int:
+    from agents.flags import config_from_args
     from agents.train import TrainConfig, train
 
-    options = {"algo": args.algo, "env": args.env, "scenario": args.scenario, "out": args.out, "seed": args.seed,
-               "total_timesteps": args.timesteps, "resume": args.resume, "progress_bar": not args.no_progress}
-    for key in ("residual_scale", "eval_freq", "smoothness_weight"):
-        if getattr(args, key) is not None:
-            options[key] = getattr(args, key)
-    if args.reward_scale is not None:
-        options["reward_scale"] = tuple(args.reward_scale)
-    path = train(TrainConfig(**options))
+    path = train(config_from_args(TrainConfig, args))
     print(f"saved {path}")
     return 0
 

@@ -1,0 +1,71 @@
+"""The config of one training run, :class:`TrainConfig`, apart from the training itself so that
+reading it (the command line builds its flags from it) imports neither torch nor
+stable-baselines3."""
+
+from __future__ import annotations
+
+import typing
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from agents.residual import DEFAULT_RESIDUAL_SCALE
+
+ENV_IDS = {"residual": "PipeRobotResidual-v0", "pure": "PipeRobot-v0"}
+"""The env id each ``TrainConfig.env`` trains on."""
+EVAL_SEED = 20_000
+"""Held-out seeds of the evaluations during training (training uses seed + i, i < n_envs,
+then continues each env's stream; the final comparison uses 10_000 + k)."""
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """One training run."""
+
+    algo: Literal["sac", "td3", "ppo"] = "sac"
+    """stable-baselines3 algorithm."""
+    env: Literal["residual", "pure"] = "residual"
+    """residual: on top of antsmc_ndo (PipeRobotResidual-v0); pure: from scratch (PipeRobot-v0)."""
+    scenario: str = "randomized"
+    """Preset name or YAML file of the training scenario."""
+    out: str = field(default="runs/residual_sac", metadata={"required": True})
+    """Run folder (model, config, curves, checkpoints, TensorBoard)."""
+    seed: int = 0
+    """Seed of the envs (env i: seed + i), of the algorithm and of torch."""
+    total_timesteps: int | None = field(default=None, metadata={"flag": "timesteps"})
+    """Env steps (decisions) to train for; unset (None): the hyperparameter file's n_timesteps."""
+    residual_scale: float = DEFAULT_RESIDUAL_SCALE
+    """Residual torque at |a| = 1 as a fraction of tau_max (residual env only)."""
+    decision_period: int = 10
+    """Control ticks per agent decision (10: 100 Hz)."""
+    reward_scale: tuple[float, float] = field(default=(0.003, 0.015), metadata={"metavar": ("M", "RAD")})
+    """Error scales [m, rad] of the tracking reward exp(-(e/scale)^2) while training: tighter than
+    the env's default (1 cm, 0.05 rad), where the base controller's millimetre errors all earn
+    about 1 and leave nothing to learn. Observations do not depend on it."""
+    smoothness_weight: float = 1.0
+    """Weight of the squared change of the action per decision in the training reward (the env's
+    default is 0.01): a residual that dithers adds chattering the base controller avoids."""
+    eval_freq: int = 10_000
+    """Env steps between evaluations on held-out seeds (0: none)."""
+    eval_episodes: int = 5
+    """Episodes per evaluation, on the held-out seeds from EVAL_SEED up."""
+    checkpoint_freq: int = 20_000
+    """Env steps between checkpoints (0: none)."""
+    resume: bool = False
+    """Continue from the newest checkpoint in the run folder."""
+    progress_bar: bool = field(default=True, metadata={"flag": "progress"})
+    """A progress bar while training."""
+    device: str = "cpu"
+    """torch device of the networks."""
+    hyperparams: dict[str, Any] = field(default_factory=dict)
+    """Overrides of the hyperparameter file's entries, e.g. batch_size=512."""
+
+    def __post_init__(self) -> None:
+        algos = typing.get_args(typing.get_type_hints(TrainConfig)["algo"])
+        if self.algo not in algos:
+            raise ValueError(f"algo must be one of {', '.join(algos)}; got {self.algo!r}")
+        if self.env not in ENV_IDS:
+            raise ValueError(f"env must be one of {', '.join(ENV_IDS)}; got {self.env!r}")
+        if self.total_timesteps is not None and self.total_timesteps < 1:
+            raise ValueError(f"total_timesteps must be >= 1, got {self.total_timesteps}")
+        if not 0.0 < self.residual_scale <= 1.0:
+            raise ValueError(f"residual_scale must be in (0, 1], got {self.residual_scale}")
