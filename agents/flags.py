@@ -88,6 +88,11 @@ def field_docstrings(cls: type) -> dict[str, str]:
     return docs
 
 
+def flag_for(cls: type, name: str) -> str:
+    """The flag of field ``name`` of ``cls`` (for messages that tell the user what to give)."""
+    return next(flag.flag for flag in flags(cls) if flag.name == name)
+
+
 def add_flags(parser: argparse.ArgumentParser, cls: type) -> None:
     """Add a flag per field of ``cls`` to ``parser`` (read back with :func:`config_from_args`)."""
     for flag in flags(cls):

@@ -6,8 +6,8 @@ from ``TrainConfig``'s defaults, and their ``callback`` is the zero residual sta
 run folder holds ``policy.safetensors`` and ``policy.yaml`` (the trained policy, weights only:
 what evaluation loads, see ``agents.weights``), ``model.zip`` (SB3's full model), ``config.yaml``
 (the run's whole config and seed), ``evaluations.csv`` and ``curve.png`` (mean return on
-held-out seeds during training), ``checkpoints/`` (model and replay buffer, for ``resume``) and
-``tb/`` (TensorBoard logs).
+held-out seeds during training), ``checkpoints/`` (models and the newest replay buffer, for
+``resume``: see ``agents.checkpoints``) and ``tb/`` (TensorBoard logs).
 
 ``model.zip``, the checkpoints and the replay buffers are pickles: loading them (``resume``)
 runs whatever they hold, so a run folder is trusted input. Share the weights-only pair instead.
@@ -20,18 +20,28 @@ import copy
 import csv
 import dataclasses
 import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
-from stable_baselines3.common.callbacks import BaseCallback, CallbackList, CheckpointCallback
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList, ProgressBarCallback
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.noise import NormalActionNoise
 from stable_baselines3.common.vec_env import VecEnv, VecMonitor
 
 from agents.algos import ALGOS, ZeroResidualStart
-from agents.flags import command_line
+from agents.checkpoints import (
+    MODEL_PATTERN,
+    Checkpoints,
+    keep_evaluations_until,
+    latest_checkpoint,
+    replay_buffer_path,
+    save_checkpoint,
+    write_whole,
+)
+from agents.flags import command_line, flag_for
 from agents.train_config import ENV_IDS, EVAL_SEED, TrainConfig
 from agents.vec_env import PipeRobotResidualSB3VecEnv, PipeRobotSB3VecEnv
 from agents.weights import export_policy
@@ -85,22 +95,24 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
 
 
 class HeldOutEvaluation(BaseCallback):
-    """Every ``freq`` env steps: mean return over the same held-out seeds, to a CSV."""
+    """Whenever the env step passes a multiple of ``freq``: mean return over the same held-out
+    seeds, appended to a CSV. A resumed run appends to the rows it kept, its wall seconds
+    continuing from the last of them (``wall_offset``)."""
 
-    def __init__(self, env: VecEnv, freq: int, episodes: int, path: Path, resume: bool):
+    def __init__(self, env: VecEnv, freq: int, episodes: int, path: Path, wall_offset: float | None = None):
         super().__init__()
         self.env, self.freq, self.episodes, self.path = env, freq, episodes, path
-        self._next = 0
-        if not (resume and path.exists()):
+        self._next = freq
+        if wall_offset is None or not path.exists():
             path.write_text("timesteps,mean_return,std_return,mean_length,wall_seconds\n")
-        self._start = time.perf_counter()
+        self._start = time.perf_counter() - (wall_offset or 0.0)
 
-    def _init_callback(self) -> None:
+    def _on_training_start(self) -> None:  # num_timesteps is the checkpoint's from here on
         self._next = (self.num_timesteps // self.freq + 1) * self.freq
 
     def _on_step(self) -> bool:
         if self.num_timesteps >= self._next:
-            self._next += self.freq
+            self._next = (self.num_timesteps // self.freq + 1) * self.freq
             self.env.seed(EVAL_SEED)
             returns, lengths = evaluate_policy(self.model, self.env, n_eval_episodes=self.episodes,
                                                deterministic=True, return_episode_rewards=True)
@@ -111,17 +123,47 @@ class HeldOutEvaluation(BaseCallback):
         return True
 
 
-def _latest_checkpoint(folder: Path) -> Path | None:
-    models = sorted(folder.glob("model_*_steps.zip"), key=lambda p: int(p.stem.split("_")[1]))
-    return models[-1] if models else None
+class TrainingInterrupted(KeyboardInterrupt):
+    """Ctrl-C during training, after the final checkpoint was saved; the message says where."""
 
 
-def train(config: TrainConfig) -> Path:
+def check_run_folder(config: TrainConfig) -> Path | None:
+    """Refuse, before anything is written, a run the folder cannot hold; return the checkpoint to
+    resume from (None for a fresh run). Refused: another algorithm or env than the folder's
+    ``config.yaml`` records, resuming without a checkpoint, and a fresh run over checkpoints (it
+    would truncate their evaluations, and a later resume would pick up the old run's)."""
+    out = Path(config.out)
+    resume, other_out = flag_for(TrainConfig, "resume"), f"another {flag_for(TrainConfig, 'out')}"
+    recorded = out / "config.yaml"
+    if recorded.is_file():
+        try:
+            run = yaml.safe_load(recorded.read_text())["config"]
+            previous = {key: run[key] for key in ("algo", "env")}
+        except (yaml.YAMLError, TypeError, KeyError) as err:
+            raise ValueError(f"{recorded}: not the config of a run ({type(err).__name__}: {err})") from None
+        if previous != {"algo": config.algo, "env": config.env}:
+            raise ValueError(f"{out} holds a {previous['algo']} run on the {previous['env']} env ({recorded.name}), "
+                             f"not {config.algo} on {config.env}: choose {other_out}")
+    latest = latest_checkpoint(out / "checkpoints")
+    if config.resume and latest is None:
+        raise ValueError(f"nothing to resume: {out / 'checkpoints'} holds no checkpoint ({MODEL_PATTERN}); "
+                         f"train without {resume} to start the run")
+    if not config.resume and latest is not None:
+        raise ValueError(f"{out} holds checkpoints of an earlier run (newest: {latest.name}): add {resume} to "
+                         f"continue it, or delete {out / 'checkpoints'} (or choose {other_out}) to start over")
+    return latest
+
+
+def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Callable[[str], None] = print) -> Path:
     """Train one agent; return the path of the saved SB3 model (``model.zip``, for resuming;
-    the weights-only ``policy.yaml`` beside it is what evaluation loads)."""
+    the weights-only ``policy.yaml`` beside it is what evaluation loads). ``callbacks`` run
+    after the built-in ones; ``log`` gets what a resume loaded and dropped.
+
+    Ctrl-C saves a checkpoint of the step reached, then raises :class:`TrainingInterrupted`."""
     started = time.perf_counter()
     out = Path(config.out)
-    out.mkdir(parents=True, exist_ok=True)
+    latest = check_run_folder(config)
+    training_scenario(config)  # a bad scenario stops here, before the folder is written
     params = load_hyperparams(config.algo, config.env, config.hyperparams)
     total = int(config.total_timesteps or params.pop("n_timesteps"))
     params.pop("n_timesteps", None)
@@ -132,6 +174,7 @@ def train(config: TrainConfig) -> Path:
         params["action_noise"] = NormalActionNoise(np.zeros(2), noise_std * np.ones(2))
     saved = {**params, "n_envs": n_envs, "policy": policy,
              "action_noise": f"{noise_type}({noise_std})" if noise_type else None}
+    out.mkdir(parents=True, exist_ok=True)
     (out / "config.yaml").write_text(yaml.safe_dump(
         {"config": to_dict(config), "hyperparams": saved, "total_timesteps": total}, sort_keys=False))
 
@@ -140,29 +183,45 @@ def train(config: TrainConfig) -> Path:
     env.seed(config.seed)
     cls = ALGOS[config.algo, config.env == "residual"]
     checkpoints = out / "checkpoints"
-    latest = _latest_checkpoint(checkpoints) if config.resume else None
+    wall_offset = None
     if latest is not None:
         model = cls.load(latest, env=env, device=config.device, tensorboard_log=str(out / "tb"))
-        buffer = latest.with_name(latest.name.replace("model_", "model_replay_buffer_").replace(".zip", ".pkl"))
-        if buffer.exists() and hasattr(model, "load_replay_buffer"):
-            model.load_replay_buffer(buffer)
+        log(f"resuming from {latest} at step {model.num_timesteps}")
+        buffer = replay_buffer_path(latest)
+        if hasattr(model, "load_replay_buffer"):
+            if buffer.is_file():
+                model.load_replay_buffer(buffer)
+            else:
+                log(f"no replay buffer saved with it ({buffer.name}): learning goes on from an empty buffer")
+        dropped, wall_offset = keep_evaluations_until(out / "evaluations.csv", model.num_timesteps)
+        if dropped:
+            log(f"dropped {dropped} evaluation(s) after step {model.num_timesteps} from evaluations.csv "
+                "(the run had gone on past its last checkpoint)")
     else:
         model = cls(policy, env, seed=config.seed, device=config.device, tensorboard_log=str(out / "tb"), verbose=0,
                     **params)
-    callbacks: list[BaseCallback] = [ZeroResidualStart()] if config.env == "residual" else []
+    steps: list[BaseCallback] = [ZeroResidualStart()] if config.env == "residual" else []
     if config.eval_freq > 0:
         eval_env = VecMonitor(make_vec_env(config, 1))
-        callbacks.append(HeldOutEvaluation(eval_env, config.eval_freq, config.eval_episodes,
-                                           out / "evaluations.csv", resume=latest is not None))
+        steps.append(HeldOutEvaluation(eval_env, config.eval_freq, config.eval_episodes, out / "evaluations.csv",
+                                       wall_offset=wall_offset))
     if config.checkpoint_freq > 0:
-        callbacks.append(CheckpointCallback(max(config.checkpoint_freq // n_envs, 1), str(checkpoints), "model",
-                                            save_replay_buffer=True))
-    remaining = total - model.num_timesteps if latest is not None else total
+        steps.append(Checkpoints(checkpoints, config.checkpoint_freq))
+    bar = ProgressBarCallback() if config.progress_bar else None
+    steps += [*callbacks, *([bar] if bar is not None else [])]
+    remaining = total - model.num_timesteps
     if remaining > 0:
-        model.learn(remaining, callback=CallbackList(callbacks), progress_bar=config.progress_bar,
-                    reset_num_timesteps=latest is None, tb_log_name="run")
+        try:
+            model.learn(remaining, callback=CallbackList(steps), reset_num_timesteps=latest is None,
+                        tb_log_name="run")
+        except KeyboardInterrupt:
+            if bar is not None and hasattr(bar, "pbar"):
+                bar.pbar.close()
+            path = save_checkpoint(model, checkpoints)
+            raise TrainingInterrupted(f"saved a checkpoint at step {model.num_timesteps} ({path}): add "
+                                      f"{flag_for(TrainConfig, 'resume')} to continue") from None
     path = out / "model.zip"
-    model.save(path)
+    write_whole(path, model.save)
     record = yaml.safe_load((out / "config.yaml").read_text())
     record.update(command=command_line(TRAIN_COMMAND, config), wall_seconds=round(time.perf_counter() - started, 1))
     (out / "config.yaml").write_text(yaml.safe_dump(record, sort_keys=False))

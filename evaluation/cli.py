@@ -143,9 +143,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, FileNotFoundError) as err:
         print(f"pipe-robot {args.command}: error: {err}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as err:  # a message (training's) says what was kept and how to go on
         kept = "; finished work is kept: run the same command again to resume" if args.command in RESUMABLE else ""
-        print(f"pipe-robot {args.command}: interrupted{kept}", file=sys.stderr)
+        print(f"pipe-robot {args.command}: interrupted{f'; {err}' if str(err) else kept}", file=sys.stderr)
         return 130
 
 
