@@ -121,7 +121,7 @@ class LearnedController:
         deciding = self._ticks % self.decision_period == 0
         if deciding.any():
             policy_obs = obs if self.base is None else np.concatenate(
-                [obs, base_features(self.base, obs).astype(np.float32)], axis=1)
+                [obs, base_features(self.base, obs.astype(np.float64)).astype(np.float32)], axis=1)
             self._held[deciding] = np.clip(self.policy.act(policy_obs[deciding]), -1.0, 1.0)
         self._ticks += 1
         if self.base is None:
