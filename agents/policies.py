@@ -26,7 +26,8 @@ from agents.residual import BASE_FEATURES, base_features
 from agents.weights import load_policy
 from baselines.controllers import ClassicalController, make_controller
 from pipe_robot_env import OBS
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 PLANT_OBS_DIM = {False: OBS["true_q"], True: OBS["true_qd"] + 2}
 """Size of PipeRobot-v0's observation without and with ``full_state`` (the true state follows
@@ -120,7 +121,7 @@ class LearnedController:
         deciding = self._ticks % self.decision_period == 0
         if deciding.any():
             policy_obs = obs if self.base is None else np.concatenate(
-                [obs, base_features(self.base, obs).astype(np.float32)], axis=1)
+                [obs, base_features(self.base, obs.astype(np.float64)).astype(np.float32)], axis=1)
             self._held[deciding] = np.clip(self.policy.act(policy_obs[deciding]), -1.0, 1.0)
         self._ticks += 1
         if self.base is None:

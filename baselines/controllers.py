@@ -25,7 +25,8 @@ from baselines.gains import ControllerGains, default_gains, gains_from_dict, loa
 from baselines.kernel import Control, control_batch, control_batch_parallel
 from pipe_robot_env import OBS
 from pipe_robot_env.core import resolve_num_threads
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 InvalidPolicy = Literal["raise", "hold"]
 # observation fields the controllers read: a non-finite value in one of them is refused or held

@@ -1,5 +1,5 @@
 """Each rung's control law and the observers' update, one tick at a time, against their closed forms
-written with the public model functions (MODEL.md 4-7)."""
+written with the public model functions (docs/model.md sections 4-7)."""
 
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ from baselines.observers import DisturbanceObserver, HighGainObserver
 from pipe_robot_env import OBS
 from pipe_robot_env.dynamics import coriolis_matrix, gravity_vector, mass_matrix, nominal_friction
 from pipe_robot_env.params import RobotParams
-from pipe_robot_env.scenario import get_preset
+from pipe_robot_env.presets import get_preset
 
 NOMINAL = get_preset("nominal").nominal
 TAU_MAX = np.array([250.0, 12.0])
