@@ -22,7 +22,8 @@ EXAMPLES = {
               "  pipe-robot render --controller residual_sac --scenario randomized --seed 3 --seconds 5",
     "train": "examples:\n  pipe-robot train --algo sac --env residual --out runs/residual_sac --seed 0\n"
              "  pipe-robot train --algo ppo --env pure --timesteps 200000 --out runs/ppo\n"
-             "  pipe-robot train --out runs/residual_sac --resume",
+             "  pipe-robot train --out runs/residual_sac --resume\n"
+             "  pipe-robot train --out runs/residual_sac_seeds --seeds 0-4  # OUT/seed_0 ... OUT/seed_4, resumable",
     "tune": "examples:\n"
             "  pipe-robot tune pid --scenario randomized --seeds 30000-30019 --trials 100 --out results/tune/pid\n"
             "  pipe-robot tune antsmc_ndo --pareto --out results/tune/antsmc_ndo-pareto\n"
@@ -129,6 +130,14 @@ def _parser() -> argparse.ArgumentParser:
     add("controllers", "list the controller registry")
     train = add("train", "train an RL agent (stable-baselines3)")
     add_flags(train, TrainConfig)  # one flag per TrainConfig field, help from its docstring
+    sweep = train.add_argument_group("seed sweep (one run folder per seed, OUT/seed_K, each resuming on its own)")
+    sweep.add_argument("--seeds", default=None, help="train every seed of 0-4, 0,3,7 or a count (5: 0-4) "
+                       "instead of --seed")
+    sweep.add_argument("--backend", choices=("local", "ray"), default="local",
+                       help="local processes (default) or ray, for --seeds")
+    sweep.add_argument("--address", default=None, help="ray cluster address (default: start a local one)")
+    sweep.add_argument("--workers", type=int, default=None,
+                       help="local worker processes for --seeds (default: the cores)")
     return parser
 
 
@@ -252,7 +261,16 @@ def _train(args: argparse.Namespace) -> int:
     from agents.flags import config_from_args
     from agents.train import TrainConfig, train
 
-    path = train(config_from_args(TrainConfig, args))
+    config = config_from_args(TrainConfig, args)
+    if args.seeds is not None:
+        from evaluation.suites import parse_seeds
+        from evaluation.sweep import run_sweep
+
+        folders = run_sweep(config, parse_seeds(args.seeds), backend=args.backend, workers=args.workers,
+                            address=args.address)
+        print(f"saved {len(folders)} runs under {config.out}")
+        return 0
+    path = train(config)
     print(f"saved {path}")
     return 0
 

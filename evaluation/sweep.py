@@ -1,0 +1,106 @@
+"""Training sweeps over seeds, behind ``pipe-robot train --seeds`` (seeds as ``evaluate`` reads
+them: ``0-4``, ``0,3,7`` or a count, ``5`` meaning 0-4).
+
+One run folder per seed (``OUT/seed_K``), trained by ``agents.train.train`` with the same
+config but for its seed. A sweep resumes seed by seed: a finished run (its weights-only policy
+written) is kept, an unfinished one goes on from its latest checkpoint, a new one starts. Runs
+go to local worker processes (one per core by default, each on one thread) or to Ray.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from collections.abc import Generator, Sequence
+from contextlib import closing
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+from agents.checkpoints import latest_checkpoint
+from agents.train import TrainConfig, train
+from evaluation.runner import _import_ray, _worker_init
+
+
+def seed_folder(out: str | Path, seed: int) -> Path:
+    return Path(out) / f"seed_{seed}"
+
+
+def is_finished(folder: Path) -> bool:
+    """A run is finished once its weights-only policy is written (its last act)."""
+    return (folder / "policy.yaml").is_file() and (folder / "policy.safetensors").is_file()
+
+
+def plan(config: TrainConfig, seeds: Sequence[int]) -> tuple[list[TrainConfig], list[int]]:
+    """The runs still to do (each resuming if it has a checkpoint) and the seeds already done."""
+    todo, done = [], []
+    for seed in seeds:
+        folder = seed_folder(config.out, seed)
+        if is_finished(folder):
+            done.append(seed)
+            continue
+        resume = folder.is_dir() and latest_checkpoint(folder / "checkpoints") is not None
+        todo.append(dataclasses.replace(config, seed=seed, out=str(folder), resume=resume, progress_bar=False))
+    return todo, done
+
+
+def run_sweep(config: TrainConfig, seeds: Sequence[int], backend: str = "local", workers: int | None = None,
+              address: str | None = None, log: Any = print) -> list[Path]:
+    """Train ``config`` for every seed; the run folders, in seed order."""
+    if config.resume:
+        raise ValueError("--resume is implied by --seeds (each seed resumes on its own); leave it out")
+    todo, done = plan(config, seeds)
+    if done:
+        log(f"kept finished runs of seeds {', '.join(map(str, done))}")
+    with closing(_run(todo, backend, workers, address)) as finished:  # Ctrl-C stops the workers at once
+        for run in finished:
+            log(f"finished seed {run.seed}: {run.out}")
+    return [seed_folder(config.out, seed) for seed in seeds]
+
+
+def _run(runs: list[TrainConfig], backend: str, workers: int | None, address: str | None
+         ) -> Generator[TrainConfig, None, None]:
+    if not runs:
+        return
+    if backend == "ray":
+        yield from _run_ray(runs, address)
+        return
+    workers = workers or min(len(runs), os.cpu_count() or 1)
+    if workers == 1:
+        for run in runs:
+            yield _train_one(run)
+        return
+    pool = get_context("spawn").Pool(workers, initializer=_worker_init, initargs=(os.getpid(),))
+    try:
+        yield from pool.imap_unordered(_train_one, runs)
+        pool.close()
+    finally:
+        pool.terminate()  # on an error or Ctrl-C too: no run outlives the sweep
+        pool.join()
+
+
+def _train_one(config: TrainConfig) -> TrainConfig:
+    """One run on one thread (torch's and the kernels'): the sweep's processes fill the cores."""
+    import numba
+    import torch
+
+    torch.set_num_threads(1)
+    numba.set_num_threads(1)
+    train(config)
+    return config
+
+
+def _run_ray(runs: list[TrainConfig], address: str | None) -> Generator[TrainConfig, None, None]:
+    ray = _import_ray()
+    started = not ray.is_initialized()
+    if started:
+        ray.init(address=address, include_dashboard=False, log_to_driver=False)
+    try:
+        remote = ray.remote(num_cpus=1)(_train_one)
+        refs = [remote.remote(run) for run in runs]
+        while refs:
+            ready, refs = ray.wait(refs, num_returns=1)
+            yield ray.get(ready[0])
+    finally:
+        if started:
+            ray.shutdown()
