@@ -24,7 +24,7 @@ from baselines import layout as B
 from baselines.gains import ControllerGains, default_gains, gains_from_dict, load_gains
 from baselines.kernel import Control, control_batch, control_batch_parallel
 from pipe_robot_env import OBS
-from pipe_robot_env.core import resolve_num_threads
+from pipe_robot_env.core import resolve_threads
 from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.scenario import Scenario
 
@@ -47,8 +47,8 @@ class ClassicalController:
     says otherwise: call it every tick (an env with ``decision_period=1``), as the paper does.
     ``on_invalid``: a non-finite measurement or
     reference raises ``ValueError`` (``"raise"``) or makes that env hold its last saturated
-    torque without updating its state (``"hold"``). ``num_threads`` (default: Numba's current count)
-    share a batch's envs among threads, with the same results bit for bit.
+    torque without updating its state (``"hold"``). ``num_threads`` share a batch's envs among
+    threads, with the same results bit for bit (default: ``pipe_robot_env.core.resolve_threads``).
     """
 
     def __init__(self, name: str, kind: int, scenario: Scenario | str | Path, num_envs: int = 1,
@@ -69,7 +69,7 @@ class ClassicalController:
             raise ValueError(f"control_period must be > 0, got {control_period}")
         self.tau_max = np.array(self.scenario.actuators.tau_max)
         self._check_sampling()
-        self.num_threads = resolve_num_threads(num_threads)
+        self.num_threads, self.parallel = resolve_threads(num_envs, num_threads)
         self.arrays = Control(kind, self._gain_row(), np.zeros((num_envs, B.C_SIZE)))
         """The arrays the control kernel reads and writes (``baselines.kernel.Control``), for
         kernels that fuse this controller with a plant; ``state`` is their read-only view."""
@@ -130,7 +130,7 @@ class ClassicalController:
                              f"got {obs.shape}")
         skip = self._invalid(obs)
         added = self._no_extra if extra is None else np.asarray(extra, dtype=np.float64).reshape(self.num_envs, 2)
-        if self.num_envs > 1 and self.num_threads > 1:
+        if self.parallel:
             numba.set_num_threads(self.num_threads)
             control_batch_parallel(self.arrays, obs, skip, added, self._actions)
         else:

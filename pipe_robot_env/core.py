@@ -64,23 +64,31 @@ def check_actions(actions: NDArray[Any], num_envs: int) -> NDArray[np.float64]:
     return a
 
 
-def resolve_num_threads(num_threads: int | None) -> int:
-    """The threads a batched kernel may use: ``None`` means Numba's current count (by default
-    ``NUMBA_NUM_THREADS``, one per core; ``numba.set_num_threads`` lowers it)."""
+PARALLEL_MIN_ENVS = 64
+"""Batches smaller than this take the serial kernels unless ``num_threads`` is given: the
+threads' start-up, some 10 us a step, and a stall whenever another process holds a core would
+outweigh the work they share."""
+
+
+def resolve_threads(num_envs: int, num_threads: int | None) -> tuple[int, bool]:
+    """(threads, whether to take the parallel kernels) for a batch of ``num_envs``: ``None``
+    means Numba's current count (by default ``NUMBA_NUM_THREADS``, one per core;
+    ``numba.set_num_threads`` lowers it), for batches of ``PARALLEL_MIN_ENVS`` or more."""
     limit = numba.config.NUMBA_NUM_THREADS  # type: ignore[attr-defined]  # numba's stubs omit its config
     if num_threads is None:
-        return int(numba.get_num_threads())
+        threads = int(numba.get_num_threads())
+        return threads, threads > 1 and num_envs >= PARALLEL_MIN_ENVS
     if isinstance(num_threads, bool) or not isinstance(num_threads, (int, np.integer)) or not 1 <= num_threads <= limit:
         raise ValueError(f"num_threads must be an int in [1, {limit}] (NUMBA_NUM_THREADS caps it), got {num_threads!r}")
-    return int(num_threads)
+    return int(num_threads), num_threads > 1 and num_envs > 1
 
 
 class BatchCore:
     """State, parameters and outputs of ``num_envs`` envs of one scenario.
 
-    ``num_threads`` (default: Numba's current count, one per core unless lowered) share the envs
-    of a step among threads; a single env, or one thread, takes the serial kernel. The results
-    are the same bit for bit.
+    ``num_threads`` (default: Numba's current count, one per core unless lowered, for batches of
+    ``PARALLEL_MIN_ENVS`` or more) share the envs of a step among threads; a single env, or one
+    thread, takes the serial kernel. The results are the same bit for bit.
     """
 
     def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, num_threads: int | None = None):
@@ -89,8 +97,7 @@ class BatchCore:
         self.scenario = scenario
         self.num_envs = num_envs
         self.full_state = full_state
-        self.num_threads = resolve_num_threads(num_threads)
-        self.parallel = num_envs > 1 and self.num_threads > 1
+        self.num_threads, self.parallel = resolve_threads(num_envs, num_threads)
         self.obs_dim = L.OBS_FULL if full_state else L.OBS_BASE
         n = num_envs
         self.params = np.zeros((n, L.P_SIZE))

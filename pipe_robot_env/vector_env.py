@@ -33,7 +33,8 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
     Same arguments as the single env (``scenario``, ``decision_period``, ``episode_time``,
     ``full_state``), plus ``autoreset_mode`` (``NEXT_STEP`` or ``SAME_STEP``) and
     ``num_threads``: the envs of a step are shared among that many threads (default: Numba's
-    current count, one per core unless lowered), with the same results bit for bit. Infos are
+    current count, one per core unless lowered, for ``PARALLEL_MIN_ENVS`` envs or more; fewer
+    take the serial kernel), with the same results bit for bit. Infos are
     batched Gymnasium-style: each key holds an array over envs and ``_key`` its mask; every
     env has every key (the single env's infos all have the same keys), so the masks are all
     True, and in ``SAME_STEP`` mode a finished env's top-level info is its reset's, its last

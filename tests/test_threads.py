@@ -12,6 +12,7 @@ import pytest
 import agents  # noqa: F401  (registers the residual env)
 from agents.vec_env import PipeRobotResidualSB3VecEnv
 from baselines import make_controller
+from pipe_robot_env.core import PARALLEL_MIN_ENVS
 
 pytestmark = pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs 2 Numba threads")
 N = 12
@@ -78,3 +79,12 @@ def test_a_thread_count_out_of_range_is_refused_in_one_line(bad: Any) -> None:
     with pytest.raises(ValueError, match=r"num_threads must be an int in \[1, \d+\]") as error:
         gym.make_vec("PipeRobot-v0", num_envs=2, vectorization_mode="vector_entry_point", num_threads=bad)
     assert "\n" not in str(error.value)
+
+
+def test_small_batches_take_the_serial_kernel_unless_threads_are_asked_for() -> None:
+    def parallel(n: int, threads: int | None = None) -> bool:
+        env = gym.make_vec("PipeRobot-v0", num_envs=n, vectorization_mode="vector_entry_point", num_threads=threads)
+        return bool(env.unwrapped._core.parallel)
+
+    assert not parallel(PARALLEL_MIN_ENVS - 1) and parallel(PARALLEL_MIN_ENVS)
+    assert parallel(2, threads=2) and not parallel(PARALLEL_MIN_ENVS, threads=1)
