@@ -98,10 +98,8 @@ class GainsCore(BatchCore):
         self._gains_step(self.plant, self.settings, self.base.arrays, self.gain_arrays, actions, active)
         self.steps[active] += 1
 
-    def info_arrays(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
-        info = super().info_arrays(rows)
-        info["gain_multipliers"] = self.gain_arrays.multipliers[rows].copy()
-        return info
+    def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
+        return {"gain_multipliers": self.gain_arrays.multipliers[rows].copy()}
 
 
 class _GainsShell:

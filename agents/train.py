@@ -6,8 +6,8 @@ from ``TrainConfig``'s defaults, and their ``callback`` is the zero residual sta
 run folder holds ``policy.safetensors`` and ``policy.yaml`` (the trained policy, weights only:
 what evaluation loads, see ``agents.weights``), ``model.zip`` (SB3's full model), ``config.yaml``
 (the run's whole config and seed), ``evaluations.csv`` and ``curve.png`` (mean return on
-held-out seeds during training), ``checkpoints/`` (model and replay buffer, for ``resume``) and
-``tb/`` (TensorBoard logs).
+held-out seeds during training), ``checkpoints/`` (models and the newest replay buffer, for
+``resume``: see ``agents.checkpoints``) and ``tb/`` (TensorBoard logs).
 
 ``model.zip``, the checkpoints and the replay buffers are pickles: loading them (``resume``)
 runs whatever they hold, so a run folder is trusted input. Share the weights-only pair instead.
@@ -20,80 +20,38 @@ import copy
 import csv
 import dataclasses
 import time
-from dataclasses import dataclass, field
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 import yaml
-from stable_baselines3.common.callbacks import BaseCallback, CallbackList, CheckpointCallback
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList, ProgressBarCallback
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.noise import NormalActionNoise
 from stable_baselines3.common.vec_env import VecEnv, VecMonitor
 
 from agents.algos import ALGOS, ZeroResidualStart
-from agents.residual import DEFAULT_RESIDUAL_SCALE
+from agents.checkpoints import (
+    MODEL_PATTERN,
+    Checkpoints,
+    keep_evaluations_until,
+    latest_checkpoint,
+    replay_buffer_path,
+    save_checkpoint,
+    write_whole,
+)
+from agents.flags import command_line, flag_for
+from agents.train_config import ENV_IDS, EVAL_SEED, TrainConfig
 from agents.vec_env import PipeRobotResidualSB3VecEnv, PipeRobotSB3VecEnv
 from agents.weights import export_policy
 from pipe_robot_env.config import to_dict
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 HYPERPARAMS = Path(__file__).with_name("hyperparams")
-ENV_IDS = {"residual": "PipeRobotResidual-v0", "pure": "PipeRobot-v0"}
-EVAL_SEED = 20_000
-"""Held-out seeds of the evaluations during training (training uses seed + i, i < n_envs,
-then continues each env's stream; the final comparison uses 10_000 + k)."""
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    """One training run."""
-
-    algo: Literal["sac", "td3", "ppo"] = "sac"
-    """stable-baselines3 algorithm."""
-    env: Literal["residual", "pure"] = "residual"
-    """residual: on top of antsmc_ndo (PipeRobotResidual-v0); pure: from scratch (PipeRobot-v0)."""
-    scenario: str = "randomized"
-    """Preset name or YAML file of the training scenario."""
-    out: str = "runs/residual_sac"
-    """Run folder."""
-    seed: int = 0
-    """Seed of the envs (env i: seed + i), of the algorithm and of torch."""
-    total_timesteps: int | None = None
-    """Env steps (decisions) to train for; None: the hyperparameter file's n_timesteps."""
-    residual_scale: float = DEFAULT_RESIDUAL_SCALE
-    """Residual torque at |a| = 1 as a fraction of tau_max (residual env only)."""
-    decision_period: int = 10
-    """Control ticks per agent decision (10: 100 Hz)."""
-    reward_scale: tuple[float, float] = (0.003, 0.015)
-    """Error scales [m, rad] of the tracking reward exp(-(e/scale)^2) while training: tighter than
-    the env's default (1 cm, 0.05 rad), where the base controller's millimetre errors all earn
-    about 1 and leave nothing to learn. Observations do not depend on it."""
-    smoothness_weight: float = 1.0
-    """Weight of the squared change of the action per decision in the training reward (the env's
-    default is 0.01): a residual that dithers adds chattering the base controller avoids."""
-    eval_freq: int = 10_000
-    """Env steps between evaluations on held-out seeds (0: none)."""
-    eval_episodes: int = 5
-    """Episodes per evaluation (seeds EVAL_SEED ...)."""
-    checkpoint_freq: int = 20_000
-    """Env steps between checkpoints (0: none)."""
-    resume: bool = False
-    """Continue from the newest checkpoint in ``out``."""
-    progress_bar: bool = True
-    device: str = "cpu"
-    hyperparams: dict[str, Any] = field(default_factory=dict)
-    """Overrides of the hyperparameter file's entries."""
-
-    def __post_init__(self) -> None:
-        if self.algo not in ("sac", "td3", "ppo"):
-            raise ValueError(f"algo must be one of sac, td3, ppo; got {self.algo!r}")
-        if self.env not in ENV_IDS:
-            raise ValueError(f"env must be one of {', '.join(ENV_IDS)}; got {self.env!r}")
-        if self.total_timesteps is not None and self.total_timesteps < 1:
-            raise ValueError(f"total_timesteps must be >= 1, got {self.total_timesteps}")
-        if not 0.0 < self.residual_scale <= 1.0:
-            raise ValueError(f"residual_scale must be in (0, 1], got {self.residual_scale}")
+TRAIN_COMMAND = "pipe-robot train"
+"""The command the recorded command line starts with (its flags come from ``agents.flags``)."""
 
 
 def load_hyperparams(algo: str, env: str, overrides: dict[str, Any] | None = None) -> dict[str, Any]:
@@ -116,8 +74,7 @@ def load_hyperparams(algo: str, env: str, overrides: dict[str, Any] | None = Non
 def _parse_dict_call(text: str) -> dict[str, Any]:
     """rl-zoo3 writes policy_kwargs as "dict(net_arch=[64, 64])": read its literals, run nothing."""
     node = ast.parse(text, mode="eval").body
-    is_dict_call = isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "dict"
-    if not is_dict_call or node.args:
+    if not (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "dict") or node.args:
         raise ValueError(f"policy_kwargs must be a mapping or 'dict(key=literal, ...)', got {text!r}")
     return {kw.arg: ast.literal_eval(kw.value) for kw in node.keywords if kw.arg is not None}
 
@@ -130,7 +87,7 @@ def training_scenario(config: TrainConfig) -> Scenario:
     return scenario.replace(reward=reward)
 
 
-def make_vec_env(config: TrainConfig, num_envs: int) -> VecEnv:
+def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
     kwargs: dict[str, Any] = {"scenario": training_scenario(config), "decision_period": config.decision_period}
     if config.env == "residual":
         return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale, **kwargs)
@@ -138,22 +95,24 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> VecEnv:
 
 
 class HeldOutEvaluation(BaseCallback):
-    """Every ``freq`` env steps: mean return over the same held-out seeds, to a CSV."""
+    """Whenever the env step passes a multiple of ``freq``: mean return over the same held-out
+    seeds, appended to a CSV. A resumed run appends to the rows it kept, its wall seconds
+    continuing from the last of them (``wall_offset``)."""
 
-    def __init__(self, env: VecEnv, freq: int, episodes: int, path: Path, resume: bool):
+    def __init__(self, env: VecEnv, freq: int, episodes: int, path: Path, wall_offset: float | None = None):
         super().__init__()
         self.env, self.freq, self.episodes, self.path = env, freq, episodes, path
-        self._next = 0
-        if not (resume and path.exists()):
+        self._next = freq
+        if wall_offset is None or not path.exists():
             path.write_text("timesteps,mean_return,std_return,mean_length,wall_seconds\n")
-        self._start = time.perf_counter()
+        self._start = time.perf_counter() - (wall_offset or 0.0)
 
-    def _init_callback(self) -> None:
+    def _on_training_start(self) -> None:  # num_timesteps is the checkpoint's from here on
         self._next = (self.num_timesteps // self.freq + 1) * self.freq
 
     def _on_step(self) -> bool:
         if self.num_timesteps >= self._next:
-            self._next += self.freq
+            self._next = (self.num_timesteps // self.freq + 1) * self.freq
             self.env.seed(EVAL_SEED)
             returns, lengths = evaluate_policy(self.model, self.env, n_eval_episodes=self.episodes,
                                                deterministic=True, return_episode_rewards=True)
@@ -164,17 +123,47 @@ class HeldOutEvaluation(BaseCallback):
         return True
 
 
-def _latest_checkpoint(folder: Path) -> Path | None:
-    models = sorted(folder.glob("model_*_steps.zip"), key=lambda p: int(p.stem.split("_")[1]))
-    return models[-1] if models else None
+class TrainingInterrupted(KeyboardInterrupt):
+    """Ctrl-C during training, after the final checkpoint was saved; the message says where."""
 
 
-def train(config: TrainConfig) -> Path:
+def check_run_folder(config: TrainConfig) -> Path | None:
+    """Refuse, before anything is written, a run the folder cannot hold; return the checkpoint to
+    resume from (None for a fresh run). Refused: another algorithm or env than the folder's
+    ``config.yaml`` records, resuming without a checkpoint, and a fresh run over checkpoints (it
+    would truncate their evaluations, and a later resume would pick up the old run's)."""
+    out = Path(config.out)
+    resume, other_out = flag_for(TrainConfig, "resume"), f"another {flag_for(TrainConfig, 'out')}"
+    recorded = out / "config.yaml"
+    if recorded.is_file():
+        try:
+            run = yaml.safe_load(recorded.read_text())["config"]
+            previous = {key: run[key] for key in ("algo", "env")}
+        except (yaml.YAMLError, TypeError, KeyError) as err:
+            raise ValueError(f"{recorded}: not the config of a run ({type(err).__name__}: {err})") from None
+        if previous != {"algo": config.algo, "env": config.env}:
+            raise ValueError(f"{out} holds a {previous['algo']} run on the {previous['env']} env ({recorded.name}), "
+                             f"not {config.algo} on {config.env}: choose {other_out}")
+    latest = latest_checkpoint(out / "checkpoints")
+    if config.resume and latest is None:
+        raise ValueError(f"nothing to resume: {out / 'checkpoints'} holds no checkpoint ({MODEL_PATTERN}); "
+                         f"train without {resume} to start the run")
+    if not config.resume and latest is not None:
+        raise ValueError(f"{out} holds checkpoints of an earlier run (newest: {latest.name}): add {resume} to "
+                         f"continue it, or delete {out / 'checkpoints'} (or choose {other_out}) to start over")
+    return latest
+
+
+def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Callable[[str], None] = print) -> Path:
     """Train one agent; return the path of the saved SB3 model (``model.zip``, for resuming;
-    the weights-only ``policy.yaml`` beside it is what evaluation loads)."""
+    the weights-only ``policy.yaml`` beside it is what evaluation loads). ``callbacks`` run
+    after the built-in ones; ``log`` gets what a resume loaded and dropped.
+
+    Ctrl-C saves a checkpoint of the step reached, then raises :class:`TrainingInterrupted`."""
     started = time.perf_counter()
     out = Path(config.out)
-    out.mkdir(parents=True, exist_ok=True)
+    latest = check_run_folder(config)
+    training_scenario(config)  # a bad scenario stops here, before the folder is written
     params = load_hyperparams(config.algo, config.env, config.hyperparams)
     total = int(config.total_timesteps or params.pop("n_timesteps"))
     params.pop("n_timesteps", None)
@@ -185,6 +174,7 @@ def train(config: TrainConfig) -> Path:
         params["action_noise"] = NormalActionNoise(np.zeros(2), noise_std * np.ones(2))
     saved = {**params, "n_envs": n_envs, "policy": policy,
              "action_noise": f"{noise_type}({noise_std})" if noise_type else None}
+    out.mkdir(parents=True, exist_ok=True)
     (out / "config.yaml").write_text(yaml.safe_dump(
         {"config": to_dict(config), "hyperparams": saved, "total_timesteps": total}, sort_keys=False))
 
@@ -193,31 +183,47 @@ def train(config: TrainConfig) -> Path:
     env.seed(config.seed)
     cls = ALGOS[config.algo, config.env == "residual"]
     checkpoints = out / "checkpoints"
-    latest = _latest_checkpoint(checkpoints) if config.resume else None
+    wall_offset = None
     if latest is not None:
         model = cls.load(latest, env=env, device=config.device, tensorboard_log=str(out / "tb"))
-        buffer = latest.with_name(latest.name.replace("model_", "model_replay_buffer_").replace(".zip", ".pkl"))
-        if buffer.exists() and hasattr(model, "load_replay_buffer"):
-            model.load_replay_buffer(buffer)
+        log(f"resuming from {latest} at step {model.num_timesteps}")
+        buffer = replay_buffer_path(latest)
+        if hasattr(model, "load_replay_buffer"):
+            if buffer.is_file():
+                model.load_replay_buffer(buffer)
+            else:
+                log(f"no replay buffer saved with it ({buffer.name}): learning goes on from an empty buffer")
+        dropped, wall_offset = keep_evaluations_until(out / "evaluations.csv", model.num_timesteps)
+        if dropped:
+            log(f"dropped {dropped} evaluation(s) after step {model.num_timesteps} from evaluations.csv "
+                "(the run had gone on past its last checkpoint)")
     else:
         model = cls(policy, env, seed=config.seed, device=config.device, tensorboard_log=str(out / "tb"), verbose=0,
                     **params)
-    callbacks: list[BaseCallback] = [ZeroResidualStart()] if config.env == "residual" else []
+    steps: list[BaseCallback] = [ZeroResidualStart()] if config.env == "residual" else []
     if config.eval_freq > 0:
         eval_env = VecMonitor(make_vec_env(config, 1))
-        callbacks.append(HeldOutEvaluation(eval_env, config.eval_freq, config.eval_episodes,
-                                           out / "evaluations.csv", resume=latest is not None))
+        steps.append(HeldOutEvaluation(eval_env, config.eval_freq, config.eval_episodes, out / "evaluations.csv",
+                                       wall_offset=wall_offset))
     if config.checkpoint_freq > 0:
-        callbacks.append(CheckpointCallback(max(config.checkpoint_freq // n_envs, 1), str(checkpoints), "model",
-                                            save_replay_buffer=True))
-    remaining = total - model.num_timesteps if latest is not None else total
+        steps.append(Checkpoints(checkpoints, config.checkpoint_freq))
+    bar = ProgressBarCallback() if config.progress_bar else None
+    steps += [*callbacks, *([bar] if bar is not None else [])]
+    remaining = total - model.num_timesteps
     if remaining > 0:
-        model.learn(remaining, callback=CallbackList(callbacks), progress_bar=config.progress_bar,
-                    reset_num_timesteps=latest is None, tb_log_name="run")
+        try:
+            model.learn(remaining, callback=CallbackList(steps), reset_num_timesteps=latest is None,
+                        tb_log_name="run")
+        except KeyboardInterrupt:
+            if bar is not None and hasattr(bar, "pbar"):
+                bar.pbar.close()
+            path = save_checkpoint(model, checkpoints)
+            raise TrainingInterrupted(f"saved a checkpoint at step {model.num_timesteps} ({path}): add "
+                                      f"{flag_for(TrainConfig, 'resume')} to continue") from None
     path = out / "model.zip"
-    model.save(path)
+    write_whole(path, model.save)
     record = yaml.safe_load((out / "config.yaml").read_text())
-    record.update(command=cli_command(config), wall_seconds=round(time.perf_counter() - started, 1))
+    record.update(command=command_line(TRAIN_COMMAND, config), wall_seconds=round(time.perf_counter() - started, 1))
     (out / "config.yaml").write_text(yaml.safe_dump(record, sort_keys=False))
     base = getattr(train_env.core, "base", None)  # the residual env's base controller
     export_policy(model, out, env=config.env, decision_period=config.decision_period, full_state=train_env.full_state,
@@ -229,24 +235,6 @@ def train(config: TrainConfig) -> Path:
     if (out / "evaluations.csv").exists():
         plot_curve(out / "evaluations.csv", out / "curve.png", title=f"{config.algo} on {ENV_IDS[config.env]}")
     return path
-
-
-def cli_command(config: TrainConfig) -> str:
-    """The ``pipe-robot train`` command line that reproduces ``config``."""
-    parts = [f"pipe-robot train --algo {config.algo} --env {config.env} --scenario {config.scenario}",
-             f"--out {config.out} --seed {config.seed}"]
-    if config.total_timesteps is not None:
-        parts.append(f"--timesteps {config.total_timesteps}")
-    defaults = TrainConfig()
-    if config.residual_scale != defaults.residual_scale:
-        parts.append(f"--residual-scale {config.residual_scale}")
-    if config.smoothness_weight != defaults.smoothness_weight:
-        parts.append(f"--smoothness-weight {config.smoothness_weight}")
-    if config.reward_scale != defaults.reward_scale:
-        parts.append(f"--reward-scale {config.reward_scale[0]:g} {config.reward_scale[1]:g}")
-    if config.eval_freq != defaults.eval_freq:
-        parts.append(f"--eval-freq {config.eval_freq}")
-    return " ".join(parts)
 
 
 def plot_curve(csv_path: Path, png_path: Path, title: str) -> None:

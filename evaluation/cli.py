@@ -22,7 +22,8 @@ EXAMPLES = {
               "  pipe-robot render --controller residual_sac --scenario randomized --seed 3 --seconds 5",
     "train": "examples:\n  pipe-robot train --algo sac --env residual --out runs/residual_sac --seed 0\n"
              "  pipe-robot train --algo ppo --env pure --timesteps 200000 --out runs/ppo\n"
-             "  pipe-robot train --out runs/residual_sac --resume",
+             "  pipe-robot train --out runs/residual_sac --resume\n"
+             "  pipe-robot train --out runs/residual_sac_seeds --seeds 0-4  # OUT/seed_0 ... OUT/seed_4, resumable",
     "tune": "examples:\n"
             "  pipe-robot tune pid --scenario randomized --seeds 30000-30019 --trials 100 --out results/tune/pid\n"
             "  pipe-robot tune antsmc_ndo --pareto --out results/tune/antsmc_ndo-pareto\n"
@@ -35,10 +36,13 @@ EXAMPLES = {
 
 
 # the optional dependencies (pyproject.toml's extras) each command needs, checked before it runs
-_EVAL = ("eval", ("matplotlib", "tqdm"))
-EXTRAS = {"train": [("rl", ("stable_baselines3", "torch", "tensorboard", "matplotlib", "tqdm", "rich"))],
-          "render": [("eval", ("matplotlib",))], "plot": [_EVAL], "evaluate": [_EVAL], "benchmark": [_EVAL],
-          "tune": [("eval", ("optuna", "matplotlib"))]}
+Extra = tuple[str, tuple[str, ...]]
+"""(extra's name, the modules it brings)."""
+_EVAL: Extra = ("eval", ("matplotlib", "tqdm"))
+EXTRAS: dict[str, list[Extra]] = {
+    "train": [("rl", ("stable_baselines3", "torch", "tensorboard", "matplotlib", "tqdm", "rich"))],
+    "render": [("eval", ("matplotlib",))], "plot": [_EVAL], "evaluate": [_EVAL], "benchmark": [_EVAL],
+    "tune": [("eval", ("optuna", "matplotlib"))]}
 
 
 def _installed(module: str) -> bool:
@@ -80,6 +84,9 @@ def _evaluation_options(p: argparse.ArgumentParser, out_default: str | None) -> 
 
 
 def _parser() -> argparse.ArgumentParser:
+    from agents.flags import add_flags
+    from agents.train_config import TrainConfig
+
     parser = _Parser(prog="pipe-robot", description="pipe-robot-gym: environments, controllers, training and "
                      "robustness evaluation of a 2-DOF in-pipe robot.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
@@ -122,21 +129,15 @@ def _parser() -> argparse.ArgumentParser:
     add("scenarios", "list the scenario presets")
     add("controllers", "list the controller registry")
     train = add("train", "train an RL agent (stable-baselines3)")
-    train.add_argument("--algo", choices=("sac", "td3", "ppo"), default="sac")
-    train.add_argument("--env", choices=("residual", "pure"), default="residual",
-                       help="residual: on top of antsmc_ndo; pure: from scratch (default: residual)")
-    train.add_argument("--scenario", default="randomized", help="preset name or YAML file (default: randomized)")
-    train.add_argument("--out", required=True, help="run folder (model, config, curves, checkpoints, TensorBoard)")
-    train.add_argument("--seed", type=int, default=0)
-    train.add_argument("--timesteps", type=int, default=None, help="env steps (default: the hyperparameter file's)")
-    train.add_argument("--residual-scale", type=float, default=None, help="fraction of tau_max at |a| = 1")
-    train.add_argument("--eval-freq", type=int, default=None, help="env steps between held-out evaluations")
-    train.add_argument("--smoothness-weight", type=float, default=None,
-                       help="weight of the action-change penalty in the training reward (default 1.0)")
-    train.add_argument("--reward-scale", type=float, nargs=2, default=None, metavar=("M", "RAD"),
-                       help="error scales of the training reward's tracking term (default 0.003 0.015)")
-    train.add_argument("--resume", action="store_true", help="continue from the newest checkpoint in --out")
-    train.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_flags(train, TrainConfig)  # one flag per TrainConfig field, help from its docstring
+    sweep = train.add_argument_group("seed sweep (one run folder per seed, OUT/seed_K, each resuming on its own)")
+    sweep.add_argument("--seeds", default=None, help="train every seed of 0-4, 0,3,7 or a count (5: 0-4) "
+                       "instead of --seed")
+    sweep.add_argument("--backend", choices=("local", "ray"), default="local",
+                       help="local processes (default) or ray, for --seeds")
+    sweep.add_argument("--address", default=None, help="ray cluster address (default: start a local one)")
+    sweep.add_argument("--workers", type=int, default=None,
+                       help="local worker processes for --seeds (default: the cores)")
     return parser
 
 
@@ -151,9 +152,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, FileNotFoundError) as err:
         print(f"pipe-robot {args.command}: error: {err}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as err:  # a message (training's) says what was kept and how to go on
         kept = "; finished work is kept: run the same command again to resume" if args.command in RESUMABLE else ""
-        print(f"pipe-robot {args.command}: interrupted{kept}", file=sys.stderr)
+        print(f"pipe-robot {args.command}: interrupted{f'; {err}' if str(err) else kept}", file=sys.stderr)
         return 130
 
 
@@ -257,16 +258,19 @@ def _controllers(args: argparse.Namespace) -> int:
 
 
 def _train(args: argparse.Namespace) -> int:
+    from agents.flags import config_from_args
     from agents.train import TrainConfig, train
 
-    options = {"algo": args.algo, "env": args.env, "scenario": args.scenario, "out": args.out, "seed": args.seed,
-               "total_timesteps": args.timesteps, "resume": args.resume, "progress_bar": not args.no_progress}
-    for key in ("residual_scale", "eval_freq", "smoothness_weight"):
-        if getattr(args, key) is not None:
-            options[key] = getattr(args, key)
-    if args.reward_scale is not None:
-        options["reward_scale"] = tuple(args.reward_scale)
-    path = train(TrainConfig(**options))
+    config = config_from_args(TrainConfig, args)
+    if args.seeds is not None:
+        from evaluation.suites import parse_seeds
+        from evaluation.sweep import run_sweep
+
+        folders = run_sweep(config, parse_seeds(args.seeds), backend=args.backend, workers=args.workers,
+                            address=args.address)
+        print(f"saved {len(folders)} runs under {config.out}")
+        return 0
+    path = train(config)
     print(f"saved {path}")
     return 0
 

@@ -71,23 +71,31 @@ def check_actions(actions: NDArray[Any], num_envs: int, entries: tuple[str, ...]
     return a
 
 
-def resolve_num_threads(num_threads: int | None) -> int:
-    """The threads a batched kernel may use: ``None`` means Numba's current count (by default
-    ``NUMBA_NUM_THREADS``, one per core; ``numba.set_num_threads`` lowers it)."""
+PARALLEL_MIN_ENVS = 64
+"""Batches smaller than this take the serial kernels unless ``num_threads`` is given: the
+threads' start-up, some 10 us a step, and a stall whenever another process holds a core would
+outweigh the work they share."""
+
+
+def resolve_threads(num_envs: int, num_threads: int | None) -> tuple[int, bool]:
+    """(threads, whether to take the parallel kernels) for a batch of ``num_envs``: ``None``
+    means Numba's current count (by default ``NUMBA_NUM_THREADS``, one per core;
+    ``numba.set_num_threads`` lowers it), for batches of ``PARALLEL_MIN_ENVS`` or more."""
     limit = numba.config.NUMBA_NUM_THREADS  # type: ignore[attr-defined]  # numba's stubs omit its config
     if num_threads is None:
-        return int(numba.get_num_threads())
+        threads = int(numba.get_num_threads())
+        return threads, threads > 1 and num_envs >= PARALLEL_MIN_ENVS
     if isinstance(num_threads, bool) or not isinstance(num_threads, (int, np.integer)) or not 1 <= num_threads <= limit:
         raise ValueError(f"num_threads must be an int in [1, {limit}] (NUMBA_NUM_THREADS caps it), got {num_threads!r}")
-    return int(num_threads)
+    return int(num_threads), num_threads > 1 and num_envs > 1
 
 
 class BatchCore:
     """State, parameters and outputs of ``num_envs`` envs of one scenario.
 
-    ``num_threads`` (default: Numba's current count, one per core unless lowered) share the envs
-    of a step among threads; a single env, or one thread, takes the serial kernel. The results
-    are the same bit for bit.
+    ``num_threads`` (default: Numba's current count, one per core unless lowered, for batches of
+    ``PARALLEL_MIN_ENVS`` or more) share the envs of a step among threads; a single env, or one
+    thread, takes the serial kernel. The results are the same bit for bit.
     """
 
     action_entries: tuple[str, ...] = PLANT_ACTIONS
@@ -110,8 +118,7 @@ class BatchCore:
         self.scenario = scenario
         self.num_envs = num_envs
         self.full_state = full_state
-        self.num_threads = resolve_num_threads(num_threads)
-        self.parallel = num_envs > 1 and self.num_threads > 1
+        self.num_threads, self.parallel = resolve_threads(num_envs, num_threads)
         self.obs_dim = L.OBS_FULL if full_state else L.OBS_BASE
         n = num_envs
         self.params = np.zeros((n, L.P_SIZE))
@@ -142,9 +149,13 @@ class BatchCore:
         step = kernel.step_batch_parallel if self.parallel else kernel.step_batch
         self._step = kernel.bind(step, self.plant, np.zeros((self.num_envs, 2)), self._all, self.settings)
         self._observe = kernel.bind(kernel.observe_env, self.plant, 0, self.settings)
+        copy = kernel.copy_returns_parallel if self.parallel else kernel.copy_returns
+        example = self._new_returns()
+        self._copy_returns = kernel.bind(copy, self.plant, self.obs, self.settings, example)
+        self._copy_returns_env = kernel.bind(kernel.copy_returns_env, self.plant, self.obs, self.settings, example, 0)
 
     # compiled entry points do not pickle: a copy binds its own
-    _BOUND: tuple[str, ...] = ("_step", "_observe")
+    _BOUND: tuple[str, ...] = ("_step", "_observe", "_copy_returns", "_copy_returns_env")
 
     def __getstate__(self) -> dict[str, Any]:
         return {k: v for k, v in self.__dict__.items() if k not in self._BOUND}
@@ -222,10 +233,40 @@ class BatchCore:
         out = self.out[i]
         return float(out[L.O_TRACKING] + out[L.O_EFFORT] + out[L.O_SMOOTH])
 
+    def returns(self) -> kernel.Returns:
+        """Every env's returns of the last step (or reset), in fresh arrays (see ``kernel.Returns``)."""
+        ret = self._new_returns()
+        self._copy_returns(self.plant, self.obs, self.settings, ret)
+        return ret
+
+    def refresh_returns(self, ret: kernel.Returns, i: int) -> None:
+        """Env ``i``'s row of ``ret`` anew, after a reset."""
+        self._copy_returns_env(self.plant, self.obs, self.settings, ret, i)
+
+    def _new_returns(self) -> kernel.Returns:
+        n = self.num_envs
+        return kernel.Returns(np.empty((n, self.obs_dim), np.float32), np.empty(n), np.empty(n, bool),
+                              np.empty(n, bool), np.empty_like(self.out), np.empty_like(self.state))
+
+    def infos_from(self, ret: kernel.Returns) -> dict[str, Any]:
+        """``infos(slice(None))`` with the step fields read from ``ret`` (views of its arrays)."""
+        info = {**self._step_fields(ret.out, ret.state), **self._extra_fields(slice(None))}
+        for name, values in self._episode.items():
+            info[name] = values.copy()
+        info["termination_reason"] = self.flags.copy()
+        return info
+
     def info_arrays(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         """The per-step info fields of the envs in ``rows`` (a leading env axis unless ``rows`` is
         one index); views of fresh copies of the buffers, so they are safe to keep."""
-        out, state = self.out[rows].copy(), self.state[rows].copy()
+        return {**self._step_fields(self.out[rows].copy(), self.state[rows].copy()), **self._extra_fields(rows)}
+
+    def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
+        """Step fields a subclass adds (fresh arrays), for the envs in ``rows``."""
+        return {}
+
+    def _step_fields(self, out: NDArray[np.float64], state: NDArray[np.float64]) -> dict[str, Any]:
+        """The step fields as views of ``out`` and ``state`` rows (one env's or a batch's)."""
         blocks = {"out": out.T, "state": state.T}  # fields first: one index serves a row or a batch
         arrays: dict[str, Any] = {"time": state.T[L.X_TICK] * self.settings.dt}
         for key, (source, col, width) in STEP_INFO_FIELDS.items():

@@ -14,7 +14,8 @@ from numpy.typing import NDArray
 from pipe_robot_env import layout as L
 from pipe_robot_env.config import from_dict
 from pipe_robot_env.core import BatchCore
-from pipe_robot_env.scenario import Scenario, resolve_scenario
+from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.scenario import Scenario
 
 if TYPE_CHECKING:
     from pipe_robot_env.rendering import PipeRobotRenderer

@@ -148,14 +148,17 @@ def test_vector_envs_equal_single_envs(rng: np.random.Generator) -> None:
         np.testing.assert_array_equal(obs[i], env.reset(seed=40 + i)[0])
     for _ in range(25):
         actions = rng.uniform(-1, 1, (n, 6)).astype(np.float32)
-        obs, rewards, term, trunc, _ = vec.step(actions)
+        obs, rewards, term, trunc, infos = vec.step(actions)
         obs_sb3, rewards_sb3, _, _ = sb3.step(actions)
         np.testing.assert_array_equal(obs_sb3, obs)
         np.testing.assert_array_equal(rewards_sb3, rewards.astype(np.float32))
         for i, env in enumerate(singles):
-            o, r, _, _, _ = env.step(actions[i])
+            o, r, _, _, info = env.step(actions[i])
             np.testing.assert_array_equal(obs[i], o)
             assert rewards[i] == r
+            np.testing.assert_array_equal(infos["gain_multipliers"][i], info["gain_multipliers"])
+            np.testing.assert_array_equal(sb3.env_method("step_info", indices=i)[0]["gain_multipliers"],
+                                          info["gain_multipliers"])
         if (term | trunc).any():
             break
 
