@@ -28,9 +28,10 @@ from pipe_robot_env.scenario import Scenario
 from pipe_robot_env.vector_env import PipeRobotVectorEnv
 
 DEFAULT_GAIN_RANGE = 3.0
-"""The multiplier at a = 1 (its inverse at a = -1): a factor of 3 either way covers the spread
-of the tuned gains across the ladder's scenarios, and keeps the reaching rate far from the
-control tick's stability limit."""
+"""The multiplier at a = 1 (its inverse at a = -1). Three times the largest tuned reaching rate
+(smc's 68 1/s) is 0.2 per 1 ms tick, still well inside what the tick resolves; the tuned
+reaching rates of the rungs differ by a factor of 20, so the default leaves the base
+controller's character in place rather than turning one rung into another."""
 MAX_GAIN_RANGE = 100.0
 SLIDING_BASES = ("smc", "ntsmc", "ntsmc_ndo", "antsmc_ndo")
 """The base controllers whose gains the agent can scale: those with a sliding surface."""
