@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import io
 import os
+import pickle
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -21,6 +22,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 MODEL_PATTERN = "model_*_steps.zip"
 BUFFER_PATTERN = "model_replay_buffer_*_steps.pkl"
+NORMALIZER_PATTERN = "model_vecnormalize_*_steps.pkl"
 
 
 def checkpoint_step(path: Path) -> int:
@@ -50,18 +52,27 @@ def write_whole(path: Path, write: Callable[[io.BufferedIOBase], Any]) -> None:
         tmp.unlink(missing_ok=True)
 
 
+def normalizer_path(checkpoint: Path) -> Path:
+    """Where the observation and reward statistics saved with ``checkpoint`` are (VecNormalize)."""
+    return checkpoint.with_name(f"model_vecnormalize_{checkpoint_step(checkpoint)}_steps.pkl")
+
+
 def save_checkpoint(model: BaseAlgorithm, folder: Path) -> Path:
-    """Save ``model`` (and its replay buffer, if it has one) at its current step; return the model's path."""
+    """Save ``model`` (with its replay buffer and its VecNormalize statistics, if it has them) at
+    its current step; return the model's path. Only the newest buffer and statistics are kept."""
     folder.mkdir(parents=True, exist_ok=True)
     model_path = folder / f"model_{model.num_timesteps}_steps.zip"
     has_buffer = getattr(model, "replay_buffer", None) is not None
     if has_buffer:
         write_whole(replay_buffer_path(model_path), model.save_replay_buffer)  # type: ignore[attr-defined]
+    normalizer = model.get_vec_normalize_env()
+    if normalizer is not None:
+        write_whole(normalizer_path(model_path), lambda f: pickle.dump(normalizer, f))  # as VecNormalize.save
     write_whole(model_path, model.save)
-    if has_buffer:
-        for old in folder.glob(BUFFER_PATTERN):
-            if old != replay_buffer_path(model_path):
-                old.unlink()
+    keep = {replay_buffer_path(model_path), normalizer_path(model_path)}
+    for old in [*folder.glob(BUFFER_PATTERN), *folder.glob(NORMALIZER_PATTERN)]:
+        if old not in keep:
+            old.unlink()
     return model_path
 
 

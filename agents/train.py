@@ -29,7 +29,7 @@ import yaml
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList, ProgressBarCallback
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.noise import NormalActionNoise
-from stable_baselines3.common.vec_env import VecEnv, VecMonitor
+from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize, sync_envs_normalization
 
 from agents.algos import ALGOS, ZeroResidualStart
 from agents.checkpoints import (
@@ -37,6 +37,7 @@ from agents.checkpoints import (
     Checkpoints,
     keep_evaluations_until,
     latest_checkpoint,
+    normalizer_path,
     replay_buffer_path,
     save_checkpoint,
     write_whole,
@@ -113,6 +114,7 @@ class HeldOutEvaluation(BaseCallback):
     def _on_step(self) -> bool:
         if self.num_timesteps >= self._next:
             self._next = (self.num_timesteps // self.freq + 1) * self.freq
+            sync_envs_normalization(self.training_env, self.env)
             self.env.seed(EVAL_SEED)
             returns, lengths = evaluate_policy(self.model, self.env, n_eval_episodes=self.episodes,
                                                deterministic=True, return_episode_rewards=True)
@@ -179,7 +181,15 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
         {"config": to_dict(config), "hyperparams": saved, "total_timesteps": total}, sort_keys=False))
 
     train_env = make_vec_env(config, n_envs)
-    env = VecMonitor(train_env)
+    env: VecEnv = VecMonitor(train_env)
+    if config.normalize:
+        stats = normalizer_path(latest) if latest is not None else None
+        if stats is not None and stats.is_file():
+            env = VecNormalize.load(str(stats), env)
+        else:
+            if stats is not None:
+                log(f"no normalization statistics saved with the checkpoint ({stats.name}): they start afresh")
+            env = VecNormalize(env, gamma=float(params.get("gamma", 0.99)))
     env.seed(config.seed)
     cls = ALGOS[config.algo, config.env == "residual"]
     checkpoints = out / "checkpoints"
@@ -202,7 +212,9 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
                     **params)
     steps: list[BaseCallback] = [ZeroResidualStart()] if config.env == "residual" else []
     if config.eval_freq > 0:
-        eval_env = VecMonitor(make_vec_env(config, 1))
+        eval_env: VecEnv = VecMonitor(make_vec_env(config, 1))
+        if config.normalize:  # the training env's statistics, synced at each evaluation
+            eval_env = VecNormalize(eval_env, training=False, norm_reward=False)
         steps.append(HeldOutEvaluation(eval_env, config.eval_freq, config.eval_episodes, out / "evaluations.csv",
                                        wall_offset=wall_offset))
     if config.checkpoint_freq > 0:
@@ -231,7 +243,8 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
                   base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
                   training={"command": record["command"], "total_timesteps": total, "scenario": config.scenario,
                             "seed": config.seed, "reward_scale": list(config.reward_scale),
-                            "smoothness_weight": config.smoothness_weight})
+                            "smoothness_weight": config.smoothness_weight},
+                  normalizer=model.get_vec_normalize_env())
     if (out / "evaluations.csv").exists():
         plot_curve(out / "evaluations.csv", out / "curve.png", title=f"{config.algo} on {ENV_IDS[config.env]}")
     return path

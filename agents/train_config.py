@@ -44,6 +44,9 @@ class TrainConfig:
     smoothness_weight: float = 1.0
     """Weight of the squared change of the action per decision in the training reward (the env's
     default is 0.01): a residual that dithers adds chattering the base controller avoids."""
+    normalize: bool = False
+    """Normalize observations and rewards by running statistics (SB3's VecNormalize) while
+    training; the observation statistics ship with the policy, which applies them itself."""
     eval_freq: int = 10_000
     """Env steps between evaluations on held-out seeds (0: none)."""
     eval_episodes: int = 5

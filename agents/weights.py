@@ -39,6 +39,9 @@ FORMAT = "pipe-robot-policy/1"
 WEIGHTS_FILE = "policy.safetensors"
 DESCRIPTION_FILE = "policy.yaml"
 ACTIVATIONS = ("relu", "tanh")
+NORMALIZATION_TENSORS = ("observation.mean", "observation.var")
+"""The running statistics of a policy trained on normalized observations (SB3's VecNormalize):
+``clip((obs - mean) / sqrt(var + epsilon), -clip, clip)`` is what its network reads."""
 OUTPUTS = ("tanh", "clip")
 """How the last layer's output becomes an action: ``tanh`` squashes it to [-1, 1] and scales it
 to the action bounds (SB3's SAC and TD3: ``low + (tanh(y) + 1) (high - low) / 2``); ``clip``
@@ -123,6 +126,8 @@ class WeightsPolicy:
     """The validated ``policy.yaml``."""
     weights: tuple[tuple[NDArray[np.float64], NDArray[np.float64]], ...]
     """(weight (out, in), bias (out,)) per linear layer, in order."""
+    observation_stats: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
+    """(mean, variance) of the observations the policy was trained on, when it normalizes them."""
 
     @property
     def env(self) -> str:
@@ -143,6 +148,11 @@ class WeightsPolicy:
         x = np.asarray(observations, dtype=np.float32).astype(np.float64)  # SB3 feeds float32
         if x.ndim != 2 or x.shape[1] != self.observation_dim:
             raise ValueError(f"observations must have shape (N, {self.observation_dim}), got {x.shape}")
+        if self.observation_stats is not None:  # as SB3's VecNormalize, which hands the policy float32
+            norm = self.description["observation"]["normalization"]
+            mean, var = self.observation_stats
+            x = np.clip((x - mean) / np.sqrt(var + norm["epsilon"]), -norm["clip"], norm["clip"])
+            x = x.astype(np.float32).astype(np.float64)
         relu = self.description["network"]["activation"] == "relu"
         for k, (w, b) in enumerate(self.weights):
             x = x @ w.T + b
@@ -199,7 +209,18 @@ def load_policy(path: str | Path) -> WeightsPolicy:
                 raise ValueError(f"{weights_path}: tensor {name}.{part} has non-finite values")
             pair.append(array.astype(np.float64))
         layers.append((pair[0], pair[1]))
-    return WeightsPolicy(description, tuple(layers))
+    stats = None
+    if description["observation"]["normalization"] != "none":
+        size = (description["observation"]["shape"][0],)
+        for name in NORMALIZATION_TENSORS:
+            array = tensors.get(name)
+            if array is None or array.shape != size or not np.isfinite(array).all():
+                raise ValueError(f"{weights_path}: tensor {name} must be {size[0]} finite numbers")
+        mean, var = (tensors[name].astype(np.float64) for name in NORMALIZATION_TENSORS)
+        if (var < 0).any():
+            raise ValueError(f"{weights_path}: tensor {NORMALIZATION_TENSORS[1]} must be >= 0")
+        stats = (mean, var)
+    return WeightsPolicy(description, tuple(layers), stats)
 
 
 def check_description(d: Any, where: Path | str) -> None:
@@ -254,8 +275,12 @@ def check_description(d: Any, where: Path | str) -> None:
             fail(f"{space}.low", f"below {space}.high in every entry")
     if not all(math.isfinite(v) for v in d["action"]["low"] + d["action"]["high"]):
         fail("action.low and action.high", "finite")
-    if d["observation"].get("normalization") != "none":
-        fail("observation.normalization", "'none' (no normalization is implemented)")
+    norm = d["observation"].get("normalization")
+    if norm != "none" and not (isinstance(norm, dict) and set(norm) == {"kind", "clip", "epsilon"}
+                               and norm["kind"] == "mean_std"
+                               and all(isinstance(norm[k], (int, float)) and not isinstance(norm[k], bool)
+                                       and math.isfinite(norm[k]) and norm[k] > 0 for k in ("clip", "epsilon"))):
+        fail("observation.normalization", "'none' or {kind: mean_std, clip: > 0, epsilon: > 0}")
     if not isinstance(d["observation"].get("full_state"), bool):
         fail("observation.full_state", "true or false")
     if not is_int(d.get("decision_period")):
@@ -274,15 +299,21 @@ def check_description(d: Any, where: Path | str) -> None:
 
 def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: int, full_state: bool = False,
                   residual_scale: float | None = None, base_controller: str | None = None,
-                  base_gains: Any = None, training: dict[str, Any] | None = None) -> Path:
+                  base_gains: Any = None, training: dict[str, Any] | None = None, normalizer: Any = None) -> Path:
     """Write ``policy.safetensors`` and ``policy.yaml`` for an SB3 SAC, TD3 or PPO ``model`` with
     an MLP policy on a Box observation; return the description's path. ``base_gains`` (a
-    ``ControllerGains``) are those the residual env's base controller trained with."""
+    ``ControllerGains``) are those the residual env's base controller trained with;
+    ``normalizer`` the SB3 ``VecNormalize`` whose observation statistics the model learned on."""
     algorithm, layers, activation, output, state = _actor(model)
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     tensors = {name: tensor.detach().cpu().numpy() for name, tensor in state.items()
                if name.rsplit(".", 1)[0] in layers}
+    normalization: Any = "none"
+    if normalizer is not None and normalizer.norm_obs:
+        tensors[NORMALIZATION_TENSORS[0]] = normalizer.obs_rms.mean
+        tensors[NORMALIZATION_TENSORS[1]] = normalizer.obs_rms.var
+        normalization = {"kind": "mean_std", "clip": float(normalizer.clip_obs), "epsilon": float(normalizer.epsilon)}
     write_safetensors(folder / WEIGHTS_FILE, tensors)
     obs_space, act_space = model.observation_space, model.action_space
     base = None
@@ -300,7 +331,8 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
                                                    (tensors[f"{n}.weight"] for n in layers[:-1])],
                     "activation": activation, "output": output},
         "observation": {"shape": list(obs_space.shape), "low": _floats(obs_space.low),
-                        "high": _floats(obs_space.high), "normalization": "none", "full_state": bool(full_state)},
+                        "high": _floats(obs_space.high), "normalization": normalization,
+                        "full_state": bool(full_state)},
         "action": {"shape": list(act_space.shape), "low": _floats(act_space.low), "high": _floats(act_space.high)},
         "decision_period": int(decision_period),
         "residual_scale": None if env == "pure" else float(residual_scale or 0.0),

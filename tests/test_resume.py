@@ -5,6 +5,7 @@ kept, and Ctrl-C leaves a checkpoint to resume from."""
 from __future__ import annotations
 
 import csv
+import dataclasses
 import os
 import signal
 import subprocess
@@ -170,3 +171,17 @@ def test_sigint_to_pipe_robot_train_saves_a_checkpoint_and_exits_130_with_one_li
     step = int(lines[0].split("at step ")[1].split()[0])
     assert step >= 100 and (out / "checkpoints" / f"model_{step}_steps.zip").is_file()
     assert _files(out / "checkpoints", "*.pkl") == [f"model_replay_buffer_{step}_steps.pkl"]
+
+
+def test_a_normalized_run_checkpoints_its_statistics_and_ships_them(tmp_path: Path, short_scenario: str) -> None:
+    out = tmp_path / "run"
+    config = _config(out, short_scenario, algo="ppo", env="pure", normalize=True, total_timesteps=64,
+                     checkpoint_freq=16, eval_freq=32, hyperparams={"n_envs": 1, "n_steps": 16, "batch_size": 16})
+    train(config)
+    stats = sorted(p.name for p in (out / "checkpoints").glob("model_vecnormalize_*_steps.pkl"))
+    assert stats == ["model_vecnormalize_64_steps.pkl"]  # the newest only
+    normalization = yaml.safe_load((out / "policy.yaml").read_text())["observation"]["normalization"]
+    assert normalization["kind"] == "mean_std"
+    said: list[str] = []
+    train(dataclasses.replace(config, total_timesteps=96, resume=True), log=said.append)
+    assert not any("start afresh" in line for line in said)

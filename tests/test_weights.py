@@ -52,6 +52,25 @@ def test_weights_only_policy_gives_the_sb3_models_actions(algo: str, env: str, t
     assert np.abs(expected).max() > 0.5  # the batch reaches the squashing or the clipping
 
 
+def test_a_policy_trained_on_normalized_observations_normalizes_them_itself(tmp_path: Path,
+                                                                            rng: np.random.Generator) -> None:
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from agents.vec_env import PipeRobotSB3VecEnv
+
+    vec = VecNormalize(PipeRobotSB3VecEnv(2, "randomized", episode_time=0.2), clip_obs=3.0)
+    model = PPO("MlpPolicy", vec, seed=1, device="cpu", n_steps=32, batch_size=16, policy_kwargs={"net_arch": [16]})
+    model.learn(64)  # running statistics away from (0, 1)
+    assert np.abs(vec.obs_rms.mean).max() > 0.01
+    export_policy(model, tmp_path, env="pure", decision_period=10, normalizer=vec)
+    policy = load_policy(tmp_path)
+    raw = _observations(policy.observation_dim, rng)
+    expected, _ = model.predict(vec.normalize_obs(raw), deterministic=True)
+    np.testing.assert_allclose(policy.act(raw), expected, rtol=0, atol=2e-5)
+    assert not np.allclose(policy.act(raw), model.predict(raw, deterministic=True)[0], atol=1e-3)
+
+
 def test_shipped_agents_are_weights_only_and_load_without_torch() -> None:
     for name in PRETRAINED_DESCRIPTIONS:
         assert sorted(p.name for p in (PRETRAINED_DIR / name).glob("*.zip")) == []
@@ -135,6 +154,11 @@ def _tamper(folder: Path, case: str) -> str:
         del d["base_controller"]["gains"]
         desc.write_text(yaml.safe_dump(d))
         return "base_controller must be"
+    if case == "bad normalization":
+        d = yaml.safe_load(desc.read_text())
+        d["observation"]["normalization"] = {"kind": "mean_std", "clip": -1.0, "epsilon": 1e-8}
+        desc.write_text(yaml.safe_dump(d))
+        return "observation.normalization must be"
     if case == "weights outside the folder":
         d = yaml.safe_load(desc.read_text())
         d["weights"]["file"] = "../policy.safetensors"
@@ -145,7 +169,7 @@ def _tamper(folder: Path, case: str) -> str:
 
 @pytest.mark.parametrize("case", ["truncated", "truncated, rehashed", "a pickle, rehashed", "header garbage, rehashed",
                                   "wrong shape, rehashed", "nan, rehashed", "too large", "malformed yaml",
-                                  "not a mapping", "no base gains", "weights outside the folder"])
+                                  "not a mapping", "no base gains", "bad normalization", "weights outside the folder"])
 def test_tampered_or_malformed_agent_files_give_a_one_line_value_error(agent_copy: Path, case: str) -> None:
     fragment = _tamper(agent_copy, case)
     with pytest.raises(ValueError) as err:
