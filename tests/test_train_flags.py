@@ -35,7 +35,8 @@ def _parse(argv: list[str]) -> TrainConfig:
 
 
 def test_every_field_has_a_flag_with_its_docstring_as_help() -> None:
-    actions = {a.dest: a for a in _train_parser()._actions if a.dest != "help"}
+    sweep = {"seeds", "backend", "address", "workers"}  # the seed sweep's own options, not a run's
+    actions = {a.dest: a for a in _train_parser()._actions if a.dest != "help" and a.dest not in sweep}
     fields = [f.name for f in dataclasses.fields(TrainConfig)]
     assert sorted(actions) == sorted(fields)
     docs = field_docstrings(TrainConfig)
