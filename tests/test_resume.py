@@ -154,8 +154,10 @@ def test_sigint_to_pipe_robot_train_saves_a_checkpoint_and_exits_130_with_one_li
     argv = [sys.executable, "-m", "evaluation.cli", "train", "--out", str(out), "--scenario", short_scenario,
             "--timesteps", "1000000", "--eval-freq", "0", "--checkpoint-freq", "100", "--no-progress",
             "--hyperparams", *items]
+    # a terminal's default SIGINT: a CI job run in the background may hand its children SIGINT ignored
     proc = subprocess.Popen(argv, cwd=tmp_path, env={**os.environ, "PYTHONPATH": str(ROOT)},
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         deadline = time.monotonic() + 240
         while not (out / "checkpoints" / "model_100_steps.zip").exists():  # training is under way
