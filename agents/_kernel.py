@@ -168,6 +168,26 @@ class Gains(NamedTuple):
 
 
 @_jit
+def scale_gains(base, a, gain_range, row, multipliers):  # type: ignore[no-untyped-def]
+    """``row`` = the gain row ``base`` with the multipliers ``gain_range ** a`` (written to
+    ``multipliers``) on the reaching rates, boundary layers and switching gains."""
+    row[:] = base
+    for k in range(N_GAIN_ACTIONS):
+        multipliers[k] = gain_range ** a[k]
+    for j in range(2):
+        row[B.G_REACH + j] = base[B.G_REACH + j] * multipliers[j]
+        row[B.G_PHI + j] = base[B.G_PHI + j] * multipliers[2 + j]
+        row[B.G_K_SCALE + j] = base[B.G_K_SCALE + j] * multipliers[4 + j]
+
+
+@_jit
+def scaled_gain_rows(base, actions, gain_range, rows, multipliers):  # type: ignore[no-untyped-def]
+    """``scale_gains`` for every row of ``actions`` (N, N_GAIN_ACTIONS)."""
+    for i in range(actions.shape[0]):
+        scale_gains(base, actions[i], gain_range, rows[i], multipliers[i])
+
+
+@_jit
 def gains_env(plant, cfg, control, gs, i, a):  # type: ignore[no-untyped-def]
     """One decision of env i: the action ``a`` (N_GAIN_ACTIONS,) sets the multipliers
     ``gain_range ** a`` on the base controller's reaching rates, boundary layers and switching
@@ -175,14 +195,8 @@ def gains_env(plant, cfg, control, gs, i, a):  # type: ignore[no-untyped-def]
     (``base_ticks``, with nothing added to the torque). A zero action gives multipliers of
     exactly 1, so the base controller's numbers. Effort and smoothness are on the action.
     """
-    p, base, row, m = plant.params[i], control.gains, gs.rows[i], gs.multipliers[i]
-    row[:] = base
-    for k in range(N_GAIN_ACTIONS):
-        m[k] = gs.gain_range ** a[k]
-    for j in range(2):
-        row[B.G_REACH + j] = base[B.G_REACH + j] * m[j]
-        row[B.G_PHI + j] = base[B.G_PHI + j] * m[2 + j]
-        row[B.G_K_SCALE + j] = base[B.G_K_SCALE + j] * m[4 + j]
+    p, row = plant.params[i], gs.rows[i]
+    scale_gains(control.gains, a, gs.gain_range, row, gs.multipliers[i])
     base_ticks(plant, cfg, control.kind, row, control.state[i], gs.seen[i], i, 0.0, 0.0)
     effort = 0.0
     smooth = 0.0

@@ -22,6 +22,7 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
+from agents._kernel import scaled_gain_rows
 from agents.residual import BASE_FEATURES, base_features
 from agents.weights import load_policy
 from baselines.controllers import ClassicalController, make_controller
@@ -70,7 +71,7 @@ def read_run_config(model_path: Path) -> dict[str, Any]:
 
 
 class LearnedController:
-    """A trained policy (pure or residual) acting on ``num_envs`` envs of ``scenario``.
+    """A trained policy (pure, residual or gains) acting on ``num_envs`` envs of ``scenario``.
 
     ``path``: the agent's ``policy.yaml``, its folder, or any file in that folder (a run's
     ``model.zip``): the weights-only description is what loads.
@@ -86,6 +87,7 @@ class LearnedController:
         self.num_envs = num_envs
         self.decision_period = int(description["decision_period"])
         self.residual_scale = float(description["residual_scale"] or 0.0)
+        self.gain_range = float(description.get("gain_range") or 0.0)
         self.tau_max = np.array(self.scenario.actuators.tau_max)
         self.base: ClassicalController | None = None
         base = self.policy.base_controller
@@ -97,7 +99,9 @@ class LearnedController:
             raise ValueError(f"{path}: observation size {self.policy.observation_dim} fits no {self.env_kind} "
                              f"PipeRobot env (expected {expected})")
         self._ticks = np.zeros(num_envs, dtype=np.int64)
-        self._held = np.zeros((num_envs, 2))
+        self._held = np.zeros((num_envs, int(description["action"]["shape"][0])))
+        self._gain_rows = None if self.env_kind != "gains" or self.base is None else np.tile(
+            self.base.arrays.gains, (num_envs, 1))
 
     def reset(self, indices: NDArray[np.int64] | list[int] | None = None) -> None:
         rows = slice(None) if indices is None else np.asarray(indices, dtype=np.int64)
@@ -123,9 +127,16 @@ class LearnedController:
             policy_obs = obs if self.base is None else np.concatenate(
                 [obs, base_features(self.base, obs.astype(np.float64)).astype(np.float32)], axis=1)
             self._held[deciding] = np.clip(self.policy.act(policy_obs[deciding]), -1.0, 1.0)
+            if self._gain_rows is not None and self.base is not None:
+                rows = self._gain_rows[deciding]
+                scaled_gain_rows(self.base.arrays.gains, self._held[deciding], self.gain_range, rows,
+                                 np.empty_like(self._held[deciding]))
+                self._gain_rows[deciding] = rows
         self._ticks += 1
         if self.base is None:
             out = self._held.astype(np.float32)
+        elif self._gain_rows is not None:
+            out = self.base.act(obs, gain_rows=self._gain_rows)
         else:
             extra = self._held * self.residual_scale * self.tau_max
             out = self.base.act(obs, extra=extra)
@@ -138,7 +149,7 @@ class LearnedController:
 
     @property
     def signals(self) -> dict[str, NDArray[np.float64]]:
-        """The base controller's signals (residual agents), else the held action as torque."""
+        """The base controller's signals (residual and gains agents), else the held action as torque."""
         if self.base is not None:
             return self.base.signals
         tau = self._held * self.tau_max

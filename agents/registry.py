@@ -11,6 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from agents.weights import DESCRIPTION_FILE
 from baselines.controllers import CONTROLLERS as CLASSICAL
 from baselines.controllers import ControllerSpec
@@ -29,7 +31,8 @@ def _learned(name: str) -> ControllerSpec:
 
         return LearnedController(name, PRETRAINED_DIR / name / DESCRIPTION_FILE, scenario, num_envs)
 
-    return ControllerSpec(PRETRAINED_DESCRIPTIONS[name], build)
+    description = yaml.safe_load((PRETRAINED_DIR / name / DESCRIPTION_FILE).read_text())
+    return ControllerSpec(PRETRAINED_DESCRIPTIONS[name], build, family=str(description["env"]))
 
 
 def all_controllers() -> dict[str, ControllerSpec]:

@@ -44,7 +44,7 @@ from agents.checkpoints import (
 )
 from agents.flags import command_line, flag_for
 from agents.train_config import ENV_IDS, EVAL_SEED, TrainConfig
-from agents.vec_env import PipeRobotResidualSB3VecEnv, PipeRobotSB3VecEnv
+from agents.vec_env import PipeRobotGainsSB3VecEnv, PipeRobotResidualSB3VecEnv, PipeRobotSB3VecEnv
 from agents.weights import export_policy
 from pipe_robot_env.config import to_dict
 from pipe_robot_env.presets import resolve_scenario
@@ -92,6 +92,8 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
     kwargs: dict[str, Any] = {"scenario": training_scenario(config), "decision_period": config.decision_period}
     if config.env == "residual":
         return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale, **kwargs)
+    if config.env == "gains":
+        return PipeRobotGainsSB3VecEnv(num_envs, gain_range=config.gain_range, **kwargs)
     return PipeRobotSB3VecEnv(num_envs, **kwargs)
 
 
@@ -191,7 +193,7 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
                 log(f"no normalization statistics saved with the checkpoint ({stats.name}): they start afresh")
             env = VecNormalize(env, gamma=float(params.get("gamma", 0.99)))
     env.seed(config.seed)
-    cls = ALGOS[config.algo, config.env == "residual"]
+    cls = ALGOS[config.algo, config.env != "pure"]  # a zero action is the base controller: start there
     checkpoints = out / "checkpoints"
     wall_offset = None
     if latest is not None:
@@ -210,7 +212,7 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     else:
         model = cls(policy, env, seed=config.seed, device=config.device, tensorboard_log=str(out / "tb"), verbose=0,
                     **params)
-    steps: list[BaseCallback] = [ZeroResidualStart()] if config.env == "residual" else []
+    steps: list[BaseCallback] = [ZeroResidualStart()] if config.env != "pure" else []
     if config.eval_freq > 0:
         eval_env: VecEnv = VecMonitor(make_vec_env(config, 1))
         if config.normalize:  # the training env's statistics, synced at each evaluation
@@ -239,7 +241,8 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     (out / "config.yaml").write_text(yaml.safe_dump(record, sort_keys=False))
     base = getattr(train_env.core, "base", None)  # the residual env's base controller
     export_policy(model, out, env=config.env, decision_period=config.decision_period, full_state=train_env.full_state,
-                  residual_scale=config.residual_scale if base is not None else None,
+                  residual_scale=config.residual_scale if config.env == "residual" else None,
+                  gain_range=config.gain_range if config.env == "gains" else None,
                   base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
                   training={"command": record["command"], "total_timesteps": total, "scenario": config.scenario,
                             "seed": config.seed, "reward_scale": list(config.reward_scale),

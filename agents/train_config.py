@@ -8,9 +8,10 @@ import typing
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from agents.gain_scheduling import DEFAULT_GAIN_RANGE
 from agents.residual import DEFAULT_RESIDUAL_SCALE
 
-ENV_IDS = {"residual": "PipeRobotResidual-v0", "pure": "PipeRobot-v0"}
+ENV_IDS = {"residual": "PipeRobotResidual-v0", "gains": "PipeRobotGains-v0", "pure": "PipeRobot-v0"}
 """The env id each ``TrainConfig.env`` trains on."""
 EVAL_SEED = 20_000
 """Held-out seeds of the evaluations during training (training uses seed + i, i < n_envs,
@@ -23,8 +24,9 @@ class TrainConfig:
 
     algo: Literal["sac", "td3", "ppo"] = "sac"
     """stable-baselines3 algorithm."""
-    env: Literal["residual", "pure"] = "residual"
-    """residual: on top of antsmc_ndo (PipeRobotResidual-v0); pure: from scratch (PipeRobot-v0)."""
+    env: Literal["residual", "gains", "pure"] = "residual"
+    """residual: a torque on top of antsmc_ndo (PipeRobotResidual-v0); gains: multipliers on
+    antsmc_ndo's gains (PipeRobotGains-v0); pure: from scratch (PipeRobot-v0)."""
     scenario: str = "randomized"
     """Preset name or YAML file of the training scenario."""
     out: str = field(default="runs/residual_sac", metadata={"required": True})
@@ -35,6 +37,8 @@ class TrainConfig:
     """Env steps (decisions) to train for; unset (None): the hyperparameter file's n_timesteps."""
     residual_scale: float = DEFAULT_RESIDUAL_SCALE
     """Residual torque at |a| = 1 as a fraction of tau_max (residual env only)."""
+    gain_range: float = DEFAULT_GAIN_RANGE
+    """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
     decision_period: int = 10
     """Control ticks per agent decision (10: 100 Hz)."""
     reward_scale: tuple[float, float] = field(default=(0.003, 0.015), metadata={"metavar": ("M", "RAD")})
@@ -72,3 +76,5 @@ class TrainConfig:
             raise ValueError(f"total_timesteps must be >= 1, got {self.total_timesteps}")
         if not 0.0 < self.residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1], got {self.residual_scale}")
+        if not 1.0 < self.gain_range <= 100.0:
+            raise ValueError(f"gain_range must be in (1, 100], got {self.gain_range}")

@@ -39,6 +39,10 @@ FORMAT = "pipe-robot-policy/1"
 WEIGHTS_FILE = "policy.safetensors"
 DESCRIPTION_FILE = "policy.yaml"
 ACTIVATIONS = ("relu", "tanh")
+FAMILIES = ("residual", "gains", "pure")
+"""What a learned controller's action is: a torque added to a base controller's (residual),
+multipliers on a base controller's gains (gains, see ``agents.gain_scheduling``), or the torque
+itself (pure)."""
 NORMALIZATION_TENSORS = ("observation.mean", "observation.var")
 """The running statistics of a policy trained on normalized observations (SB3's VecNormalize):
 ``clip((obs - mean) / sqrt(var + epsilon), -clip, clip)`` is what its network reads."""
@@ -243,8 +247,8 @@ def check_description(d: Any, where: Path | str) -> None:
     for key in ("algorithm", "env"):
         if not isinstance(d.get(key), str):
             fail(key, "a string")
-    if d["env"] not in ("residual", "pure"):
-        fail("env", "'residual' or 'pure'")
+    if d["env"] not in FAMILIES:
+        fail("env", f"one of {', '.join(FAMILIES)}")
     weights = d.get("weights")
     if not isinstance(weights, dict) or not isinstance(weights.get("file"), str) or Path(weights["file"]).name != \
             weights["file"] or not weights["file"]:
@@ -285,20 +289,31 @@ def check_description(d: Any, where: Path | str) -> None:
         fail("observation.full_state", "true or false")
     if not is_int(d.get("decision_period")):
         fail("decision_period", "an integer >= 1")
-    base, scale = d.get("base_controller"), d.get("residual_scale")
-    if d["env"] == "residual":
-        if not (isinstance(base, dict) and isinstance(base.get("name"), str) and isinstance(base.get("gains"), dict)):
-            fail("base_controller", "{name: ..., gains: {...}} for a residual agent")
-        if not (isinstance(scale, (int, float)) and not isinstance(scale, bool) and 0.0 < scale <= 1.0):
-            fail("residual_scale", "in (0, 1] for a residual agent")
-    elif base is not None or scale is not None:
-        fail("base_controller and residual_scale", "null for a pure agent")
+    base, scale, gain_range = d.get("base_controller"), d.get("residual_scale"), d.get("gain_range")
+
+    def number(x: Any) -> bool:
+        return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+    if d["env"] != "pure" and not (isinstance(base, dict) and isinstance(base.get("name"), str)
+                                   and isinstance(base.get("gains"), dict)):
+        fail("base_controller", f"{{name: ..., gains: {{...}}}} for a {d['env']} agent")
+    if d["env"] == "pure" and base is not None:
+        fail("base_controller", "null for a pure agent")
+    if d["env"] == "residual" and not (number(scale) and 0.0 < scale <= 1.0):
+        fail("residual_scale", "in (0, 1] for a residual agent")
+    if d["env"] != "residual" and scale is not None:
+        fail("residual_scale", f"null for a {d['env']} agent")
+    if d["env"] == "gains" and not (number(gain_range) and 1.0 < gain_range <= 100.0):
+        fail("gain_range", "in (1, 100] for a gains agent")
+    if d["env"] != "gains" and gain_range is not None:
+        fail("gain_range", f"null for a {d['env']} agent")
 
 
 # --- export from stable-baselines3 ----------------------------------------------------------
 
 def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: int, full_state: bool = False,
-                  residual_scale: float | None = None, base_controller: str | None = None,
+                  residual_scale: float | None = None, gain_range: float | None = None,
+                  base_controller: str | None = None,
                   base_gains: Any = None, training: dict[str, Any] | None = None, normalizer: Any = None) -> Path:
     """Write ``policy.safetensors`` and ``policy.yaml`` for an SB3 SAC, TD3 or PPO ``model`` with
     an MLP policy on a Box observation; return the description's path. ``base_gains`` (a
@@ -317,9 +332,9 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
     write_safetensors(folder / WEIGHTS_FILE, tensors)
     obs_space, act_space = model.observation_space, model.action_space
     base = None
-    if env == "residual":
+    if env != "pure":
         if base_controller is None or base_gains is None:
-            raise ValueError("a residual agent's export needs its base_controller and base_gains")
+            raise ValueError(f"a {env} agent's export needs its base_controller and base_gains")
         base = {"name": base_controller, "gains": base_gains.to_dict()}
     description = {
         "format": FORMAT,
@@ -335,7 +350,8 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
                         "full_state": bool(full_state)},
         "action": {"shape": list(act_space.shape), "low": _floats(act_space.low), "high": _floats(act_space.high)},
         "decision_period": int(decision_period),
-        "residual_scale": None if env == "pure" else float(residual_scale or 0.0),
+        "residual_scale": float(residual_scale or 0.0) if env == "residual" else None,
+        "gain_range": float(gain_range or 0.0) if env == "gains" else None,
         "base_controller": base,
         "training": training or {},
     }

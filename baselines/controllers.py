@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 
 from baselines import layout as B
 from baselines.gains import ControllerGains, default_gains, gains_from_dict, load_gains
-from baselines.kernel import Control, control_batch, control_batch_parallel
+from baselines.kernel import Control, control_batch, control_batch_parallel, control_batch_rows
 from pipe_robot_env import OBS
 from pipe_robot_env.core import resolve_threads
 from pipe_robot_env.presets import resolve_scenario
@@ -38,6 +38,8 @@ _READ = {"measured position": OBS["q_measured"], "reference": OBS["ref"], "refer
 class ControllerSpec:
     description: str
     build: Callable[..., Any]
+    family: str = "classical"
+    """classical (a rung of the ladder), or a learned family: residual, gains or pure."""
 
 
 class ClassicalController:
@@ -122,16 +124,24 @@ class ClassicalController:
         else:
             self.arrays.state[np.asarray(indices, dtype=np.int64)] = 0.0
 
-    def act(self, observations: NDArray[Any], extra: NDArray[Any] | None = None) -> NDArray[np.float32]:
+    def act(self, observations: NDArray[Any], extra: NDArray[Any] | None = None,
+            gain_rows: NDArray[Any] | None = None) -> NDArray[np.float32]:
         """Normalized torques (N, 2) for a batch of observations (N, obs_dim); ``extra`` (N, 2) is
-        a torque [N, N m] added to the law's before saturation (a residual agent's)."""
+        a torque [N, N m] added to the law's before saturation (a residual agent's);
+        ``gain_rows`` (N, G_SIZE) replace the shared gain row ``arrays.gains``, one per env (a
+        gain-scheduling agent's)."""
         obs = np.asarray(observations, dtype=np.float64)
         if obs.ndim != 2 or obs.shape[0] != self.num_envs or obs.shape[1] < OBS["inclination"] + 1:
             raise ValueError(f"observations must have shape ({self.num_envs}, >= {OBS['inclination'] + 1}), "
                              f"got {obs.shape}")
         skip = self._invalid(obs)
         added = self._no_extra if extra is None else np.asarray(extra, dtype=np.float64).reshape(self.num_envs, 2)
-        if self.parallel:
+        if gain_rows is not None:
+            rows = np.ascontiguousarray(gain_rows, dtype=np.float64)
+            if rows.shape != (self.num_envs, B.G_SIZE):
+                raise ValueError(f"gain_rows must have shape ({self.num_envs}, {B.G_SIZE}), got {rows.shape}")
+            control_batch_rows(self.arrays, rows, obs, skip, added, self._actions)
+        elif self.parallel:
             numba.set_num_threads(self.num_threads)
             control_batch_parallel(self.arrays, obs, skip, added, self._actions)
         else:

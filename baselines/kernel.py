@@ -161,11 +161,23 @@ def control_env(kind, g, c, o, extra_x, extra_th):  # type: ignore[no-untyped-de
 
 @_jit
 def _control_one(control, i, obs, skip, extra, actions):  # type: ignore[no-untyped-def]
-    g, c = control.gains, control.state[i]
+    _control_with(control.kind, control.gains, control.state[i], obs, skip, extra, actions, i)
+
+
+@_jit
+def _control_with(kind, g, c, obs, skip, extra, actions, i):  # type: ignore[no-untyped-def]
     if skip[i]:
         actions[i, 0], actions[i, 1] = c[B.C_TAU_S] / g[B.G_TAU_MAX], c[B.C_TAU_S + 1] / g[B.G_TAU_MAX + 1]
     else:
-        actions[i, 0], actions[i, 1] = control_env(control.kind, g, c, obs[i], extra[i, 0], extra[i, 1])
+        actions[i, 0], actions[i, 1] = control_env(kind, g, c, obs[i], extra[i, 0], extra[i, 1])
+
+
+@_jit
+def control_batch_rows(control, rows, obs, skip, extra, actions):  # type: ignore[no-untyped-def]
+    """``control_batch`` with env i's gains in ``rows[i]`` instead of the shared row (a
+    gain-scheduling agent's)."""
+    for i in range(obs.shape[0]):
+        _control_with(control.kind, rows[i], control.state[i], obs, skip, extra, actions, i)
 
 
 # As the plant's: each env reads and writes only its own rows, so the serial and the parallel

@@ -252,8 +252,9 @@ def _controllers(args: argparse.Namespace) -> int:
 
     registry = all_controllers()
     width = max(map(len, registry))
+    family = max(len(spec.family) for spec in registry.values())
     for name, spec in registry.items():
-        print(f"{name:<{width}}  {spec.description}")
+        print(f"{name:<{width}}  {spec.family:<{family}}  {spec.description}")
     return 0
 
 

@@ -123,6 +123,29 @@ def test_learned_residual_controller_matches_the_residual_env(tmp_path) -> None:
             break
 
 
+def test_learned_gains_controller_matches_the_gains_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", env="gains", out=str(tmp_path / "g"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY))
+    env = gym.make("agents:PipeRobotGains-v0", scenario="randomized")
+    plain = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1)
+    controller = LearnedController("tiny", path, "randomized")
+    assert controller.policy.description["env"] == "gains" and controller.gain_range == 3.0
+    obs, _ = env.reset(seed=4)
+    obs_plain, _ = plain.reset(seed=4)
+    largest = 0.0
+    for k in range(60):
+        action = controller.policy.act(obs[None])[0]
+        largest = max(largest, float(np.abs(action).max()))
+        obs, _, term, trunc, info = env.step(action)
+        for tick in range(10):
+            a, _ = controller.predict(obs_plain, episode_start=np.array([k == 0 and tick == 0]))
+            obs_plain, _, _, _, info_plain = plain.step(a)
+        np.testing.assert_array_equal(info["q"], info_plain["q"])
+        if term or trunc:
+            break
+    assert largest > 1e-3, "the policy never moved the gains: the comparison would be the base controller's"
+
+
 def test_missing_or_malformed_model_files_give_clear_errors(tmp_path) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(ValueError, match="does not exist"):
         load_model(tmp_path / "nothing.zip", "residual")
@@ -191,7 +214,7 @@ def test_rl_zoo3_callback_gives_plain_sb3_the_same_zero_start() -> None:
 
 
 @pytest.mark.parametrize("algo", ["sac", "td3", "ppo"])
-@pytest.mark.parametrize("env", ["residual", "pure"])
+@pytest.mark.parametrize("env", ["residual", "gains", "pure"])
 def test_hyperparameter_files_give_rl_zoo3_the_env_and_start_of_pipe_robot_train(algo: str, env: str) -> None:
     import importlib
 
@@ -205,19 +228,20 @@ def test_hyperparameter_files_give_rl_zoo3_the_env_and_start_of_pipe_robot_train
     assert resolve_scenario(kwargs["scenario"]) == training_scenario(config)
     assert kwargs["decision_period"] == config.decision_period
     assert kwargs.get("residual_scale") == (config.residual_scale if env == "residual" else None)
-    if env == "residual":  # rl-zoo3 imports callbacks by their dotted names
+    assert kwargs.get("gain_range") == (config.gain_range if env == "gains" else None)
+    if env != "pure":  # rl-zoo3 imports callbacks by their dotted names
         module, name = entry["callback"].rsplit(".", 1)
         assert getattr(importlib.import_module(module), name) is ZeroResidualStart
     else:
         assert "callback" not in entry
     # the env rl-zoo3 makes (gym.make with env_kwargs) is the one pipe-robot train steps
-    single = gym.make(f"agents:{ENV_IDS[env]}" if env == "residual" else ENV_IDS[env], **kwargs)
+    single = gym.make(f"agents:{ENV_IDS[env]}" if env != "pure" else ENV_IDS[env], **kwargs)
     vec = make_vec_env(config, 1)
     vec.seed(5)
     obs = vec.reset()
     np.testing.assert_array_equal(single.reset(seed=5)[0], obs[0])
     for _ in range(30):
-        action = np.full((1, 2), 0.3, np.float32)
+        action = np.full((1, *single.action_space.shape), 0.3, np.float32)
         obs_v, reward_v, _, _ = vec.step(action)
         obs_s, reward_s, terminated, truncated, _ = single.step(action[0])
         assert reward_v[0] == np.float32(reward_s)

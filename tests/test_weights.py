@@ -199,3 +199,14 @@ def test_residual_agent_builds_its_base_from_the_recorded_gains(agent_copy: Path
     controller = LearnedController("copy", agent_copy, "randomized")
     assert controller.base.gains.to_dict() == desc["base_controller"]["gains"]
     assert controller.base.gains != ControllerGains()
+
+
+def test_pipe_robot_controllers_names_each_family(capsys) -> None:  # type: ignore[no-untyped-def]
+    from evaluation.cli import main
+
+    assert main(["controllers"]) == 0
+    rows = {line.split()[0]: line.split()[1] for line in capsys.readouterr().out.splitlines()}
+    assert rows["antsmc_ndo"] == "classical"
+    for name in PRETRAINED_DESCRIPTIONS:
+        shipped = yaml.safe_load((PRETRAINED_DIR / name / DESCRIPTION_FILE).read_text())["env"]
+        assert rows[name] == shipped

@@ -18,6 +18,26 @@ PipeRobotResidual-v0:
     residual_scale: 0.2
   # the residual starts as exactly the base controller, as under `pipe-robot train`
   callback: agents.algos.ZeroResidualStart
+PipeRobotGains-v0:
+  n_timesteps: 500000
+  policy: MlpPolicy
+  n_envs: 16
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  learning_rate: 0.0003
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  # what `pipe-robot train` builds from its defaults (a test keeps them equal)
+  env_kwargs:
+    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    decision_period: 10
+    gain_range: 3.0
+  # the agent starts as exactly the base controller (multipliers of 1), as under `pipe-robot train`
+  callback: agents.algos.ZeroResidualStart
 PipeRobot-v0:
   n_timesteps: 500000
   policy: MlpPolicy
