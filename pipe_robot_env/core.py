@@ -31,6 +31,8 @@ STEP_INFO_FIELDS: dict[str, tuple[str, int, int]] = {
     "tau_applied": ("out", L.O_TAU, 2), "tau_ext": ("out", L.O_EXT, 2), "disturbance": ("out", L.O_DIST, 2),
     "friction": ("out", L.O_FRICTION, 2),
 }
+_STEP_FIELD_COLUMNS = tuple((key, 0 if source == "out" else 1, col, width)
+                            for key, (source, col, width) in STEP_INFO_FIELDS.items())
 # the episode's draws, fixed from reset on: name -> shape per env and dtype
 EPISODE_INFO_FIELDS: dict[str, tuple[tuple[int, ...], Any]] = {
     "params": ((len(L.PARAMS_FIELDS),), np.float64), "inclination_told": ((), np.float64),
@@ -259,7 +261,9 @@ class BatchCore:
     def info_arrays(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         """The per-step info fields of the envs in ``rows`` (a leading env axis unless ``rows`` is
         one index); views of fresh copies of the buffers, so they are safe to keep."""
-        return {**self._step_fields(self.out[rows].copy(), self.state[rows].copy()), **self._extra_fields(rows)}
+        fields = self._step_fields(self.out[rows].copy(), self.state[rows].copy())
+        fields.update(self._extra_fields(rows))
+        return fields
 
     def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         """Step fields a subclass adds (fresh arrays), for the envs in ``rows``."""
@@ -267,11 +271,11 @@ class BatchCore:
 
     def _step_fields(self, out: NDArray[np.float64], state: NDArray[np.float64]) -> dict[str, Any]:
         """The step fields as views of ``out`` and ``state`` rows (one env's or a batch's)."""
-        blocks = {"out": out.T, "state": state.T}  # fields first: one index serves a row or a batch
-        arrays: dict[str, Any] = {"time": state.T[L.X_TICK] * self.settings.dt}
-        for key, (source, col, width) in STEP_INFO_FIELDS.items():
-            block = blocks[source]
-            arrays[key] = block[col] if width == 1 else block[col : col + width].T
+        by_field = (out.T, state.T)  # fields first: one index serves a row or a batch
+        arrays: dict[str, Any] = {"time": by_field[1][L.X_TICK] * self.settings.dt}
+        for key, block, col, width in _STEP_FIELD_COLUMNS:
+            rows = by_field[block]
+            arrays[key] = rows[col] if width == 1 else rows[col : col + width].T
         return arrays
 
     def infos(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
