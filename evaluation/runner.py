@@ -20,12 +20,12 @@ import signal
 import sys
 import threading
 import time
-from collections.abc import Generator
+from collections.abc import Callable, Generator
 from contextlib import closing
 from dataclasses import dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import numba
 import numpy as np
@@ -43,6 +43,9 @@ TRACE_EVERY = 10
 """Ticks between the samples of the traces kept for figures (the first seed of each job)."""
 BACKENDS = ("local", "ray")
 JobResult = tuple[list[dict[str, Any]], dict[str, np.ndarray]]
+
+T = TypeVar("T")
+R = TypeVar("R")
 
 
 @dataclass(frozen=True)
@@ -164,20 +167,27 @@ def _run(jobs: list[Job], backend: str, workers: int | None, address: str | None
             yield job, run_job(job)
         return
     by_key = {job.key: job for job in jobs}
+    for key, result in process_map(_keyed_job, jobs, workers):
+        yield by_key[key], result
+
+
+def process_map(fn: Callable[[T], R], items: list[T], workers: int) -> Generator[R, None, None]:
+    """``fn`` over ``items`` in ``workers`` spawned processes, results as they finish. The workers
+    leave Ctrl-C to the parent, die with it and keep to one thread (``_worker_init``); an error
+    or an interrupt stops them all at once, so none outlives the run."""
     pool = get_context("spawn").Pool(workers, initializer=_worker_init, initargs=(os.getpid(),))
     try:
-        for key, result in pool.imap_unordered(_keyed_job, jobs):
-            yield by_key[key], result
+        yield from pool.imap_unordered(fn, items)
         pool.close()
     finally:
-        pool.terminate()  # on an error or Ctrl-C too: no job outlives the run
+        pool.terminate()
         pool.join()
 
 
-def _single_threaded_job(job: Job) -> JobResult:
+def _single_threaded_job(job: Job) -> tuple[str, JobResult]:
     """``run_job`` in a Ray worker, which has one CPU: its kernels keep to one thread."""
     numba.set_num_threads(1)
-    return run_job(job)
+    return job.key, run_job(job)
 
 
 def _keyed_job(job: Job) -> tuple[str, JobResult]:
@@ -208,18 +218,25 @@ def _import_ray() -> Any:
 
 
 def _run_ray(jobs: list[Job], address: str | None) -> Generator[tuple[Job, JobResult], None, None]:
+    by_key = {job.key: job for job in jobs}
+    for key, result in ray_map(_single_threaded_job, jobs, address):
+        yield by_key[key], result
+
+
+def ray_map(fn: Callable[[T], R], items: list[T], address: str | None) -> Generator[R, None, None]:
+    """``fn`` over ``items`` as Ray tasks of one CPU each (on the cluster at ``address``, or a
+    local one started and stopped here), results as they finish."""
     ray = _import_ray()
     started = not ray.is_initialized()
     if started:
         ray.init(address=address, include_dashboard=False, log_to_driver=False,
                  runtime_env={"working_dir": None} if address else None)
     try:
-        remote = ray.remote(_single_threaded_job)
-        refs = {remote.remote(job): job for job in jobs}
+        remote = ray.remote(num_cpus=1)(fn)
+        refs = [remote.remote(item) for item in items]
         while refs:
-            done, _ = ray.wait(list(refs), num_returns=1)
-            for ref in done:
-                yield refs.pop(ref), ray.get(ref)
+            done, refs = ray.wait(refs, num_returns=1)
+            yield ray.get(done[0])
     finally:
         if started:
             ray.shutdown()

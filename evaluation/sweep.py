@@ -13,13 +13,12 @@ import dataclasses
 import os
 from collections.abc import Generator, Sequence
 from contextlib import closing
-from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
 from agents.checkpoints import latest_checkpoint
 from agents.train import TrainConfig, train
-from evaluation.runner import _import_ray, _worker_init
+from evaluation.runner import process_map, ray_map
 
 
 def seed_folder(out: str | Path, seed: int) -> Path:
@@ -63,20 +62,14 @@ def _run(runs: list[TrainConfig], backend: str, workers: int | None, address: st
     if not runs:
         return
     if backend == "ray":
-        yield from _run_ray(runs, address)
+        yield from ray_map(_train_one, runs, address)
         return
     workers = workers or min(len(runs), os.cpu_count() or 1)
     if workers == 1:
         for run in runs:
             yield _train_one(run)
         return
-    pool = get_context("spawn").Pool(workers, initializer=_worker_init, initargs=(os.getpid(),))
-    try:
-        yield from pool.imap_unordered(_train_one, runs)
-        pool.close()
-    finally:
-        pool.terminate()  # on an error or Ctrl-C too: no run outlives the sweep
-        pool.join()
+    yield from process_map(_train_one, runs, workers)
 
 
 def _train_one(config: TrainConfig) -> TrainConfig:
@@ -88,19 +81,3 @@ def _train_one(config: TrainConfig) -> TrainConfig:
     numba.set_num_threads(1)
     train(config)
     return config
-
-
-def _run_ray(runs: list[TrainConfig], address: str | None) -> Generator[TrainConfig, None, None]:
-    ray = _import_ray()
-    started = not ray.is_initialized()
-    if started:
-        ray.init(address=address, include_dashboard=False, log_to_driver=False)
-    try:
-        remote = ray.remote(num_cpus=1)(_train_one)
-        refs = [remote.remote(run) for run in runs]
-        while refs:
-            ready, refs = ray.wait(refs, num_returns=1)
-            yield ray.get(ready[0])
-    finally:
-        if started:
-            ray.shutdown()

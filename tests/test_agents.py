@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -103,37 +105,18 @@ def test_tiny_training_saves_loads_and_resumes(algo: str, tmp_path) -> None:  # 
     assert load_model(resumed, "residual").num_timesteps >= 512
 
 
-def test_learned_residual_controller_matches_the_residual_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    path = train(TrainConfig(algo="sac", out=str(tmp_path / "r"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY))
-    env = gym.make("agents:PipeRobotResidual-v0", scenario="randomized")
+def _replay_matches_the_env(path: Path, env_id: str, seed: int) -> float:
+    """Drive ``env_id`` with the weights-only policy in ``path`` and replay the same agent, as a
+    LearnedController, on PipeRobot-v0 every tick: the same true states, bit for bit. Returns the
+    largest action the policy took."""
+    env = gym.make(f"agents:{env_id}", scenario="randomized")
     plain = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1)
     controller = LearnedController("tiny", path, "randomized")
-    obs, _ = env.reset(seed=9)
-    obs_plain, _ = plain.reset(seed=9)
-    for k in range(60):
-        # the weights-only policy the controller loads (its actions equal SB3's: tests/test_weights.py)
-        action = controller.policy.act(obs[None])[0]
-        obs, _, term, trunc, info = env.step(action)
-        for tick in range(10):
-            a, _ = controller.predict(obs_plain, episode_start=np.array([k == 0 and tick == 0]))
-            obs_plain, _, _, _, info_plain = plain.step(a)
-        np.testing.assert_array_equal(info["q"], info_plain["q"])
-        if term or trunc:
-            break
-
-
-def test_learned_gains_controller_matches_the_gains_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    path = train(TrainConfig(algo="sac", env="gains", out=str(tmp_path / "g"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY))
-    env = gym.make("agents:PipeRobotGains-v0", scenario="randomized")
-    plain = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1)
-    controller = LearnedController("tiny", path, "randomized")
-    assert controller.policy.description["env"] == "gains" and controller.gain_range == 3.0
-    obs, _ = env.reset(seed=4)
-    obs_plain, _ = plain.reset(seed=4)
+    obs, _ = env.reset(seed=seed)
+    obs_plain, _ = plain.reset(seed=seed)
     largest = 0.0
     for k in range(60):
+        # the weights-only policy the controller loads (its actions equal SB3's: tests/test_weights.py)
         action = controller.policy.act(obs[None])[0]
         largest = max(largest, float(np.abs(action).max()))
         obs, _, term, trunc, info = env.step(action)
@@ -143,6 +126,20 @@ def test_learned_gains_controller_matches_the_gains_env(tmp_path) -> None:  # ty
         np.testing.assert_array_equal(info["q"], info_plain["q"])
         if term or trunc:
             break
+    return largest
+
+
+def test_learned_residual_controller_matches_the_residual_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", out=str(tmp_path / "r"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY))
+    _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=9)
+
+
+def test_learned_gains_controller_matches_the_gains_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", env="gains", out=str(tmp_path / "g"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY))
+    assert load_policy(path.parent).description["gain_range"] == 3.0
+    largest = _replay_matches_the_env(path, "PipeRobotGains-v0", seed=4)
     assert largest > 1e-3, "the policy never moved the gains: the comparison would be the base controller's"
 
 
