@@ -83,7 +83,8 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th):  # type: ign
     """One decision period of env i under a base controller of ``kind`` with the gain row ``g``
     and state row ``c``: each tick it acts on the newest measurement, (extra_x, extra_th) is
     added to its torque before saturation, the plant steps one tick. Leaves the period's mean
-    tracking term in the plant's outputs (ticks after a termination count zero).
+    tracking term (ticks after a termination count zero) and its torque-variation term (the sum
+    over its ticks) in the plant's outputs.
 
     The base controller reads the observation rounded to float32 (into the scratch row
     ``seen``) and its action is rounded to float32, as through ``PipeRobot-v0``'s spaces, so
@@ -93,6 +94,7 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th):  # type: ign
     """
     o = plant.obs[i]
     tracking = 0.0
+    variation = 0.0
     for _ in range(cfg.decision_period):
         for k in range(o.shape[0]):
             seen[k] = np.float32(o[k])
@@ -103,9 +105,11 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th):  # type: ign
             break
         advance_env(plant, i, a_x, a_th, 1, cfg)
         tracking += plant.out[i, L.O_TRACKING]
+        variation += plant.out[i, L.O_TORQUE_VARIATION]
         if plant.flags[i] != L.OK or plant.state[i, L.X_TICK] >= cfg.episode_ticks:
             break
     plant.out[i, L.O_TRACKING] = tracking / cfg.decision_period
+    plant.out[i, L.O_TORQUE_VARIATION] = variation
 
 
 @_jit

@@ -81,10 +81,11 @@ def _parse_dict_call(text: str) -> dict[str, Any]:
 
 
 def training_scenario(config: TrainConfig) -> Scenario:
-    """The scenario with the training reward's error scales and smoothness weight."""
+    """The scenario with the training reward's error scales, smoothness and torque-variation weights."""
     scenario = resolve_scenario(config.scenario)
     reward = dataclasses.replace(scenario.reward, scale_x=config.reward_scale[0], scale_theta=config.reward_scale[1],
-                                 smoothness_weight=config.smoothness_weight)
+                                 smoothness_weight=config.smoothness_weight,
+                                 torque_variation_weight=config.torque_variation_weight)
     return scenario.replace(reward=reward)
 
 
@@ -246,7 +247,8 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
                   base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
                   training={"command": record["command"], "total_timesteps": total, "scenario": config.scenario,
                             "seed": config.seed, "reward_scale": list(config.reward_scale),
-                            "smoothness_weight": config.smoothness_weight},
+                            "smoothness_weight": config.smoothness_weight,
+                            "torque_variation_weight": config.torque_variation_weight},
                   normalizer=model.get_vec_normalize_env())
     if (out / "evaluations.csv").exists():
         plot_curve(out / "evaluations.csv", out / "curve.png", title=f"{config.algo} on {ENV_IDS[config.env]}")

@@ -48,6 +48,10 @@ class TrainConfig:
     smoothness_weight: float = 1.0
     """Weight of the squared change of the action per decision in the training reward (the env's
     default is 0.01): a residual that dithers adds chattering the base controller avoids."""
+    torque_variation_weight: float = 0.0
+    """Weight of the applied torques' total variation at 1 kHz in the training reward (the
+    chattering metric's measure; the env's default is 0): where the base controller's torque
+    and the agent's meet, it sees what chatters."""
     normalize: bool = False
     """Normalize observations and rewards by running statistics (SB3's VecNormalize) while
     training; the observation statistics ship with the policy, which applies them itself."""

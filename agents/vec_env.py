@@ -49,7 +49,7 @@ class PipeRobotSB3VecEnv(VecEnv):
 
     Infos: a fresh dict per env per step (SB3 wrappers mutate them). To keep a step at
     N = 1024 cheap, an unfinished env's info holds only the reward terms ``reward_tracking``,
-    ``reward_effort`` and ``reward_smoothness``: measured at N = 1024 and
+    ``reward_effort``, ``reward_smoothness`` and ``reward_torque_variation``: measured at N = 1024 and
     ``decision_period=1``, the kernel step takes about 1.4 ms, these dicts 0.17 ms, and the
     full ``BatchCore.step_info`` of every env 3.3 ms. A finished env's info holds the full
     per-step info of its final step (``time``, ``tracking_error``, ``q``, ``qd``, ``q_ref``,
@@ -124,9 +124,9 @@ class PipeRobotSB3VecEnv(VecEnv):
         obs = ret.obs
         out = ret.out
         infos: list[dict[str, Any]] = [
-            {"reward_tracking": a, "reward_effort": b, "reward_smoothness": c}
-            for a, b, c in zip(out[:, L.O_TRACKING].tolist(), out[:, L.O_EFFORT].tolist(),
-                               out[:, L.O_SMOOTH].tolist(), strict=True)
+            {"reward_tracking": a, "reward_effort": b, "reward_smoothness": c, "reward_torque_variation": d}
+            for a, b, c, d in zip(out[:, L.O_TRACKING].tolist(), out[:, L.O_EFFORT].tolist(),
+                                  out[:, L.O_SMOOTH].tolist(), out[:, L.O_TORQUE_VARIATION].tolist(), strict=True)
         ]
         for i in np.flatnonzero(dones).tolist():
             info = infos[i]

@@ -26,11 +26,14 @@ ObsArray = NDArray[np.float32]
 # step fields: (array, first column, width)
 STEP_INFO_FIELDS: dict[str, tuple[str, int, int]] = {
     "reward_tracking": ("out", L.O_TRACKING, 1), "reward_effort": ("out", L.O_EFFORT, 1),
-    "reward_smoothness": ("out", L.O_SMOOTH, 1), "tracking_error": ("out", L.O_ERR, 2),
+    "reward_smoothness": ("out", L.O_SMOOTH, 1), "reward_torque_variation": ("out", L.O_TORQUE_VARIATION, 1),
+    "tracking_error": ("out", L.O_ERR, 2),
     "q": ("state", L.X_POS, 2), "qd": ("state", L.X_VEL, 2), "q_ref": ("out", L.O_REF, 2),
     "tau_applied": ("out", L.O_TAU, 2), "tau_ext": ("out", L.O_EXT, 2), "disturbance": ("out", L.O_DIST, 2),
     "friction": ("out", L.O_FRICTION, 2),
 }
+REWARD_TERMS = [L.O_TRACKING, L.O_EFFORT, L.O_SMOOTH, L.O_TORQUE_VARIATION]
+"""The outputs whose sum is the reward (each in ``info`` as a ``reward_*`` entry)."""
 _STEP_FIELD_COLUMNS = tuple((key, 0 if source == "out" else 1, col, width)
                             for key, (source, col, width) in STEP_INFO_FIELDS.items())
 # the episode's draws, fixed from reset on: name -> shape per env and dtype
@@ -228,12 +231,12 @@ class BatchCore:
         return self.state[:, L.X_TICK] >= self.scenario.episode_ticks
 
     def rewards(self) -> NDArray[np.float64]:
-        return self.out[:, L.O_TRACKING] + self.out[:, L.O_EFFORT] + self.out[:, L.O_SMOOTH]
+        return self.out[:, REWARD_TERMS].sum(axis=1)
 
     def reward(self, i: int) -> float:
         """Env ``i``'s reward, as ``rewards()[i]`` (without the batch's arrays)."""
         out = self.out[i]
-        return float(out[L.O_TRACKING] + out[L.O_EFFORT] + out[L.O_SMOOTH])
+        return float(out[L.O_TRACKING] + out[L.O_EFFORT] + out[L.O_SMOOTH] + out[L.O_TORQUE_VARIATION])
 
     def returns(self) -> kernel.Returns:
         """Every env's returns of the last step (or reset), in fresh arrays (see ``kernel.Returns``)."""

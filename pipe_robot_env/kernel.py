@@ -407,16 +407,20 @@ def advance_env(plant, i, a_x, a_th, ticks, cfg):  # type: ignore[no-untyped-def
     keep = p[L.K_LAG_KEEP]
     cos_a, sin_a = p[L.K_COS_ALPHA], p[L.K_SIN_ALPHA]
     tracking = 0.0
+    variation = 0.0
     flag = L.OK
     done = 0
-    tau_x = tau_th = ext_x = ext_th = 0.0
+    tau_x, tau_th = o[L.O_TAU], o[L.O_TAU + 1]  # the last tick's (zero after a reset)
+    ext_x = ext_th = 0.0
     for _ in range(min(ticks, cfg.episode_ticks - int(s[L.X_TICK]))):
+        last_x, last_th = tau_x, tau_th
         t = s[L.X_TICK] * dt
         # actuator: first-order lag (exact over the tick), then saturation
         s[L.X_TAU] = keep * s[L.X_TAU] + (1.0 - keep) * a_x * p[L.A_TAU_MAX]
         s[L.X_TAU + 1] = keep * s[L.X_TAU + 1] + (1.0 - keep) * a_th * p[L.A_TAU_MAX + 1]
         tau_x = min(max(s[L.X_TAU], -p[L.A_TAU_MAX]), p[L.A_TAU_MAX])
         tau_th = min(max(s[L.X_TAU + 1], -p[L.A_TAU_MAX + 1]), p[L.A_TAU_MAX + 1])
+        variation += abs(tau_x - last_x) / p[L.A_TAU_MAX] + abs(tau_th - last_th) / p[L.A_TAU_MAX + 1]
         ext_x, ext_th = external_wrench(p, plant.impacts[i], t, s[L.X_POS], s[L.X_VEL])
         if not _integrate_tick(p, s, model, cos_a, sin_a, tau_x, tau_th, ext_x, ext_th, h, cfg.substeps):
             flag = L.DIVERGED
@@ -438,6 +442,7 @@ def advance_env(plant, i, a_x, a_th, ticks, cfg):  # type: ignore[no-untyped-def
     o[L.O_TRACKING] = tracking / ticks
     o[L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * (a_x * a_x + a_th * a_th)
     o[L.O_SMOOTH] = -p[L.R_W_SMOOTH] * (da_x * da_x + da_th * da_th)
+    o[L.O_TORQUE_VARIATION] = -p[L.R_W_TORQUE_VARIATION] * variation
     o[L.O_TAU], o[L.O_TAU + 1] = tau_x, tau_th
     o[L.O_EXT], o[L.O_EXT + 1] = ext_x, ext_th
     o[L.O_TICKS] = done
@@ -488,7 +493,7 @@ def copy_returns_env(plant, obs, cfg, ret, i):  # type: ignore[no-untyped-def]
     o = plant.out[i]
     for k in range(obs.shape[1]):
         ret.obs[i, k] = np.float32(obs[i, k])
-    ret.reward[i] = o[L.O_TRACKING] + o[L.O_EFFORT] + o[L.O_SMOOTH]
+    ret.reward[i] = o[L.O_TRACKING] + o[L.O_EFFORT] + o[L.O_SMOOTH] + o[L.O_TORQUE_VARIATION]
     ret.terminated[i] = plant.flags[i] != L.OK
     ret.truncated[i] = plant.state[i, L.X_TICK] >= cfg.episode_ticks
     ret.out[i] = o

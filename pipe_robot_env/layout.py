@@ -23,12 +23,12 @@ S_NOISE, S_RES = 33, 35
 D_CONST, D_STEP, D_STEP_TIME, D_SINE, D_SINE_OMEGA, D_SINE_PHASE = 37, 39, 41, 42, 44, 45
 D_CABLE_BASE, D_CABLE_GAIN, D_X_START = 47, 48, 49
 D_SEAM_FORCE, D_SEAM_SPACING, D_SEAM_PHASE, D_SEAM_WIDTH = 50, 51, 52, 53
-E_ENV, R_SCALE, R_W_EFFORT, R_W_SMOOTH = 54, 56, 58, 59
+E_ENV, R_SCALE, R_W_EFFORT, R_W_SMOOTH, R_W_TORQUE_VARIATION = 54, 56, 58, 59, 60
 # kernel constants of the episode, written by draw_episode beside the values they come from
 # (so they never outlive a draw): cos/sin of the true and told inclination, and the actuator
 # lag's decay per tick exp(-dt / lag)
-K_COS_ALPHA, K_SIN_ALPHA, K_COS_TOLD, K_SIN_TOLD, K_LAG_KEEP = 60, 61, 62, 63, 64
-P_SIZE = 65
+K_COS_ALPHA, K_SIN_ALPHA, K_COS_TOLD, K_SIN_TOLD, K_LAG_KEEP = 61, 62, 63, 64, 65
+P_SIZE = 66
 
 # S: per-env state, shape (N, S_SIZE)
 X_POS, X_TH, X_VEL, X_THD, X_Z, X_TAU, X_TICK, X_PREV_A = 0, 1, 2, 3, 4, 6, 8, 9
@@ -45,8 +45,8 @@ IMP_T0, IMP_DUR, IMP_X, IMP_TH = 0, 1, 2, 3
 # OUT: per-env step outputs, shape (N, OUT_SIZE)
 O_TRACKING, O_EFFORT, O_SMOOTH = 0, 1, 2
 O_TAU, O_EXT, O_DIST, O_FRICTION, O_REF, O_REF_VEL, O_ERR, O_QM = 3, 5, 7, 9, 11, 13, 15, 17
-O_TICKS, O_REF_ACC = 19, 20
-OUT_SIZE = 22
+O_TICKS, O_REF_ACC, O_TORQUE_VARIATION = 19, 20, 22
+OUT_SIZE = 23
 
 # termination reasons (FLAG)
 OK, LEFT_ENVELOPE_X, LEFT_ENVELOPE_THETA, DIVERGED = 0, 1, 2, 3

@@ -273,7 +273,7 @@ class ReferenceConfig:
 
 @dataclass(frozen=True)
 class RewardConfig:
-    """Reward = tracking - effort - smoothness, each term reported in ``info``."""
+    """Reward = tracking - effort - smoothness - torque variation, each term reported in ``info``."""
 
     scale_x: float = 0.01
     """Axial error scale [m] of the tracking term exp(-(e/scale)^2), > 0."""
@@ -283,12 +283,16 @@ class RewardConfig:
     """Weight of the mean squared normalized action, in [0, 1000]."""
     smoothness_weight: float = 0.01
     """Weight of the squared change of the normalized action, in [0, 1000]."""
+    torque_variation_weight: float = 0.0
+    """Weight of the applied torques' total variation over the step's ticks, each joint's
+    divided by its limit (the chattering metric's measure, at 1 kHz), in [0, 1000]."""
 
     def __post_init__(self) -> None:
         check_value("reward.scale_x", self.scale_x, 0.0, math.inf, low_open=True)
         check_value("reward.scale_theta", self.scale_theta, 0.0, math.inf, low_open=True)
         check_value("reward.effort_weight", self.effort_weight, 0.0, 1000.0)
         check_value("reward.smoothness_weight", self.smoothness_weight, 0.0, 1000.0)
+        check_value("reward.torque_variation_weight", self.torque_variation_weight, 0.0, 1000.0)
 
 
 @dataclass(frozen=True)

@@ -113,3 +113,48 @@ def test_residual_env_pays_an_early_end_the_same_way() -> None:
     assert terminated and len(rewards) == len(ticks) // PERIOD + 1
     assert rewards[-1] == pytest.approx(sum(ticks[-survived:]) / PERIOD, rel=1e-12)
     assert rewards[-1] <= survived / PERIOD < min(rewards[:-1])
+
+
+def _with_torque_variation(weight: float) -> dict:
+    return {"base": "randomized", "episode_time": 0.5, "reward": {"torque_variation_weight": weight}}
+
+
+def test_the_torque_variation_term_is_the_applied_torques_total_variation_tick_by_tick() -> None:
+    env = gym.make("PipeRobot-v0", scenario=_with_torque_variation(2.0), decision_period=1)
+    rng = np.random.default_rng(0)
+    tau_max = np.array(env.unwrapped.scenario.actuators.tau_max)
+    _, info = env.reset(seed=1)
+    previous = info["tau_applied"]  # zero at the start
+    for _ in range(100):
+        _, reward, terminated, truncated, info = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
+        variation = float(np.sum(np.abs(info["tau_applied"] - previous) / tau_max))
+        assert info["reward_torque_variation"] == pytest.approx(-2.0 * variation, rel=1e-12, abs=1e-15)
+        assert reward == pytest.approx(info["reward_tracking"] + info["reward_effort"] + info["reward_smoothness"]
+                                       + info["reward_torque_variation"], rel=1e-12)
+        previous = info["tau_applied"]
+        if terminated or truncated:
+            break
+
+
+@pytest.mark.parametrize("env_id", ["PipeRobot-v0", "agents:PipeRobotResidual-v0", "agents:PipeRobotGains-v0"])
+def test_a_decisions_torque_variation_sums_its_ticks(env_id: str) -> None:
+    """A decision period of 10 ticks holds the action: its term is the sum of ten 1-tick ones."""
+    long = gym.make(env_id, scenario=_with_torque_variation(1.0), decision_period=10)
+    short = gym.make(env_id, scenario=_with_torque_variation(1.0), decision_period=1)
+    long.reset(seed=3)
+    short.reset(seed=3)
+    action = np.full(long.action_space.shape, 0.4, np.float32)
+    total = 0.0
+    for _ in range(20):
+        _, _, terminated, truncated, info = long.step(action)
+        ticks = []
+        for _ in range(10):
+            _, _, short_ended, short_truncated, short_info = short.step(action)
+            ticks.append(short_info["reward_torque_variation"])
+            if short_ended or short_truncated:
+                break
+        assert info["reward_torque_variation"] == pytest.approx(sum(ticks), rel=1e-9, abs=1e-15)
+        total += info["reward_torque_variation"]
+        if terminated or truncated:
+            break
+    assert total < 0.0  # the torques moved: the comparison is not of zeros
