@@ -22,7 +22,6 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 MODEL_PATTERN = "model_*_steps.zip"
 BUFFER_PATTERN = "model_replay_buffer_*_steps.pkl"
-NORMALIZER_PATTERN = "model_vecnormalize_*_steps.pkl"
 
 
 def checkpoint_step(path: Path) -> int:
@@ -59,7 +58,8 @@ def normalizer_path(checkpoint: Path) -> Path:
 
 def save_checkpoint(model: BaseAlgorithm, folder: Path) -> Path:
     """Save ``model`` (with its replay buffer and its VecNormalize statistics, if it has them) at
-    its current step; return the model's path. Only the newest buffer and statistics are kept."""
+    its current step; return the model's path. Only the newest buffer is kept; the statistics,
+    a few hundred bytes, stay beside each checkpoint (whose policy needs them)."""
     folder.mkdir(parents=True, exist_ok=True)
     model_path = folder / f"model_{model.num_timesteps}_steps.zip"
     has_buffer = getattr(model, "replay_buffer", None) is not None
@@ -69,9 +69,8 @@ def save_checkpoint(model: BaseAlgorithm, folder: Path) -> Path:
     if normalizer is not None:
         write_whole(normalizer_path(model_path), lambda f: pickle.dump(normalizer, f))  # as VecNormalize.save
     write_whole(model_path, model.save)
-    keep = {replay_buffer_path(model_path), normalizer_path(model_path)}
-    for old in [*folder.glob(BUFFER_PATTERN), *folder.glob(NORMALIZER_PATTERN)]:
-        if old not in keep:
+    for old in folder.glob(BUFFER_PATTERN):
+        if old != replay_buffer_path(model_path):
             old.unlink()
     return model_path
 

@@ -240,19 +240,49 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     record = yaml.safe_load((out / "config.yaml").read_text())
     record.update(command=command_line(TRAIN_COMMAND, config), wall_seconds=round(time.perf_counter() - started, 1))
     (out / "config.yaml").write_text(yaml.safe_dump(record, sort_keys=False))
-    base = getattr(train_env.core, "base", None)  # the residual env's base controller
-    export_policy(model, out, env=config.env, decision_period=config.decision_period, full_state=train_env.full_state,
-                  residual_scale=config.residual_scale if config.env == "residual" else None,
-                  gain_range=config.gain_range if config.env == "gains" else None,
-                  base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
-                  training={"command": record["command"], "total_timesteps": total, "scenario": config.scenario,
-                            "seed": config.seed, "reward_scale": list(config.reward_scale),
-                            "smoothness_weight": config.smoothness_weight,
-                            "torque_variation_weight": config.torque_variation_weight},
-                  normalizer=model.get_vec_normalize_env())
+    _export(model, config, train_env, out, model.get_vec_normalize_env(),
+            {"command": record["command"], "total_timesteps": total})
     if (out / "evaluations.csv").exists():
         plot_curve(out / "evaluations.csv", out / "curve.png", title=f"{config.algo} on {ENV_IDS[config.env]}")
     return path
+
+
+def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path, normalizer: Any,
+            training: dict[str, Any]) -> Path:
+    """The weights-only pair of ``model``, trained under ``config`` on ``env``, into ``out``."""
+    base = getattr(env.core, "base", None)  # the residual or gains env's base controller
+    return export_policy(
+        model, out, env=config.env, decision_period=config.decision_period, full_state=env.full_state,
+        residual_scale=config.residual_scale if config.env == "residual" else None,
+        gain_range=config.gain_range if config.env == "gains" else None,
+        base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
+        training={**training, "scenario": config.scenario, "seed": config.seed,
+                  "reward_scale": list(config.reward_scale), "smoothness_weight": config.smoothness_weight,
+                  "torque_variation_weight": config.torque_variation_weight},
+        normalizer=normalizer)
+
+
+def run_config(folder: Path) -> TrainConfig:
+    """The ``TrainConfig`` a run folder's ``config.yaml`` records."""
+    recorded = dict(yaml.safe_load((folder / "config.yaml").read_text())["config"])
+    recorded["reward_scale"] = tuple(recorded["reward_scale"])
+    return TrainConfig(**recorded)
+
+
+def export_checkpoint(checkpoint: Path, out: Path) -> Path:
+    """The weights-only pair of a run's checkpoint (``RUN/checkpoints/model_N_steps.zip``, with
+    its normalization statistics if the run normalized) into ``out``, as the run's own export
+    would have been at that step: for learning curves. Loading the checkpoint unpickles it, so
+    only for run folders you trust."""
+    folder = checkpoint.parent.parent
+    config = run_config(folder)
+    env = make_vec_env(config, 1)
+    model = ALGOS[config.algo, config.env != "pure"].load(checkpoint, device="cpu")
+    normalizer = None
+    if config.normalize:
+        normalizer = VecNormalize.load(str(normalizer_path(checkpoint)), VecMonitor(env))
+    return _export(model, config, env, out, normalizer,
+                   {"checkpoint": checkpoint.name, "total_timesteps": int(model.num_timesteps)})
 
 
 def plot_curve(csv_path: Path, png_path: Path, title: str) -> None:

@@ -13,6 +13,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 from stable_baselines3.common.callbacks import BaseCallback
@@ -181,9 +182,35 @@ def test_a_normalized_run_checkpoints_its_statistics_and_ships_them(tmp_path: Pa
                      checkpoint_freq=16, eval_freq=32, hyperparams={"n_envs": 1, "n_steps": 16, "batch_size": 16})
     train(config)
     stats = sorted(p.name for p in (out / "checkpoints").glob("model_vecnormalize_*_steps.pkl"))
-    assert stats == ["model_vecnormalize_64_steps.pkl"]  # the newest only
+    assert stats == [f"model_vecnormalize_{n}_steps.pkl" for n in (16, 32, 48, 64)]  # one per checkpoint
     normalization = yaml.safe_load((out / "policy.yaml").read_text())["observation"]["normalization"]
     assert normalization["kind"] == "mean_std"
     said: list[str] = []
     train(dataclasses.replace(config, total_timesteps=96, resume=True), log=said.append)
     assert not any("start afresh" in line for line in said)
+
+
+@pytest.mark.parametrize(("algo", "env", "normalize"), [("sac", "residual", False), ("ppo", "pure", True)])
+def test_a_checkpoint_exports_the_policy_it_holds(tmp_path: Path, short_scenario: str, algo: str, env: str,
+                                                  normalize: bool) -> None:
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from agents.algos import ALGOS
+    from agents.checkpoints import normalizer_path
+    from agents.train import export_checkpoint, make_vec_env
+    from agents.weights import load_policy
+
+    hyperparams = TINY if algo == "sac" else {"n_envs": 1, "n_steps": 16, "batch_size": 16}
+    config = _config(tmp_path / "run", short_scenario, algo=algo, env=env, normalize=normalize, total_timesteps=64,
+                     checkpoint_freq=32, eval_freq=0, hyperparams=hyperparams)
+    train(config)
+    checkpoint = tmp_path / "run" / "checkpoints" / "model_32_steps.zip"
+    policy = load_policy(export_checkpoint(checkpoint, tmp_path / "export"))
+    model = ALGOS[algo, env != "pure"].load(checkpoint, device="cpu")
+    obs = np.random.default_rng(0).normal(0.0, 1.0, (50, policy.observation_dim)).astype(np.float32)
+    seen = obs
+    if normalize:
+        stats = VecNormalize.load(str(normalizer_path(checkpoint)), make_vec_env(config, 1))
+        seen = stats.normalize_obs(obs)
+    np.testing.assert_allclose(policy.act(obs), model.predict(seen, deterministic=True)[0], rtol=0, atol=2e-5)
+    assert policy.description["training"]["total_timesteps"] == 32
