@@ -1,0 +1,114 @@
+"""Learning curves of training runs: validation RMSE and failure rate against env decisions and
+against wall time, every family on one figure.
+
+Each checkpoint of each run is exported weights-only (``agents.train.export_checkpoint``) and
+run through the one evaluation path (``evaluation.episodes.episode_rows``) on the validation
+seeds 20_000..20_019 of the ``randomized`` preset, every controller every 1 ms tick on
+PipeRobot-v0. A run's wall time at a checkpoint is read off its ``evaluations.csv``. Runs are
+grouped by family (residual, gains, pure), one line per training seed; the tuned antsmc_ndo is
+the reference line. Checkpoints unpickle: give only run folders you trust.
+
+    python docs/learning_curves.py RUN [RUN ...] [--out docs/figures/learning_curves.png]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from agents.checkpoints import checkpoint_step
+from agents.policies import LearnedController
+from agents.train import export_checkpoint, run_config
+from evaluation.episodes import episode_rows
+from evaluation.metrics import normalized_rmse
+from evaluation.plots import pyplot
+
+VALIDATION = list(range(20_000, 20_020))
+COLORS = {"residual": "tab:blue", "gains": "tab:green", "pure": "tab:red"}
+
+
+def score(rows: list[dict]) -> tuple[float, float]:
+    """(mean normalized RMSE, failure rate) of a batch of episodes."""
+    return (float(np.mean([normalized_rmse(r["rmse_x"], r["rmse_theta"]) for r in rows])),
+            float(np.mean([r["failed"] for r in rows])))
+
+
+def wall_at(folder: Path, steps: list[int]) -> list[float]:
+    """The run's wall seconds at ``steps``, interpolated in its evaluations.csv (nan without one)."""
+    path = folder / "evaluations.csv"
+    if not path.is_file():
+        return [float("nan")] * len(steps)
+    with path.open() as f:
+        rows = list(csv.DictReader(f))
+    known = [(int(r["timesteps"]), float(r["wall_seconds"])) for r in rows]
+    if not known:
+        return [float("nan")] * len(steps)
+    xs, ys = zip(*known, strict=True)
+    return [float(v) for v in np.interp(steps, (0, *xs), (0.0, *ys))]
+
+
+def curve(folder: Path) -> dict:
+    """The run's family, seed and points (step, wall seconds, normalized RMSE, failure rate)."""
+    config = run_config(folder)
+    checkpoints = sorted((folder / "checkpoints").glob("model_*_steps.zip"), key=checkpoint_step)
+    steps = [checkpoint_step(c) for c in checkpoints]
+    points = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for k, checkpoint in enumerate(checkpoints):
+            export = export_checkpoint(checkpoint, Path(tmp) / str(k))
+            controller = LearnedController(folder.name, export, "randomized", len(VALIDATION))
+            points.append(score(episode_rows(controller, "randomized", VALIDATION)[0]))
+            print(f"{folder}: step {steps[k]}: nRMSE {points[-1][0]:.3g}, failures {points[-1][1]:.0%}")
+    return {"family": config.env, "seed": config.seed, "folder": str(folder), "steps": steps,
+            "wall": wall_at(folder, steps), "nrmse": [p[0] for p in points], "failed": [p[1] for p in points]}
+
+
+def plot(curves: list[dict], reference: float, out: Path) -> None:
+    plt = pyplot()
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharey="row")
+    for c in curves:
+        color = COLORS.get(c["family"], "k")
+        for col, x in enumerate((np.array(c["steps"]) / 1e6, np.array(c["wall"]) / 60.0)):
+            axes[0, col].plot(x, c["nrmse"], color=color, alpha=0.7, label=f"{c['family']} (seed {c['seed']})")
+            axes[1, col].plot(x, np.array(c["failed"]) * 100.0, color=color, alpha=0.7)
+    for col in range(2):
+        axes[0, col].axhline(reference, color="k", ls="--", lw=1, label="antsmc_ndo (tuned)")
+        axes[0, col].set_yscale("log")
+        axes[1, col].set_ylim(-3, 103)
+        axes[1, col].set_xlabel(("env decisions [millions]", "wall time [min]")[col])
+    axes[0, 0].set_ylabel("validation nRMSE (mean of RMSE / (1 mm, 5 mrad))")
+    axes[1, 0].set_ylabel("validation episodes failed [%]")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    unique = dict(zip(labels, handles, strict=True))
+    axes[0, 1].legend(unique.values(), unique.keys(), fontsize=8)
+    fig.suptitle("Learning curves on validation seeds 20000-20019 (randomized preset)")
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("runs", nargs="+", type=Path, help="run folders (trusted: their checkpoints unpickle)")
+    parser.add_argument("--out", type=Path, default=Path("docs/figures/learning_curves.png"))
+    args = parser.parse_args()
+    curves = [curve(folder) for folder in args.runs]
+    reference = score(episode_rows("antsmc_ndo", "randomized", VALIDATION)[0])[0]
+    plot(curves, reference, args.out)
+    table = args.out.with_suffix(".csv")
+    with table.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["family", "seed", "folder", "step", "wall_seconds", "nrmse", "failed"])
+        for c in curves:
+            for row in zip(c["steps"], c["wall"], c["nrmse"], c["failed"], strict=True):
+                writer.writerow([c["family"], c["seed"], c["folder"], *row])
+    print(f"wrote {args.out} and {table}")
+
+
+if __name__ == "__main__":
+    main()
