@@ -27,8 +27,12 @@ class Residual(NamedTuple):
 
     scale: float
     """Residual torque at |a| = 1, as a fraction of tau_max."""
+    keep: float
+    """The residual torque's low-pass decay per tick, exp(-2 pi f_c dt); 0: no filter."""
     previous: NDArray[np.float64]
     """(N, 2): the previous residual action (the smoothness reward's reference)."""
+    added: NDArray[np.float64]
+    """(N, 2): the residual torque added at the last tick (the low-pass filter's state)."""
     seen: NDArray[np.float64]
     """(N, plant obs dim): scratch, the plant's observation as the base controller reads it."""
     obs: NDArray[np.float64]
@@ -79,7 +83,7 @@ def observe_env(plant, control, res, i):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th):  # type: ignore[no-untyped-def]
+def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, added):  # type: ignore[no-untyped-def]
     """One decision period of env i under a base controller of ``kind`` with the gain row ``g``
     and state row ``c``: each tick it acts on the newest measurement, (extra_x, extra_th) is
     added to its torque before saturation, the plant steps one tick. Leaves the period's mean
@@ -98,7 +102,11 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th):  # type: ign
     for _ in range(cfg.decision_period):
         for k in range(o.shape[0]):
             seen[k] = np.float32(o[k])
-        a_x, a_th = control_env(kind, g, c, seen, extra_x, extra_th)
+        # the added torque follows (extra_x, extra_th) through a first-order low-pass: with
+        # keep = 0 it is (extra_x, extra_th) itself
+        added[0] = keep * added[0] + (1.0 - keep) * extra_x
+        added[1] = keep * added[1] + (1.0 - keep) * extra_th
+        a_x, a_th = control_env(kind, g, c, seen, added[0], added[1])
         a_x, a_th = float(np.float32(a_x)), float(np.float32(a_th))
         if not (np.isfinite(a_x) and np.isfinite(a_th)):
             plant.flags[i] = L.DIVERGED
@@ -121,7 +129,8 @@ def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-unt
     p = plant.params[i]
     extra_x = r_x * res.scale * p[L.A_TAU_MAX]
     extra_th = r_th * res.scale * p[L.A_TAU_MAX + 1]
-    base_ticks(plant, cfg, control.kind, control.gains, control.state[i], res.seen[i], i, extra_x, extra_th)
+    base_ticks(plant, cfg, control.kind, control.gains, control.state[i], res.seen[i], i, extra_x, extra_th,
+               res.keep, res.added[i])
     d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
     plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * (r_x * r_x + r_th * r_th)
     plant.out[i, L.O_SMOOTH] = -p[L.R_W_SMOOTH] * (d_x * d_x + d_th * d_th)
@@ -169,6 +178,8 @@ class Gains(NamedTuple):
     """(N, plant obs dim): scratch, the plant's observation as the base controller reads it."""
     obs: NDArray[np.float64]
     """(N, plant obs dim + N_FEATURES): the agent's observation."""
+    added: NDArray[np.float64]
+    """(N, 2): the torque added to the base controller's, zero: a gains agent adds none."""
 
 
 @_jit
@@ -201,7 +212,7 @@ def gains_env(plant, cfg, control, gs, i, a):  # type: ignore[no-untyped-def]
     """
     p, row = plant.params[i], gs.rows[i]
     scale_gains(control.gains, a, gs.gain_range, row, gs.multipliers[i])
-    base_ticks(plant, cfg, control.kind, row, control.state[i], gs.seen[i], i, 0.0, 0.0)
+    base_ticks(plant, cfg, control.kind, row, control.state[i], gs.seen[i], i, 0.0, 0.0, 0.0, gs.added[i])
     effort = 0.0
     smooth = 0.0
     for k in range(N_GAIN_ACTIONS):

@@ -23,7 +23,7 @@ import yaml
 from numpy.typing import NDArray
 
 from agents._kernel import scaled_gain_rows
-from agents.residual import BASE_FEATURES, base_features
+from agents.residual import BASE_FEATURES, base_features, residual_keep
 from agents.weights import load_policy
 from baselines.controllers import ClassicalController, make_controller
 from pipe_robot_env import OBS
@@ -88,6 +88,7 @@ class LearnedController:
         self.decision_period = int(description["decision_period"])
         self.residual_scale = float(description["residual_scale"] or 0.0)
         self.gain_range = float(description.get("gain_range") or 0.0)
+        self.residual_keep = residual_keep(description.get("residual_cutoff"), self.scenario.control_dt)
         self.tau_max = np.array(self.scenario.actuators.tau_max)
         self.base: ClassicalController | None = None
         base = self.policy.base_controller
@@ -100,6 +101,7 @@ class LearnedController:
                              f"PipeRobot env (expected {expected})")
         self._ticks = np.zeros(num_envs, dtype=np.int64)
         self._held = np.zeros((num_envs, int(description["action"]["shape"][0])))
+        self._added = np.zeros((num_envs, 2))  # the residual torque of the last tick (its low-pass state)
         self._gain_rows = None if self.env_kind != "gains" or self.base is None else np.tile(
             self.base.arrays.gains, (num_envs, 1))
 
@@ -107,6 +109,7 @@ class LearnedController:
         rows = slice(None) if indices is None else np.asarray(indices, dtype=np.int64)
         self._ticks[rows] = 0
         self._held[rows] = 0.0
+        self._added[rows] = 0.0
         if self.base is not None:
             self.base.reset(indices)
 
@@ -139,7 +142,8 @@ class LearnedController:
             out = self.base.act(obs, gain_rows=self._gain_rows)
         else:
             extra = self._held * self.residual_scale * self.tau_max
-            out = self.base.act(obs, extra=extra)
+            self._added = self.residual_keep * self._added + (1.0 - self.residual_keep) * extra  # as the env's kernel
+            out = self.base.act(obs, extra=self._added)
         return (out[0] if single else out), None
 
     @property

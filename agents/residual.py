@@ -9,6 +9,7 @@ actuators apply. With a zero action the env reproduces the base controller exact
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numba
@@ -35,14 +36,26 @@ tracking error on its estimates (scaled like the plant's error), sliding variabl
 disturbance estimate / tau_max, adaptive gain / k_max and its own torque / tau_max."""
 
 
+def residual_keep(cutoff: float | None, dt: float) -> float:
+    """The per-tick decay exp(-2 pi f_c dt) of the residual torque's low-pass filter at
+    ``cutoff`` [Hz] (0: no filter, for None)."""
+    if cutoff is None:
+        return 0.0
+    if isinstance(cutoff, bool) or not isinstance(cutoff, (int, float)) or not 0.0 < cutoff <= 0.5 / dt:
+        raise ValueError(f"residual_cutoff must be None or a frequency in (0, {0.5 / dt:g}] Hz (the control "
+                         f"rate's Nyquist), got {cutoff!r}")
+    return math.exp(-2.0 * math.pi * cutoff * dt)
+
+
 class ResidualCore(BatchCore):
     """The plant's batched core with a batched base controller inside."""
 
     def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | None = None,
-                 num_threads: int | None = None):
+                 num_threads: int | None = None, residual_cutoff: float | None = None):
         if not 0.0 < residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
+        keep = residual_keep(residual_cutoff, scenario.control_dt)
         super().__init__(scenario, num_envs, full_state, num_threads)
         controller = make_controller(base, scenario, num_envs, gains=gains)
         if not isinstance(controller, ClassicalController):
@@ -51,8 +64,9 @@ class ResidualCore(BatchCore):
         self.residual_scale = float(residual_scale)
         self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES)
         self.obs = np.zeros((num_envs, self.obs_dim))
-        self.residual = _kernel.Residual(self.residual_scale, np.zeros((num_envs, 2)), np.zeros_like(self.plant_obs),
-                                         self.obs)
+        self.residual_cutoff = residual_cutoff
+        self.residual = _kernel.Residual(self.residual_scale, keep, np.zeros((num_envs, 2)), np.zeros((num_envs, 2)),
+                                         np.zeros_like(self.plant_obs), self.obs)
         self._bind()
 
     _BOUND = (*BatchCore._BOUND, "_residual_step", "_residual_observe")
@@ -70,6 +84,7 @@ class ResidualCore(BatchCore):
         drawn = super().reset_env(i, rng)
         self.base.reset([i])
         self.residual.previous[i] = 0.0
+        self.residual.added[i] = 0.0
         self._residual_observe(self.plant, self.base.arrays, self.residual, i)
         return drawn
 
@@ -101,16 +116,19 @@ class _ResidualShell:
     _base: str
     _residual_scale: float
     _gains: ControllerGains | None
+    _residual_cutoff: float | None
 
-    def _set_residual(self, base: str, residual_scale: float, gains: ControllerGains | dict | None) -> None:
+    def _set_residual(self, base: str, residual_scale: float, gains: ControllerGains | dict | None,
+                      residual_cutoff: float | None = None) -> None:
         self._base = base
         self._residual_scale = residual_scale
         self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
+        self._residual_cutoff = residual_cutoff
 
     def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
                    ) -> BatchCore:
         return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains,
-                            num_threads)
+                            num_threads, self._residual_cutoff)
 
 
 class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
@@ -154,9 +172,12 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     ## Arguments
 
     Those of ``PipeRobot-v0``, plus ``base`` (a classical controller's registry name),
-    ``residual_scale`` (fraction of tau_max at |a| = 1, in (0, 1], default 0.2) and ``gains``
-    (the base controller's, a ``ControllerGains`` or a mapping). Info adds ``tau_base`` and
-    ``tau_residual``.
+    ``residual_scale`` (fraction of tau_max at |a| = 1, in (0, 1], default 0.2), ``gains``
+    (the base controller's, a ``ControllerGains`` or a mapping) and ``residual_cutoff`` (None,
+    the default, or a frequency [Hz] up to the control rate's Nyquist: the residual torque then
+    follows the held action through a first-order low-pass, tick by tick, so the agent's
+    decisions reach the actuators as ramps rather than steps). Info adds ``tau_base`` and
+    ``tau_residual`` (the torque added at the last tick).
 
     ## Version History
 
@@ -165,8 +186,8 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
 
     def __init__(self, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
-                 **kwargs: Any):
-        self._set_residual(base, residual_scale, gains)
+                 residual_cutoff: float | None = None, **kwargs: Any):
+        self._set_residual(base, residual_scale, gains, residual_cutoff)
         super().__init__(scenario, **kwargs)
 
 
@@ -175,7 +196,7 @@ class PipeRobotResidualVectorEnv(_ResidualShell, PipeRobotVectorEnv):
 
     def __init__(self, num_envs: int = 1, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
-                 **kwargs: Any):
-        self._set_residual(base, residual_scale, gains)
+                 residual_cutoff: float | None = None, **kwargs: Any):
+        self._set_residual(base, residual_scale, gains, residual_cutoff)
         super().__init__(num_envs, scenario, **kwargs)
 

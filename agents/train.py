@@ -92,7 +92,8 @@ def training_scenario(config: TrainConfig) -> Scenario:
 def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
     kwargs: dict[str, Any] = {"scenario": training_scenario(config), "decision_period": config.decision_period}
     if config.env == "residual":
-        return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale, **kwargs)
+        return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale,
+                                          residual_cutoff=config.residual_cutoff, **kwargs)
     if config.env == "gains":
         return PipeRobotGainsSB3VecEnv(num_envs, gain_range=config.gain_range, **kwargs)
     return PipeRobotSB3VecEnv(num_envs, **kwargs)
@@ -254,6 +255,7 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
     return export_policy(
         model, out, env=config.env, decision_period=config.decision_period, full_state=env.full_state,
         residual_scale=config.residual_scale if config.env == "residual" else None,
+        residual_cutoff=config.residual_cutoff if config.env == "residual" else None,
         gain_range=config.gain_range if config.env == "gains" else None,
         base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
         training={**training, "scenario": config.scenario, "seed": config.seed,

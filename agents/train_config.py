@@ -37,6 +37,8 @@ class TrainConfig:
     """Env steps (decisions) to train for; unset (None): the hyperparameter file's n_timesteps."""
     residual_scale: float = DEFAULT_RESIDUAL_SCALE
     """Residual torque at |a| = 1 as a fraction of tau_max (residual env only)."""
+    residual_cutoff: float | None = None
+    """Low-pass cutoff [Hz] of the residual torque, tick by tick (residual env only; unset: none)."""
     gain_range: float = DEFAULT_GAIN_RANGE
     """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
     decision_period: int = 10

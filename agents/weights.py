@@ -303,6 +303,9 @@ def check_description(d: Any, where: Path | str) -> None:
         fail("residual_scale", "in (0, 1] for a residual agent")
     if d["env"] != "residual" and scale is not None:
         fail("residual_scale", f"null for a {d['env']} agent")
+    cutoff = d.get("residual_cutoff")
+    if cutoff is not None and not (d["env"] == "residual" and number(cutoff) and cutoff > 0):
+        fail("residual_cutoff", "null, or a frequency > 0 [Hz] for a residual agent")
     if d["env"] == "gains" and not (number(gain_range) and 1.0 < gain_range <= 100.0):
         fail("gain_range", "in (1, 100] for a gains agent")
     if d["env"] != "gains" and gain_range is not None:
@@ -312,7 +315,8 @@ def check_description(d: Any, where: Path | str) -> None:
 # --- export from stable-baselines3 ----------------------------------------------------------
 
 def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: int, full_state: bool = False,
-                  residual_scale: float | None = None, gain_range: float | None = None,
+                  residual_scale: float | None = None, residual_cutoff: float | None = None,
+                  gain_range: float | None = None,
                   base_controller: str | None = None,
                   base_gains: Any = None, training: dict[str, Any] | None = None, normalizer: Any = None) -> Path:
     """Write ``policy.safetensors`` and ``policy.yaml`` for an SB3 SAC, TD3 or PPO ``model`` with
@@ -351,6 +355,7 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
         "action": {"shape": list(act_space.shape), "low": _floats(act_space.low), "high": _floats(act_space.high)},
         "decision_period": int(decision_period),
         "residual_scale": float(residual_scale or 0.0) if env == "residual" else None,
+        "residual_cutoff": float(residual_cutoff) if env == "residual" and residual_cutoff is not None else None,
         "gain_range": float(gain_range or 0.0) if env == "gains" else None,
         "base_controller": base,
         "training": training or {},

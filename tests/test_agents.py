@@ -105,11 +105,11 @@ def test_tiny_training_saves_loads_and_resumes(algo: str, tmp_path) -> None:  # 
     assert load_model(resumed, "residual").num_timesteps >= 512
 
 
-def _replay_matches_the_env(path: Path, env_id: str, seed: int) -> float:
+def _replay_matches_the_env(path: Path, env_id: str, seed: int, **env_kwargs: object) -> float:
     """Drive ``env_id`` with the weights-only policy in ``path`` and replay the same agent, as a
     LearnedController, on PipeRobot-v0 every tick: the same true states, bit for bit. Returns the
     largest action the policy took."""
-    env = gym.make(f"agents:{env_id}", scenario="randomized")
+    env = gym.make(f"agents:{env_id}", scenario="randomized", **env_kwargs)
     plain = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1)
     controller = LearnedController("tiny", path, "randomized")
     obs, _ = env.reset(seed=seed)
@@ -254,3 +254,25 @@ def test_hyperparameter_overrides_are_copied_not_shared() -> None:
     params = load_hyperparams("td3", "residual", overrides)
     params["policy_kwargs"]["use_sde"] = False  # what SB3 does to the mapping it is given
     assert overrides == {"policy_kwargs": {"net_arch": [16]}}
+
+
+def test_a_residual_cutoff_low_passes_the_residual_torque_tick_by_tick() -> None:
+    env = gym.make("agents:PipeRobotResidual-v0", scenario="nominal", decision_period=1, residual_cutoff=20.0)
+    tau_max = np.array(env.unwrapped.scenario.actuators.tau_max)
+    keep = np.exp(-2.0 * np.pi * 20.0 * env.unwrapped.scenario.control_dt)
+    env.reset(seed=0)
+    for k in range(1, 30):
+        info = env.step(np.ones(2, np.float32))[4]
+        np.testing.assert_allclose(info["tau_residual"], (1.0 - keep**k) * 0.2 * tau_max, rtol=1e-12)
+
+
+def test_a_residual_cutoff_is_refused_beyond_nyquist_in_one_line() -> None:
+    with pytest.raises(ValueError, match=r"residual_cutoff must be None or a frequency in \(0, 500\] Hz"):
+        gym.make("agents:PipeRobotResidual-v0", residual_cutoff=600.0)
+
+
+def test_learned_residual_controller_with_a_cutoff_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", out=str(tmp_path / "r"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, residual_cutoff=15.0))
+    assert load_policy(path.parent).description["residual_cutoff"] == 15.0
+    _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=2, residual_cutoff=15.0)
