@@ -95,10 +95,14 @@ class LearnedController:
         if base is not None:
             self.base = make_controller(base["name"], self.scenario, num_envs, gains=base["gains"])
         self.plant_obs_dim = PLANT_OBS_DIM[description["observation"]["full_state"]]
-        expected = self.plant_obs_dim + (0 if self.base is None else BASE_OBS_DIM)
-        if self.policy.observation_dim != expected:
+        self.history = int(description["observation"].get("history", 1))
+        step_dim = self.plant_obs_dim + (0 if self.base is None else BASE_OBS_DIM)
+        if self.policy.observation_dim != self.history * step_dim:
             raise ValueError(f"{path}: observation size {self.policy.observation_dim} fits no {self.env_kind} "
-                             f"PipeRobot env (expected {expected})")
+                             f"PipeRobot env (expected {self.history} x {step_dim})")
+        # the last `history` decisions' observations, oldest first; zeros before an episode's
+        # first, as SB3's VecFrameStack builds them
+        self._stack = np.zeros((num_envs, self.history * step_dim), np.float32)
         self._ticks = np.zeros(num_envs, dtype=np.int64)
         self._held = np.zeros((num_envs, int(description["action"]["shape"][0])))
         self._added = np.zeros((num_envs, 2))  # the residual torque of the last tick (its low-pass state)
@@ -110,6 +114,7 @@ class LearnedController:
         self._ticks[rows] = 0
         self._held[rows] = 0.0
         self._added[rows] = 0.0
+        self._stack[rows] = 0.0
         if self.base is not None:
             self.base.reset(indices)
 
@@ -129,7 +134,9 @@ class LearnedController:
         if deciding.any():
             policy_obs = obs if self.base is None else np.concatenate(
                 [obs, base_features(self.base, obs.astype(np.float64)).astype(np.float32)], axis=1)
-            self._held[deciding] = np.clip(self.policy.act(policy_obs[deciding]), -1.0, 1.0)
+            step_dim = policy_obs.shape[1]
+            self._stack[deciding] = np.concatenate([self._stack[deciding, step_dim:], policy_obs[deciding]], axis=1)
+            self._held[deciding] = np.clip(self.policy.act(self._stack[deciding]), -1.0, 1.0)
             if self._gain_rows is not None and self.base is not None:
                 rows = self._gain_rows[deciding]
                 scaled_gain_rows(self.base.arrays.gains, self._held[deciding], self.gain_range, rows,

@@ -29,7 +29,7 @@ import yaml
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList, ProgressBarCallback
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.noise import NormalActionNoise
-from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize, sync_envs_normalization
+from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecMonitor, VecNormalize, sync_envs_normalization
 
 from agents.algos import ALGOS, ZeroResidualStart
 from agents.checkpoints import (
@@ -185,7 +185,7 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
         {"config": to_dict(config), "hyperparams": saved, "total_timesteps": total}, sort_keys=False))
 
     train_env = make_vec_env(config, n_envs)
-    env: VecEnv = VecMonitor(train_env)
+    env = _stacked(VecMonitor(train_env), config)
     if config.normalize:
         stats = normalizer_path(latest) if latest is not None else None
         if stats is not None and stats.is_file():
@@ -216,7 +216,7 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
                     **params)
     steps: list[BaseCallback] = [ZeroResidualStart()] if config.env != "pure" else []
     if config.eval_freq > 0:
-        eval_env: VecEnv = VecMonitor(make_vec_env(config, 1))
+        eval_env = _stacked(VecMonitor(make_vec_env(config, 1)), config)
         if config.normalize:  # the training env's statistics, synced at each evaluation
             eval_env = VecNormalize(eval_env, training=False, norm_reward=False)
         steps.append(HeldOutEvaluation(eval_env, config.eval_freq, config.eval_episodes, out / "evaluations.csv",
@@ -256,12 +256,17 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
         model, out, env=config.env, decision_period=config.decision_period, full_state=env.full_state,
         residual_scale=config.residual_scale if config.env == "residual" else None,
         residual_cutoff=config.residual_cutoff if config.env == "residual" else None,
-        gain_range=config.gain_range if config.env == "gains" else None,
+        gain_range=config.gain_range if config.env == "gains" else None, history=config.history,
         base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
         training={**training, "scenario": config.scenario, "seed": config.seed,
                   "reward_scale": list(config.reward_scale), "smoothness_weight": config.smoothness_weight,
                   "torque_variation_weight": config.torque_variation_weight},
         normalizer=normalizer)
+
+
+def _stacked(env: VecEnv, config: TrainConfig) -> VecEnv:
+    """``env`` with the last ``config.history`` observations stacked, newest last (VecFrameStack)."""
+    return VecFrameStack(env, config.history) if config.history > 1 else env
 
 
 def run_config(folder: Path) -> TrainConfig:
@@ -282,7 +287,7 @@ def export_checkpoint(checkpoint: Path, out: Path) -> Path:
     model = ALGOS[config.algo, config.env != "pure"].load(checkpoint, device="cpu")
     normalizer = None
     if config.normalize:
-        normalizer = VecNormalize.load(str(normalizer_path(checkpoint)), VecMonitor(env))
+        normalizer = VecNormalize.load(str(normalizer_path(checkpoint)), _stacked(VecMonitor(env), config))
     return _export(model, config, env, out, normalizer,
                    {"checkpoint": checkpoint.name, "total_timesteps": int(model.num_timesteps)})
 

@@ -54,6 +54,9 @@ class TrainConfig:
     """Weight of the applied torques' total variation at 1 kHz in the training reward (the
     chattering metric's measure; the env's default is 0): where the base controller's torque
     and the agent's meet, it sees what chatters."""
+    history: int = 1
+    """Decisions of observations the policy sees, oldest first (SB3's VecFrameStack; 1: the
+    current one). Velocities are not measured: a pure agent may want a few to infer them."""
     normalize: bool = False
     """Normalize observations and rewards by running statistics (SB3's VecNormalize) while
     training; the observation statistics ship with the policy, which applies them itself."""
@@ -82,5 +85,7 @@ class TrainConfig:
             raise ValueError(f"total_timesteps must be >= 1, got {self.total_timesteps}")
         if not 0.0 < self.residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1], got {self.residual_scale}")
+        if not 1 <= self.history <= 64:
+            raise ValueError(f"history must be in [1, 64] decisions, got {self.history}")
         if not 1.0 < self.gain_range <= 100.0:
             raise ValueError(f"gain_range must be in (1, 100], got {self.gain_range}")

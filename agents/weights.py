@@ -287,6 +287,9 @@ def check_description(d: Any, where: Path | str) -> None:
         fail("observation.normalization", "'none' or {kind: mean_std, clip: > 0, epsilon: > 0}")
     if not isinstance(d["observation"].get("full_state"), bool):
         fail("observation.full_state", "true or false")
+    history = d["observation"].get("history", 1)
+    if not (is_int(history) and d["observation"]["shape"][0] % history == 0):
+        fail("observation.history", "an integer >= 1 that divides observation.shape")
     if not is_int(d.get("decision_period")):
         fail("decision_period", "an integer >= 1")
     base, scale, gain_range = d.get("base_controller"), d.get("residual_scale"), d.get("gain_range")
@@ -316,7 +319,7 @@ def check_description(d: Any, where: Path | str) -> None:
 
 def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: int, full_state: bool = False,
                   residual_scale: float | None = None, residual_cutoff: float | None = None,
-                  gain_range: float | None = None,
+                  gain_range: float | None = None, history: int = 1,
                   base_controller: str | None = None,
                   base_gains: Any = None, training: dict[str, Any] | None = None, normalizer: Any = None) -> Path:
     """Write ``policy.safetensors`` and ``policy.yaml`` for an SB3 SAC, TD3 or PPO ``model`` with
@@ -351,7 +354,7 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
                     "activation": activation, "output": output},
         "observation": {"shape": list(obs_space.shape), "low": _floats(obs_space.low),
                         "high": _floats(obs_space.high), "normalization": normalization,
-                        "full_state": bool(full_state)},
+                        "full_state": bool(full_state), "history": int(history)},
         "action": {"shape": list(act_space.shape), "low": _floats(act_space.low), "high": _floats(act_space.high)},
         "decision_period": int(decision_period),
         "residual_scale": float(residual_scale or 0.0) if env == "residual" else None,

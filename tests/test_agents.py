@@ -276,3 +276,31 @@ def test_learned_residual_controller_with_a_cutoff_matches_the_env(tmp_path) -> 
                              checkpoint_freq=0, progress_bar=False, hyperparams=TINY, residual_cutoff=15.0))
     assert load_policy(path.parent).description["residual_cutoff"] == 15.0
     _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=2, residual_cutoff=15.0)
+
+
+def test_a_history_agent_sees_the_stack_vec_frame_stack_built(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", env="pure", out=str(tmp_path / "h"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, history=3))
+    # noise-free encoders: the env at 10 ticks a step and the plain one at 1 then see the same
+    # measurements (noise is drawn once a step)
+    exact = {"base": "randomized", "sensors": {"noise_x": 0.0, "noise_theta": 0.0}}
+    controller = LearnedController("tiny", path, exact)
+    assert controller.history == 3 and controller.policy.observation_dim == 3 * 13
+    env = gym.make("PipeRobot-v0", scenario=exact)
+    plain = gym.make("PipeRobot-v0", scenario=exact, decision_period=1)
+    obs, _ = env.reset(seed=6)
+    obs_plain, _ = plain.reset(seed=6)
+    stack = [np.zeros_like(obs)] * 2 + [obs]  # VecFrameStack at a reset: zeros, then the observation
+    for k in range(40):
+        action = controller.policy.act(np.concatenate(stack)[None])[0]
+        obs, _, term, trunc, info = env.step(action)
+        stack = [*stack[1:], obs]
+        for tick in range(10):
+            a, _ = controller.predict(obs_plain, episode_start=np.array([k == 0 and tick == 0]))
+            obs_plain, _, plain_term, plain_trunc, info_plain = plain.step(a)
+            if plain_term or plain_trunc:
+                break
+        np.testing.assert_array_equal(info["q"], info_plain["q"])
+        assert (term or trunc) == (plain_term or plain_trunc)
+        if term or trunc:
+            break
