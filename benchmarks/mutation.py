@@ -69,9 +69,9 @@ TARGETS: dict[str, Target] = {
     "plant": Target(
         "pipe_robot_env/kernel.py", ("tests/test_physics.py", "tests/test_reward.py", "tests/test_env.py"),
         ("rotate", "external_wrench", "_next_uniform", "_normal_pair", "_measure", "_track", "_observe",
-         "observe_batch", "_lumped_disturbance", "_integrate_tick", "step_batch"), KERNEL_DEPENDENTS,
-        float_code=True),
-    "dynamics": Target("pipe_robot_env/dynamics.py",
+         "observe_env", "_lumped_disturbance", "_integrate_tick", "advance_env", "clip_actions", "copy_returns_env"),
+        KERNEL_DEPENDENTS, float_code=True),
+    "terms": Target("pipe_robot_env/terms.py",
                        ("tests/test_friction_laws.py", "tests/test_dynamics_symbolic.py", "tests/test_physics.py"),
                        stale=("pipe_robot_env", "baselines", "agents"), float_code=True),
     "control": Target("baselines/kernel.py",
