@@ -13,7 +13,6 @@ from __future__ import annotations
 from numbers import Real
 from typing import Any
 
-import numba
 import numpy as np
 from numpy.typing import NDArray
 
@@ -72,15 +71,14 @@ class GainsCore(BatchCore):
                                          self.obs, np.zeros((n, 2)))
         self._bind()
 
-    _BOUND = (*BatchCore._BOUND, "_gains_step", "_gains_observe")
+    _BOUND = (*BatchCore._BOUND, "_gains_observe")
 
     def _bind(self) -> None:
         super()._bind()
         if not hasattr(self, "gain_arrays"):  # the plant's core binds before the gains' arrays exist
             return
         step = _kernel.gains_step_batch_parallel if self.parallel else _kernel.gains_step_batch
-        self._gains_step = bind(step, self.plant, self.settings, self.base.arrays, self.gain_arrays,
-                                np.zeros((self.num_envs, self.action_dim)), self._all)
+        self._bind_step(step, self.plant, self.settings, self.base.arrays, self.gain_arrays)
         self._gains_observe = bind(_kernel.observe_env, self.plant, self.base.arrays, self.gain_arrays, 0)
 
     def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
@@ -91,13 +89,6 @@ class GainsCore(BatchCore):
         self.gain_arrays.rows[i] = self.base.arrays.gains
         self._gains_observe(self.plant, self.base.arrays, self.gain_arrays, i)
         return drawn
-
-    def step(self, actions: NDArray[np.float64], active: NDArray[np.bool_]) -> None:
-        actions, active = self._kernel_arrays(actions, active)
-        if self.parallel:
-            numba.set_num_threads(self.num_threads)
-        self._gains_step(self.plant, self.settings, self.base.arrays, self.gain_arrays, actions, active)
-        self.steps[active] += 1
 
     def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         return {"gain_multipliers": self.gain_arrays.multipliers[rows].copy()}

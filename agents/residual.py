@@ -12,7 +12,6 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import numba
 import numpy as np
 from numpy.typing import NDArray
 
@@ -69,15 +68,14 @@ class ResidualCore(BatchCore):
                                          np.zeros_like(self.plant_obs), self.obs)
         self._bind()
 
-    _BOUND = (*BatchCore._BOUND, "_residual_step", "_residual_observe")
+    _BOUND = (*BatchCore._BOUND, "_residual_observe")
 
     def _bind(self) -> None:
         super()._bind()
         if not hasattr(self, "residual"):  # the plant's core binds before the residual's arrays exist
             return
         step = _kernel.residual_step_batch_parallel if self.parallel else _kernel.residual_step_batch
-        self._residual_step = bind(step, self.plant, self.settings, self.base.arrays, self.residual,
-                                   np.zeros((self.num_envs, 2)), self._all)
+        self._bind_step(step, self.plant, self.settings, self.base.arrays, self.residual)
         self._residual_observe = bind(_kernel.observe_env, self.plant, self.base.arrays, self.residual, 0)
 
     def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
@@ -87,13 +85,6 @@ class ResidualCore(BatchCore):
         self.residual.added[i] = 0.0
         self._residual_observe(self.plant, self.base.arrays, self.residual, i)
         return drawn
-
-    def step(self, actions: NDArray[np.float64], active: NDArray[np.bool_]) -> None:
-        actions, active = self._kernel_arrays(actions, active)
-        if self.parallel:
-            numba.set_num_threads(self.num_threads)
-        self._residual_step(self.plant, self.settings, self.base.arrays, self.residual, actions, active)
-        self.steps[active] += 1
 
     def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         c = self.base.state[rows]

@@ -32,8 +32,6 @@ STEP_INFO_FIELDS: dict[str, tuple[str, int, int]] = {
     "tau_applied": ("out", L.O_TAU, 2), "tau_ext": ("out", L.O_EXT, 2), "disturbance": ("out", L.O_DIST, 2),
     "friction": ("out", L.O_FRICTION, 2),
 }
-REWARD_TERMS = [L.O_TRACKING, L.O_EFFORT, L.O_SMOOTH, L.O_TORQUE_VARIATION]
-"""The outputs whose sum is the reward (each in ``info`` as a ``reward_*`` entry)."""
 _STEP_FIELD_COLUMNS = tuple((key, 0 if source == "out" else 1, col, width)
                             for key, (source, col, width) in STEP_INFO_FIELDS.items())
 # the episode's draws, fixed from reset on: name -> shape per env and dtype
@@ -152,15 +150,20 @@ class BatchCore:
     def _bind(self) -> None:
         """The kernels' entry points for this core's arrays (see ``kernel.bind``)."""
         step = kernel.step_batch_parallel if self.parallel else kernel.step_batch
-        self._step = kernel.bind(step, self.plant, np.zeros((self.num_envs, 2)), self._all, self.settings)
+        self._bind_step(step, self.plant, self.settings)
         self._observe = kernel.bind(kernel.observe_env, self.plant, 0, self.settings)
         copy = kernel.copy_returns_parallel if self.parallel else kernel.copy_returns
         example = self._new_returns()
         self._copy_returns = kernel.bind(copy, self.plant, self.obs, self.settings, example)
         self._copy_returns_env = kernel.bind(kernel.copy_returns_env, self.plant, self.obs, self.settings, example, 0)
 
+    def _bind_step(self, step: Any, *arrays: Any) -> None:
+        """Make ``step`` (a batch kernel taking ``*arrays, actions, active``) the one ``step()`` calls."""
+        self._step_arrays = arrays
+        self._step = kernel.bind(step, *arrays, np.zeros((self.num_envs, self.action_dim)), self._all)
+
     # compiled entry points do not pickle: a copy binds its own
-    _BOUND: tuple[str, ...] = ("_step", "_observe", "_copy_returns", "_copy_returns_env")
+    _BOUND: tuple[str, ...] = ("_step", "_step_arrays", "_observe", "_copy_returns", "_copy_returns_env")
 
     def __getstate__(self) -> dict[str, Any]:
         return {k: v for k, v in self.__dict__.items() if k not in self._BOUND}
@@ -210,7 +213,7 @@ class BatchCore:
         actions, active = self._kernel_arrays(actions, active)
         if self.parallel:
             numba.set_num_threads(self.num_threads)
-        self._step(self.plant, actions, active, self.settings)
+        self._step(*self._step_arrays, actions, active)
         self.steps[active] += 1
 
     def _kernel_arrays(self, actions: NDArray[Any], active: NDArray[Any]
@@ -220,21 +223,11 @@ class BatchCore:
         active = np.ascontiguousarray(active, dtype=bool)
         if actions.shape != (self.num_envs, self.action_dim) or active.shape != (self.num_envs,):
             raise ValueError(f"actions must have shape ({self.num_envs}, {self.action_dim}) and active "
-                             f"({self.num_envs},), "
-                             f"got {actions.shape} and {active.shape}")
+                             f"({self.num_envs},), got {actions.shape} and {active.shape}")
         return actions, active
 
-    def terminated(self) -> NDArray[np.bool_]:
-        return self.flags != L.OK
-
-    def truncated(self) -> NDArray[np.bool_]:
-        return self.state[:, L.X_TICK] >= self.scenario.episode_ticks
-
-    def rewards(self) -> NDArray[np.float64]:
-        return self.out[:, REWARD_TERMS].sum(axis=1)
-
     def reward(self, i: int) -> float:
-        """Env ``i``'s reward, as ``rewards()[i]`` (without the batch's arrays)."""
+        """Env ``i``'s reward: the sum of its reward terms (as ``kernel.copy_returns_env`` sums them)."""
         out = self.out[i]
         return float(out[L.O_TRACKING] + out[L.O_EFFORT] + out[L.O_SMOOTH] + out[L.O_TORQUE_VARIATION])
 
@@ -254,7 +247,8 @@ class BatchCore:
                               np.empty(n, bool), np.empty_like(self.out), np.empty_like(self.state))
 
     def infos_from(self, ret: kernel.Returns) -> dict[str, Any]:
-        """``infos(slice(None))`` with the step fields read from ``ret`` (views of its arrays)."""
+        """Every env's whole info (the step fields, the episode's draws and the termination
+        reason), with a leading env axis, the step fields read from ``ret`` (views of its arrays)."""
         info = {**self._step_fields(ret.out, ret.state), **self._extra_fields(slice(None))}
         for name, values in self._episode.items():
             info[name] = values.copy()
@@ -280,15 +274,6 @@ class BatchCore:
             rows = by_field[block]
             arrays[key] = rows[col] if width == 1 else rows[col : col + width].T
         return arrays
-
-    def infos(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
-        """The whole info of the envs in ``rows`` (the step fields, the episode's draws and the
-        termination reason), with a leading env axis unless ``rows`` is one index; safe to keep."""
-        info = self.info_arrays(rows)
-        for name, values in self._episode.items():
-            info[name] = _take(values, rows)
-        info["termination_reason"] = _take(self.flags, rows)
-        return info
 
     def step_info(self, i: int) -> dict[str, Any]:
         """The ``info`` of env ``i`` as its last reset or step left it (safe to keep)."""

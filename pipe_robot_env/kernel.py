@@ -472,7 +472,7 @@ def clip_actions(actions):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def step_batch(plant, actions, active, cfg):  # type: ignore[no-untyped-def]
+def step_batch(plant, cfg, actions, active):  # type: ignore[no-untyped-def]
     """Advance the active envs by one decision period, one after the other."""
     for i in range(actions.shape[0]):
         if active[i]:
@@ -480,7 +480,7 @@ def step_batch(plant, actions, active, cfg):  # type: ignore[no-untyped-def]
 
 
 @_jit_parallel
-def step_batch_parallel(plant, actions, active, cfg):  # type: ignore[no-untyped-def]
+def step_batch_parallel(plant, cfg, actions, active):  # type: ignore[no-untyped-def]
     """``step_batch`` with the envs shared among Numba's threads."""
     for i in numba.prange(actions.shape[0]):
         if active[i]:
