@@ -138,9 +138,8 @@ class LearnedController:
             self._stack[deciding] = np.concatenate([self._stack[deciding, step_dim:], policy_obs[deciding]], axis=1)
             self._held[deciding] = np.clip(self.policy.act(self._stack[deciding]), -1.0, 1.0)
             if self._gain_rows is not None and self.base is not None:
-                rows = self._gain_rows[deciding]
-                scaled_gain_rows(self.base.arrays.gains, self._held[deciding], self.gain_range, rows,
-                                 np.empty_like(self._held[deciding]))
+                rows, held = self._gain_rows[deciding], self._held[deciding]
+                scaled_gain_rows(self.base.arrays.gains, held, self.gain_range, rows, np.empty_like(held))
                 self._gain_rows[deciding] = rows
         self._ticks += 1
         if self.base is None:

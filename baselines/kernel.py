@@ -160,12 +160,8 @@ def control_env(kind, g, c, o, extra_x, extra_th):  # type: ignore[no-untyped-de
 
 
 @_jit
-def _control_one(control, i, obs, skip, extra, actions):  # type: ignore[no-untyped-def]
-    _control_with(control.kind, control.gains, control.state[i], obs, skip, extra, actions, i)
-
-
-@_jit
 def _control_with(kind, g, c, obs, skip, extra, actions, i):  # type: ignore[no-untyped-def]
+    """Env i's tick with the gain row ``g`` and state row ``c``; a skipped env holds its torque."""
     if skip[i]:
         actions[i, 0], actions[i, 1] = c[B.C_TAU_S] / g[B.G_TAU_MAX], c[B.C_TAU_S + 1] / g[B.G_TAU_MAX + 1]
     else:
@@ -190,14 +186,14 @@ def control_batch(control, obs, skip, extra, actions):  # type: ignore[no-untype
     holds env i's last saturated torque without touching its state (a non-finite measurement
     under the ``hold`` policy). ``actions`` gets tau_s / tau_max."""
     for i in range(obs.shape[0]):
-        _control_one(control, i, obs, skip, extra, actions)
+        _control_with(control.kind, control.gains, control.state[i], obs, skip, extra, actions, i)
 
 
 @_jit_parallel
 def control_batch_parallel(control, obs, skip, extra, actions):  # type: ignore[no-untyped-def]
     """``control_batch`` with the envs shared among Numba's threads."""
     for i in numba.prange(obs.shape[0]):
-        _control_one(control, i, obs, skip, extra, actions)
+        _control_with(control.kind, control.gains, control.state[i], obs, skip, extra, actions, i)
 
 
 @_jit
