@@ -156,19 +156,26 @@ def evaluate(entries: list[SuiteScenario], controllers: list[str], seeds: list[i
 
 def _run(jobs: list[Job], backend: str, workers: int | None, address: str | None
          ) -> Generator[tuple[Job, JobResult], None, None]:
-    if not jobs:
+    by_key = {job.key: job for job in jobs}
+    for key, result in parallel_map(_keyed_job, jobs, backend, workers, address):
+        yield by_key[key], result
+
+
+def parallel_map(fn: Callable[[T], R], items: list[T], backend: str, workers: int | None, address: str | None
+                 ) -> Generator[R, None, None]:
+    """``fn`` over ``items``, results as they finish: as Ray tasks (``backend="ray"``), else in
+    ``workers`` spawned processes (default: one per core, at most one per item), or in this
+    process when that makes one."""
+    if not items:
         return
     if backend == "ray":
-        yield from _run_ray(jobs, address)
+        yield from ray_map(fn, items, address)
         return
-    workers = workers or min(len(jobs), os.cpu_count() or 1)
+    workers = workers or min(len(items), os.cpu_count() or 1)
     if workers == 1:
-        for job in jobs:
-            yield job, run_job(job)
+        yield from map(fn, items)
         return
-    by_key = {job.key: job for job in jobs}
-    for key, result in process_map(_keyed_job, jobs, workers):
-        yield by_key[key], result
+    yield from process_map(fn, items, workers)
 
 
 def process_map(fn: Callable[[T], R], items: list[T], workers: int) -> Generator[R, None, None]:
@@ -182,12 +189,6 @@ def process_map(fn: Callable[[T], R], items: list[T], workers: int) -> Generator
     finally:
         pool.terminate()
         pool.join()
-
-
-def _single_threaded_job(job: Job) -> tuple[str, JobResult]:
-    """``run_job`` in a Ray worker, which has one CPU: its kernels keep to one thread."""
-    numba.set_num_threads(1)
-    return job.key, run_job(job)
 
 
 def _keyed_job(job: Job) -> tuple[str, JobResult]:
@@ -217,10 +218,10 @@ def _import_ray() -> Any:
     return ray
 
 
-def _run_ray(jobs: list[Job], address: str | None) -> Generator[tuple[Job, JobResult], None, None]:
-    by_key = {job.key: job for job in jobs}
-    for key, result in ray_map(_single_threaded_job, jobs, address):
-        yield by_key[key], result
+def _on_one_thread(fn: Callable[[T], R], item: T) -> R:
+    """``fn(item)`` in a Ray task, which has one CPU: its kernels keep to one thread."""
+    numba.set_num_threads(1)
+    return fn(item)
 
 
 def ray_map(fn: Callable[[T], R], items: list[T], address: str | None) -> Generator[R, None, None]:
@@ -232,8 +233,8 @@ def ray_map(fn: Callable[[T], R], items: list[T], address: str | None) -> Genera
         ray.init(address=address, include_dashboard=False, log_to_driver=False,
                  runtime_env={"working_dir": None} if address else None)
     try:
-        remote = ray.remote(num_cpus=1)(fn)
-        refs = [remote.remote(item) for item in items]
+        remote = ray.remote(num_cpus=1)(_on_one_thread)
+        refs = [remote.remote(fn, item) for item in items]
         while refs:
             done, refs = ray.wait(refs, num_returns=1)
             yield ray.get(done[0])

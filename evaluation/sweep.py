@@ -10,15 +10,14 @@ go to local worker processes (one per core by default, each on one thread) or to
 from __future__ import annotations
 
 import dataclasses
-import os
-from collections.abc import Generator, Sequence
+from collections.abc import Sequence
 from contextlib import closing
 from pathlib import Path
 from typing import Any
 
 from agents.checkpoints import latest_checkpoint
 from agents.train import TrainConfig, train
-from evaluation.runner import process_map, ray_map
+from evaluation.runner import parallel_map
 
 
 def seed_folder(out: str | Path, seed: int) -> Path:
@@ -51,25 +50,11 @@ def run_sweep(config: TrainConfig, seeds: Sequence[int], backend: str = "local",
     todo, done = plan(config, seeds)
     if done:
         log(f"kept finished runs of seeds {', '.join(map(str, done))}")
-    with closing(_run(todo, backend, workers, address)) as finished:  # Ctrl-C stops the workers at once
+    # closing: Ctrl-C stops the workers at once
+    with closing(parallel_map(_train_one, todo, backend, workers, address)) as finished:
         for run in finished:
             log(f"finished seed {run.seed}: {run.out}")
     return [seed_folder(config.out, seed) for seed in seeds]
-
-
-def _run(runs: list[TrainConfig], backend: str, workers: int | None, address: str | None
-         ) -> Generator[TrainConfig, None, None]:
-    if not runs:
-        return
-    if backend == "ray":
-        yield from ray_map(_train_one, runs, address)
-        return
-    workers = workers or min(len(runs), os.cpu_count() or 1)
-    if workers == 1:
-        for run in runs:
-            yield _train_one(run)
-        return
-    yield from process_map(_train_one, runs, workers)
 
 
 def _train_one(config: TrainConfig) -> TrainConfig:
