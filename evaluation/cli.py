@@ -30,6 +30,11 @@ EXAMPLES = {
             "  pipe-robot tune smc --out results/tune/smc --storage postgresql://user@host/db  # workers share it\n"
             "  pipe-robot evaluate --suite standard --controllers pid --gains pid=results/tune/pid/gains.yaml "
             "--out results/pid",
+    "falsify": "examples:\n"
+               "  pipe-robot falsify antsmc_ndo --scenario randomized --budget 300 --out results/falsify/antsmc_ndo\n"
+               "  pipe-robot evaluate --scenario results/falsify/antsmc_ndo/worst.yaml --controllers antsmc_ndo "
+               "--seeds 0-0 --out results/replay  # the worst case again\n"
+               "  pipe-robot falsify pid,antsmc_ndo,residual_sac --budget 300 --out results/falsify  # OUT/NAME each",
     "scenarios": "example:\n  pipe-robot scenarios",
     "controllers": "example:\n  pipe-robot controllers",
 }
@@ -42,7 +47,7 @@ _EVAL: Extra = ("eval", ("matplotlib", "tqdm"))
 EXTRAS: dict[str, list[Extra]] = {
     "train": [("rl", ("stable_baselines3", "torch", "tensorboard", "matplotlib", "tqdm", "rich"))],
     "render": [("eval", ("matplotlib",))], "plot": [_EVAL], "evaluate": [_EVAL], "benchmark": [_EVAL],
-    "tune": [("eval", ("optuna", "matplotlib"))]}
+    "tune": [("eval", ("optuna", "matplotlib"))], "falsify": [("eval", ("cma", "matplotlib"))]}
 
 
 def _installed(module: str) -> bool:
@@ -126,6 +131,23 @@ def _parser() -> argparse.ArgumentParser:
     tune.add_argument("--storage", default=None, help="Optuna storage URL (default: SQLite in --out)")
     tune.add_argument("--out", required=True, help="study folder: gains.yaml, trials.csv, progress.png, summary.json")
     tune.add_argument("--no-progress", action="store_true", help="no progress bar")
+    fal = add("falsify", "search a scenario's uncertainty set for a controller's worst episode (CMA-ES), "
+              "beside as many random episodes")
+    fal.add_argument("controllers", help="a registry name, or several comma-separated (then OUT/NAME each)")
+    fal.add_argument("--scenario", default="randomized", help="preset name or YAML file (default: randomized)")
+    fal.add_argument("--budget", type=int, default=300,
+                     help="episodes of the search, in whole generations; as many random ones (default 300)")
+    fal.add_argument("--seed", type=int, default=0, help="the search's seed and its episode seed (default 0)")
+    fal.add_argument("--top", type=int, default=5, help="worst cases written to OUT/top/K.yaml (default 5)")
+    fal.add_argument("--popsize", type=int, default=None, help="CMA-ES population (default 4 + 3 ln(dimensions))")
+    fal.add_argument("--episode-time", type=float, default=None, help="override the scenario's episode length [s]")
+    fal.add_argument("--gains", action="append", default=[], metavar="NAME=FILE",
+                     help="search classical rung NAME with the gains in FILE (repeatable)")
+    fal.add_argument("--out", required=True, help="folder: worst.yaml, top/, summary.json, progress.png, records")
+    fal.add_argument("--overwrite", action="store_true", help="start again in an --out holding another search")
+    fal.add_argument("--backend", choices=("local", "ray"), default="local", help="local processes (default) or ray")
+    fal.add_argument("--address", default=None, help="ray cluster address (default: start a local one)")
+    fal.add_argument("--workers", type=int, default=None, help="local worker processes (default: the cores)")
     add("scenarios", "list the scenario presets")
     add("controllers", "list the controller registry")
     train = add("train", "train an RL agent (stable-baselines3)")
@@ -238,6 +260,36 @@ def _tune(args: argparse.Namespace) -> int:
     return 0
 
 
+def _falsify(args: argparse.Namespace) -> int:
+    from agents.registry import all_controllers
+    from evaluation.falsify import Search, falsify, falsify_all
+
+    names = [c.strip() for c in args.controllers.split(",")]
+    registry = all_controllers()
+    for name in names:
+        if name not in registry:
+            raise ValueError(f"unknown controller {name!r}; valid names: {', '.join(registry)}")
+    gains = _gains_option(args.gains)
+    for name in gains:
+        if name not in names:
+            raise ValueError(f"--gains names {name}, which is not searched")
+    options = {"seed": args.seed, "top": args.top, "popsize": args.popsize, "episode_time": args.episode_time,
+               "overwrite": args.overwrite}
+    if len(names) == 1:
+        summaries = [falsify(names[0], args.scenario, args.budget, args.out, gains=gains.get(names[0]), **options)]
+    else:
+        searches = [Search(name, args.scenario, args.budget, str(Path(args.out) / name), gains=gains.get(name),
+                           **options) for name in names]
+        summaries = falsify_all(searches, args.backend, args.workers, args.address)
+    for s in summaries:
+        search, random = s["search"], s["random"]
+        print(f"{s['controller']}: worst of {s['episodes']} searched episodes: cost {search['cost']:.4g}"
+              f"{' (failed)' if search['failed'] else ''}; of {s['episodes']} random ones: {random['cost']:.4g}"
+              f"{' (failed)' if random['failed'] else ''}; wrote {Path(s['out']) / 'worst.yaml'}"
+              f"{'' if s['replay']['reproduced'] else ' (its replay gave ' + format(s['replay']['cost'], '.4g') + ')'}")
+    return 0
+
+
 def _scenarios(args: argparse.Namespace) -> int:
     from pipe_robot_env import PRESETS
 
@@ -276,9 +328,9 @@ def _train(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"benchmark": _benchmark, "evaluate": _evaluate, "tune": _tune, "plot": _plot, "render": _render,
-            "scenarios": _scenarios, "controllers": _controllers, "train": _train}
-RESUMABLE = ("benchmark", "evaluate", "tune", "train")
+COMMANDS = {"benchmark": _benchmark, "evaluate": _evaluate, "tune": _tune, "falsify": _falsify, "plot": _plot,
+            "render": _render, "scenarios": _scenarios, "controllers": _controllers, "train": _train}
+RESUMABLE = ("benchmark", "evaluate", "tune", "train", "falsify")
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -19,12 +19,15 @@ GainsLike = ControllerGains | dict[str, Any] | str | None
 
 
 def episode_rows(controller: str | Any, scenario: Scenario | str, seeds: list[int], *, gains: GainsLike = None,
-                 episode_time: float | None = None) -> tuple[list[dict[str, Any]], Traces]:
+                 episode_time: float | None = None, episode_scenarios: list[Scenario] | None = None,
+                 ) -> tuple[list[dict[str, Any]], Traces]:
     """One scored row per seed (see ``evaluation.metrics``) and the batch's traces.
 
     ``controller``: a registry name (classical or shipped agent) or a policy with SB3's
     ``predict`` built for ``len(seeds)`` envs. ``gains`` (a classical name only): a
-    ``ControllerGains``, a mapping or a YAML file over the rung's shipped defaults."""
+    ``ControllerGains``, a mapping or a YAML file over the rung's shipped defaults.
+    ``episode_scenarios``: one per seed, each episode drawn from its own (the controller is made
+    for ``scenario``; see ``PipeRobotVectorEnv``)."""
     sc = resolve_scenario(scenario).replace(decision_period=1)
     if episode_time is not None:
         sc = sc.replace(episode_time=episode_time)
@@ -36,7 +39,7 @@ def episode_rows(controller: str | Any, scenario: Scenario | str, seeds: list[in
         policy, name = make_controller(controller, sc, num_envs=len(seeds), **options), controller
     else:
         policy, name = controller, str(getattr(controller, "name", type(controller).__name__))
-    traces = run_episodes(policy, sc, list(seeds))
+    traces = run_episodes(policy, sc, list(seeds), episode_time, episode_scenarios)
     rows = episode_metrics(traces)
     for row in rows:
         row.update(controller=name, scenario=sc.name)

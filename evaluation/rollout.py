@@ -68,22 +68,29 @@ class Traces:
         return self.q - self.q_ref
 
 
+def _for_rollout(scenario: Scenario, episode_time: float | None) -> Scenario:
+    """The scenario as a rollout runs it: the policy acts every tick."""
+    sc = scenario.replace(decision_period=1)
+    return sc if episode_time is None else sc.replace(episode_time=episode_time)
+
+
 def has_disturbance_observer(policy: Any) -> bool:
     """The one test of whether a policy carries a disturbance observer: it says so."""
     return bool(getattr(policy, "has_disturbance_observer", False))
 
 
-def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int],
-                 episode_time: float | None = None) -> Traces:
-    """One episode per seed, all in one batch of the native vector env."""
-    sc = resolve_scenario(scenario).replace(decision_period=1)
-    if episode_time is not None:
-        sc = sc.replace(episode_time=episode_time)
+def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int], episode_time: float | None = None,
+                 episode_scenarios: list[Scenario] | None = None) -> Traces:
+    """One episode per seed, all in one batch of the native vector env; episode i is drawn from
+    ``episode_scenarios[i]`` if given (see ``PipeRobotVectorEnv``), else from ``scenario``."""
+    sc = _for_rollout(resolve_scenario(scenario), episode_time)
     n = len(seeds)
+    options: dict[str, Any] = {} if episode_scenarios is None else {
+        "episode_scenarios": [_for_rollout(s, episode_time) for s in episode_scenarios]}
     # NEXT_STEP: the step that ends an episode reports that episode's own info; the env is then
     # left alone (its later actions are ignored) because only one episode per env is recorded
     env = gym.make_vec("PipeRobot-v0", num_envs=n, vectorization_mode="vector_entry_point", scenario=sc,
-                       autoreset_mode=AutoresetMode.NEXT_STEP)
+                       autoreset_mode=AutoresetMode.NEXT_STEP, **options)
     # VectorEnv.reset is annotated seed: int | None, but vector envs take a list: one seed per env
     obs, _ = env.reset(seed=cast(Any, list(seeds)))
     ticks = sc.episode_ticks

@@ -145,7 +145,33 @@ class BatchCore:
         self._episode_info: list[dict[str, Any]] = [{} for _ in range(n)]
         self.rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(n)]
         """Each env's own Generator, which ``next_episode`` draws from (OS entropy until seeded)."""
+        self.episode_scenarios: list[Scenario] | None = None
+        """Per env, the scenario its episodes are drawn from (None: ``scenario`` for all)."""
         self._bind()
+
+    def set_episode_scenarios(self, scenarios: list[Scenario]) -> None:
+        """Draw env i's episodes from ``scenarios[i]`` from the next reset on. Each must share the
+        batch's settings and table sizes (a falsification search pins the random quantities of
+        one base scenario, env by env); an env then draws the same episode as it would alone."""
+        if len(scenarios) != self.num_envs:
+            raise ValueError(f"episode_scenarios must hold one scenario per env ({self.num_envs}), "
+                             f"got {len(scenarios)}")
+        base = self.scenario
+        for i, sc in enumerate(scenarios):
+            for name in ("control_dt", "substeps", "decision_period", "episode_ticks"):
+                if getattr(sc, name) != getattr(base, name):
+                    raise ValueError(f"episode_scenarios[{i}].{name} must equal the batch scenario's "
+                                     f"({getattr(base, name)}), got {getattr(sc, name)}")
+            if sc.friction.model != base.friction.model:
+                raise ValueError(f"episode_scenarios[{i}].friction.model must equal the batch scenario's "
+                                 f"({base.friction.model}), got {sc.friction.model}")
+            if max_impacts(sc) != self.impacts.shape[1]:
+                raise ValueError(f"episode_scenarios[{i}].disturbances.impact_rate must equal the batch "
+                                 f"scenario's ({base.disturbances.impact_rate}), got {sc.disturbances.impact_rate}")
+            if reference_width(sc) > self.refs.shape[2]:
+                raise ValueError(f"episode_scenarios[{i}].reference.segment_time.low must be at least the batch "
+                                 f"scenario's ({base.reference.segment_time.low}), got {sc.reference.segment_time.low}")
+        self.episode_scenarios = list(scenarios)
 
     def _bind(self) -> None:
         """The kernels' entry points for this core's arrays (see ``kernel.bind``)."""
@@ -174,7 +200,8 @@ class BatchCore:
 
     def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
         """Draw a new episode for env ``i`` from ``rng``; its observation is left in ``obs[i]``."""
-        seed, drawn = draw_episode(self.scenario, rng, self.params[i], self.state[i], self.refs[i], self.impacts[i])
+        scenario = self.scenario if self.episode_scenarios is None else self.episode_scenarios[i]
+        seed, drawn = draw_episode(scenario, rng, self.params[i], self.state[i], self.refs[i], self.impacts[i])
         self.rng_state[i] = np.uint64(seed)
         for name in EPISODE_INFO_FIELDS:
             self._episode[name][i] = drawn[name] if name != "reference_kind" else REFERENCE_KINDS.index(drawn[name])

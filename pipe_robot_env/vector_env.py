@@ -34,7 +34,9 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
     ``full_state``), plus ``autoreset_mode`` (``NEXT_STEP`` or ``SAME_STEP``) and
     ``num_threads``: the envs of a step are shared among that many threads (default: Numba's
     current count, one per core unless lowered, for ``PARALLEL_MIN_ENVS`` envs or more; fewer
-    take the serial kernel), with the same results bit for bit. Infos are
+    take the serial kernel), with the same results bit for bit. ``episode_scenarios`` (one per
+    env, each sharing the batch scenario's timing, friction model and table sizes) draws env i's
+    episodes from its own scenario, as a falsification search does. Infos are
     batched Gymnasium-style: each key holds an array over envs and ``_key`` its mask; every
     env has every key (the single env's infos all have the same keys), so the masks are all
     True, and in ``SAME_STEP`` mode a finished env's top-level info is its reset's, its last
@@ -54,7 +56,8 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
     def __init__(self, num_envs: int = 1, scenario: ScenarioLike = "randomized", *,
                  decision_period: int | None = None, episode_time: float | None = None,
                  full_state: bool = False, autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
-                 render_mode: str | None = None, num_threads: int | None = None):
+                 render_mode: str | None = None, num_threads: int | None = None,
+                 episode_scenarios: Sequence[ScenarioLike] | None = None):
         if render_mode is not None:
             raise ValueError("the native vector env does not render; use a single env with render_mode")
         mode = AutoresetMode(autoreset_mode)
@@ -63,6 +66,9 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
         self.scenario = make_scenario(scenario, decision_period, episode_time)
         self.num_envs = int(num_envs)
         self._core = self._make_core(self.scenario, self.num_envs, full_state, num_threads)
+        if episode_scenarios is not None:
+            self._core.set_episode_scenarios([make_scenario(s, decision_period, episode_time)
+                                              for s in episode_scenarios])
         self.autoreset_mode = mode
         self.metadata = {**self.metadata, "autoreset_mode": mode}
         self.single_observation_space = observation_space(self._core)
