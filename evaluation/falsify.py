@@ -150,6 +150,12 @@ def falsify(controller: str, scenario: Scenario | str, budget: int, out: str | P
 
     es = _strategy(len(dims), pop, seed)
     search = _Record(out / "search.jsonl")
+    if search.lines:  # a changed controller (new weights, gains) or plant would resume another search
+        first = search.lines[0]
+        again = evaluate([seed] * pop, [pin(sc, dims, u) for u in first["u"]])
+        if [r["cost"] for r in again] != [r["cost"] for r in first["rows"]]:
+            raise ValueError(f"{search.path}: its first generation no longer gives the recorded costs (the "
+                             "controller or the code changed since); start again with --overwrite")
     for g, done in enumerate(search.lines):
         asked = np.array(es.ask())
         if not np.array_equal(asked, np.array(done["u"])):

@@ -113,5 +113,12 @@ def test_a_folder_of_another_search_is_refused_and_bad_arguments_named(tmp_path)
         falsify("pid", "nominal", 8, tmp_path / "c", **SMALL)
     with pytest.raises(ValueError, match="popsize must be an integer >= 2"):
         falsify("pid", "randomized", 8, tmp_path / "d", popsize=1)
+    record = tmp_path / "search.jsonl"
+    first, *rest = record.read_text().splitlines(keepends=True)
+    changed = json.loads(first)
+    changed["rows"][0]["cost"] += 1e-9  # as if the controller had changed since
+    record.write_text(json.dumps(changed) + "\n" + "".join(rest))
+    with pytest.raises(ValueError, match="no longer gives the recorded costs"):
+        falsify("pid", "randomized", 8, tmp_path, log=lambda _: None, **SMALL)
     assert main(["falsify", "nope", "--out", str(tmp_path / "e")]) == 2
     assert main(["falsify", "pid", "--gains", "smc=x.yaml", "--out", str(tmp_path / "e")]) == 2
