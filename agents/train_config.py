@@ -43,11 +43,11 @@ class TrainConfig:
     """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
     decision_period: int = 10
     """Control ticks per agent decision (10: 100 Hz)."""
-    reward_scale: tuple[float, float] = field(default=(0.003, 0.015), metadata={"metavar": ("M", "RAD")})
+    reward_scale: tuple[float, float] = field(default=(0.001, 0.005), metadata={"metavar": ("M", "RAD")})
     """Error scales [m, rad] of the tracking reward exp(-(e/scale)^2) while training: tighter than
     the env's default (1 cm, 0.05 rad), where the base controller's millimetre errors all earn
     about 1 and leave nothing to learn. Observations do not depend on it."""
-    smoothness_weight: float = 1.0
+    smoothness_weight: float = 2.0
     """Weight of the squared change of the action per decision in the training reward (the env's
     default is 0.01): a residual that dithers adds chattering the base controller avoids."""
     torque_variation_weight: float = 0.0

@@ -13,7 +13,7 @@ PipeRobotResidual-v0:
   policy_kwargs: "dict(net_arch=[64, 64])"
   # what `pipe-robot train` builds from its defaults (a test keeps them equal)
   env_kwargs:
-    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    scenario: {base: randomized, reward: {scale_x: 0.001, scale_theta: 0.005, smoothness_weight: 2.0}}
     decision_period: 10
     residual_scale: 0.2
   # the residual starts as exactly the base controller, as under `pipe-robot train`
@@ -33,7 +33,7 @@ PipeRobotGains-v0:
   policy_kwargs: "dict(net_arch=[64, 64])"
   # what `pipe-robot train` builds from its defaults (a test keeps them equal)
   env_kwargs:
-    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    scenario: {base: randomized, reward: {scale_x: 0.001, scale_theta: 0.005, smoothness_weight: 2.0}}
     decision_period: 10
     gain_range: 3.0
   # the agent starts as exactly the base controller (multipliers of 1), as under `pipe-robot train`
@@ -53,5 +53,5 @@ PipeRobot-v0:
   policy_kwargs: "dict(net_arch=[64, 64])"
   # what `pipe-robot train` builds from its defaults (a test keeps them equal)
   env_kwargs:
-    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    scenario: {base: randomized, reward: {scale_x: 0.001, scale_theta: 0.005, smoothness_weight: 2.0}}
     decision_period: 10

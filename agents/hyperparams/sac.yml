@@ -2,7 +2,7 @@
 # controller, the gains entry scales its gains, the pure one acts from scratch. Budgets fit 2
 # CPU cores (see README).
 PipeRobotResidual-v0:
-  n_timesteps: 200000
+  n_timesteps: 1200000
   policy: MlpPolicy
   n_envs: 8
   learning_rate: 0.0003
@@ -17,13 +17,13 @@ PipeRobotResidual-v0:
   policy_kwargs: "dict(net_arch=[64, 64])"
   # what `pipe-robot train` builds from its defaults (a test keeps them equal)
   env_kwargs:
-    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    scenario: {base: randomized, reward: {scale_x: 0.001, scale_theta: 0.005, smoothness_weight: 2.0}}
     decision_period: 10
     residual_scale: 0.2
   # the residual starts as exactly the base controller, as under `pipe-robot train`
   callback: agents.algos.ZeroResidualStart
 PipeRobotGains-v0:
-  n_timesteps: 200000
+  n_timesteps: 1200000
   policy: MlpPolicy
   n_envs: 8
   learning_rate: 0.0003
@@ -38,7 +38,7 @@ PipeRobotGains-v0:
   policy_kwargs: "dict(net_arch=[64, 64])"
   # what `pipe-robot train` builds from its defaults (a test keeps them equal)
   env_kwargs:
-    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    scenario: {base: randomized, reward: {scale_x: 0.001, scale_theta: 0.005, smoothness_weight: 2.0}}
     decision_period: 10
     gain_range: 3.0
   # the agent starts as exactly the base controller (multipliers of 1), as under `pipe-robot train`
@@ -59,5 +59,5 @@ PipeRobot-v0:
   policy_kwargs: "dict(net_arch=[64, 64])"
   # what `pipe-robot train` builds from its defaults (a test keeps them equal)
   env_kwargs:
-    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    scenario: {base: randomized, reward: {scale_x: 0.001, scale_theta: 0.005, smoothness_weight: 2.0}}
     decision_period: 10
