@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 from pipe_robot_env import kernel
 from pipe_robot_env import layout as L
 from pipe_robot_env.draw import draw_episode, max_impacts, reference_width
-from pipe_robot_env.scenario import REFERENCE_KINDS, Scenario
+from pipe_robot_env.scenario import MAX_FORCE, MAX_TORQUE, REFERENCE_KINDS, Scenario
 
 ObsArray = NDArray[np.float32]
 # The info table, read by the single env, the native vector env and the SB3 adapter alike. Every
@@ -206,6 +206,28 @@ class BatchCore:
                              "other; give one Generator per env")
         for i, value in zip(rows, values, strict=True):
             self.rngs[i] = value
+
+    def set_agent_wrench(self, wrench: NDArray[Any]) -> None:
+        """Add ``wrench`` (N, 2) [N, N m] to every env's external wrench from the next tick on,
+        held until set again; an env's reset zeroes it (its scenario's draw knows no such wrench)."""
+        w = np.array(wrench, dtype=np.float64)
+        if w.shape != (self.num_envs, 2) and not (self.num_envs == 1 and w.shape == (2,)):
+            expected = "(2,)" if self.num_envs == 1 else f"({self.num_envs}, 2)"
+            raise ValueError(f"wrench must have shape {expected} (axial force [N], arm torque [N m] per env), "
+                             f"got {w.shape}")
+        w = w.reshape(self.num_envs, 2)
+        limits = np.array([MAX_FORCE, MAX_TORQUE])
+        bad = ~(np.abs(w) <= limits)  # NaN fails the comparison
+        if bad.any():
+            i, j = np.argwhere(bad)[0]
+            raise ValueError(f"wrench must be finite, |force| <= {MAX_FORCE:g} N and |torque| <= {MAX_TORQUE:g} "
+                             f"N m; got {w[i, j]} for env {i}, {('axial force', 'arm torque')[j]}")
+        self.params[:, L.D_AGENT : L.D_AGENT + 2] = w
+
+    @property
+    def agent_wrench(self) -> NDArray[np.float64]:
+        """(N, 2) [N, N m]: the wrench ``set_agent_wrench`` added, as each env holds it now (a copy)."""
+        return self.params[:, L.D_AGENT : L.D_AGENT + 2].copy()
 
     def step(self, actions: NDArray[np.float64], active: NDArray[np.bool_]) -> None:
         """Advance the ``active`` envs by one decision period under ``actions`` (N, action_dim),

@@ -90,6 +90,8 @@ class PipeRobotEnv(ScenarioSpec, gym.Env[NDArray[np.float32], NDArray[np.float32
     quantization, and actuators with saturation and optional lag. The task is to track a
     reference trajectory ``q_d(t)`` for both joints. What varies per episode is set by a
     :class:`~pipe_robot_env.scenario.Scenario` (presets: ``pipe_robot_env.PRESETS``).
+    ``set_agent_wrench`` adds a wrench of the caller's to the scenario's (zero unless set,
+    zeroed at every reset): an adversary's, say (``PipeRobotAdversary-v0`` in ``agents``).
 
     Physics: RK4 with ``substeps`` per control tick (default 10 per 1 ms tick), LuGre bristles
     by their exact exponential update, disturbances held over a tick.
@@ -227,6 +229,13 @@ class PipeRobotEnv(ScenarioSpec, gym.Env[NDArray[np.float32], NDArray[np.float32
         if self.render_mode == "human":
             self.render()
         return core.obs[0].astype(np.float32), reward, terminated, truncated, core.step_info(0)
+
+    def set_agent_wrench(self, wrench: NDArray[Any]) -> None:
+        """Add ``wrench`` (2,), an axial force [N] and an arm torque [N m], to the plant's external
+        wrench from the next tick on (in ``info["tau_ext"]`` and ``info["disturbance"]`` too), held
+        until set again; ``reset`` zeroes it."""
+        self._check_open()
+        self._core.set_agent_wrench(wrench)
 
     def render(self) -> NDArray[np.uint8] | None:
         self._check_open()

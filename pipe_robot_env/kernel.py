@@ -200,7 +200,8 @@ def rotate(cos_th, sin_th, delta):  # type: ignore[no-untyped-def]
 
 @_jit
 def external_wrench(p, impacts, t, x, x_dot):  # type: ignore[no-untyped-def]
-    """tau_ext at time t: constant, step, sinusoid, impacts, cable drag, weld seams."""
+    """tau_ext at time t: constant, step, sinusoid, impacts, cable drag, weld seams, and the
+    wrench set from outside (``D_AGENT``, zero unless set)."""
     on = 1.0 if t >= p[L.D_STEP_TIME] else 0.0
     w = p[L.D_SINE_OMEGA] * t
     f_x = p[L.D_CONST] + on * p[L.D_STEP] + p[L.D_SINE] * math.sin(w + p[L.D_SINE_PHASE])
@@ -223,7 +224,8 @@ def external_wrench(p, impacts, t, x, x_dot):  # type: ignore[no-untyped-def]
         r = u / p[L.D_SEAM_WIDTH]
         if r * r < 90.0:  # beyond, the bump's force is below 1e-18 of its peak
             f_x += p[L.D_SEAM_FORCE] * r * math.exp(0.5 * (1.0 - r * r))
-    return f_x, f_th
+    # added last: x + 0.0 == x, so a zero wrench leaves every sum above as it was, bit for bit
+    return f_x + p[L.D_AGENT], f_th + p[L.D_AGENT + 1]
 
 
 @_jit

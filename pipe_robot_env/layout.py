@@ -23,12 +23,15 @@ S_NOISE, S_RES = 33, 35
 D_CONST, D_STEP, D_STEP_TIME, D_SINE, D_SINE_OMEGA, D_SINE_PHASE = 37, 39, 41, 42, 44, 45
 D_CABLE_BASE, D_CABLE_GAIN, D_X_START = 47, 48, 49
 D_SEAM_FORCE, D_SEAM_SPACING, D_SEAM_PHASE, D_SEAM_WIDTH = 50, 51, 52, 53
-E_ENV, R_SCALE, R_W_EFFORT, R_W_SMOOTH, R_W_TORQUE_VARIATION = 54, 56, 58, 59, 60
+# a wrench set from outside the scenario (an adversary's), added every tick; zero after every
+# draw, so an episode that never sets it is the scenario's alone
+D_AGENT = 54
+E_ENV, R_SCALE, R_W_EFFORT, R_W_SMOOTH, R_W_TORQUE_VARIATION = 56, 58, 60, 61, 62
 # kernel constants of the episode, written by draw_episode beside the values they come from
 # (so they never outlive a draw): cos/sin of the true and told inclination, and the actuator
 # lag's decay per tick exp(-dt / lag)
-K_COS_ALPHA, K_SIN_ALPHA, K_COS_TOLD, K_SIN_TOLD, K_LAG_KEEP = 61, 62, 63, 64, 65
-P_SIZE = 66
+K_COS_ALPHA, K_SIN_ALPHA, K_COS_TOLD, K_SIN_TOLD, K_LAG_KEEP = 63, 64, 65, 66, 67
+P_SIZE = 68
 
 # S: per-env state, shape (N, S_SIZE)
 X_POS, X_TH, X_VEL, X_THD, X_Z, X_TAU, X_TICK, X_PREV_A = 0, 1, 2, 3, 4, 6, 8, 9
@@ -73,7 +76,7 @@ PARAMS_FIELDS = ("m_body", "m_arm", "inertia_arm", "l_com", "inclination", "grav
 
 PAIRED = frozenset({
     "N_COULOMB", "N_VISCOUS", "F_COULOMB", "F_STATIC", "F_VS", "F_VISCOUS", "F_SIGMA0", "F_SIGMA1", "A_TAU_MAX",
-    "S_NOISE", "S_RES", "D_CONST", "D_STEP", "D_SINE", "D_SINE_PHASE", "E_ENV", "R_SCALE",
+    "S_NOISE", "S_RES", "D_CONST", "D_STEP", "D_SINE", "D_SINE_PHASE", "D_AGENT", "E_ENV", "R_SCALE",
     "X_Z", "X_TAU", "X_PREV_A",
     "O_TAU", "O_EXT", "O_DIST", "O_FRICTION", "O_REF", "O_REF_VEL", "O_ERR", "O_QM", "O_REF_ACC",
     "OBS_Q_MEASURED", "OBS_REF", "OBS_REF_VEL", "OBS_REF_ACC", "OBS_ERROR", "OBS_PREV_ACTION", "OBS_TRUE_Q",

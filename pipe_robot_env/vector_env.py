@@ -132,6 +132,14 @@ class PipeRobotVectorEnv(ScenarioSpec, VectorEnv):  # type: ignore[type-arg]
             final = {"final_obs": final_obs, "_final_obs": mask, "final_info": final_info, "_final_info": mask.copy()}
         return ret.obs, rewards, terminated, truncated, {**self._batch_infos(ret), **final}
 
+    def set_agent_wrench(self, wrench: NDArray[Any]) -> None:
+        """Add ``wrench`` (num_envs, 2), per env an axial force [N] and an arm torque [N m], to the
+        plants' external wrenches from the next step on (in ``info["tau_ext"]`` and
+        ``info["disturbance"]`` too), held until set again; an env's reset, autoreset included,
+        zeroes its row."""
+        self._check_open()
+        self._core.set_agent_wrench(wrench)
+
     def close_extras(self, **kwargs: Any) -> None:
         self._closed = True
 
