@@ -3,7 +3,9 @@ classical controller) and pure RL.
 
 Importing this package registers ``PipeRobotResidual-v0`` (``agents.residual``: the paper's
 controller inside the env, the agent adds a residual torque) and ``PipeRobotGains-v0``
-(``agents.gain_scheduling``: the agent scales a sliding-mode controller's gains), so that
+(``agents.gain_scheduling``: the agent scales a sliding-mode controller's gains) and
+``PipeRobotAdversary-v0`` (``agents.adversary``: a fixed controller inside, the agent chooses
+the external wrench it must reject), so that
 ``gymnasium.make("agents:PipeRobotResidual-v0")`` works in any codebase.
 ``agents.vec_env`` holds the stable-baselines3 ``VecEnv`` adapters over the batched cores. Neither
 is imported here, so that importing ``agents`` pulls in neither torch nor stable-baselines3.
@@ -24,4 +26,10 @@ if "PipeRobotGains-v0" not in registry:
         id="PipeRobotGains-v0",
         entry_point="agents.gain_scheduling:PipeRobotGainsEnv",
         vector_entry_point="agents.gain_scheduling:PipeRobotGainsVectorEnv",
+    )
+if "PipeRobotAdversary-v0" not in registry:
+    register(
+        id="PipeRobotAdversary-v0",
+        entry_point="agents.adversary:PipeRobotAdversaryEnv",
+        vector_entry_point="agents.adversary:PipeRobotAdversaryVectorEnv",
     )

@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvStepReturn
 
+from agents.adversary import DEFAULT_AMPLITUDE, DEFAULT_DECISION_PERIOD, DEFAULT_RATE, _AdversaryShell
 from agents.gain_scheduling import DEFAULT_GAIN_RANGE, _GainsShell
 from agents.residual import DEFAULT_RESIDUAL_SCALE, _ResidualShell
 from baselines.gains import ControllerGains
@@ -239,3 +240,15 @@ class PipeRobotGainsSB3VecEnv(_GainsShell, PipeRobotSB3VecEnv):
                  **kwargs: Any):
         self._set_gains(base, gain_range, gains)
         super().__init__(num_envs, scenario, **kwargs)
+
+
+class PipeRobotAdversarySB3VecEnv(_AdversaryShell, PipeRobotSB3VecEnv):
+    """``PipeRobotAdversary-v0`` as a stable-baselines3 ``VecEnv`` over one batched core (same
+    arguments as :class:`~agents.adversary.PipeRobotAdversaryEnv`); an unfinished env's info
+    holds the controller's reward terms, the adversary's are in ``env_method("step_info")``."""
+
+    def __init__(self, num_envs: int, scenario: ScenarioLike = "randomized", *, controller: str = "antsmc_ndo",
+                 amplitude: Any = DEFAULT_AMPLITUDE, rate: Any = DEFAULT_RATE,
+                 decision_period: int = DEFAULT_DECISION_PERIOD, **kwargs: Any):
+        self._set_adversary(controller, amplitude, rate, decision_period)
+        super().__init__(num_envs, scenario, decision_period=decision_period, **kwargs)

@@ -17,8 +17,10 @@ from agents.residual import BASE_FEATURES
 from baselines import layout as B
 from pipe_robot_env import OBS
 
-IDS = sorted(env_id for env_id, spec in gym.registry.items()
-             if str(spec.entry_point).startswith(("pipe_robot_env.", "agents.")))
+PROJECT_IDS = sorted(env_id for env_id, spec in gym.registry.items()
+                     if str(spec.entry_point).startswith(("pipe_robot_env.", "agents.")))
+# the adversary's observation is not the plant's: tests/test_adversary.py checks its layout
+IDS = [env_id for env_id in PROJECT_IDS if env_id != "PipeRobotAdversary-v0"]
 # noiseless encoders, so that measured positions equal the true ones (to float32); a wide
 # envelope, so that a constant action runs the whole test
 EXACT = {"base": "nominal", "sensors": {"noise_x": 0.0, "noise_theta": 0.0}, "envelope_x": 100.0,
@@ -29,6 +31,7 @@ GAIN_ACTION = np.array([0.3, -0.2, 0.5, -0.5, 0.2, 0.4], np.float32)  # PipeRobo
 
 
 def test_every_project_id_is_covered() -> None:
+    assert PROJECT_IDS == ["PipeRobot-v0", "PipeRobotAdversary-v0", "PipeRobotGains-v0", "PipeRobotResidual-v0"]
     assert IDS == ["PipeRobot-v0", "PipeRobotGains-v0", "PipeRobotResidual-v0"]
 
 
