@@ -185,11 +185,7 @@ class _AdversaryShell:
     _amplitude: Any
     _rate: Any
 
-    def _set_adversary(self, controller: str, amplitude: Any, rate: Any, decision_period: Any) -> None:
-        if isinstance(decision_period, bool) or not isinstance(decision_period, (int, np.integer)) \
-                or decision_period < 1:
-            raise ValueError(f"decision_period must be an int >= 1 (control ticks per adversary decision, at most "
-                             f"the episode's), got {decision_period!r}")
+    def _set_adversary(self, controller: str, amplitude: Any, rate: Any) -> None:
         self._controller = controller
         self._amplitude = amplitude
         self._rate = rate
@@ -287,7 +283,7 @@ class PipeRobotAdversaryEnv(_AdversaryShell, PipeRobotEnv):
     def __init__(self, scenario: Any = "randomized", *, controller: str = "antsmc_ndo",
                  amplitude: Any = DEFAULT_AMPLITUDE, rate: Any = DEFAULT_RATE,
                  decision_period: int = DEFAULT_DECISION_PERIOD, **kwargs: Any):
-        self._set_adversary(controller, amplitude, rate, decision_period)
+        self._set_adversary(controller, amplitude, rate)
         super().__init__(scenario, decision_period=decision_period, **kwargs)
 
 
@@ -297,5 +293,5 @@ class PipeRobotAdversaryVectorEnv(_AdversaryShell, PipeRobotVectorEnv):
     def __init__(self, num_envs: int = 1, scenario: Any = "randomized", *, controller: str = "antsmc_ndo",
                  amplitude: Any = DEFAULT_AMPLITUDE, rate: Any = DEFAULT_RATE,
                  decision_period: int = DEFAULT_DECISION_PERIOD, **kwargs: Any):
-        self._set_adversary(controller, amplitude, rate, decision_period)
+        self._set_adversary(controller, amplitude, rate)
         super().__init__(num_envs, scenario, decision_period=decision_period, **kwargs)

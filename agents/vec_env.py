@@ -250,5 +250,5 @@ class PipeRobotAdversarySB3VecEnv(_AdversaryShell, PipeRobotSB3VecEnv):
     def __init__(self, num_envs: int, scenario: ScenarioLike = "randomized", *, controller: str = "antsmc_ndo",
                  amplitude: Any = DEFAULT_AMPLITUDE, rate: Any = DEFAULT_RATE,
                  decision_period: int = DEFAULT_DECISION_PERIOD, **kwargs: Any):
-        self._set_adversary(controller, amplitude, rate, decision_period)
+        self._set_adversary(controller, amplitude, rate)
         super().__init__(num_envs, scenario, decision_period=decision_period, **kwargs)

@@ -138,6 +138,30 @@ def test_the_wrench_stays_within_its_amplitude_and_rate_and_reaches_the_plant(rn
     assert binds.all(), "the rate budget never bound: the test would not see it broken"
 
 
+def test_every_tick_the_wrench_moves_by_at_most_rate_times_the_tick(rng: np.random.Generator) -> None:
+    """The decision's change is spread over its ticks: read the wrench as the controller acts."""
+    amplitude, rate = (40.0, 1.0), (3000.0, 50.0)
+    env = gym.make(ID, scenario="nominal", amplitude=amplitude, rate=rate, episode_time=0.3)
+    core = env.unwrapped._core
+    seen = []
+    predict = core.controller.predict
+
+    def spy(obs: np.ndarray, **kwargs: Any) -> Any:
+        seen.append(core.agent_wrench[0])  # what the plant's next tick applies
+        return predict(obs, **kwargs)
+
+    core.controller.predict = spy
+    env.reset(seed=0)
+    for _ in range(30):
+        env.step(rng.choice([-1.0, 1.0], 2).astype(np.float32))
+    ticks = np.array(seen)
+    assert len(ticks) == 30 * PERIOD and (np.abs(ticks) <= amplitude).all()
+    step = np.abs(np.diff(ticks, axis=0, prepend=0.0))
+    tick_bound = np.array(rate) * 1e-3
+    assert (step <= tick_bound * (1 + 1e-9)).all()
+    assert np.isclose(step, tick_bound, rtol=1e-9).any(axis=0).all(), "the rate never bound at a tick"
+
+
 @pytest.mark.parametrize("controller", ["antsmc_ndo", "residual_sac"])
 def test_a_constant_maximal_wrench_makes_the_controller_track_worse(controller: str) -> None:
     # not every direction hurts: on the nominal plant a push along both joints' positive
@@ -202,6 +226,13 @@ def test_same_seed_same_numbers_and_the_sb3_adapter_agrees(rng: np.random.Genera
         np.testing.assert_array_equal(a["q"], b["q"])
     other, r3, _ = _run(_vector(n, episode_time=0.5), 12, actions)
     assert not np.array_equal(r1, r3)
+    # a reset starts the controller afresh: an episode does not depend on the one before it
+    env = gym.make(ID, episode_time=0.3)
+    episodes = []
+    for _ in range(2):
+        env.reset(seed=11)
+        episodes.append([env.step(a)[1] for a in actions[:30, 0]])
+    assert episodes[0] == episodes[1]
     # SB3's adapter resets in the same step; the native env in the next: rewards agree until then
     venv = PipeRobotAdversarySB3VecEnv(n, episode_time=0.5)
     venv.seed(11)
