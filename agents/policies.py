@@ -80,6 +80,9 @@ class LearnedController:
     def __init__(self, name: str, path: str | Path, scenario: Scenario | str | Path = "randomized",
                  num_envs: int = 1):
         self.policy = load_policy(path)
+        if self.policy.env == "adversary":
+            raise ValueError(f"{path}: an adversary's policy chooses external wrenches, it is no controller (drive "
+                             f"it on PipeRobotAdversary-v0 with agents.weights.load_policy)")
         description = self.policy.description
         self.name = name
         self.env_kind = self.policy.env

@@ -43,8 +43,13 @@ from agents.checkpoints import (
     write_whole,
 )
 from agents.flags import command_line, flag_for
-from agents.train_config import ENV_IDS, EVAL_SEED, TrainConfig
-from agents.vec_env import PipeRobotGainsSB3VecEnv, PipeRobotResidualSB3VecEnv, PipeRobotSB3VecEnv
+from agents.train_config import ENV_IDS, EVAL_SEED, STARTS_AS_BASE, TrainConfig
+from agents.vec_env import (
+    PipeRobotAdversarySB3VecEnv,
+    PipeRobotGainsSB3VecEnv,
+    PipeRobotResidualSB3VecEnv,
+    PipeRobotSB3VecEnv,
+)
 from agents.weights import export_policy
 from pipe_robot_env.config import to_dict
 from pipe_robot_env.presets import resolve_scenario
@@ -96,6 +101,9 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
                                           residual_cutoff=config.residual_cutoff, **kwargs)
     if config.env == "gains":
         return PipeRobotGainsSB3VecEnv(num_envs, gain_range=config.gain_range, **kwargs)
+    if config.env == "adversary":
+        return PipeRobotAdversarySB3VecEnv(num_envs, controller=config.opponent, amplitude=config.amplitude,
+                                           rate=config.rate, **kwargs)
     return PipeRobotSB3VecEnv(num_envs, **kwargs)
 
 
@@ -195,7 +203,7 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
                 log(f"no normalization statistics saved with the checkpoint ({stats.name}): they start afresh")
             env = VecNormalize(env, gamma=float(params.get("gamma", 0.99)))
     env.seed(config.seed)
-    cls = ALGOS[config.algo, config.env != "pure"]  # a zero action is the base controller: start there
+    cls = ALGOS[config.algo, config.env in STARTS_AS_BASE]  # a zero action is the base controller: start there
     checkpoints = out / "checkpoints"
     wall_offset = None
     if latest is not None:
@@ -214,7 +222,7 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     else:
         model = cls(policy, env, seed=config.seed, device=config.device, tensorboard_log=str(out / "tb"), verbose=0,
                     **params)
-    steps: list[BaseCallback] = [ZeroResidualStart()] if config.env != "pure" else []
+    steps: list[BaseCallback] = [ZeroResidualStart()] if config.env in STARTS_AS_BASE else []
     if config.eval_freq > 0:
         eval_env = _stacked(VecMonitor(make_vec_env(config, 1)), config)
         if config.normalize:  # the training env's statistics, synced at each evaluation
@@ -258,6 +266,8 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
         residual_cutoff=config.residual_cutoff if config.env == "residual" else None,
         gain_range=config.gain_range if config.env == "gains" else None, history=config.history,
         base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
+        adversary={"opponent": config.opponent, "amplitude": list(config.amplitude), "rate": list(config.rate)}
+        if config.env == "adversary" else None,
         training={**training, "scenario": config.scenario, "seed": config.seed,
                   "reward_scale": list(config.reward_scale), "smoothness_weight": config.smoothness_weight,
                   "torque_variation_weight": config.torque_variation_weight},
@@ -272,7 +282,9 @@ def _stacked(env: VecEnv, config: TrainConfig) -> VecEnv:
 def run_config(folder: Path) -> TrainConfig:
     """The ``TrainConfig`` a run folder's ``config.yaml`` records."""
     recorded = dict(yaml.safe_load((folder / "config.yaml").read_text())["config"])
-    recorded["reward_scale"] = tuple(recorded["reward_scale"])
+    for pair in ("reward_scale", "amplitude", "rate"):  # YAML lists; runs before the adversary lack the last two
+        if pair in recorded:
+            recorded[pair] = tuple(recorded[pair])
     return TrainConfig(**recorded)
 
 
@@ -284,7 +296,7 @@ def export_checkpoint(checkpoint: Path, out: Path) -> Path:
     folder = checkpoint.parent.parent
     config = run_config(folder)
     env = make_vec_env(config, 1)
-    model = ALGOS[config.algo, config.env != "pure"].load(checkpoint, device="cpu")
+    model = ALGOS[config.algo, config.env in STARTS_AS_BASE].load(checkpoint, device="cpu")
     normalizer = None
     if config.normalize:
         normalizer = VecNormalize.load(str(normalizer_path(checkpoint)), _stacked(VecMonitor(env), config))

@@ -8,11 +8,18 @@ import typing
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from agents.adversary import DEFAULT_AMPLITUDE, DEFAULT_RATE
 from agents.gain_scheduling import DEFAULT_GAIN_RANGE
+from agents.registry import all_controllers
 from agents.residual import DEFAULT_RESIDUAL_SCALE
 
-ENV_IDS = {"residual": "PipeRobotResidual-v0", "gains": "PipeRobotGains-v0", "pure": "PipeRobot-v0"}
+ENV_IDS = {"residual": "PipeRobotResidual-v0", "gains": "PipeRobotGains-v0", "pure": "PipeRobot-v0",
+           "adversary": "PipeRobotAdversary-v0"}
 """The env id each ``TrainConfig.env`` trains on."""
+STARTS_AS_BASE = ("residual", "gains")
+"""The envs whose policy starts as exactly their base controller (a zero output) and warms up
+with it: a torque-correcting agent should begin where the tuned controller is. An adversary
+starts as plain SB3 does, exploring the whole wrench box."""
 EVAL_SEED = 20_000
 """Held-out seeds of the evaluations during training (training uses seed + i, i < n_envs,
 then continues each env's stream; the final comparison uses 10_000 + k)."""
@@ -24,9 +31,10 @@ class TrainConfig:
 
     algo: Literal["sac", "td3", "ppo"] = "sac"
     """stable-baselines3 algorithm."""
-    env: Literal["residual", "gains", "pure"] = "residual"
+    env: Literal["residual", "gains", "pure", "adversary"] = "residual"
     """residual: a torque on top of antsmc_ndo (PipeRobotResidual-v0); gains: multipliers on
-    antsmc_ndo's gains (PipeRobotGains-v0); pure: from scratch (PipeRobot-v0)."""
+    antsmc_ndo's gains (PipeRobotGains-v0); pure: from scratch (PipeRobot-v0); adversary: the
+    external wrench against a fixed controller, the opponent (PipeRobotAdversary-v0)."""
     scenario: str = "randomized"
     """Preset name or YAML file of the training scenario."""
     out: str = field(default="runs/residual_sac", metadata={"required": True})
@@ -41,6 +49,13 @@ class TrainConfig:
     """Low-pass cutoff [Hz] of the residual torque, tick by tick (residual env only; unset: none)."""
     gain_range: float = DEFAULT_GAIN_RANGE
     """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
+    opponent: str = "antsmc_ndo"
+    """The controller the adversary plays against, a registry name (adversary env only)."""
+    amplitude: tuple[float, float] = field(default=DEFAULT_AMPLITUDE, metadata={"metavar": ("N", "NM")})
+    """The adversary's wrench bound per joint [N, N m] (adversary env only; default: the
+    disturbed preset's constant, step and sinusoid at their extremes together)."""
+    rate: tuple[float, float] = field(default=DEFAULT_RATE, metadata={"metavar": ("N/S", "NM/S")})
+    """The fastest the adversary's wrench may change [N/s, N m/s] (adversary env only)."""
     decision_period: int = 10
     """Control ticks per agent decision (10: 100 Hz)."""
     reward_scale: tuple[float, float] = field(default=(0.003, 0.015), metadata={"metavar": ("M", "RAD")})
@@ -89,3 +104,6 @@ class TrainConfig:
             raise ValueError(f"history must be in [1, 64] decisions, got {self.history}")
         if not 1.0 < self.gain_range <= 100.0:
             raise ValueError(f"gain_range must be in (1, 100], got {self.gain_range}")
+        names = list(all_controllers())
+        if self.opponent not in names:
+            raise ValueError(f"opponent must be a registry name ({', '.join(names)}), got {self.opponent!r}")

@@ -39,10 +39,11 @@ FORMAT = "pipe-robot-policy/1"
 WEIGHTS_FILE = "policy.safetensors"
 DESCRIPTION_FILE = "policy.yaml"
 ACTIVATIONS = ("relu", "tanh")
-FAMILIES = ("residual", "gains", "pure")
-"""What a learned controller's action is: a torque added to a base controller's (residual),
-multipliers on a base controller's gains (gains, see ``agents.gain_scheduling``), or the torque
-itself (pure)."""
+FAMILIES = ("residual", "gains", "pure", "adversary")
+"""What a learned policy's action is: a torque added to a base controller's (residual),
+multipliers on a base controller's gains (gains, see ``agents.gain_scheduling``), the torque
+itself (pure), or the external wrench against a fixed controller (adversary, see
+``agents.adversary``: no controller, its description names its opponent and budgets)."""
 NORMALIZATION_TENSORS = ("observation.mean", "observation.var")
 """The running statistics of a policy trained on normalized observations (SB3's VecNormalize):
 ``clip((obs - mean) / sqrt(var + epsilon), -clip, clip)`` is what its network reads."""
@@ -297,11 +298,21 @@ def check_description(d: Any, where: Path | str) -> None:
     def number(x: Any) -> bool:
         return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 
-    if d["env"] != "pure" and not (isinstance(base, dict) and isinstance(base.get("name"), str)
-                                   and isinstance(base.get("gains"), dict)):
+    based = d["env"] in ("residual", "gains")
+    if based and not (isinstance(base, dict) and isinstance(base.get("name"), str)
+                      and isinstance(base.get("gains"), dict)):
         fail("base_controller", f"{{name: ..., gains: {{...}}}} for a {d['env']} agent")
-    if d["env"] == "pure" and base is not None:
-        fail("base_controller", "null for a pure agent")
+    if not based and base is not None:
+        fail("base_controller", f"null for a {d['env']} agent")
+    adversary = d.get("adversary")
+    if d["env"] == "adversary" and not (isinstance(adversary, dict) and set(adversary) == {"opponent", "amplitude",
+                                                                                           "rate"}
+                                        and isinstance(adversary["opponent"], str)
+                                        and all(numbers(adversary[k], 2) and min(adversary[k]) > 0
+                                                for k in ("amplitude", "rate"))):
+        fail("adversary", "{opponent: NAME, amplitude: [N, N m], rate: [N/s, N m/s]} (positive) for an adversary")
+    if d["env"] != "adversary" and adversary is not None:
+        fail("adversary", f"absent or null for a {d['env']} agent")
     if d["env"] == "residual" and not (number(scale) and 0.0 < scale <= 1.0):
         fail("residual_scale", "in (0, 1] for a residual agent")
     if d["env"] != "residual" and scale is not None:
@@ -321,11 +332,13 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
                   residual_scale: float | None = None, residual_cutoff: float | None = None,
                   gain_range: float | None = None, history: int = 1,
                   base_controller: str | None = None,
-                  base_gains: Any = None, training: dict[str, Any] | None = None, normalizer: Any = None) -> Path:
+                  base_gains: Any = None, training: dict[str, Any] | None = None, normalizer: Any = None,
+                  adversary: dict[str, Any] | None = None) -> Path:
     """Write ``policy.safetensors`` and ``policy.yaml`` for an SB3 SAC, TD3 or PPO ``model`` with
     an MLP policy on a Box observation; return the description's path. ``base_gains`` (a
     ``ControllerGains``) are those the residual env's base controller trained with;
-    ``normalizer`` the SB3 ``VecNormalize`` whose observation statistics the model learned on."""
+    ``normalizer`` the SB3 ``VecNormalize`` whose observation statistics the model learned on;
+    ``adversary`` an adversary's opponent and budgets (``{opponent, amplitude, rate}``)."""
     algorithm, layers, activation, output, state = _actor(model)
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
@@ -339,7 +352,7 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
     write_safetensors(folder / WEIGHTS_FILE, tensors)
     obs_space, act_space = model.observation_space, model.action_space
     base = None
-    if env != "pure":
+    if env in ("residual", "gains"):
         if base_controller is None or base_gains is None:
             raise ValueError(f"a {env} agent's export needs its base_controller and base_gains")
         base = {"name": base_controller, "gains": base_gains.to_dict()}
@@ -361,6 +374,7 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
         "residual_cutoff": float(residual_cutoff) if env == "residual" and residual_cutoff is not None else None,
         "gain_range": float(gain_range or 0.0) if env == "gains" else None,
         "base_controller": base,
+        **({"adversary": adversary} if env == "adversary" else {}),
         "training": training or {},
     }
     check_description(description, "export")

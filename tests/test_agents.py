@@ -211,7 +211,7 @@ def test_rl_zoo3_callback_gives_plain_sb3_the_same_zero_start() -> None:
 
 
 @pytest.mark.parametrize("algo", ["sac", "td3", "ppo"])
-@pytest.mark.parametrize("env", ["residual", "gains", "pure"])
+@pytest.mark.parametrize("env", ["residual", "gains", "pure", "adversary"])
 def test_hyperparameter_files_give_rl_zoo3_the_env_and_start_of_pipe_robot_train(algo: str, env: str) -> None:
     import importlib
 
@@ -226,7 +226,9 @@ def test_hyperparameter_files_give_rl_zoo3_the_env_and_start_of_pipe_robot_train
     assert kwargs["decision_period"] == config.decision_period
     assert kwargs.get("residual_scale") == (config.residual_scale if env == "residual" else None)
     assert kwargs.get("gain_range") == (config.gain_range if env == "gains" else None)
-    if env != "pure":  # rl-zoo3 imports callbacks by their dotted names
+    adversary = (config.opponent, list(config.amplitude), list(config.rate)) if env == "adversary" else (None,) * 3
+    assert (kwargs.get("controller"), kwargs.get("amplitude"), kwargs.get("rate")) == adversary
+    if env in ("residual", "gains"):  # rl-zoo3 imports callbacks by their dotted names
         module, name = entry["callback"].rsplit(".", 1)
         assert getattr(importlib.import_module(module), name) is ZeroResidualStart
     else:

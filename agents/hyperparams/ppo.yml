@@ -55,3 +55,24 @@ PipeRobot-v0:
   env_kwargs:
     scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
     decision_period: 10
+# the adversary moves the wrench against a fixed controller; it starts as plain SB3 does
+PipeRobotAdversary-v0:
+  n_timesteps: 500000
+  policy: MlpPolicy
+  n_envs: 16
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  learning_rate: 0.0003
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  # what `pipe-robot train` builds from its defaults (a test keeps them equal)
+  env_kwargs:
+    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    decision_period: 10
+    controller: antsmc_ndo
+    amplitude: [45.0, 1.3]
+    rate: [4500.0, 130.0]

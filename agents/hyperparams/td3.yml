@@ -58,3 +58,25 @@ PipeRobot-v0:
   env_kwargs:
     scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
     decision_period: 10
+# the adversary moves the wrench against a fixed controller; it starts as plain SB3 does
+PipeRobotAdversary-v0:
+  n_timesteps: 200000
+  policy: MlpPolicy
+  n_envs: 8
+  learning_rate: 0.0003
+  buffer_size: 300000
+  batch_size: 256
+  learning_starts: 5000
+  train_freq: 8
+  gradient_steps: 4
+  gamma: 0.98
+  noise_type: normal
+  noise_std: 0.2
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  # what `pipe-robot train` builds from its defaults (a test keeps them equal)
+  env_kwargs:
+    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    decision_period: 10
+    controller: antsmc_ndo
+    amplitude: [45.0, 1.3]
+    rate: [4500.0, 130.0]
