@@ -282,3 +282,53 @@ def test_the_core_is_a_batch_of_the_single_env() -> None:
             _, reward, *_ = env.step(actions[t, i])
             assert reward == rewards[t, i]
     assert isinstance(env.unwrapped._core, AdversaryCore)
+
+
+# ---------------------------------------------------------------- training
+
+def test_a_tiny_adversary_training_exports_its_opponent_budgets_and_actions(tmp_path: Any) -> None:
+    from agents.policies import LearnedController, load_model
+    from agents.train import train
+    from agents.train_config import TrainConfig
+    from agents.weights import load_policy
+
+    tiny = {"learning_starts": 16, "batch_size": 16, "buffer_size": 500, "train_freq": 4, "gradient_steps": 1,
+            "n_envs": 2, "policy_kwargs": {"net_arch": [16]}}
+    config = TrainConfig(algo="sac", env="adversary", opponent="pid", amplitude=(30.0, 1.0), rate=(1000.0, 20.0),
+                         out=str(tmp_path / "adversary"), total_timesteps=64, eval_freq=0, checkpoint_freq=0,
+                         progress_bar=False, hyperparams=tiny)
+    path = train(config)
+    policy = load_policy(path.parent)
+    assert policy.env == "adversary" and policy.base_controller is None
+    assert policy.description["adversary"] == {"opponent": "pid", "amplitude": [30.0, 1.0], "rate": [1000.0, 20.0]}
+    obs = PipeRobotAdversarySB3VecEnv(3, controller="pid", episode_time=0.2).reset()
+    actions = policy.act(obs)
+    np.testing.assert_allclose(actions, load_model(path, "adversary").predict(obs, deterministic=True)[0],
+                               rtol=1e-5, atol=1e-6)
+    assert np.abs(actions).max() > 0.01, "an adversary starts as plain SB3 does, not at the zero wrench"
+    with pytest.raises(ValueError, match="no controller"):
+        LearnedController("adversary", path.parent)
+
+
+def test_training_refuses_an_unknown_opponent() -> None:
+    from agents.train_config import TrainConfig
+
+    with pytest.raises(ValueError, match="opponent must be a registry name") as err:
+        TrainConfig(env="adversary", opponent="nobody")
+    assert "\n" not in str(err.value)
+
+
+def test_the_training_env_is_the_adversary_env_its_config_names(rng: np.random.Generator) -> None:
+    from agents.train import make_vec_env, training_scenario
+    from agents.train_config import TrainConfig
+
+    config = TrainConfig(env="adversary", opponent="pid", amplitude=(30.0, 1.0), rate=(1000.0, 20.0))
+    trained_on = make_vec_env(config, 2)
+    named = PipeRobotAdversarySB3VecEnv(2, training_scenario(config), controller="pid", amplitude=(30.0, 1.0),
+                                        rate=(1000.0, 20.0))
+    for env in (trained_on, named):
+        env.seed(4)
+        env.reset()
+    for _ in range(20):
+        action = rng.uniform(-1, 1, (2, 2)).astype(np.float32)
+        np.testing.assert_array_equal(trained_on.step(action)[1], named.step(action)[1])
