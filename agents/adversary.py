@@ -95,6 +95,10 @@ class AdversaryCore(BatchCore):
         self.episode_start = np.ones(num_envs, dtype=bool)
         """Envs whose controller starts a new episode at its next tick."""
 
+    def set_episode_scenarios(self, scenarios: list[Scenario]) -> None:
+        # the plant runs at one tick per step, whatever the adversary's decision period
+        super().set_episode_scenarios([sc.replace(decision_period=1) for sc in scenarios])
+
     def set_agent_wrench(self, wrench: NDArray[Any]) -> None:
         raise TypeError("PipeRobotAdversary-v0's actions set its wrench (within the budgets); step() with them")
 

@@ -284,6 +284,21 @@ def test_the_core_is_a_batch_of_the_single_env() -> None:
     assert isinstance(env.unwrapped._core, AdversaryCore)
 
 
+def test_per_env_scenarios_draw_each_env_as_the_single_env_on_its_own() -> None:
+    tight = {"base": "randomized", "reward": {"scale_x": 0.001, "scale_theta": 0.005}}  # pays other errors
+    actions = np.full((30, 2, 2), -0.5, np.float32)
+    env = _vector(2, episode_time=0.3, episode_scenarios=[tight, "randomized"])
+    infos, rewards, _ = _run(env, 8, actions)
+
+    def single(scenario: Any, seed: int) -> list[float]:
+        one = gym.make(ID, scenario=scenario, episode_time=0.3)
+        one.reset(seed=seed)
+        return [float(one.step(a)[1]) for a in actions[:, 0]]
+
+    assert single(tight, 8) == rewards[:, 0].tolist() != single("randomized", 8)
+    assert single("randomized", 9) == rewards[:, 1].tolist()
+
+
 # ---------------------------------------------------------------- training
 
 def test_a_tiny_adversary_training_exports_its_opponent_budgets_and_actions(tmp_path: Any) -> None:

@@ -78,7 +78,7 @@ PipeRobotAdversary-v0:
   policy_kwargs: "dict(net_arch=[64, 64])"
   # what `pipe-robot train` builds from its defaults (a test keeps them equal)
   env_kwargs:
-    scenario: {base: randomized, reward: {scale_x: 0.003, scale_theta: 0.015, smoothness_weight: 1.0}}
+    scenario: {base: randomized, reward: {scale_x: 0.001, scale_theta: 0.005, smoothness_weight: 2.0}}
     decision_period: 10
     controller: antsmc_ndo
     amplitude: [45.0, 1.3]
