@@ -272,7 +272,7 @@ class PipeRobotAdversaryEnv(_AdversaryShell, PipeRobotEnv):
 
     ``gymnasium.make("agents:PipeRobotAdversary-v0", scenario="randomized",
     controller="antsmc_ndo", amplitude=(45.0, 1.3), rate=(4500.0, 130.0), decision_period=10,
-    episode_time=None, render_mode=None)``: ``controller`` a registry name (``pipe-robot list``),
+    episode_time=None, render_mode=None)``: ``controller`` a registry name (``pipe-robot controllers``),
     ``amplitude`` and ``rate`` pairs (axial, arm) of positive numbers, ``decision_period`` the
     control ticks per adversary decision. ``gymnasium.make_vec(..., num_envs=N,
     vectorization_mode="vector_entry_point")`` gives the native batched vector env (the
