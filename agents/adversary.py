@@ -116,9 +116,7 @@ class AdversaryCore(BatchCore):
         actions, active = self._kernel_arrays(actions, active)
         n, period, ticks = self.num_envs, self.decision_period, self.settings.episode_ticks
         start = self.params[:, L.D_AGENT : L.D_AGENT + 2].copy()
-        bound = self.rate * self.decision_time
-        end = np.clip(start + np.clip(actions * self.amplitude - start, -bound, bound), -self.amplitude,
-                      self.amplitude)  # the clip only catches the sum's rounding
+        end = next_wrench(start, actions, self.amplitude, self.rate, self.decision_time)
         first_tick = self.state[:, L.X_TICK].copy()
         alive = active & (self.flags == L.OK) & (first_tick < ticks)
         sums = np.zeros((n, len(_CONTROLLER_TERMS)))  # the controller's reward terms over the ticks run
@@ -151,15 +149,7 @@ class AdversaryCore(BatchCore):
         self._observe_adversary(rows)
 
     def _observe_adversary(self, rows: NDArray[np.int64]) -> None:
-        p, s, o, obs = self.params[rows], self.state[rows], self.out[rows], self.obs
-        obs[rows, 0:2] = o[:, L.O_ERR : L.O_ERR + 2] / p[:, L.R_SCALE : L.R_SCALE + 2]
-        obs[rows, 2:4] = s[:, L.X_VEL : L.X_VEL + 2] - o[:, L.O_REF_VEL : L.O_REF_VEL + 2]
-        obs[rows, 4:6] = o[:, L.O_REF : L.O_REF + 2]
-        obs[rows, 6:8] = o[:, L.O_REF_VEL : L.O_REF_VEL + 2]
-        obs[rows, 8:10] = o[:, L.O_TAU : L.O_TAU + 2] / p[:, L.A_TAU_MAX : L.A_TAU_MAX + 2]
-        obs[rows, 10:12] = p[:, L.D_AGENT : L.D_AGENT + 2] / self.amplitude
-        obs[rows, 12] = s[:, L.X_TICK] / self.settings.episode_ticks
-        obs[rows, 13] = p[:, L.P_ALPHA]
+        self.obs[rows] = adversary_observation(self, rows, self.amplitude, self.params[rows, L.R_SCALE : L.R_SCALE + 2])
 
     def reward(self, i: int) -> float:
         return float(self.rewards[i].sum())
@@ -180,6 +170,31 @@ class AdversaryCore(BatchCore):
     def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         return {"adversary_wrench": self.params[rows, L.D_AGENT : L.D_AGENT + 2].copy(),
                 "reward_error": self.rewards[rows, 0].copy(), "reward_failure": self.rewards[rows, 1].copy()}
+
+
+def adversary_observation(core: BatchCore, rows: NDArray[np.int64], amplitude: NDArray[np.float64],
+                          scales: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The adversary's observation (``ADVERSARY_OBS``) of ``core``'s envs ``rows``, its errors
+    divided by ``scales`` [m, rad]: the adversary env's, or any core's an adversary drives."""
+    p, s, o = core.params[rows], core.state[rows], core.out[rows]
+    obs = np.empty((len(rows), ADVERSARY_OBS_DIM))
+    obs[:, 0:2] = o[:, L.O_ERR : L.O_ERR + 2] / scales
+    obs[:, 2:4] = s[:, L.X_VEL : L.X_VEL + 2] - o[:, L.O_REF_VEL : L.O_REF_VEL + 2]
+    obs[:, 4:6] = o[:, L.O_REF : L.O_REF + 2]
+    obs[:, 6:8] = o[:, L.O_REF_VEL : L.O_REF_VEL + 2]
+    obs[:, 8:10] = o[:, L.O_TAU : L.O_TAU + 2] / p[:, L.A_TAU_MAX : L.A_TAU_MAX + 2]
+    obs[:, 10:12] = p[:, L.D_AGENT : L.D_AGENT + 2] / amplitude
+    obs[:, 12] = s[:, L.X_TICK] / core.settings.episode_ticks
+    obs[:, 13] = p[:, L.P_ALPHA]
+    return obs
+
+
+def next_wrench(start: NDArray[np.float64], actions: NDArray[Any], amplitude: NDArray[np.float64],
+                rate: NDArray[np.float64], decision_time: float) -> NDArray[np.float64]:
+    """The wrench at a decision's end: from ``start`` toward ``actions * amplitude`` by at most
+    ``rate * decision_time`` (the clip only catches the sum's rounding)."""
+    bound = rate * decision_time
+    return np.clip(start + np.clip(actions * amplitude - start, -bound, bound), -amplitude, amplitude)
 
 
 class _AdversaryShell:

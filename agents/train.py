@@ -45,6 +45,7 @@ from agents.checkpoints import (
 from agents.flags import command_line, flag_for
 from agents.train_config import ENV_IDS, EVAL_SEED, STARTS_AS_BASE, TrainConfig
 from agents.vec_env import (
+    AdversaryInTheLoop,
     PipeRobotAdversarySB3VecEnv,
     PipeRobotGainsSB3VecEnv,
     PipeRobotResidualSB3VecEnv,
@@ -105,6 +106,17 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
         return PipeRobotAdversarySB3VecEnv(num_envs, controller=config.opponent, amplitude=config.amplitude,
                                            rate=config.rate, **kwargs)
     return PipeRobotSB3VecEnv(num_envs, **kwargs)
+
+
+def adversary_scales(folder: str | Path) -> tuple[float, float]:
+    """The error scales [m, rad] an adversary's observation was trained with: its run's ``--reward-scale``."""
+    path = Path(folder)
+    path = (path if path.is_dir() else path.parent) / "config.yaml"
+    if not path.is_file():
+        raise ValueError(f"adversary: {path} is missing; the adversary's run folder holds the error scales it "
+                         "was trained with")
+    scale = yaml.safe_load(path.read_text())["config"]["reward_scale"]
+    return float(scale[0]), float(scale[1])
 
 
 class HeldOutEvaluation(BaseCallback):
@@ -193,7 +205,9 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
         {"config": to_dict(config), "hyperparams": saved, "total_timesteps": total}, sort_keys=False))
 
     train_env = make_vec_env(config, n_envs)
-    env = _stacked(VecMonitor(train_env), config)
+    driven = train_env if config.adversary is None else AdversaryInTheLoop(train_env, config.adversary,
+                                                                            adversary_scales(config.adversary))
+    env = _stacked(VecMonitor(driven), config)
     if config.normalize:
         stats = normalizer_path(latest) if latest is not None else None
         if stats is not None and stats.is_file():

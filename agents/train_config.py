@@ -56,6 +56,10 @@ class TrainConfig:
     disturbed preset's constant, step and sinusoid at their extremes together)."""
     rate: tuple[float, float] = field(default=DEFAULT_RATE, metadata={"metavar": ("N/S", "NM/S")})
     """The fastest the adversary's wrench may change [N/s, N m/s] (adversary env only)."""
+    adversary: str | None = None
+    """Run folder of a trained adversary that sets the external wrench at every decision while
+    this agent trains, within its budgets (robust adversarial RL; residual, gains or pure env).
+    Evaluations during training stay on the plain env."""
     decision_period: int = 10
     """Control ticks per agent decision (10: 100 Hz)."""
     reward_scale: tuple[float, float] = field(default=(0.001, 0.005), metadata={"metavar": ("M", "RAD")})
@@ -104,6 +108,9 @@ class TrainConfig:
             raise ValueError(f"history must be in [1, 64] decisions, got {self.history}")
         if not 1.0 < self.gain_range <= 100.0:
             raise ValueError(f"gain_range must be in (1, 100], got {self.gain_range}")
+        if self.adversary is not None and self.env == "adversary":
+            raise ValueError("adversary (a trained adversary in the loop) is for the residual, gains and pure envs, "
+                             "not for training an adversary")
         names = list(all_controllers())
         if self.opponent not in names:
             raise ValueError(f"opponent must be a registry name ({', '.join(names)}), got {self.opponent!r}")

@@ -12,7 +12,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
-from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvStepReturn
+from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvStepReturn, VecEnvWrapper
 
 from agents.adversary import DEFAULT_AMPLITUDE, DEFAULT_DECISION_PERIOD, DEFAULT_RATE, _AdversaryShell
 from agents.gain_scheduling import DEFAULT_GAIN_RANGE, _GainsShell
@@ -252,3 +252,45 @@ class PipeRobotAdversarySB3VecEnv(_AdversaryShell, PipeRobotSB3VecEnv):
                  decision_period: int = DEFAULT_DECISION_PERIOD, **kwargs: Any):
         self._set_adversary(controller, amplitude, rate)
         super().__init__(num_envs, scenario, decision_period=decision_period, **kwargs)
+
+
+class AdversaryInTheLoop(VecEnvWrapper):
+    """A trained adversary sets the external wrench of ``venv``'s envs at every decision, while
+    the agent stepping the wrapper learns (robust adversarial RL, Pinto et al. 2017).
+
+    ``adversary``: the folder (or ``policy.yaml``) of an adversary trained on
+    ``PipeRobotAdversary-v0``; its weights-only policy acts on ``adversary_observation`` of
+    ``venv``'s core, with the error scales ``scales`` [m, rad] it was trained with, and its
+    budgets hold: the wrench moves toward the target by at most ``rate * decision_time``.
+    The change is made at the decision's start (the adversary env spreads it over the
+    decision's ticks, which the fused kernels of the residual and gains envs do not allow).
+    """
+
+    def __init__(self, venv: PipeRobotSB3VecEnv, adversary: str | Any, scales: tuple[float, float]):
+        from agents.adversary import adversary_observation, next_wrench
+        from agents.weights import load_policy
+
+        super().__init__(venv)
+        self.policy = load_policy(adversary)
+        if self.policy.env != "adversary":
+            raise ValueError(f"adversary must be a policy trained on PipeRobotAdversary-v0, got a {self.policy.env} "
+                             f"agent ({adversary})")
+        budget = self.policy.description["adversary"]
+        self.amplitude, self.rate = np.array(budget["amplitude"]), np.array(budget["rate"])
+        self.scales = np.array(scales, dtype=float)
+        core = venv.core
+        self.decision_time = core.settings.decision_period * core.scenario.control_dt
+        self._observe, self._next = adversary_observation, next_wrench
+        self._rows = np.arange(core.num_envs)
+
+    def step_async(self, actions: NDArray[Any]) -> None:
+        core = self.venv.core  # type: ignore[attr-defined]
+        targets = self.policy.act(self._observe(core, self._rows, self.amplitude, self.scales).astype(np.float32))
+        core.set_agent_wrench(self._next(core.agent_wrench, targets, self.amplitude, self.rate, self.decision_time))
+        self.venv.step_async(actions)
+
+    def step_wait(self) -> VecEnvStepReturn:
+        return self.venv.step_wait()
+
+    def reset(self) -> NDArray[np.float32]:
+        return self.venv.reset()  # type: ignore[return-value]

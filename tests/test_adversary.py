@@ -347,3 +347,64 @@ def test_the_training_env_is_the_adversary_env_its_config_names(rng: np.random.G
     for _ in range(20):
         action = rng.uniform(-1, 1, (2, 2)).astype(np.float32)
         np.testing.assert_array_equal(trained_on.step(action)[1], named.step(action)[1])
+
+
+# ---------------------------------------------------------------- an adversary in another agent's loop
+
+@pytest.fixture(scope="module")
+def tiny_adversary(tmp_path_factory: Any) -> Any:
+    from agents.train import train
+    from agents.train_config import TrainConfig
+
+    tiny = {"learning_starts": 16, "batch_size": 16, "buffer_size": 500, "train_freq": 4, "gradient_steps": 1,
+            "n_envs": 2, "policy_kwargs": {"net_arch": [16]}}
+    out = tmp_path_factory.mktemp("adv") / "adversary"
+    config = TrainConfig(algo="sac", env="adversary", opponent="antsmc_ndo", rate=(1000.0, 20.0), out=str(out),
+                         total_timesteps=64, eval_freq=0, checkpoint_freq=0, progress_bar=False, hyperparams=tiny)
+    train(config)
+    return out
+
+
+def test_an_adversary_in_the_loop_sets_the_wrench_it_chooses_within_its_budgets(tiny_adversary: Any) -> None:
+    from agents.adversary import adversary_observation, next_wrench
+    from agents.vec_env import AdversaryInTheLoop, PipeRobotResidualSB3VecEnv
+    from agents.weights import load_policy
+
+    policy = load_policy(tiny_adversary)
+    amplitude, rate = np.array(DEFAULT_AMPLITUDE), np.array([1000.0, 20.0])
+    plain = PipeRobotResidualSB3VecEnv(2, "randomized", episode_time=0.3)
+    inner = PipeRobotResidualSB3VecEnv(2, "randomized", episode_time=0.3)
+    looped = AdversaryInTheLoop(inner, tiny_adversary, (0.001, 0.005))
+    for env in (plain, looped):
+        env.seed(3)
+        env.reset()
+    core, rows, before = inner.core, np.arange(2), np.zeros((2, 2))
+    zero = np.zeros((2, 2), dtype=np.float32)
+    for _ in range(12):
+        targets = policy.act(adversary_observation(core, rows, amplitude, np.array([0.001, 0.005])))
+        expected = next_wrench(before, targets, amplitude, rate, 0.01)
+        looped.step_async(zero)
+        np.testing.assert_array_equal(core.agent_wrench, expected)
+        assert (np.abs(expected) <= amplitude).all() and (np.abs(expected - before) <= rate * 0.01 + 1e-9).all()
+        looped.step_wait()
+        plain.step(zero)
+        before = core.agent_wrench
+    assert np.abs(before).max() > 0.0
+    assert not np.array_equal(inner.core.state, plain.core.state)  # the wrench pushed the plant
+
+
+def test_a_residual_agent_trains_against_an_adversary_and_bad_ones_are_refused(tiny_adversary: Any,
+                                                                                tmp_path: Any) -> None:
+    from agents.train import train
+    from agents.train_config import TrainConfig
+
+    tiny = {"learning_starts": 16, "batch_size": 16, "buffer_size": 500, "train_freq": 4, "gradient_steps": 1,
+            "n_envs": 2, "policy_kwargs": {"net_arch": [16]}}
+    config = TrainConfig(env="residual", adversary=str(tiny_adversary), out=str(tmp_path / "robust"),
+                         total_timesteps=32, eval_freq=0, checkpoint_freq=0, progress_bar=False, hyperparams=tiny)
+    assert (train(config).parent / "policy.yaml").is_file()
+    with pytest.raises(ValueError, match="is for the residual, gains and pure envs"):
+        TrainConfig(env="adversary", adversary=str(tiny_adversary))
+    with pytest.raises(ValueError, match="must be a policy trained on PipeRobotAdversary-v0, got a residual agent"):
+        train(TrainConfig(env="residual", adversary=str(tmp_path / "robust"), out=str(tmp_path / "r2"),
+                          total_timesteps=32, eval_freq=0, checkpoint_freq=0, progress_bar=False, hyperparams=tiny))
