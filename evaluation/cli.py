@@ -133,7 +133,8 @@ def _parser() -> argparse.ArgumentParser:
     tune.add_argument("--no-progress", action="store_true", help="no progress bar")
     fal = add("falsify", "search a scenario's uncertainty set for a controller's worst episode (CMA-ES), "
               "beside as many random episodes")
-    fal.add_argument("controllers", help="a registry name, or several comma-separated (then OUT/NAME each)")
+    fal.add_argument("controllers", help="a registry name or a run folder (its policy.yaml), or several "
+                     "comma-separated (then OUT/NAME each)")
     fal.add_argument("--scenario", default="randomized", help="preset name or YAML file (default: randomized)")
     fal.add_argument("--budget", type=int, default=300,
                      help="episodes of the search, in whole generations; as many random ones (default 300)")
@@ -267,8 +268,9 @@ def _falsify(args: argparse.Namespace) -> int:
     names = [c.strip() for c in args.controllers.split(",")]
     registry = all_controllers()
     for name in names:
-        if name not in registry:
-            raise ValueError(f"unknown controller {name!r}; valid names: {', '.join(registry)}")
+        if name not in registry and not (Path(name) / "policy.yaml").is_file():
+            raise ValueError(f"unknown controller {name!r}: neither a registry name ({', '.join(registry)}) nor a "
+                             "folder holding a weights-only policy (policy.yaml)")
     gains = _gains_option(args.gains)
     for name in gains:
         if name not in names:
@@ -278,7 +280,8 @@ def _falsify(args: argparse.Namespace) -> int:
     if len(names) == 1:
         summaries = [falsify(names[0], args.scenario, args.budget, args.out, gains=gains.get(names[0]), **options)]
     else:
-        searches = [Search(name, args.scenario, args.budget, str(Path(args.out) / name), gains=gains.get(name),
+        searches = [Search(name, args.scenario, args.budget, str(Path(args.out) / Path(name).name),
+                           gains=gains.get(name),
                            **options) for name in names]
         summaries = falsify_all(searches, args.backend, args.workers, args.address)
     for s in summaries:

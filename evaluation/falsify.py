@@ -121,6 +121,7 @@ def falsify(controller: str, scenario: Scenario | str, budget: int, out: str | P
             top: int = 5, popsize: int | None = None, gains: GainsLike = None, episode_time: float | None = None,
             overwrite: bool = False, log: Callable[[str], None] = print) -> dict[str, Any]:
     """Search ``scenario``'s uncertainty set for ``controller``'s worst episode in ``budget`` episodes
+    (``controller``: a registry name, or a folder holding a weights-only policy, such as a run's)
     (whole generations), beside as many random episodes; write the results under ``out`` and
     return the summary (also in ``out/summary.json``)."""
     sc = resolve_scenario(scenario)
@@ -145,7 +146,8 @@ def falsify(controller: str, scenario: Scenario | str, budget: int, out: str | P
     T = sc.episode_time
 
     def evaluate(seeds: list[int], scenarios: list[Scenario] | None) -> list[dict[str, Any]]:
-        rows = episode_rows(controller, sc, seeds, gains=gains, episode_scenarios=scenarios)[0]
+        rows = episode_rows(_controller(controller, sc, len(seeds)), sc, seeds, gains=gains,
+                            episode_scenarios=scenarios)[0]
         return [{k: r[k] for k in KEPT_FIELDS} | {"cost": cost(r, T)} for r in rows]
 
     es = _strategy(len(dims), pop, seed)
@@ -212,6 +214,16 @@ def falsify_all(searches: list[Search], backend: str = "local", workers: int | N
     order = {s.out: k for k, s in enumerate(searches)}
     done = list(parallel_map(run_search, searches, backend, workers, address))
     return sorted(done, key=lambda summary: order[summary["out"]])
+
+
+def _controller(controller: str, scenario: Scenario, num_envs: int) -> Any:
+    """A registry name as it is, or the learned controller of a folder holding a weights-only policy."""
+    folder = Path(controller)
+    if (folder / "policy.yaml").is_file():
+        from agents.policies import LearnedController
+
+        return LearnedController(folder.name, folder, scenario, num_envs)
+    return controller
 
 
 def _strategy(dim: int, pop: int, seed: int) -> Any:
@@ -294,7 +306,7 @@ def _finish(controller: str, sc: Scenario, dims: list[Dimension], seed: int, top
     worst_row, worst_u = ranked[0]
     worst = out / "worst.yaml"
     _write_atomic(worst, (out / "top" / "1.yaml").read_text())
-    replayed = episode_rows(controller, load_scenario(worst), [seed], gains=gains)[0][0]
+    replayed = episode_rows(_controller(controller, sc, 1), load_scenario(worst), [seed], gains=gains)[0][0]
     replay_cost = cost(replayed, sc.episode_time)
     random_cases = [(r, s) for line in random.lines for r, s in zip(line["rows"], line["seeds"], strict=True)]
     random_row, random_seed = max(random_cases, key=lambda c: c[0]["cost"])
@@ -307,13 +319,21 @@ def _finish(controller: str, sc: Scenario, dims: list[Dimension], seed: int, top
                    "seconds": search.seconds},
         "random": {"cost": random_row["cost"], **{k: random_row[k] for k in KEPT_FIELDS}, "episode_seed": random_seed,
                    "seconds": random.seconds},
-        "replay": {"command": f"pipe-robot evaluate --scenario {worst} --controllers {controller} "
-                              f"--seeds {seed}-{seed}{gains_flag} --out {out / 'replay'}",
+        "replay": {"command": _replay_command(controller, worst, seed, gains_flag, out),
                    "cost": replay_cost, "reproduced": replay_cost == worst_row["cost"]},
     }
     _write_atomic(out / "summary.json", json.dumps(summary, indent=1))
     _plot_progress(out / "progress.png", title, search, random, settings["popsize"])
     return summary
+
+
+def _replay_command(controller: str, worst: Path, seed: int, gains_flag: str, out: Path) -> str:
+    if not (Path(controller) / "policy.yaml").is_file():
+        return (f"pipe-robot evaluate --scenario {worst} --controllers {controller} --seeds {seed}-{seed}{gains_flag} "
+                f"--out {out / 'replay'}")
+    return (f"python -c \"from agents.policies import LearnedController; from evaluation.episodes import episode_rows; "
+            f"print(episode_rows(LearnedController('{Path(controller).name}', '{controller}', '{worst}'), '{worst}', "
+            f"[{seed}])[0][0]['nrmse'])\"")
 
 
 def _plot_progress(path: Path, title: str, search: _Record, random: _Record, pop: int) -> None:

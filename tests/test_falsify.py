@@ -86,6 +86,16 @@ def test_the_written_worst_case_replays_its_cost_through_evaluate(tmp_path, caps
     assert (tmp_path / "pid" / "progress.png").stat().st_size > 10_000
 
 
+def test_a_run_folder_is_searched_as_its_registry_entry(tmp_path):
+    from agents.registry import PRETRAINED_DIR
+
+    by_name = falsify("residual_sac", "randomized", 8, tmp_path / "name", log=lambda _: None, **SMALL)
+    by_folder = falsify(str(PRETRAINED_DIR / "residual_sac"), "randomized", 8, tmp_path / "folder",
+                        log=lambda _: None, **SMALL)
+    assert by_folder["search"]["cost"] == by_name["search"]["cost"] and by_folder["replay"]["reproduced"]
+    assert main(["falsify", str(tmp_path), "--out", str(tmp_path / "e")]) == 2  # no policy there
+
+
 def test_a_stopped_search_resumes_to_the_uninterrupted_result(tmp_path):
     whole = falsify("smc", "randomized", 12, tmp_path / "whole", seed=3, log=lambda _: None, **SMALL)
     record = tmp_path / "cut" / "search.jsonl"
