@@ -29,7 +29,7 @@ import yaml
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList, ProgressBarCallback
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.noise import NormalActionNoise
-from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecMonitor, VecNormalize, sync_envs_normalization
+from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecMonitor, VecNormalize, unwrap_vec_normalize
 
 from agents.algos import ALGOS, ZeroResidualStart
 from agents.checkpoints import (
@@ -119,6 +119,14 @@ def adversary_scales(folder: str | Path) -> tuple[float, float]:
     return float(scale[0]), float(scale[1])
 
 
+def _share_normalization(training: VecNormalize | None, evaluation: VecEnv) -> None:
+    """The evaluation env sees the training statistics (SB3's sync_envs_normalization, which
+    needs both wrapper stacks alike; an adversary in the training loop adds a layer)."""
+    target = unwrap_vec_normalize(evaluation)
+    if training is not None and target is not None:
+        target.obs_rms, target.ret_rms = copy.deepcopy(training.obs_rms), copy.deepcopy(training.ret_rms)
+
+
 class HeldOutEvaluation(BaseCallback):
     """Whenever the env step passes a multiple of ``freq``: mean return over the same held-out
     seeds, appended to a CSV. A resumed run appends to the rows it kept, its wall seconds
@@ -138,7 +146,7 @@ class HeldOutEvaluation(BaseCallback):
     def _on_step(self) -> bool:
         if self.num_timesteps >= self._next:
             self._next = (self.num_timesteps // self.freq + 1) * self.freq
-            sync_envs_normalization(self.training_env, self.env)
+            _share_normalization(self.model.get_vec_normalize_env(), self.env)
             self.env.seed(EVAL_SEED)
             returns, lengths = evaluate_policy(self.model, self.env, n_eval_episodes=self.episodes,
                                                deterministic=True, return_episode_rewards=True)

@@ -401,8 +401,10 @@ def test_a_residual_agent_trains_against_an_adversary_and_bad_ones_are_refused(t
     tiny = {"learning_starts": 16, "batch_size": 16, "buffer_size": 500, "train_freq": 4, "gradient_steps": 1,
             "n_envs": 2, "policy_kwargs": {"net_arch": [16]}}
     config = TrainConfig(env="residual", adversary=str(tiny_adversary), out=str(tmp_path / "robust"),
-                         total_timesteps=32, eval_freq=0, checkpoint_freq=0, progress_bar=False, hyperparams=tiny)
+                         total_timesteps=32, eval_freq=16, eval_episodes=1, checkpoint_freq=0, progress_bar=False,
+                         hyperparams=tiny, normalize=True)
     assert (train(config).parent / "policy.yaml").is_file()
+    assert len((tmp_path / "robust" / "evaluations.csv").read_text().splitlines()) == 3  # on the plain env
     with pytest.raises(ValueError, match="is for the residual, gains and pure envs"):
         TrainConfig(env="adversary", adversary=str(tiny_adversary))
     with pytest.raises(ValueError, match="must be a policy trained on PipeRobotAdversary-v0, got a residual agent"):
