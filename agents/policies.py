@@ -135,11 +135,15 @@ class LearnedController:
             self.reset(np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)))
         deciding = self._ticks % self.decision_period == 0
         if deciding.any():
-            policy_obs = obs if self.base is None else np.concatenate(
-                [obs, base_features(self.base, obs.astype(np.float64)).astype(np.float32)], axis=1)
-            step_dim = policy_obs.shape[1]
-            self._stack[deciding] = np.concatenate([self._stack[deciding, step_dim:], policy_obs[deciding]], axis=1)
-            self._held[deciding] = np.clip(self.policy.act(self._stack[deciding]), -1.0, 1.0)
+            # a diverging plant's features overflow float32 to inf, as the env's do, and the policy's
+            # non-finite action then fails the episode: nothing to warn about
+            with np.errstate(over="ignore", invalid="ignore"):
+                policy_obs = obs if self.base is None else np.concatenate(
+                    [obs, base_features(self.base, obs.astype(np.float64)).astype(np.float32)], axis=1)
+                step_dim = policy_obs.shape[1]
+                self._stack[deciding] = np.concatenate([self._stack[deciding, step_dim:], policy_obs[deciding]],
+                                                       axis=1)
+                self._held[deciding] = np.clip(self.policy.act(self._stack[deciding]), -1.0, 1.0)
             if self._gain_rows is not None and self.base is not None:
                 rows, held = self._gain_rows[deciding], self._held[deciding]
                 scaled_gain_rows(self.base.arrays.gains, held, self.gain_range, rows, np.empty_like(held))
