@@ -17,7 +17,6 @@ from pathlib import Path
 
 import numpy as np
 
-from agents.policies import LearnedController
 from evaluation.episodes import episode_rows
 from evaluation.falsify import cost, falsify
 from evaluation.suites import suite_scenarios
@@ -26,20 +25,12 @@ from pipe_robot_env.presets import load_scenario
 BASE = "antsmc_ndo"
 
 
-def rows_of(controller: str, scenario: object, seeds: list[int]) -> list[dict]:
-    folder = Path(controller)
-    if (folder / "policy.yaml").is_file():
-        policy = LearnedController(folder.parent.name + "/" + folder.name, folder, scenario, len(seeds))
-        return episode_rows(policy, scenario, seeds)[0]
-    return episode_rows(controller, scenario, seeds)[0]
-
-
 def suite_table(controllers: list[str], labels: list[str], suite: str, seeds: list[int]) -> list[str]:
     lines = [f"| {suite} scenario | " + " | ".join(labels) + " |", "|---" * (len(labels) + 1) + "|"]
     for entry in suite_scenarios(suite):
         cells = []
         for c in controllers:
-            rows = rows_of(c, entry.scenario, seeds)
+            rows = episode_rows(c, entry.scenario, seeds)[0]
             failed = sum(r["failed"] for r in rows)
             cells.append(f"{np.mean([r['nrmse'] for r in rows]):.3g}" + (f" (✗{failed})" if failed else ""))
         best = min(range(len(cells)), key=lambda k: float(cells[k].split()[0]))
@@ -72,7 +63,7 @@ def main() -> None:
         case = Path(summary["out"]) / "worst.yaml"
         cells = []
         for b, c in zip(labels, controllers, strict=True):
-            row = rows_of(c, load_scenario(case), [0])[0]
+            row = episode_rows(c, load_scenario(case), [0])[0][0]
             text = ("✗ " if row["failed"] else "") + f"{cost(row, load_scenario(case).episode_time):.3g}"
             cells.append(f"**{text}**" if a == b else text)
         lines.append(f"| {a} | " + " | ".join(cells) + " |")

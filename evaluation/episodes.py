@@ -5,9 +5,11 @@ The runner, ``pipe-robot tune`` and the scripts under ``docs/`` all call :func:`
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
-from agents.registry import make_controller
+from agents.registry import all_controllers, make_controller
+from agents.weights import DESCRIPTION_FILE
 from baselines import CONTROLLERS as CLASSICAL
 from baselines import ControllerGains
 from evaluation.metrics import episode_metrics
@@ -23,7 +25,8 @@ def episode_rows(controller: str | Any, scenario: Scenario | str, seeds: list[in
                  ) -> tuple[list[dict[str, Any]], Traces]:
     """One scored row per seed (see ``evaluation.metrics``) and the batch's traces.
 
-    ``controller``: a registry name (classical or shipped agent) or a policy with SB3's
+    ``controller``: a registry name (classical or shipped agent), a folder holding a
+    weights-only policy (a run's, its ``policy.yaml``) or a policy with SB3's
     ``predict`` built for ``len(seeds)`` envs. ``gains`` (a classical name only): a
     ``ControllerGains``, a mapping or a YAML file over the rung's shipped defaults.
     ``episode_scenarios``: one per seed, each episode drawn from its own (the controller is made
@@ -36,7 +39,13 @@ def episode_rows(controller: str | Any, scenario: Scenario | str, seeds: list[in
             raise ValueError(f"gains apply to the classical controllers ({', '.join(CLASSICAL)}), "
                              f"not to {controller!r}")
         options = {} if gains is None else {"gains": gains}
-        policy, name = make_controller(controller, sc, num_envs=len(seeds), **options), controller
+        if controller not in all_controllers() and (Path(controller) / DESCRIPTION_FILE).is_file():
+            from agents.policies import LearnedController  # as the registry does: only when needed
+
+            policy = LearnedController(controller, Path(controller), sc, len(seeds))
+        else:
+            policy = make_controller(controller, sc, num_envs=len(seeds), **options)
+        name = controller
     else:
         policy, name = controller, str(getattr(controller, "name", type(controller).__name__))
     traces = run_episodes(policy, sc, list(seeds), episode_time, episode_scenarios)

@@ -146,8 +146,7 @@ def falsify(controller: str, scenario: Scenario | str, budget: int, out: str | P
     T = sc.episode_time
 
     def evaluate(seeds: list[int], scenarios: list[Scenario] | None) -> list[dict[str, Any]]:
-        rows = episode_rows(_controller(controller, sc, len(seeds)), sc, seeds, gains=gains,
-                            episode_scenarios=scenarios)[0]
+        rows = episode_rows(controller, sc, seeds, gains=gains, episode_scenarios=scenarios)[0]
         return [{k: r[k] for k in KEPT_FIELDS} | {"cost": cost(r, T)} for r in rows]
 
     es = _strategy(len(dims), pop, seed)
@@ -214,16 +213,6 @@ def falsify_all(searches: list[Search], backend: str = "local", workers: int | N
     order = {s.out: k for k, s in enumerate(searches)}
     done = list(parallel_map(run_search, searches, backend, workers, address))
     return sorted(done, key=lambda summary: order[summary["out"]])
-
-
-def _controller(controller: str, scenario: Scenario, num_envs: int) -> Any:
-    """A registry name as it is, or the learned controller of a folder holding a weights-only policy."""
-    folder = Path(controller)
-    if (folder / "policy.yaml").is_file():
-        from agents.policies import LearnedController
-
-        return LearnedController(folder.name, folder, scenario, num_envs)
-    return controller
 
 
 def _strategy(dim: int, pop: int, seed: int) -> Any:
@@ -306,7 +295,7 @@ def _finish(controller: str, sc: Scenario, dims: list[Dimension], seed: int, top
     worst_row, worst_u = ranked[0]
     worst = out / "worst.yaml"
     _write_atomic(worst, (out / "top" / "1.yaml").read_text())
-    replayed = episode_rows(_controller(controller, sc, 1), load_scenario(worst), [seed], gains=gains)[0][0]
+    replayed = episode_rows(controller, load_scenario(worst), [seed], gains=gains)[0][0]
     replay_cost = cost(replayed, sc.episode_time)
     random_cases = [(r, s) for line in random.lines for r, s in zip(line["rows"], line["seeds"], strict=True)]
     random_row, random_seed = max(random_cases, key=lambda c: c[0]["cost"])
