@@ -111,12 +111,11 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
 def adversary_scales(folder: str | Path) -> tuple[float, float]:
     """The error scales [m, rad] an adversary's observation was trained with: its run's ``--reward-scale``."""
     path = Path(folder)
-    path = (path if path.is_dir() else path.parent) / "config.yaml"
-    if not path.is_file():
-        raise ValueError(f"adversary: {path} is missing; the adversary's run folder holds the error scales it "
-                         "was trained with")
-    scale = yaml.safe_load(path.read_text())["config"]["reward_scale"]
-    return float(scale[0]), float(scale[1])
+    run = path if path.is_dir() else path.parent
+    if not (run / "config.yaml").is_file():
+        raise ValueError(f"adversary: {run / 'config.yaml'} is missing; the adversary's run folder holds the error "
+                         "scales it was trained with")
+    return run_config(run).reward_scale
 
 
 def _share_normalization(training: VecNormalize | None, evaluation: VecEnv) -> None:
