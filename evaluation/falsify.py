@@ -337,8 +337,8 @@ def _plot_progress(path: Path, title: str, search: _Record, random: _Record, pop
         n = np.arange(1, len(costs) + 1)
         ax.scatter(n, costs, s=6, color=color, alpha=0.35)
         ax.step(n, np.maximum.accumulate(costs), where="post", color=color, label=f"{label}: worst so far")
-    failed = min(r["nrmse"] for rec in (search, random) for line in rec.lines for r in line["rows"] if r["failed"]) \
-        if any(r["failed"] for rec in (search, random) for line in rec.lines for r in line["rows"]) else None
+    failed = min((r["nrmse"] for rec in (search, random) for line in rec.lines for r in line["rows"] if r["failed"]),
+                 default=None)
     if failed is not None:
         ax.axhline(failed, color="k", ls=":", lw=1, label="failure (error at the envelope)")
     ax.set_yscale("log")
