@@ -1,72 +1,236 @@
-"""Residual SAC against antsmc_ndo alone and against pure SAC, on held-out seeds: docs/learned.md.
+"""Learned controllers over training seeds, the shipped agents and their learning curves: docs/learned.md.
 
-    python docs/learned.py [--seeds 50]
+Every family (a name and the run folders of its training seeds) is evaluated on the same
+held-out test seeds (10_000..; validation and the learning curves use 20_000..) through the one
+evaluation path, with antsmc_ndo (tuned gains) on the same seeds. Per metric (normalized RMSE,
+RMSE x, RMSE theta, chattering; lower is better; a failure scores the envelope bound) the
+scores form a (training seeds x test episodes) matrix, and the page gives:
+
+- the interquartile mean with its 95% stratified-bootstrap interval (training seeds resampled
+  within each episode), and antsmc_ndo's IQM beside it;
+- the probability that a run of the family scores lower than antsmc_ndo on an episode;
+- each seed's means, so the spread shows, and the run with the median mean normalized RMSE
+  (the lower middle one for an even count): the one shipped, never the best, which would be
+  selection on the test set. The page checks that the shipped agent's weights are that run's;
+- the shipped agents against antsmc_ndo, paired on the test seeds;
+- the learning curves (``docs/learning_curves.py``): when each run first came within 20% below
+  antsmc_ndo's validation nRMSE, in decisions and in wall time, if it ever did.
+
+    python docs/learned.py residual=runs/residual_sac/seed_* gains=runs/gains_sac/seed_* \\
+        pure=runs/pure_ppo/seed_* [--seeds 50] [--curves docs/figures/learning_curves.csv]
 """
 
 from __future__ import annotations
 
 import argparse
-import time
+import csv
+import glob
 from pathlib import Path
 
+import numpy as np
 import yaml
 
+from agents.policies import LearnedController
 from agents.registry import PRETRAINED_DIR
+from agents.train import run_config
+from agents.weights import DESCRIPTION_FILE
 from evaluation.episodes import episode_rows
-from evaluation.stats import paired, summarize
+from evaluation.metrics import normalized_rmse
+from evaluation.stats import iqm, paired, probability_of_improvement, stratified_bootstrap_ci
 
-CONTROLLERS = ("antsmc_ndo", "residual_sac", "sac")
-SEED_BASE = 10_000  # never used in training (training: 0..7 and their streams; evaluations: 20_000..)
-KEYS = (("rmse_x", 1e3, "RMSE x [mm]"), ("rmse_theta", 1e3, "RMSE θ [mrad]"), ("chattering", 1.0, "chattering [1/s]"),
-        ("energy", 1.0, "energy [s]"))
+TEST_SEED = 10_000
+METRICS = ("nrmse", "rmse_x", "rmse_theta", "chattering")
+UNITS = {"nrmse": 1.0, "rmse_x": 1e3, "rmse_theta": 1e3, "chattering": 1.0}  # shown in 1, mm, mrad, 1/s
+HEADERS = {"nrmse": "nRMSE", "rmse_x": "RMSE x [mm]", "rmse_theta": "RMSE θ [mrad]", "chattering": "chattering [1/s]"}
+TARGET = 0.8  # the goal: 20% below antsmc_ndo's validation nRMSE
+
+
+def scores(rows: list[dict]) -> dict[str, np.ndarray]:
+    """Per-episode metrics and failures (failures already scored at the envelope bound)."""
+    out = {key: np.array([r[key] for r in rows], dtype=float) for key in METRICS if key != "nrmse"}
+    out["nrmse"] = np.array([normalized_rmse(r["rmse_x"], r["rmse_theta"]) for r in rows])
+    out["failed"] = np.array([r["failed"] for r in rows], dtype=float)
+    return out
+
+
+def evaluate_family(folders: list[Path], seeds: list[int]) -> dict[str, np.ndarray]:
+    """metric -> (runs x episodes) matrix."""
+    per_run = []
+    for folder in folders:
+        controller = LearnedController(folder.name, folder, "randomized", len(seeds))
+        per_run.append(scores(episode_rows(controller, "randomized", seeds)[0]))
+        print(f"evaluated {folder}")
+    return {key: np.stack([run[key] for run in per_run]) for key in per_run[0]}
+
+
+def fmt(value: float, metric: str) -> str:
+    return f"{value * UNITS[metric]:.3g}"
+
+
+def weights_hash(folder: Path) -> str:
+    return str(yaml.safe_load((folder / DESCRIPTION_FILE).read_text())["weights"]["sha256"])
+
+
+def shipped_name(folder: Path) -> str:
+    config = run_config(folder)
+    return f"{config.env}_{config.algo}"
+
+
+def family_tables(families: dict[str, list[Path]], matrices: dict[str, dict[str, np.ndarray]],
+                  reference: dict[str, np.ndarray]) -> tuple[list[str], dict[str, Path]]:
+    """The IQM and per-seed tables, and each family's median run."""
+    summary = ["| family | runs | " + " | ".join(f"{HEADERS[m]} IQM" for m in METRICS) + " | failed | "
+               + " | ".join(f"P(lower) {HEADERS[m].split(' [')[0]}" for m in METRICS) + " |",
+               "|---|---|" + "---|" * (2 * len(METRICS) + 1),
+               "| antsmc_ndo | 1 | " + " | ".join(fmt(iqm(reference[m][None]), m) for m in METRICS)
+               + f" | {reference['failed'].mean():.0%} |" + " – |" * len(METRICS)]
+    per_seed = ["| family | training seed | " + " | ".join(HEADERS[m] for m in METRICS) + " | failed | | run |",
+                "|---|---|" + "---|" * (len(METRICS) + 3)]
+    medians = {}
+    for name, folders in families.items():
+        matrix = matrices[name]
+        cells = []
+        for m in METRICS:
+            lo, hi = stratified_bootstrap_ci(matrix[m])
+            cells.append(f"{fmt(iqm(matrix[m]), m)} [{fmt(lo, m)}, {fmt(hi, m)}]")
+        better = [f"{probability_of_improvement(matrix[m], reference[m][None]):.2f}" for m in METRICS]
+        summary.append(f"| {name} | {len(folders)} | " + " | ".join(cells) + f" | {matrix['failed'].mean():.0%} | "
+                       + " | ".join(better) + " |")
+        means = matrix["nrmse"].mean(axis=1)
+        median = int(np.argsort(means)[(len(means) - 1) // 2])
+        medians[name] = folders[median]
+        for k, folder in enumerate(folders):
+            row = " | ".join(fmt(matrix[m][k].mean(), m) for m in METRICS)
+            mark = f"median: shipped as `{shipped_name(folder)}`" if k == median else ""
+            per_seed.append(f"| {name} | {run_config(folder).seed} | {row} | {matrix['failed'][k].mean():.0%} "
+                            f"| {mark} | {folder} |")
+    return summary + ["", "### Each training seed (means over the test episodes)", "", *per_seed], medians
+
+
+def shipped_check(medians: dict[str, Path]) -> list[str]:
+    """One line per family: is the shipped agent of that name the median run's weights?"""
+    lines = []
+    for name, folder in medians.items():
+        agent = shipped_name(folder)
+        shipped = PRETRAINED_DIR / agent
+        if not (shipped / DESCRIPTION_FILE).is_file():
+            lines.append(f"- **{name}: `{agent}` is not shipped** (no agents/pretrained/{agent}).")
+        elif weights_hash(shipped) == weights_hash(folder):
+            lines.append(f"- {name}: `{agent}` is the median run, training seed {run_config(folder).seed} "
+                         "(same weights hash).")
+        else:
+            lines.append(f"- **{name}: `{agent}` is not the median run** (its weights differ from {folder}'s).")
+    return lines
+
+
+def shipped_table(agents: list[str], seeds: list[int], reference_rows: list[dict]) -> list[str]:
+    keys = METRICS[1:]
+    lines = ["| agent | " + " | ".join(HEADERS[k].split(" [")[0] for k in keys) + " | failed |",
+             "|---|" + "---|" * (len(keys) + 1)]
+    for agent in agents:
+        rows = episode_rows(agent, "randomized", seeds)[0]
+        cells = []
+        for key in keys:
+            p = paired([r[key] for r in rows], [r[key] for r in reference_rows])
+            cells.append(f"{p['relative_mean']:+.1%} [{p['relative_ci_low']:+.1%}, {p['relative_ci_high']:+.1%}], "
+                         f"lower on {p['win_rate']:.0%}")
+        lines.append(f"| {agent} | {' | '.join(cells)} | {sum(r['failed'] for r in rows)}/{len(rows)} |")
+    return lines
+
+
+def curve_table(path: Path) -> list[str]:
+    """Per run: its budget, its last and best validation nRMSE, and when it first reached the target."""
+    with path.open() as f:
+        rows = list(csv.DictReader(f))
+    reference = float(next(r["nrmse"] for r in rows if r["family"] == "antsmc_ndo"))
+    runs: dict[str, list[dict]] = {}
+    for r in rows:
+        if r["family"] != "antsmc_ndo":
+            runs.setdefault(r["folder"], []).append(r)
+    lines = [f"antsmc_ndo's validation nRMSE: {reference:.3g}; the target is {TARGET * reference:.3g} "
+             f"({TARGET - 1:+.0%}).", "",
+             "| family | training seed | decisions | wall time [min] | last nRMSE | last failed | best nRMSE | target reached |",
+             "|---|---|---|---|---|---|---|---|"]
+    for folder, points in runs.items():
+        points.sort(key=lambda p: int(p["step"]))
+        last, best = points[-1], min(float(p["nrmse"]) for p in points)
+        hit = next((p for p in points if float(p["nrmse"]) <= TARGET * reference and float(p["failed"]) == 0), None)
+        reached = "no" if hit is None else f"at {int(hit['step']):,} ({float(hit['wall_seconds']) / 60:.1f} min)"
+        lines.append(f"| {last['family']} | {last['seed']} | {int(last['step']):,} | "
+                     f"{float(last['wall_seconds']) / 60:.1f} | {float(last['nrmse']):.3g} | "
+                     f"{float(last['failed']):.0%} | {best:.3g} | {reached} |")
+    return lines
+
+
+def run_wall_seconds(folder: Path) -> float:
+    """The run's training wall time over all its sessions: the last row of its evaluations.csv."""
+    with (folder / "evaluations.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    return float(rows[-1]["wall_seconds"]) if rows else float("nan")
+
+
+def training_lines(families: dict[str, list[Path]]) -> list[str]:
+    """Per family: the first seed's command (with the folder as given here, not resumed), budget, wall times."""
+    lines = []
+    for name, folders in families.items():
+        record = yaml.safe_load((folders[0] / "config.yaml").read_text())
+        command = record.get("command", "(command not recorded)").replace(str(run_config(folders[0]).out),
+                                                                           str(folders[0]))
+        command = command.replace(" --resume", "")
+        walls = ", ".join(f"{run_wall_seconds(f) / 60:.0f}" for f in folders)
+        lines += [f"- **{name}**: `{command}` (seed K: `--seed K --out .../seed_K`; `--seeds 0-4` runs them all), "
+                  f"{record['total_timesteps']:,} decisions per seed; wall time per seed [min]: {walls}."]
+    return lines
+
+
+def report(families: dict[str, list[Path]], seeds: list[int], curves: Path | None) -> str:
+    reference_rows = episode_rows("antsmc_ndo", "randomized", seeds)[0]
+    reference = scores(reference_rows)
+    matrices = {name: evaluate_family(folders, seeds) for name, folders in families.items()}
+    tables, medians = family_tables(families, matrices, reference)
+    lines = ["# Learned controllers on the randomized preset", "",
+             f"Generated by `python docs/learned.py`: {len(seeds)} held-out test seeds ({seeds[0]}..{seeds[-1]}), "
+             "10 s episodes, every controller run every 1 ms tick on PipeRobot-v0 (the agents decide at 100 Hz and "
+             "hold their action). A failed episode scores the envelope bound (250 mm, 1000 mrad) from its failure "
+             "on. antsmc_ndo runs with the shipped tuned gains (docs/TUNING.md), and every agent was trained on "
+             "top of, or against, those gains. nRMSE is the mean of RMSE x / 1 mm and RMSE θ / 5 mrad.", "",
+             "## Every family over its training seeds", "",
+             "IQM over (training seeds x test episodes) [95% stratified-bootstrap interval]. P(lower) is the "
+             "probability that a run of the family scores lower than antsmc_ndo on an episode (ties count half).",
+             "", *tables, "", "## The shipped agents", "", *shipped_check(medians), "",
+             "Paired on the same test seeds against antsmc_ndo (negative: lower): mean relative change "
+             "[95% bootstrap interval], and the fraction of seeds where the agent is lower.", "",
+             *shipped_table([shipped_name(f) for f in medians.values()], seeds, reference_rows), ""]
+    if curves is not None:
+        figure = curves.with_suffix(".png")
+        lines += ["## Learning curves", "",
+                  "Every checkpoint evaluated on the validation seeds 20000-20019 (`python docs/learning_curves.py "
+                  "RUN ...`). Wall time is the run's own, on the 2 cores of the development machine, which "
+                  "other jobs often shared: compare shapes, not minutes.", "",
+                  f"![learning curves]({Path('figures') / figure.name})", "", *curve_table(curves), ""]
+    lines += ["## Training", "", *training_lines(families), ""]
+    return "\n".join(lines)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--seeds", type=int, default=50)
+    parser.add_argument("families", nargs="+", metavar="NAME=GLOB", help="a family and its run folders")
+    parser.add_argument("--seeds", type=int, default=50, help="test episodes (seeds 10000..)")
+    parser.add_argument("--curves", type=Path, default=None,
+                        help="the CSV docs/learning_curves.py wrote (its figure sits beside it)")
+    parser.add_argument("--out", type=Path, default=Path(__file__).with_name("learned.md"))
     args = parser.parse_args()
-    seeds = list(range(SEED_BASE, SEED_BASE + args.seeds))
-    rows, seconds = {}, {}
-    for name in CONTROLLERS:
-        start = time.perf_counter()
-        rows[name], _ = episode_rows(name, "randomized", seeds)
-        seconds[name] = time.perf_counter() - start
-    lines = ["# Learned controllers on the randomized preset", "",
-             f"Generated by `python docs/learned.py --seeds {args.seeds}`: {args.seeds} held-out seeds "
-             f"({seeds[0]}..{seeds[-1]}), 10 s episodes, every controller run every 1 ms tick on PipeRobot-v0 "
-             "(the agents decide at 100 Hz and hold their action). Mean [95% bootstrap interval]; a failed "
-             "episode scores the envelope bound (250 mm, 1000 mrad) from its failure on. `antsmc_ndo` runs with "
-             "the shipped tuned gains (docs/TUNING.md); `residual_sac` carries the base it was trained on, "
-             "antsmc_ndo at the design-rule gains, recorded in its `policy.yaml`.", "",
-             "| controller | " + " | ".join(k[2] for k in KEYS) + " | failures | evaluation time |",
-             "|---|" + "---|" * (len(KEYS) + 2)]
-    for name in CONTROLLERS:
-        cells = []
-        for key, scale, _ in KEYS:
-            s = summarize([r[key] * scale for r in rows[name]])
-            cells.append(f"{s['mean']:.3g} [{s['ci_low']:.3g}, {s['ci_high']:.3g}]")
-        fails = sum(r["failed"] for r in rows[name])
-        lines.append(f"| {name} | {' | '.join(cells)} | {fails}/{len(seeds)} | {seconds[name]:.1f} s |")
-    lines += ["", "Paired on the same seeds, against antsmc_ndo (negative: lower than antsmc_ndo): mean relative "
-              "change [95% bootstrap interval], and the fraction of seeds where the agent is lower.", "",
-              "| agent | " + " | ".join(k[2].split(" [")[0] for k in KEYS) + " |", "|---|" + "---|" * len(KEYS)]
-    for name in CONTROLLERS[1:]:
-        cells = []
-        for key, _, _ in KEYS:
-            p = paired([r[key] for r in rows[name]], [r[key] for r in rows["antsmc_ndo"]])
-            cells.append(f"{p['relative_mean']:+.1%} [{p['relative_ci_low']:+.1%}, {p['relative_ci_high']:+.1%}], "
-                         f"lower on {p['win_rate']:.0%}")
-        lines.append(f"| {name} | {' | '.join(cells)} |")
-    lines += ["", "## Training", ""]
-    for name in CONTROLLERS[1:]:
-        run = yaml.safe_load((PRETRAINED_DIR / name / "config.yaml").read_text())
-        lines += [f"### {name}", "", f"`{run.get('command', '(command not recorded)')}`", "",
-                  f"{run['total_timesteps']} env steps (decisions), {run.get('wall_seconds', float('nan')):.0f} s "
-                  "wall time on 2 shared cores.", "",
-                  f"![training curve of {name}](../agents/pretrained/{name}/curve.png)", ""]
-    out = Path(__file__).with_name("learned.md")
-    out.write_text("\n".join(lines))
-    print(f"wrote {out}")
+    families: dict[str, list[Path]] = {}
+    for entry in args.families:
+        name, sep, pattern = entry.partition("=")
+        folders = sorted(Path(p) for p in glob.glob(pattern))
+        if not sep or not folders:
+            parser.error(f"{entry!r} must be NAME=GLOB naming at least one run folder")
+        families[name] = folders
+    if args.curves is not None and not args.curves.is_file():
+        parser.error(f"--curves: no file {args.curves}; run docs/learning_curves.py first")
+    args.out.write_text(report(families, list(range(TEST_SEED, TEST_SEED + args.seeds)), args.curves))
+    print(f"wrote {args.out}")
 
 
 if __name__ == "__main__":

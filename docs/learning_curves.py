@@ -6,9 +6,11 @@ run through the one evaluation path (``evaluation.episodes.episode_rows``) on th
 seeds 20_000..20_019 of the ``randomized`` preset, every controller every 1 ms tick on
 PipeRobot-v0. A run's wall time at a checkpoint is read off its ``evaluations.csv``. Runs are
 grouped by family (residual, gains, pure), one line per training seed; the tuned antsmc_ndo is
-the reference line. Checkpoints unpickle: give only run folders you trust.
+the reference line, and its row in the CSV beside the figure has family ``antsmc_ndo``.
+``--points`` keeps that many checkpoints per run, evenly spread, the last one always.
+Checkpoints unpickle: give only run folders you trust.
 
-    python docs/learning_curves.py RUN [RUN ...] [--out docs/figures/learning_curves.png]
+    python docs/learning_curves.py RUN [RUN ...] [--points 12] [--out docs/figures/learning_curves.png]
 """
 
 from __future__ import annotations
@@ -51,10 +53,18 @@ def wall_at(folder: Path, steps: list[int]) -> list[float]:
     return [float(v) for v in np.interp(steps, (0, *xs), (0.0, *ys))]
 
 
-def curve(folder: Path) -> dict:
+def spread(items: list, count: int) -> list:
+    """``count`` of ``items`` evenly spread over them, the last one always among them."""
+    if len(items) <= count:
+        return items
+    return [items[int(round(k))] for k in np.linspace(len(items) - 1, 0, count)][::-1]
+
+
+def curve(folder: Path, points_per_run: int) -> dict:
     """The run's family, seed and points (step, wall seconds, normalized RMSE, failure rate)."""
     config = run_config(folder)
-    checkpoints = sorted((folder / "checkpoints").glob("model_*_steps.zip"), key=checkpoint_step)
+    checkpoints = spread(sorted((folder / "checkpoints").glob("model_*_steps.zip"), key=checkpoint_step),
+                         points_per_run)
     steps = [checkpoint_step(c) for c in checkpoints]
     points = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -69,17 +79,18 @@ def curve(folder: Path) -> dict:
 
 def plot(curves: list[dict], reference: float, out: Path) -> None:
     plt = pyplot()
-    fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharey="row")
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharex="col", sharey="row")
     for c in curves:
         color = COLORS.get(c["family"], "k")
         for col, x in enumerate((np.array(c["steps"]) / 1e6, np.array(c["wall"]) / 60.0)):
-            axes[0, col].plot(x, c["nrmse"], color=color, alpha=0.7, label=f"{c['family']} (seed {c['seed']})")
+            axes[0, col].plot(x, c["nrmse"], color=color, alpha=0.7, label=f"{c['family']} (one line per training seed)")
             axes[1, col].plot(x, np.array(c["failed"]) * 100.0, color=color, alpha=0.7)
     for col in range(2):
         axes[0, col].axhline(reference, color="k", ls="--", lw=1, label="antsmc_ndo (tuned)")
         axes[0, col].set_yscale("log")
         axes[1, col].set_ylim(-3, 103)
-        axes[1, col].set_xlabel(("env decisions [millions]", "wall time [min]")[col])
+        axes[1, col].set_xlabel(("env decisions [millions], log scale", "wall time [min]")[col])
+    axes[0, 0].set_xscale("log")  # the pure agents train on 10x the decisions of the others
     axes[0, 0].set_ylabel("validation nRMSE (mean of RMSE / (1 mm, 5 mrad))")
     axes[1, 0].set_ylabel("validation episodes failed [%]")
     handles, labels = axes[0, 0].get_legend_handles_labels()
@@ -95,15 +106,19 @@ def plot(curves: list[dict], reference: float, out: Path) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("runs", nargs="+", type=Path, help="run folders (trusted: their checkpoints unpickle)")
+    parser.add_argument("--points", type=int, default=12, help="checkpoints evaluated per run (at least 1)")
     parser.add_argument("--out", type=Path, default=Path("docs/figures/learning_curves.png"))
     args = parser.parse_args()
-    curves = [curve(folder) for folder in args.runs]
-    reference = score(episode_rows("antsmc_ndo", "randomized", VALIDATION)[0])[0]
+    if args.points < 1:
+        parser.error(f"--points must be at least 1, got {args.points}")
+    curves = [curve(folder, args.points) for folder in args.runs]
+    reference, reference_failed = score(episode_rows("antsmc_ndo", "randomized", VALIDATION)[0])
     plot(curves, reference, args.out)
     table = args.out.with_suffix(".csv")
     with table.open("w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(["family", "seed", "folder", "step", "wall_seconds", "nrmse", "failed"])
+        writer.writerow(["antsmc_ndo", "", "", 0, 0.0, reference, reference_failed])
         for c in curves:
             for row in zip(c["steps"], c["wall"], c["nrmse"], c["failed"], strict=True):
                 writer.writerow([c["family"], c["seed"], c["folder"], *row])

@@ -15,7 +15,7 @@ import yaml
 
 from agents.registry import PRETRAINED_DESCRIPTIONS, PRETRAINED_DIR, make_controller
 from agents.weights import DESCRIPTION_FILE, WEIGHTS_FILE, export_policy, load_policy, write_safetensors
-from baselines import ControllerGains
+from baselines import ControllerGains, default_gains
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -80,7 +80,7 @@ def test_shipped_agents_are_weights_only_and_load_without_torch() -> None:
             "import numpy as np\n"
             "from agents.registry import make_controller\n"
             "from pipe_robot_env import get_preset\n"
-            "for name in ('residual_sac', 'sac'):\n"
+            "for name in ('residual_sac', 'gains_sac', 'pure_ppo'):\n"
             "    c = make_controller(name, 'randomized', 1)\n"
             "    a, _ = c.predict(np.zeros(13, np.float32), episode_start=np.array([True]))\n"
             "    assert np.isfinite(a).all()\n"
@@ -177,6 +177,13 @@ def test_tampered_or_malformed_agent_files_give_a_one_line_value_error(agent_cop
     message = str(err.value)
     assert fragment in message and "\n" not in message and str(agent_copy) in message
     assert not (agent_copy / "never").exists() and not Path(sys.argv[0]).with_name("never").exists()
+
+
+@pytest.mark.parametrize("name", ["residual_sac", "gains_sac"])
+def test_shipped_agents_on_antsmc_ndo_were_trained_on_its_tuned_gains(name: str) -> None:
+    recorded = yaml.safe_load((PRETRAINED_DIR / name / DESCRIPTION_FILE).read_text())["base_controller"]
+    assert recorded["name"] == "antsmc_ndo"
+    assert recorded["gains"] == default_gains("antsmc_ndo").to_dict() != ControllerGains().to_dict()
 
 
 def test_residual_agent_builds_its_base_from_the_recorded_gains(agent_copy: Path) -> None:

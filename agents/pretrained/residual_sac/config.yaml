@@ -2,19 +2,24 @@ config:
   algo: sac
   env: residual
   scenario: randomized
-  out: runs/residual_sac_long_w2
-  seed: 0
+  out: runs/residual_sac_w2/seed_3
+  seed: 3
   total_timesteps: 1200000
   residual_scale: 0.2
+  residual_cutoff: null
+  gain_range: 3.0
   decision_period: 10
   reward_scale:
   - 0.001
   - 0.005
   smoothness_weight: 2.0
+  torque_variation_weight: 0.0
+  history: 1
+  normalize: false
   eval_freq: 10000
   eval_episodes: 5
   checkpoint_freq: 20000
-  resume: false
+  resume: true
   progress_bar: false
   device: cpu
   hyperparams: {}
@@ -36,6 +41,9 @@ hyperparams:
   policy: MlpPolicy
   action_noise: null
 total_timesteps: 1200000
-command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac_long_w2
-  --seed 0 --timesteps 1200000 --smoothness-weight 2.0 --reward-scale 0.001 0.005
-wall_seconds: 659.6
+command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac_w2/seed_3
+  --seed 3 --timesteps 1200000 --residual-scale 0.2 --gain-range 3.0 --decision-period
+  10 --reward-scale 0.001 0.005 --smoothness-weight 2.0 --torque-variation-weight
+  0.0 --history 1 --eval-freq 10000 --eval-episodes 5 --checkpoint-freq 20000 --resume
+  --no-progress --device cpu
+wall_seconds: 648.4

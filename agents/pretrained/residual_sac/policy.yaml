@@ -1,7 +1,7 @@
 format: pipe-robot-policy/1
 algorithm: sac
 env: residual
-weights: {file: policy.safetensors, sha256: 1d004b7b611fe97294d27abc0187ba2a217fc6f0efba24bfb14de7c4fb4a1d1e}
+weights: {file: policy.safetensors, sha256: 25c4f0aed736f8d88b5ad48be9cdf4516e580d906ceb600ed81429835e8049a2}
 network:
   layers: [latent_pi.0, latent_pi.2, mu]
   net_arch: [64, 64]
@@ -21,27 +21,30 @@ observation:
     3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38]
   normalization: none
   full_state: false
+  history: 1
 action:
   shape: [2]
   low: [-1.0, -1.0]
   high: [1.0, 1.0]
 decision_period: 10
 residual_scale: 0.2
+residual_cutoff: null
+gain_range: null
 base_controller:
   name: antsmc_ndo
   gains:
-    observer: {a1: 2.0, a2: 1.0, eps: 0.01}
-    ndo: {gain: 40.0}
+    observer: {a1: 2.0, a2: 1.0, eps: 0.01647791786011373}
+    ndo: {gain: 53.21321804674965}
     sliding:
-      k1: [8.0, 10.0]
-      k2: [2.0, 2.0]
-      gamma: 0.6
-      mu: 0.001
-      reaching: [10.0, 15.0]
-      phi: [0.05, 0.1]
+      k1: [28.49471898862124, 3.157494904866953]
+      k2: [1.8549298053009553, 2.8180743041704153]
+      gamma: 0.4472452473594355
+      mu: 0.008416492661938968
+      reaching: [6.0162013616702055, 21.141798973575124]
+      phi: [0.07591359220437244, 0.18946717341631844]
       switching: [3.0, 25.0]
     adaptive:
-      eta: 100.0
+      eta: 679.1199872318786
       k_min: 0.0
       k_max: 200.0
       k_init: [0.0, 0.0]
@@ -53,11 +56,13 @@ base_controller:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
 training:
-  command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac_long_w2 --seed 0 --timesteps
-    1200000 --smoothness-weight 2.0 --reward-scale 0.001 0.005
+  command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac_w2/seed_3 --seed
+    3 --timesteps 1200000 --residual-scale 0.2 --gain-range 3.0 --decision-period 10 --reward-scale 0.001 0.005 --smoothness-weight
+    2.0 --torque-variation-weight 0.0 --history 1 --eval-freq 10000 --eval-episodes 5 --checkpoint-freq 20000 --resume --no-progress
+    --device cpu
   total_timesteps: 1200000
-  wall_seconds: 659.6
   scenario: randomized
-  seed: 0
+  seed: 3
   reward_scale: [0.001, 0.005]
   smoothness_weight: 2.0
+  torque_variation_weight: 0.0
