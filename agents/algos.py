@@ -10,6 +10,11 @@ The zero start is a callback, :class:`ZeroResidualStart`, so that ``pipe-robot t
 rl-zoo3 (``callback: agents.algos.ZeroResidualStart`` in ``agents/hyperparams``) start from
 the same policy. The warm-up with the policy needs the classes below, which rl-zoo3 cannot
 pick: under rl-zoo3 the warm-up samples uniform actions, as plain SB3 does.
+
+SAC here also takes CAPS (Mysore et al. 2021, "Regularizing action policies for smooth
+control"): the actor's loss gains ``caps_temporal * |mu(s) - mu(s')|`` (successive decisions)
+and ``caps_spatial * |mu(s) - mu(s~)|``, s~ ~ N(s, caps_sigma^2) (nearby states), on the
+deterministic action mu. With both weights 0 (the default) it is SB3's SAC.
 """
 
 from __future__ import annotations
@@ -35,7 +40,52 @@ class _PolicyWarmup:
         return super()._sample_action(0, action_noise, n_envs)  # type: ignore[misc]
 
 
-class ResidualSAC(_PolicyWarmup, SAC):
+class SmoothSAC(SAC):
+    """SAC with the CAPS terms on its actor's loss (see the module docstring)."""
+
+    def __init__(self, *args: Any, caps_temporal: float = 0.0, caps_spatial: float = 0.0, caps_sigma: float = 0.05,
+                 **kwargs: Any) -> None:
+        self.caps_temporal, self.caps_spatial, self.caps_sigma = caps_temporal, caps_spatial, caps_sigma
+        super().__init__(*args, **kwargs)
+
+    def caps_penalty(self, observations: torch.Tensor, next_observations: torch.Tensor) -> torch.Tensor:
+        mu = self.actor(observations, deterministic=True)
+        penalty = torch.zeros((), device=mu.device)
+        if self.caps_temporal:
+            successor = self.actor(next_observations, deterministic=True)
+            penalty = penalty + self.caps_temporal * torch.linalg.vector_norm(mu - successor, dim=1).mean()
+        if self.caps_spatial:
+            near = self.actor(observations + self.caps_sigma * torch.randn_like(observations), deterministic=True)
+            penalty = penalty + self.caps_spatial * torch.linalg.vector_norm(mu - near, dim=1).mean()
+        return penalty
+
+    def train(self, gradient_steps: int, batch_size: int = 64) -> None:
+        if not (self.caps_temporal or self.caps_spatial):
+            super().train(gradient_steps, batch_size)
+            return
+        # SB3's SAC.train samples a batch, backpropagates the actor's loss and steps the actor's
+        # optimizer; the penalty's gradient, on the same batch, is added just before that step
+        # (the gradient of the summed loss) rather than by copying SB3's training loop.
+        buffer, optimizer = self.replay_buffer, self.actor.optimizer
+        sample, step = buffer.sample, optimizer.step  # type: ignore[union-attr]
+        batch: list[Any] = []
+
+        def sample_and_keep(*args: Any, **kwargs: Any) -> Any:
+            batch[:] = [sample(*args, **kwargs)]
+            return batch[0]
+
+        def step_with_penalty(*args: Any, **kwargs: Any) -> Any:
+            self.caps_penalty(batch[0].observations, batch[0].next_observations).backward()
+            return step(*args, **kwargs)
+
+        buffer.sample, optimizer.step = sample_and_keep, step_with_penalty  # type: ignore[union-attr,method-assign]
+        try:
+            super().train(gradient_steps, batch_size)
+        finally:
+            del buffer.sample, optimizer.step  # type: ignore[union-attr]
+
+
+class ResidualSAC(_PolicyWarmup, SmoothSAC):
     """SAC whose warm-up acts with its policy (see the module docstring)."""
 
 
@@ -45,7 +95,7 @@ class ResidualTD3(_PolicyWarmup, TD3):
 
 ALGOS: dict[tuple[str, bool], type[BaseAlgorithm]] = {
     ("sac", True): ResidualSAC, ("td3", True): ResidualTD3, ("ppo", True): PPO,
-    ("sac", False): SAC, ("td3", False): TD3, ("ppo", False): PPO,
+    ("sac", False): SmoothSAC, ("td3", False): TD3, ("ppo", False): PPO,
 }
 
 

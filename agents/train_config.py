@@ -73,6 +73,14 @@ class TrainConfig:
     """Weight of the applied torques' total variation at 1 kHz in the training reward (the
     chattering metric's measure; the env's default is 0): where the base controller's torque
     and the agent's meet, it sees what chatters."""
+    caps_temporal_weight: float = 0.0
+    """CAPS temporal weight (SAC only): the actor's loss gains this times the distance between its
+    deterministic actions at successive decisions (0: SB3's SAC)."""
+    caps_spatial_weight: float = 0.0
+    """CAPS spatial weight (SAC only): the actor's loss gains this times the distance between its
+    deterministic actions at an observation and at one perturbed by caps_spatial_std."""
+    caps_spatial_std: float = 0.05
+    """Standard deviation of CAPS's perturbation of the observation, in its units (SAC only)."""
     history: int = 1
     """Decisions of observations the policy sees, oldest first (SB3's VecFrameStack; 1: the
     current one). Velocities are not measured: a pure agent may want a few to infer them."""
@@ -104,6 +112,13 @@ class TrainConfig:
             raise ValueError(f"total_timesteps must be >= 1, got {self.total_timesteps}")
         if not 0.0 < self.residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1], got {self.residual_scale}")
+        for name in ("caps_temporal_weight", "caps_spatial_weight"):
+            if not 0.0 <= getattr(self, name) <= 1e6:
+                raise ValueError(f"{name} must be in [0, 1e6], got {getattr(self, name)}")
+        if not 0.0 < self.caps_spatial_std <= 1e3:
+            raise ValueError(f"caps_spatial_std must be in (0, 1e3], got {self.caps_spatial_std}")
+        if (self.caps_temporal_weight or self.caps_spatial_weight) and self.algo != "sac":
+            raise ValueError(f"caps_temporal_weight and caps_spatial_weight apply to sac only, not {self.algo}")
         if not 1 <= self.history <= 64:
             raise ValueError(f"history must be in [1, 64] decisions, got {self.history}")
         if not 1.0 < self.gain_range <= 100.0:
