@@ -125,8 +125,8 @@ def shipped_check(medians: dict[str, Path]) -> list[str]:
 
 def shipped_table(agents: list[str], seeds: list[int], reference_rows: list[dict]) -> list[str]:
     keys = METRICS[1:]
-    lines = ["| agent | " + " | ".join(HEADERS[k].split(" [")[0] for k in keys) + " | failed |",
-             "|---|" + "---|" * (len(keys) + 1)]
+    lines = ["| agent | " + " | ".join(HEADERS[k].split(" [")[0] for k in keys)
+             + " | failed | RMSE x / θ over antsmc_ndo's, completed episodes |", "|---|" + "---|" * (len(keys) + 2)]
     for agent in agents:
         rows = episode_rows(agent, "randomized", seeds)[0]
         cells = []
@@ -134,12 +134,22 @@ def shipped_table(agents: list[str], seeds: list[int], reference_rows: list[dict
             p = paired([r[key] for r in rows], [r[key] for r in reference_rows])
             cells.append(f"{p['relative_mean']:+.1%} [{p['relative_ci_low']:+.1%}, {p['relative_ci_high']:+.1%}], "
                          f"lower on {p['win_rate']:.0%}")
-        lines.append(f"| {agent} | {' | '.join(cells)} | {sum(r['failed'] for r in rows)}/{len(rows)} |")
+        done = [(r, b) for r, b in zip(rows, reference_rows, strict=True) if not r["failed"] and not b["failed"]]
+        ratios = " / ".join(f"{np.mean([r[k] for r, _ in done]) / np.mean([b[k] for _, b in done]):.2f}x"
+                            for k in ("rmse_x", "rmse_theta")) if done else "–"
+        lines.append(f"| {agent} | {' | '.join(cells)} | {sum(r['failed'] for r in rows)}/{len(rows)} | {ratios} |")
     return lines
 
 
+def first_reaching(points: list[dict], bound: float) -> str:
+    """When a run's validation nRMSE first came to ``bound`` or below, with no failure."""
+    hit = next((p for p in points if float(p["nrmse"]) <= bound and float(p["failed"]) == 0), None)
+    return "no" if hit is None else f"{int(hit['step']):,} ({float(hit['wall_seconds']) / 60:.1f} min)"
+
+
 def curve_table(path: Path) -> list[str]:
-    """Per run: its budget, its last and best validation nRMSE, and when it first reached the target."""
+    """Per run: its budget, its last and best validation nRMSE, and when it first matched
+    antsmc_ndo and first reached the target."""
     with path.open() as f:
         rows = list(csv.DictReader(f))
     reference = float(next(r["nrmse"] for r in rows if r["family"] == "antsmc_ndo"))
@@ -148,17 +158,17 @@ def curve_table(path: Path) -> list[str]:
         if r["family"] != "antsmc_ndo":
             runs.setdefault(r["folder"], []).append(r)
     lines = [f"antsmc_ndo's validation nRMSE: {reference:.3g}; the target is {TARGET * reference:.3g} "
-             f"({TARGET - 1:+.0%}).", "",
-             "| family | training seed | decisions | wall time [min] | last nRMSE | last failed | best nRMSE | target reached |",
-             "|---|---|---|---|---|---|---|---|"]
-    for folder, points in runs.items():
+             f"({TARGET - 1:+.0%}). The last two columns give the first evaluated checkpoint at or below "
+             "each, with no failed episode: decisions (wall time).", "",
+             "| family | training seed | decisions | wall time [min] | last nRMSE | last failed | best nRMSE "
+             "| antsmc_ndo matched | target reached |", "|---|---|---|---|---|---|---|---|---|"]
+    for points in runs.values():
         points.sort(key=lambda p: int(p["step"]))
         last, best = points[-1], min(float(p["nrmse"]) for p in points)
-        hit = next((p for p in points if float(p["nrmse"]) <= TARGET * reference and float(p["failed"]) == 0), None)
-        reached = "no" if hit is None else f"at {int(hit['step']):,} ({float(hit['wall_seconds']) / 60:.1f} min)"
         lines.append(f"| {last['family']} | {last['seed']} | {int(last['step']):,} | "
                      f"{float(last['wall_seconds']) / 60:.1f} | {float(last['nrmse']):.3g} | "
-                     f"{float(last['failed']):.0%} | {best:.3g} | {reached} |")
+                     f"{float(last['failed']):.0%} | {best:.3g} | {first_reaching(points, reference)} | "
+                     f"{first_reaching(points, TARGET * reference)} |")
     return lines
 
 
