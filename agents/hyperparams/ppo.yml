@@ -1,10 +1,11 @@
+# the shipped residual_ppo's recipe (with --normalize): 256 native envs, 6M decisions
 PipeRobotResidual-v0:
-  n_timesteps: 500000
+  n_timesteps: 6000000
   policy: MlpPolicy
-  n_envs: 16
-  n_steps: 256
-  batch_size: 256
-  n_epochs: 10
+  n_envs: 256
+  n_steps: 64
+  batch_size: 4096
+  n_epochs: 5
   learning_rate: 0.0003
   gamma: 0.98
   gae_lambda: 0.95
@@ -38,13 +39,15 @@ PipeRobotGains-v0:
     gain_range: 3.0
   # the agent starts as exactly the base controller (multipliers of 1), as under `pipe-robot train`
   callback: agents.algos.ZeroResidualStart
+# the shipped pure_ppo's recipe (with --normalize --history 4 --reward-scale 0.01 0.05
+# --smoothness-weight 0.01): 256 native envs, 12M decisions, 10x the residual SAC's
 PipeRobot-v0:
-  n_timesteps: 500000
+  n_timesteps: 12000000
   policy: MlpPolicy
-  n_envs: 16
-  n_steps: 256
-  batch_size: 256
-  n_epochs: 10
+  n_envs: 256
+  n_steps: 64
+  batch_size: 4096
+  n_epochs: 5
   learning_rate: 0.0003
   gamma: 0.98
   gae_lambda: 0.95
