@@ -5,12 +5,13 @@ Each checkpoint of each run is exported weights-only (``agents.train.export_chec
 run through the one evaluation path (``evaluation.episodes.episode_rows``) on the validation
 seeds 20_000..20_019 of the ``randomized`` preset, every controller every 1 ms tick on
 PipeRobot-v0. A run's wall time at a checkpoint is read off its ``evaluations.csv``. Runs are
-grouped by family (residual, gains, pure), one line per training seed; the tuned antsmc_ndo is
+grouped by shipped name (env and algorithm: residual_sac, residual_ppo, gains_sac, pure_ppo), one
+line per training seed; the tuned antsmc_ndo is
 the reference line, and its row in the CSV beside the figure has family ``antsmc_ndo``.
 ``--points`` keeps that many checkpoints per run, evenly spread, the last one always.
 Checkpoints unpickle: give only run folders you trust.
 
-    python docs/learning_curves.py RUN [RUN ...] [--points 12] [--out docs/figures/learning_curves.png]
+    python docs/learning_curves.py RUN [RUN ...] [--points 12] [--workers 2] [--out docs/figures/learning_curves.png]
 """
 
 from __future__ import annotations
@@ -27,10 +28,11 @@ from agents.policies import LearnedController
 from agents.train import export_checkpoint, run_config
 from evaluation.episodes import episode_rows
 from evaluation.metrics import normalized_rmse
+from evaluation.runner import parallel_map
 from evaluation.plots import pyplot
 
 VALIDATION = list(range(20_000, 20_020))
-COLORS = {"residual": "tab:blue", "gains": "tab:green", "pure": "tab:red"}
+COLORS = {"residual_sac": "tab:blue", "residual_ppo": "tab:purple", "gains_sac": "tab:green", "pure_ppo": "tab:red"}
 
 
 def score(rows: list[dict]) -> tuple[float, float]:
@@ -60,8 +62,10 @@ def spread(items: list, count: int) -> list:
     return [items[int(round(k))] for k in np.linspace(len(items) - 1, 0, count)][::-1]
 
 
-def curve(folder: Path, points_per_run: int) -> dict:
-    """The run's family, seed and points (step, wall seconds, normalized RMSE, failure rate)."""
+def curve(job: tuple[Path, int]) -> dict:
+    """A run's family, seed and points (step, wall seconds, normalized RMSE, failure rate) at
+    ``points_per_run`` of its checkpoints; ``job`` is (folder, points_per_run)."""
+    folder, points_per_run = job
     config = run_config(folder)
     checkpoints = spread(sorted((folder / "checkpoints").glob("model_*_steps.zip"), key=checkpoint_step),
                          points_per_run)
@@ -73,7 +77,7 @@ def curve(folder: Path, points_per_run: int) -> dict:
             controller = LearnedController(folder.name, export, "randomized", len(VALIDATION))
             points.append(score(episode_rows(controller, "randomized", VALIDATION)[0]))
             print(f"{folder}: step {steps[k]}: nRMSE {points[-1][0]:.3g}, failures {points[-1][1]:.0%}")
-    return {"family": config.env, "seed": config.seed, "folder": str(folder), "steps": steps,
+    return {"family": f"{config.env}_{config.algo}", "seed": config.seed, "folder": str(folder), "steps": steps,
             "wall": wall_at(folder, steps), "nrmse": [p[0] for p in points], "failed": [p[1] for p in points]}
 
 
@@ -107,11 +111,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("runs", nargs="+", type=Path, help="run folders (trusted: their checkpoints unpickle)")
     parser.add_argument("--points", type=int, default=12, help="checkpoints evaluated per run (at least 1)")
+    parser.add_argument("--workers", type=int, default=1, help="runs evaluated side by side, in processes")
     parser.add_argument("--out", type=Path, default=Path("docs/figures/learning_curves.png"))
     args = parser.parse_args()
     if args.points < 1:
         parser.error(f"--points must be at least 1, got {args.points}")
-    curves = [curve(folder, args.points) for folder in args.runs]
+    done = {c["folder"]: c for c in parallel_map(curve, [(folder, args.points) for folder in args.runs], "local",
+                                                 args.workers, None)}
+    curves = [done[str(folder)] for folder in args.runs]
     reference, reference_failed = score(episode_rows("antsmc_ndo", "randomized", VALIDATION)[0])
     plot(curves, reference, args.out)
     table = args.out.with_suffix(".csv")
