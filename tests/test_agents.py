@@ -185,8 +185,7 @@ def test_registry_loads_each_shipped_agent_and_runs_an_episode(name: str) -> Non
     for i in range(2):  # finite up to the episode's end; NaN only after a failure
         ticks = int(finite[:, i].sum())
         assert finite[:ticks, i].all() and (ticks == 1000 or traces.failed[i])
-    if name in ("residual_sac", "gains_sac"):  # one second of the randomized preset is well within their reach
-        assert not traces.failed.any()
+    assert not traces.failed.any()  # one second of the randomized preset is well within every agent's reach
 
 
 @pytest.mark.parametrize("algo", ["sac", "td3"])

@@ -80,7 +80,7 @@ def test_shipped_agents_are_weights_only_and_load_without_torch() -> None:
             "import numpy as np\n"
             "from agents.registry import make_controller\n"
             "from pipe_robot_env import get_preset\n"
-            "for name in ('residual_sac', 'gains_sac', 'pure_ppo'):\n"
+            "for name in ('residual_ppo', 'residual_sac', 'gains_sac', 'pure_ppo'):\n"
             "    c = make_controller(name, 'randomized', 1)\n"
             "    a, _ = c.predict(np.zeros(13, np.float32), episode_start=np.array([True]))\n"
             "    assert np.isfinite(a).all()\n"
@@ -179,7 +179,7 @@ def test_tampered_or_malformed_agent_files_give_a_one_line_value_error(agent_cop
     assert not (agent_copy / "never").exists() and not Path(sys.argv[0]).with_name("never").exists()
 
 
-@pytest.mark.parametrize("name", ["residual_sac", "gains_sac"])
+@pytest.mark.parametrize("name", ["residual_ppo", "residual_sac", "gains_sac"])
 def test_shipped_agents_on_antsmc_ndo_were_trained_on_its_tuned_gains(name: str) -> None:
     recorded = yaml.safe_load((PRETRAINED_DIR / name / DESCRIPTION_FILE).read_text())["base_controller"]
     assert recorded["name"] == "antsmc_ndo"

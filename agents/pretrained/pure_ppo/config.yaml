@@ -2,19 +2,27 @@ config:
   algo: ppo
   env: pure
   scenario: randomized
-  out: runs/pure_ppo_probe/seed_1
-  seed: 1
+  out: runs/pure_ppo_h4/seed_0
+  seed: 0
   total_timesteps: 12000000
   residual_scale: 0.2
   residual_cutoff: null
   gain_range: 3.0
+  opponent: antsmc_ndo
+  amplitude:
+  - 45.0
+  - 1.3
+  rate:
+  - 4500.0
+  - 130.0
+  adversary: null
   decision_period: 10
   reward_scale:
   - 0.01
   - 0.05
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
-  history: 1
+  history: 4
   normalize: true
   eval_freq: 200000
   eval_episodes: 5
@@ -44,9 +52,10 @@ hyperparams:
   policy: MlpPolicy
   action_noise: null
 total_timesteps: 12000000
-command: pipe-robot train --algo ppo --env pure --scenario randomized --out runs/pure_ppo_probe/seed_1
-  --seed 1 --timesteps 12000000 --residual-scale 0.2 --gain-range 3.0 --decision-period
-  10 --reward-scale 0.01 0.05 --smoothness-weight 0.01 --torque-variation-weight 0.0
-  --history 1 --normalize --eval-freq 200000 --eval-episodes 5 --checkpoint-freq 500000
-  --no-progress --device cpu --hyperparams n_envs=256 n_steps=64 batch_size=4096 n_epochs=5
-wall_seconds: 578.7
+command: pipe-robot train --algo ppo --env pure --scenario randomized --out runs/pure_ppo_h4/seed_0
+  --seed 0 --timesteps 12000000 --residual-scale 0.2 --gain-range 3.0 --opponent antsmc_ndo
+  --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale 0.01
+  0.05 --smoothness-weight 0.01 --torque-variation-weight 0.0 --history 4 --normalize
+  --eval-freq 200000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device
+  cpu --hyperparams n_envs=256 n_steps=64 batch_size=4096 n_epochs=5
+wall_seconds: 1012.1
