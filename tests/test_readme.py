@@ -44,7 +44,7 @@ def _command_lines() -> list[list[str]]:
     for lang, code in BLOCKS:
         if lang != "bash":
             continue
-        for line in code.splitlines():
+        for line in code.replace("\\\n", " ").splitlines():  # a trailing backslash continues the line, as in bash
             for part in line.split("&&"):
                 words = shlex.split(part, comments=True)
                 if words[:1] == ["pipe-robot"]:
