@@ -241,8 +241,9 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
             log(f"dropped {dropped} evaluation(s) after step {model.num_timesteps} from evaluations.csv "
                 "(the run had gone on past its last checkpoint)")
     else:
-        caps = ({"caps_temporal": config.caps_temporal_weight, "caps_spatial": config.caps_spatial_weight,
-                 "caps_sigma": config.caps_spatial_std} if config.algo == "sac" else {})
+        caps: dict[str, Any] = ({"caps_temporal": config.caps_temporal_weight,
+                                 "caps_spatial": config.caps_spatial_weight,
+                                 "caps_sigma": config.caps_spatial_std} if config.algo == "sac" else {})
         model = cls(policy, env, seed=config.seed, device=config.device, tensorboard_log=str(out / "tb"), verbose=0,
                     **params, **caps)
     steps: list[BaseCallback] = [ZeroResidualStart()] if config.env in STARTS_AS_BASE else []
@@ -294,7 +295,8 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
         training={**training, "scenario": config.scenario, "seed": config.seed,
                   "reward_scale": list(config.reward_scale), "smoothness_weight": config.smoothness_weight,
                   "torque_variation_weight": config.torque_variation_weight,
-                  "caps_temporal_weight": config.caps_temporal_weight, "caps_spatial_weight": config.caps_spatial_weight},
+                  "caps_temporal_weight": config.caps_temporal_weight,
+                  "caps_spatial_weight": config.caps_spatial_weight},
         normalizer=normalizer)
 
 

@@ -28,8 +28,8 @@ from agents.policies import LearnedController
 from agents.train import export_checkpoint, run_config
 from evaluation.episodes import episode_rows
 from evaluation.metrics import normalized_rmse
-from evaluation.runner import parallel_map
 from evaluation.plots import pyplot
+from evaluation.runner import parallel_map
 
 VALIDATION = list(range(20_000, 20_020))
 COLORS = {"residual_sac": "tab:blue", "residual_ppo": "tab:purple", "gains_sac": "tab:green", "pure_ppo": "tab:red"}
@@ -87,7 +87,8 @@ def plot(curves: list[dict], reference: float, out: Path) -> None:
     for c in curves:
         color = COLORS.get(c["family"], "k")
         for col, x in enumerate((np.array(c["steps"]) / 1e6, np.array(c["wall"]) / 60.0)):
-            axes[0, col].plot(x, c["nrmse"], color=color, alpha=0.7, label=f"{c['family']} (one line per training seed)")
+            axes[0, col].plot(x, c["nrmse"], color=color, alpha=0.7,
+                              label=f"{c['family']} (one line per training seed)")
             axes[1, col].plot(x, np.array(c["failed"]) * 100.0, color=color, alpha=0.7)
     for col in range(2):
         axes[0, col].axhline(reference, color="k", ls="--", lw=1, label="antsmc_ndo (tuned)")

@@ -46,7 +46,8 @@ def test_the_spatial_term_makes_the_policy_less_sensitive_to_its_observation() -
         obs = torch.as_tensor(model.replay_buffer.observations[:500, 0])
         near = obs + 0.05 * torch.randn(obs.shape, generator=torch.Generator().manual_seed(1))
         with torch.no_grad():
-            return float((model.actor(obs, deterministic=True) - model.actor(near, deterministic=True)).norm(dim=1).mean())
+            change = model.actor(obs, deterministic=True) - model.actor(near, deterministic=True)
+            return float(change.norm(dim=1).mean())
 
     # a fast learning rate, so that 600 decisions move the actor well away from its initialization
     plain = fitted(SmoothSAC, learning_rate=3e-3)
