@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2962023566924414
-    high: 0.2962023566924414
+    low: 0.29545788826233094
+    high: 0.29545788826233094
     kind: relative
   m_arm:
-    low: 0.1685518820952528
-    high: 0.1685518820952528
+    low: 0.299622361121277
+    high: 0.299622361121277
     kind: relative
   inertia_arm:
-    low: -0.1036524294717745
-    high: -0.1036524294717745
+    low: -0.2833776634645979
+    high: -0.2833776634645979
     kind: relative
   l_com:
-    low: 0.14970148056912447
-    high: 0.14970148056912447
+    low: 0.25512132626082235
+    high: 0.25512132626082235
     kind: relative
   inclination:
-    low: 1.5248276107432779
-    high: 1.5248276107432779
+    low: 1.5599393229548695
+    high: 1.5599393229548695
     kind: absolute
   inclination_error:
-    low: -0.01590721541932627
-    high: -0.01590721541932627
+    low: 0.00976883781783855
+    high: 0.00976883781783855
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.21401553205357265
-    high: 0.21401553205357265
+    low: 0.08548892965265315
+    high: 0.08548892965265315
     kind: relative
 disturbances:
   constant_x:
-    low: 2.1898777089927464
-    high: 2.1898777089927464
+    low: -9.159092996100878
+    high: -9.159092996100878
     kind: absolute
   constant_theta:
-    low: -0.4560596979912717
-    high: -0.4560596979912717
+    low: 0.3602831263344981
+    high: 0.3602831263344981
     kind: absolute
   step_x:
-    low: 16.915309831502505
-    high: 16.915309831502505
+    low: -16.839241199645237
+    high: -16.839241199645237
     kind: absolute
   step_theta:
-    low: 0.4765791379348767
-    high: 0.4765791379348767
+    low: 0.06969069442884168
+    high: 0.06969069442884168
     kind: absolute
   step_time:
-    low: 2.506296724818861
-    high: 2.506296724818861
+    low: 1.0655663592880782
+    high: 1.0655663592880782
     kind: absolute
   sine_x:
-    low: 0.4515164758098442
-    high: 0.4515164758098442
+    low: 7.815355917035115
+    high: 7.815355917035115
     kind: absolute
   sine_theta:
-    low: 0.02723008902544195
-    high: 0.02723008902544195
+    low: 0.26708147317114744
+    high: 0.26708147317114744
     kind: absolute
   sine_frequency:
-    low: 1.599083820914323
-    high: 1.599083820914323
+    low: 1.8128341356041942
+    high: 1.8128341356041942
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 49.17907549937444
-    high: 49.17907549937444
+    low: 51.374114946050106
+    high: 51.374114946050106
     kind: absolute
   impact_theta:
-    low: 0.8146176184245832
-    high: 0.8146176184245832
+    low: 1.5080300043542787
+    high: 1.5080300043542787
     kind: absolute
   impact_duration:
-    low: 0.07029524047081816
-    high: 0.07029524047081816
+    low: 0.03703135053194309
+    high: 0.03703135053194309
     kind: absolute
   cable_base:
-    low: 3.988594625620116
-    high: 3.988594625620116
+    low: 0.8986035401748562
+    high: 0.8986035401748562
     kind: absolute
   cable_gain:
-    low: 16.75609255112198
-    high: 16.75609255112198
+    low: 5.000105517708717
+    high: 5.000105517708717
     kind: absolute
   seam_force:
-    low: 6.059227795595348
-    high: 6.059227795595348
+    low: 8.685528184497958
+    high: 8.685528184497958
     kind: absolute
   seam_spacing:
-    low: 0.4452512677175789
-    high: 0.4452512677175789
+    low: 0.4929520610974312
+    high: 0.4929520610974312
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 1.5457658819264918e-05
-    high: 1.5457658819264918e-05
+    low: 4.187973259124952e-05
+    high: 4.187973259124952e-05
     kind: absolute
   noise_theta:
-    low: 1.3447840900011795e-07
-    high: 1.3447840900011795e-07
+    low: 0.0005598094538158234
+    high: 0.0005598094538158234
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0010396125308220635
-    high: 0.0010396125308220635
+    low: 0.000937187931201216
+    high: 0.000937187931201216
     kind: absolute
 reference:
   kind: scan
   amplitude_x:
-    low: 0.08503082426049166
-    high: 0.08503082426049166
+    low: 0.17803380857406537
+    high: 0.17803380857406537
     kind: absolute
   amplitude_theta:
-    low: 0.5441301637501131
-    high: 0.5441301637501131
+    low: 0.2925500788506863
+    high: 0.2925500788506863
     kind: absolute
   frequency_x:
-    low: 0.36288819330233746
-    high: 0.36288819330233746
+    low: 0.18689149711520203
+    high: 0.18689149711520203
     kind: absolute
   frequency_theta:
-    low: 0.6515514227055249
-    high: 0.6515514227055249
+    low: 0.43689954239747897
+    high: 0.43689954239747897
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.001531072759917
-    high: 1.001531072759917
+    low: 1.2256103925244637
+    high: 1.2256103925244637
     kind: absolute
   scan_step:
-    low: 0.09068392212278899
-    high: 0.09068392212278899
+    low: 0.09078969595953588
+    high: 0.09078969595953588
     kind: absolute
 reward:
   scale_x: 0.01
@@ -181,12 +181,12 @@ reward:
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
 initial_error_x:
-  low: -0.0014794761130383968
-  high: -0.0014794761130383968
+  low: 0.004805227868805111
+  high: 0.004805227868805111
   kind: absolute
 initial_error_theta:
-  low: -0.022595183563861972
-  high: -0.022595183563861972
+  low: -0.0031091267421466257
+  high: -0.0031091267421466257
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
