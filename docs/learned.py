@@ -30,7 +30,6 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from agents.policies import LearnedController
 from agents.registry import PRETRAINED_DIR
 from agents.train import run_config
 from agents.weights import DESCRIPTION_FILE
@@ -57,8 +56,7 @@ def evaluate_family(folders: list[Path], seeds: list[int]) -> dict[str, np.ndarr
     """metric -> (runs x episodes) matrix."""
     per_run = []
     for folder in folders:
-        controller = LearnedController(folder.name, folder, "randomized", len(seeds))
-        per_run.append(scores(episode_rows(controller, "randomized", seeds)[0]))
+        per_run.append(scores(episode_rows(str(folder), "randomized", seeds)[0]))
         print(f"evaluated {folder}")
     return {key: np.stack([run[key] for run in per_run]) for key in per_run[0]}
 

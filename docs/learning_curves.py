@@ -6,8 +6,8 @@ run through the one evaluation path (``evaluation.episodes.episode_rows``) on th
 seeds 20_000..20_019 of the ``randomized`` preset, every controller every 1 ms tick on
 PipeRobot-v0. A run's wall time at a checkpoint is read off its ``evaluations.csv``. Runs are
 grouped by shipped name (env and algorithm: residual_sac, residual_ppo, gains_sac, pure_ppo), one
-line per training seed; the tuned antsmc_ndo is
-the reference line, and its row in the CSV beside the figure has family ``antsmc_ndo``.
+line per training seed; the tuned antsmc_ndo is the reference line, and its row in the CSV
+beside the figure has family ``antsmc_ndo``.
 ``--points`` keeps that many checkpoints per run, evenly spread, the last one always.
 Checkpoints unpickle: give only run folders you trust.
 
@@ -24,7 +24,6 @@ from pathlib import Path
 import numpy as np
 
 from agents.checkpoints import checkpoint_step
-from agents.policies import LearnedController
 from agents.train import export_checkpoint, run_config
 from evaluation.episodes import episode_rows
 from evaluation.metrics import normalized_rmse
@@ -73,9 +72,8 @@ def curve(job: tuple[Path, int]) -> dict:
     points = []
     with tempfile.TemporaryDirectory() as tmp:
         for k, checkpoint in enumerate(checkpoints):
-            export = export_checkpoint(checkpoint, Path(tmp) / str(k))
-            controller = LearnedController(folder.name, export, "randomized", len(VALIDATION))
-            points.append(score(episode_rows(controller, "randomized", VALIDATION)[0]))
+            export_checkpoint(checkpoint, Path(tmp) / str(k))
+            points.append(score(episode_rows(str(Path(tmp) / str(k)), "randomized", VALIDATION)[0]))
             print(f"{folder}: step {steps[k]}: nRMSE {points[-1][0]:.3g}, failures {points[-1][1]:.0%}")
     return {"family": f"{config.env}_{config.algo}", "seed": config.seed, "folder": str(folder), "steps": steps,
             "wall": wall_at(folder, steps), "nrmse": [p[0] for p in points], "failed": [p[1] for p in points]}
