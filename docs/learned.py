@@ -11,24 +11,25 @@ scores form a (training seeds x test episodes) matrix, and the page gives:
 - the probability that a run of the family scores lower than antsmc_ndo on an episode;
 - each seed's means, so the spread shows, and the run with the median mean normalized RMSE
   (the lower middle one for an even count): the one shipped, never the best, which would be
-  selection on the test set. The page checks that the shipped agent's weights are that run's;
+  selection on the test set. A family named after a shipped agent is its sweep: the page checks
+  that the agent's weights are that run's. Other names are recipes compared beside them;
 - the shipped agents against antsmc_ndo, paired on the test seeds;
 - the learning curves (``docs/learning_curves.py``): when each run first came within 20% below
   antsmc_ndo's validation nRMSE, in decisions and in wall time, if it ever did.
 
-    python docs/learned.py residual=runs/residual_sac/seed_* gains=runs/gains_sac/seed_* \\
-        pure=runs/pure_ppo/seed_* [--seeds 50] [--curves docs/figures/learning_curves.csv]
+    python docs/learned.py residual_sac=runs/residual_sac/seed_* gains_sac=runs/gains_sac/seed_* \\
+        pure_ppo=runs/pure_ppo/seed_* [--seeds 50] [--curves docs/figures/learning_curves.csv]
 """
 
 from __future__ import annotations
 
 import argparse
 import csv
-import glob
 from pathlib import Path
 
 import numpy as np
 import yaml
+from learning_curves import families_from
 
 from agents.registry import PRETRAINED_DIR
 from agents.train import run_config
@@ -69,9 +70,9 @@ def weights_hash(folder: Path) -> str:
     return str(yaml.safe_load((folder / DESCRIPTION_FILE).read_text())["weights"]["sha256"])
 
 
-def shipped_name(folder: Path) -> str:
-    config = run_config(folder)
-    return f"{config.env}_{config.algo}"
+def is_shipped(family: str) -> bool:
+    """A family named after a shipped agent is that agent's sweep."""
+    return (PRETRAINED_DIR / family / DESCRIPTION_FILE).is_file()
 
 
 def family_tables(families: dict[str, list[Path]], matrices: dict[str, dict[str, np.ndarray]],
@@ -99,7 +100,7 @@ def family_tables(families: dict[str, list[Path]], matrices: dict[str, dict[str,
         medians[name] = folders[median]
         for k, folder in enumerate(folders):
             row = " | ".join(fmt(matrix[m][k].mean(), m) for m in METRICS)
-            mark = f"median: shipped as `{shipped_name(folder)}`" if k == median else ""
+            mark = ("median" + (f": shipped as `{name}`" if is_shipped(name) else "")) if k == median else ""
             per_seed.append(f"| {name} | {run_config(folder).seed} | {row} | {matrix['failed'][k].mean():.0%} "
                             f"| {mark} | {folder} |")
     return summary + ["", "### Each training seed (means over the test episodes)", "", *per_seed], medians
@@ -109,15 +110,12 @@ def shipped_check(medians: dict[str, Path]) -> list[str]:
     """One line per family: is the shipped agent of that name the median run's weights?"""
     lines = []
     for name, folder in medians.items():
-        agent = shipped_name(folder)
-        shipped = PRETRAINED_DIR / agent
-        if not (shipped / DESCRIPTION_FILE).is_file():
-            lines.append(f"- **{name}: `{agent}` is not shipped** (no agents/pretrained/{agent}).")
-        elif weights_hash(shipped) == weights_hash(folder):
-            lines.append(f"- {name}: `{agent}` is the median run, training seed {run_config(folder).seed} "
-                         "(same weights hash).")
+        if not is_shipped(name):
+            lines.append(f"- {name}: not shipped (a recipe compared beside the shipped ones).")
+        elif weights_hash(PRETRAINED_DIR / name) == weights_hash(folder):
+            lines.append(f"- `{name}` is the median run, training seed {run_config(folder).seed} (same weights hash).")
         else:
-            lines.append(f"- **{name}: `{agent}` is not the median run** (its weights differ from {folder}'s).")
+            lines.append(f"- **`{name}` is not the median run** (its weights differ from {folder}'s).")
     return lines
 
 
@@ -208,7 +206,7 @@ def report(families: dict[str, list[Path]], seeds: list[int], curves: Path | Non
              "", *tables, "", "## The shipped agents", "", *shipped_check(medians), "",
              "Paired on the same test seeds against antsmc_ndo (negative: lower): mean relative change "
              "[95% bootstrap interval], and the fraction of seeds where the agent is lower.", "",
-             *shipped_table([shipped_name(f) for f in medians.values()], seeds, reference_rows), ""]
+             *shipped_table([name for name in medians if is_shipped(name)], seeds, reference_rows), ""]
     if curves is not None:
         figure = curves.with_suffix(".png")
         lines += ["## Learning curves", "",
@@ -228,13 +226,7 @@ def main() -> None:
                         help="the CSV docs/learning_curves.py wrote (its figure sits beside it)")
     parser.add_argument("--out", type=Path, default=Path(__file__).with_name("learned.md"))
     args = parser.parse_args()
-    families: dict[str, list[Path]] = {}
-    for entry in args.families:
-        name, sep, pattern = entry.partition("=")
-        folders = sorted(Path(p) for p in glob.glob(pattern))
-        if not sep or not folders:
-            parser.error(f"{entry!r} must be NAME=GLOB naming at least one run folder")
-        families[name] = folders
+    families = families_from(parser, args.families)
     if args.curves is not None and not args.curves.is_file():
         parser.error(f"--curves: no file {args.curves}; run docs/learning_curves.py first")
     args.out.write_text(report(families, list(range(TEST_SEED, TEST_SEED + args.seeds)), args.curves))

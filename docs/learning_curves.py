@@ -4,20 +4,22 @@ against wall time, every family on one figure.
 Each checkpoint of each run is exported weights-only (``agents.train.export_checkpoint``) and
 run through the one evaluation path (``evaluation.episodes.episode_rows``) on the validation
 seeds 20_000..20_019 of the ``randomized`` preset, every controller every 1 ms tick on
-PipeRobot-v0. A run's wall time at a checkpoint is read off its ``evaluations.csv``. Runs are
-grouped by shipped name (env and algorithm: residual_sac, residual_ppo, gains_sac, pure_ppo), one
-line per training seed; the tuned antsmc_ndo is the reference line, and its row in the CSV
-beside the figure has family ``antsmc_ndo``.
+PipeRobot-v0. A run's wall time at a checkpoint is read off its ``evaluations.csv``. Runs come
+in families, ``NAME=GLOB`` (as docs/learned.py takes them), one line per training seed; the
+tuned antsmc_ndo is the reference line, and its row in the CSV beside the figure has family
+``antsmc_ndo``.
 ``--points`` keeps that many checkpoints per run, evenly spread, the last one always.
 Checkpoints unpickle: give only run folders you trust.
 
-    python docs/learning_curves.py RUN [RUN ...] [--points 12] [--workers 2] [--out docs/figures/learning_curves.png]
+    python docs/learning_curves.py NAME=GLOB [NAME=GLOB ...] [--points 12] [--workers 2] \\
+        [--out docs/figures/learning_curves.png]
 """
 
 from __future__ import annotations
 
 import argparse
 import csv
+import glob
 import tempfile
 from pathlib import Path
 
@@ -31,7 +33,18 @@ from evaluation.plots import pyplot
 from evaluation.runner import parallel_map
 
 VALIDATION = list(range(20_000, 20_020))
-COLORS = {"residual_sac": "tab:blue", "residual_ppo": "tab:purple", "gains_sac": "tab:green", "pure_ppo": "tab:red"}
+
+
+def families_from(parser: argparse.ArgumentParser, entries: list[str]) -> dict[str, list[Path]]:
+    """``NAME=GLOB`` entries as {family: its run folders, sorted}; a bad entry is a usage error."""
+    families: dict[str, list[Path]] = {}
+    for entry in entries:
+        name, sep, pattern = entry.partition("=")
+        folders = sorted(Path(p) for p in glob.glob(pattern))
+        if not sep or not name or not folders:
+            parser.error(f"{entry!r} must be NAME=GLOB naming at least one run folder")
+        families[name] = folders
+    return families
 
 
 def score(rows: list[dict]) -> tuple[float, float]:
@@ -61,10 +74,10 @@ def spread(items: list, count: int) -> list:
     return [items[int(round(k))] for k in np.linspace(len(items) - 1, 0, count)][::-1]
 
 
-def curve(job: tuple[Path, int]) -> dict:
+def curve(job: tuple[str, Path, int]) -> dict:
     """A run's family, seed and points (step, wall seconds, normalized RMSE, failure rate) at
-    ``points_per_run`` of its checkpoints; ``job`` is (folder, points_per_run)."""
-    folder, points_per_run = job
+    ``points_per_run`` of its checkpoints; ``job`` is (family, folder, points_per_run)."""
+    family, folder, points_per_run = job
     config = run_config(folder)
     checkpoints = spread(sorted((folder / "checkpoints").glob("model_*_steps.zip"), key=checkpoint_step),
                          points_per_run)
@@ -75,15 +88,16 @@ def curve(job: tuple[Path, int]) -> dict:
             export_checkpoint(checkpoint, Path(tmp) / str(k))
             points.append(score(episode_rows(str(Path(tmp) / str(k)), "randomized", VALIDATION)[0]))
             print(f"{folder}: step {steps[k]}: nRMSE {points[-1][0]:.3g}, failures {points[-1][1]:.0%}")
-    return {"family": f"{config.env}_{config.algo}", "seed": config.seed, "folder": str(folder), "steps": steps,
+    return {"family": family, "seed": config.seed, "folder": str(folder), "steps": steps,
             "wall": wall_at(folder, steps), "nrmse": [p[0] for p in points], "failed": [p[1] for p in points]}
 
 
 def plot(curves: list[dict], reference: float, out: Path) -> None:
     plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharex="col", sharey="row")
+    colors = {family: f"C{k}" for k, family in enumerate(dict.fromkeys(c["family"] for c in curves))}
     for c in curves:
-        color = COLORS.get(c["family"], "k")
+        color = colors[c["family"]]
         for col, x in enumerate((np.array(c["steps"]) / 1e6, np.array(c["wall"]) / 60.0)):
             axes[0, col].plot(x, c["nrmse"], color=color, alpha=0.7,
                               label=f"{c['family']} (one line per training seed)")
@@ -108,16 +122,18 @@ def plot(curves: list[dict], reference: float, out: Path) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("runs", nargs="+", type=Path, help="run folders (trusted: their checkpoints unpickle)")
+    parser.add_argument("families", nargs="+", metavar="NAME=GLOB",
+                        help="a family and its run folders (trusted: their checkpoints unpickle)")
     parser.add_argument("--points", type=int, default=12, help="checkpoints evaluated per run (at least 1)")
     parser.add_argument("--workers", type=int, default=1, help="runs evaluated side by side, in processes")
     parser.add_argument("--out", type=Path, default=Path("docs/figures/learning_curves.png"))
     args = parser.parse_args()
     if args.points < 1:
         parser.error(f"--points must be at least 1, got {args.points}")
-    done = {c["folder"]: c for c in parallel_map(curve, [(folder, args.points) for folder in args.runs], "local",
-                                                 args.workers, None)}
-    curves = [done[str(folder)] for folder in args.runs]
+    jobs = [(name, folder, args.points) for name, folders in families_from(parser, args.families).items()
+            for folder in folders]
+    done = {c["folder"]: c for c in parallel_map(curve, jobs, "local", args.workers, None)}
+    curves = [done[str(folder)] for _, folder, _ in jobs]
     reference, reference_failed = score(episode_rows("antsmc_ndo", "randomized", VALIDATION)[0])
     plot(curves, reference, args.out)
     table = args.out.with_suffix(".csv")

@@ -17,7 +17,6 @@ import sys
 
 import numpy as np
 
-from agents.policies import LearnedController
 from evaluation.episodes import episode_rows
 from evaluation.stats import paired
 
@@ -26,13 +25,13 @@ CHATTER_TOLERANCE = 0.10
 
 
 def main(folders: list[str]) -> None:
-    def metrics(policy: object) -> list[dict]:
-        return episode_rows(policy, "randomized", VALIDATION)[0]
+    def metrics(controller: str) -> list[dict]:  # a registry name or a run folder
+        return episode_rows(controller, "randomized", VALIDATION)[0]
 
     base = metrics("antsmc_ndo")
     rows = []
     for folder in folders:
-        mine = metrics(LearnedController(folder, folder, "randomized", len(VALIDATION)))
+        mine = metrics(folder)
         change = {k: paired([r[k] for r in mine], [r[k] for r in base])["relative_mean"]
                   for k in ("rmse_x", "rmse_theta", "chattering")}
         rows.append((folder, change, sum(r["failed"] for r in mine)))

@@ -1,7 +1,7 @@
 format: pipe-robot-policy/1
 algorithm: sac
 env: residual
-weights: {file: policy.safetensors, sha256: 25c4f0aed736f8d88b5ad48be9cdf4516e580d906ceb600ed81429835e8049a2}
+weights: {file: policy.safetensors, sha256: 73417151959bbd08d25cec988be070568a550eaa704e6397d8e9efd104705bf4}
 network:
   layers: [latent_pi.0, latent_pi.2, mu]
   net_arch: [64, 64]
@@ -56,13 +56,16 @@ base_controller:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
 training:
-  command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac_w2/seed_3 --seed
-    3 --timesteps 1200000 --residual-scale 0.2 --gain-range 3.0 --decision-period 10 --reward-scale 0.001 0.005 --smoothness-weight
-    2.0 --torque-variation-weight 0.0 --history 1 --eval-freq 10000 --eval-episodes 5 --checkpoint-freq 20000 --resume --no-progress
-    --device cpu
+  command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac_caps/seed_2 --seed
+    2 --residual-scale 0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period
+    10 --reward-scale 0.001 0.005 --smoothness-weight 2.0 --torque-variation-weight 0.0 --caps-temporal-weight 1.0 --caps-spatial-weight
+    1.0 --caps-spatial-std 0.01 --history 1 --eval-freq 10000 --eval-episodes 5 --checkpoint-freq 20000 --no-progress --device
+    cpu
   total_timesteps: 1200000
   scenario: randomized
-  seed: 3
+  seed: 2
   reward_scale: [0.001, 0.005]
   smoothness_weight: 2.0
   torque_variation_weight: 0.0
+  caps_temporal_weight: 1.0
+  caps_spatial_weight: 1.0
