@@ -11,10 +11,10 @@ rl-zoo3 (``callback: agents.algos.ZeroResidualStart`` in ``agents/hyperparams``)
 the same policy. The warm-up with the policy needs the classes below, which rl-zoo3 cannot
 pick: under rl-zoo3 the warm-up samples uniform actions, as plain SB3 does.
 
-SAC here also takes CAPS (Mysore et al. 2021, "Regularizing action policies for smooth
-control"): the actor's loss gains ``caps_temporal * |mu(s) - mu(s')|`` (successive decisions)
+SAC and PPO here also take CAPS (Mysore et al. 2021, "Regularizing action policies for smooth
+control"): the policy's loss gains ``caps_temporal * |mu(s) - mu(s')|`` (successive decisions)
 and ``caps_spatial * |mu(s) - mu(s~)|``, s~ ~ N(s, caps_sigma^2) (nearby states), on the
-deterministic action mu. With both weights 0 (the default) it is SB3's SAC.
+deterministic action mu. With both weights 0 (the default) they are SB3's SAC and PPO.
 """
 
 from __future__ import annotations
@@ -85,6 +85,68 @@ class SmoothSAC(SAC):
             del buffer.sample, optimizer.step  # type: ignore[union-attr]
 
 
+class SmoothPPO(PPO):
+    """PPO with the CAPS terms on its policy's loss (see the module docstring)."""
+
+    def __init__(self, *args: Any, caps_temporal: float = 0.0, caps_spatial: float = 0.0, caps_sigma: float = 0.05,
+                 **kwargs: Any) -> None:
+        self.caps_temporal, self.caps_spatial, self.caps_sigma = caps_temporal, caps_spatial, caps_sigma
+        super().__init__(*args, **kwargs)
+
+    def caps_penalty(self, observations: torch.Tensor, next_observations: torch.Tensor) -> torch.Tensor:
+        def mu(obs: torch.Tensor) -> torch.Tensor:
+            return self.policy.get_distribution(obs).mode()
+
+        here = mu(observations)
+        penalty = torch.zeros((), device=here.device)
+        if self.caps_temporal:
+            successor = mu(next_observations)
+            penalty = penalty + self.caps_temporal * torch.linalg.vector_norm(here - successor, dim=1).mean()
+        if self.caps_spatial:
+            near = mu(observations + self.caps_sigma * torch.randn_like(observations))
+            penalty = penalty + self.caps_spatial * torch.linalg.vector_norm(here - near, dim=1).mean()
+        return penalty
+
+    def successor_pairs(self, batch_inds: np.ndarray) -> tuple[torch.Tensor, torch.Tensor]:
+        """The minibatch's observations that have a successor in the same episode of the rollout,
+        and those successors. ``RolloutBuffer.get`` flattens env by env: row i is env
+        i // buffer_size at step i % buffer_size."""
+        buffer = self.rollout_buffer
+        steps, envs = batch_inds % buffer.buffer_size, batch_inds // buffer.buffer_size
+        has_successor = steps + 1 < buffer.buffer_size
+        has_successor[has_successor] = buffer.episode_starts[steps[has_successor] + 1, envs[has_successor]] == 0
+        here = batch_inds[has_successor]
+        return (torch.as_tensor(buffer.observations[here], device=self.device),
+                torch.as_tensor(buffer.observations[here + 1], device=self.device))
+
+    def train(self) -> None:
+        if not (self.caps_temporal or self.caps_spatial):
+            super().train()
+            return
+        # SB3's PPO.train draws minibatches of the rollout, backpropagates their loss, clips the
+        # gradient and steps the optimizer; the penalty's gradient, on the same minibatch, is
+        # added just before that step (after the clipping) rather than by copying SB3's loop.
+        buffer, optimizer = self.rollout_buffer, self.policy.optimizer
+        get_samples, step = buffer._get_samples, optimizer.step
+        batch: list[np.ndarray] = []
+
+        def samples_and_keep(batch_inds: np.ndarray, *args: Any, **kwargs: Any) -> Any:
+            batch[:] = [batch_inds]
+            return get_samples(batch_inds, *args, **kwargs)
+
+        def step_with_penalty(*args: Any, **kwargs: Any) -> Any:
+            observations, successors = self.successor_pairs(batch[0])
+            if len(observations):
+                self.caps_penalty(observations, successors).backward()
+            return step(*args, **kwargs)
+
+        buffer._get_samples, optimizer.step = samples_and_keep, step_with_penalty  # type: ignore[method-assign]
+        try:
+            super().train()
+        finally:
+            del buffer._get_samples, optimizer.step
+
+
 class ResidualSAC(_PolicyWarmup, SmoothSAC):
     """SAC whose warm-up acts with its policy (see the module docstring)."""
 
@@ -94,8 +156,8 @@ class ResidualTD3(_PolicyWarmup, TD3):
 
 
 ALGOS: dict[tuple[str, bool], type[BaseAlgorithm]] = {
-    ("sac", True): ResidualSAC, ("td3", True): ResidualTD3, ("ppo", True): PPO,
-    ("sac", False): SmoothSAC, ("td3", False): TD3, ("ppo", False): PPO,
+    ("sac", True): ResidualSAC, ("td3", True): ResidualTD3, ("ppo", True): SmoothPPO,
+    ("sac", False): SmoothSAC, ("td3", False): TD3, ("ppo", False): SmoothPPO,
 }
 
 

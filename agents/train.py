@@ -43,7 +43,7 @@ from agents.checkpoints import (
     write_whole,
 )
 from agents.flags import command_line, flag_for
-from agents.train_config import ENV_IDS, EVAL_SEED, STARTS_AS_BASE, TrainConfig
+from agents.train_config import CAPS_ALGOS, ENV_IDS, EVAL_SEED, STARTS_AS_BASE, TrainConfig
 from agents.vec_env import (
     AdversaryInTheLoop,
     PipeRobotAdversarySB3VecEnv,
@@ -243,7 +243,7 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     else:
         caps: dict[str, Any] = ({"caps_temporal": config.caps_temporal_weight,
                                  "caps_spatial": config.caps_spatial_weight,
-                                 "caps_sigma": config.caps_spatial_std} if config.algo == "sac" else {})
+                                 "caps_sigma": config.caps_spatial_std} if config.algo in CAPS_ALGOS else {})
         model = cls(policy, env, seed=config.seed, device=config.device, tensorboard_log=str(out / "tb"), verbose=0,
                     **params, **caps)
     steps: list[BaseCallback] = [ZeroResidualStart()] if config.env in STARTS_AS_BASE else []

@@ -20,6 +20,8 @@ STARTS_AS_BASE = ("residual", "gains")
 """The envs whose policy starts as exactly their base controller (a zero output) and warms up
 with it: a torque-correcting agent should begin where the tuned controller is. An adversary
 starts as plain SB3 does, exploring the whole wrench box."""
+CAPS_ALGOS = ("sac", "ppo")
+"""The algorithms that take the CAPS smoothness terms (agents.algos.SmoothSAC, SmoothPPO)."""
 EVAL_SEED = 20_000
 """Held-out seeds of the evaluations during training (training uses seed + i, i < n_envs,
 then continues each env's stream; the final comparison uses 10_000 + k)."""
@@ -74,13 +76,14 @@ class TrainConfig:
     chattering metric's measure; the env's default is 0): where the base controller's torque
     and the agent's meet, it sees what chatters."""
     caps_temporal_weight: float = 0.0
-    """CAPS temporal weight (SAC only): the actor's loss gains this times the distance between its
-    deterministic actions at successive decisions (0: SB3's SAC)."""
+    """CAPS temporal weight (SAC and PPO): the policy's loss gains this times the distance between its
+    deterministic actions at successive decisions (0: SB3's algorithm)."""
     caps_spatial_weight: float = 0.0
-    """CAPS spatial weight (SAC only): the actor's loss gains this times the distance between its
+    """CAPS spatial weight (SAC and PPO): the policy's loss gains this times the distance between its
     deterministic actions at an observation and at one perturbed by caps_spatial_std."""
     caps_spatial_std: float = 0.05
-    """Standard deviation of CAPS's perturbation of the observation, in its units (SAC only)."""
+    """Standard deviation of CAPS's perturbation of the observation, in the policy's input units
+    (normalized ones with normalize; SAC and PPO)."""
     history: int = 1
     """Decisions of observations the policy sees, oldest first (SB3's VecFrameStack; 1: the
     current one). Velocities are not measured: a pure agent may want a few to infer them."""
@@ -117,8 +120,9 @@ class TrainConfig:
                 raise ValueError(f"{name} must be in [0, 1e6], got {getattr(self, name)}")
         if not 0.0 < self.caps_spatial_std <= 1e3:
             raise ValueError(f"caps_spatial_std must be in (0, 1e3], got {self.caps_spatial_std}")
-        if (self.caps_temporal_weight or self.caps_spatial_weight) and self.algo != "sac":
-            raise ValueError(f"caps_temporal_weight and caps_spatial_weight apply to sac only, not {self.algo}")
+        if (self.caps_temporal_weight or self.caps_spatial_weight) and self.algo not in CAPS_ALGOS:
+            raise ValueError(f"caps_temporal_weight and caps_spatial_weight apply to {' and '.join(CAPS_ALGOS)} "
+                             f"only, not {self.algo}")
         if not 1 <= self.history <= 64:
             raise ValueError(f"history must be in [1, 64] decisions, got {self.history}")
         if not 1.0 < self.gain_range <= 100.0:
