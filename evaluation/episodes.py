@@ -39,7 +39,10 @@ def episode_rows(controller: str | Any, scenario: Scenario | str, seeds: list[in
             raise ValueError(f"gains apply to the classical controllers ({', '.join(CLASSICAL)}), "
                              f"not to {controller!r}")
         options = {} if gains is None else {"gains": gains}
-        if controller not in all_controllers() and (Path(controller) / DESCRIPTION_FILE).is_file():
+        if controller not in all_controllers() and Path(controller).is_dir():
+            if not (Path(controller) / DESCRIPTION_FILE).is_file():
+                raise ValueError(f"{controller}: a folder without {DESCRIPTION_FILE}, so no finished run (python -m "
+                                 f"agents.weights RUN writes it for a run that has model.zip)")
             from agents.policies import LearnedController  # as the registry does: only when needed
 
             policy = LearnedController(controller, Path(controller), sc, len(seeds))

@@ -96,6 +96,12 @@ def test_a_run_folder_is_searched_as_its_registry_entry(tmp_path):
     assert main(["falsify", str(tmp_path), "--out", str(tmp_path / "e")]) == 2  # no policy there
 
 
+def test_a_folder_without_a_finished_policy_is_refused_naming_it(tmp_path):
+    (tmp_path / "model.zip").write_bytes(b"")
+    with pytest.raises(ValueError, match=f"{tmp_path}: a folder without policy.yaml, so no finished run"):
+        episode_rows(str(tmp_path), "randomized", [0], episode_time=0.1)
+
+
 def test_a_stopped_search_resumes_to_the_uninterrupted_result(tmp_path):
     whole = falsify("smc", "randomized", 12, tmp_path / "whole", seed=3, log=lambda _: None, **SMALL)
     record = tmp_path / "cut" / "search.jsonl"
