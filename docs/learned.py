@@ -17,8 +17,14 @@ scores form a (training seeds x test episodes) matrix, and the page gives:
 - the learning curves (``docs/learning_curves.py``): when each run first came within 20% below
   antsmc_ndo's validation nRMSE, in decisions and in wall time, if it ever did.
 
-    python docs/learned.py residual_sac=runs/residual_sac/seed_* gains_sac=runs/gains_sac/seed_* \\
-        pure_ppo=runs/pure_ppo/seed_* [--seeds 50] [--curves docs/figures/learning_curves.csv]
+The shipped sweeps are kept weights only in docs/sweeps (``docs/keep_runs.py``), so the page
+regenerates from a checkout:
+
+    python docs/learned.py 'residual_sac=docs/sweeps/residual_sac/seed_*' \\
+        'residual_ppo=docs/sweeps/residual_ppo/seed_*' ... [--seeds 50] [--curves docs/figures/learning_curves.csv]
+
+A family given as the shipped agent's own folder (``gains_sac=agents/pretrained/gains_sac``) is
+that one run, and the page says so.
 """
 
 from __future__ import annotations
@@ -112,6 +118,9 @@ def shipped_check(medians: dict[str, Path]) -> list[str]:
     for name, folder in medians.items():
         if not is_shipped(name):
             lines.append(f"- {name}: not shipped (a recipe compared beside the shipped ones).")
+        elif folder.resolve() == (PRETRAINED_DIR / name).resolve():
+            lines.append(f"- `{name}`: the shipped run alone (training seed {run_config(folder).seed}); no sweep "
+                         "of it was evaluated here, so it has no spread over training seeds.")
         elif weights_hash(PRETRAINED_DIR / name) == weights_hash(folder):
             lines.append(f"- `{name}` is the median run, training seed {run_config(folder).seed} (same weights hash).")
         else:
@@ -176,13 +185,11 @@ def run_wall_seconds(folder: Path) -> float:
 
 
 def training_lines(families: dict[str, list[Path]]) -> list[str]:
-    """Per family: the first seed's command (with the folder as given here, not resumed), budget, wall times."""
+    """Per family: the first seed's command as recorded (not resumed), budget, wall times."""
     lines = []
     for name, folders in families.items():
         record = yaml.safe_load((folders[0] / "config.yaml").read_text())
-        command = record.get("command", "(command not recorded)").replace(str(run_config(folders[0]).out),
-                                                                           str(folders[0]))
-        command = command.replace(" --resume", "")
+        command = record.get("command", "(command not recorded)").replace(" --resume", "")
         walls = ", ".join(f"{run_wall_seconds(f) / 60:.0f}" for f in folders)
         lines += [f"- **{name}**: `{command}` (seed K: `--seed K --out .../seed_K`; `--seeds 0-4` runs them all), "
                   f"{record['total_timesteps']:,} decisions per seed; wall time per seed [min]: {walls}."]

@@ -9,9 +9,11 @@ in families, ``NAME=GLOB`` (as docs/learned.py takes them), one line per trainin
 tuned antsmc_ndo is the reference line, and its row in the CSV beside the figure has family
 ``antsmc_ndo``.
 ``--points`` keeps that many checkpoints per run, evenly spread, the last one always.
+``--update`` evaluates only the families given and keeps the other families' rows of the CSV
+already there, so one retrained family needs no other family's checkpoints.
 Checkpoints unpickle: give only run folders you trust.
 
-    python docs/learning_curves.py NAME=GLOB [NAME=GLOB ...] [--points 12] [--workers 2] \\
+    python docs/learning_curves.py NAME=GLOB [NAME=GLOB ...] [--points 12] [--workers 2] [--update] \\
         [--out docs/figures/learning_curves.png]
 """
 
@@ -92,6 +94,23 @@ def curve(job: tuple[str, Path, int]) -> dict:
             "wall": wall_at(folder, steps), "nrmse": [p[0] for p in points], "failed": [p[1] for p in points]}
 
 
+def read_curves(table: Path) -> tuple[list[dict], float, float]:
+    """The curves of a CSV this script wrote, and its antsmc_ndo row (nRMSE, failure rate)."""
+    with table.open() as f:
+        rows = list(csv.DictReader(f))
+    reference = next(r for r in rows if r["family"] == "antsmc_ndo")
+    curves: dict[str, dict] = {}
+    for r in rows:
+        if r["family"] == "antsmc_ndo":
+            continue
+        c = curves.setdefault(r["folder"], {"family": r["family"], "seed": int(r["seed"]), "folder": r["folder"],
+                                            "steps": [], "wall": [], "nrmse": [], "failed": []})
+        for key, column, kind in (("steps", "step", int), ("wall", "wall_seconds", float),
+                                  ("nrmse", "nrmse", float), ("failed", "failed", float)):
+            c[key].append(kind(r[column]))
+    return list(curves.values()), float(reference["nrmse"]), float(reference["failed"])
+
+
 def plot(curves: list[dict], reference: float, out: Path) -> None:
     plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharex="col", sharey="row")
@@ -127,16 +146,23 @@ def main() -> None:
     parser.add_argument("--points", type=int, default=12, help="checkpoints evaluated per run (at least 1)")
     parser.add_argument("--workers", type=int, default=1, help="runs evaluated side by side, in processes")
     parser.add_argument("--out", type=Path, default=Path("docs/figures/learning_curves.png"))
+    parser.add_argument("--update", action="store_true",
+                        help="keep the rows of the families not given from the CSV beside --out")
     args = parser.parse_args()
     if args.points < 1:
         parser.error(f"--points must be at least 1, got {args.points}")
-    jobs = [(name, folder, args.points) for name, folders in families_from(parser, args.families).items()
-            for folder in folders]
+    families = families_from(parser, args.families)
+    table = args.out.with_suffix(".csv")
+    if args.update and not table.is_file():
+        parser.error(f"--update: no file {table} to keep rows from")
+    previous = read_curves(table)[0] if args.update else []
+    jobs = [(name, folder, args.points) for name, folders in families.items() for folder in folders]
     done = {c["folder"]: c for c in parallel_map(curve, jobs, "local", args.workers, None)}
-    curves = [done[str(folder)] for _, folder, _ in jobs]
+    curves = [c for c in previous if c["family"] not in families] + [done[str(folder)] for _, folder, _ in jobs]
+    order = list(dict.fromkeys([c["family"] for c in previous] + list(families)))  # an updated family keeps its colour
+    curves.sort(key=lambda c: order.index(c["family"]))
     reference, reference_failed = score(episode_rows("antsmc_ndo", "randomized", VALIDATION)[0])
     plot(curves, reference, args.out)
-    table = args.out.with_suffix(".csv")
     with table.open("w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(["family", "seed", "folder", "step", "wall_seconds", "nrmse", "failed"])
