@@ -1,0 +1,70 @@
+"""The residual levers' trade-off: every lever run's RMSE change against its chattering change,
+both against antsmc_ndo on the validation seeds, beside the goal (20% less RMSE on both joints,
+no more chattering). Reads docs/figures/levers.csv (the measurements of docs/levers.md, each made
+with ``python docs/select_residual.py RUN``) and writes docs/figures/levers.png.
+
+    python docs/levers_front.py [--table docs/figures/levers.csv]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from pathlib import Path
+
+from evaluation.plots import pyplot
+
+GOAL = -20.0  # [%]
+KINDS = (("CAPS", "^"), ("--smoothness-weight", "D"), ("--reward-scale", "D"), ("defaults", "o"))
+
+
+def kind(lever: str) -> tuple[str, str]:
+    """The lever's kind, for the legend, and its marker."""
+    for prefix, marker in KINDS:
+        if lever.startswith(prefix) or prefix in lever:
+            name = {"--reward-scale": "reward shape", "--smoothness-weight": "reward shape"}.get(prefix, prefix)
+            return name, marker
+    return "other (cutoff, TV, budget, period, episodes)", "X"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--table", type=Path, default=Path(__file__).parent / "figures" / "levers.csv")
+    args = parser.parse_args()
+    with args.table.open() as f:
+        rows = list(csv.DictReader(f))
+    groups = list(dict.fromkeys((r["algo"], float(r["residual_scale"])) for r in rows))
+    plt = pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=(14.5, 5.2), sharey=True)
+    for ax, joint, label in zip(axes, ("rmse_x", "rmse_theta"), ("RMSE x", "RMSE θ"), strict=True):
+        ax.fill_between([-20.0, 0.0], -40.0, GOAL, color="tab:green", alpha=0.2, label="the goal")
+        ax.axhline(0.0, color="k", lw=0.8)
+        ax.axvline(0.0, color="k", lw=0.8)
+        for algo, scale in groups:
+            ax.scatter([], [], color=f"C{groups.index((algo, scale))}", marker="s",
+                       label=f"{algo.upper()}, residual scale {scale:g}")
+        for name, marker in dict(kind(r["lever"]) for r in rows).items():
+            ax.scatter([], [], color="grey", marker=marker, label=name)
+        for r in rows:
+            color = f"C{groups.index((r['algo'], float(r['residual_scale'])))}"
+            ax.scatter(float(r["chattering"]) * 100, float(r[joint]) * 100, color=color,
+                       marker=kind(r["lever"])[1], s=40, alpha=0.85, edgecolor="k", linewidth=0.4)
+        ax.set_xscale("symlog", linthresh=10.0)
+        ax.set_xlabel("chattering change against antsmc_ndo [%] (symlog)")
+        ax.set_ylabel(f"{label} change against antsmc_ndo [%]")
+        ax.set_ylim(-40, 20)
+        ax.set_xlim(-20, 120)
+        ax.grid(alpha=0.3)
+    handles, labels = axes[0].get_legend_handles_labels()
+    unique = dict(zip(labels, handles, strict=True))
+    axes[1].legend(unique.values(), unique.keys(), fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    fig.suptitle("Residual levers on validation seeds 20000-20019: accuracy against chattering (lower left is better)")
+    fig.tight_layout()
+    out = args.table.with_suffix(".png")
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
