@@ -1,4 +1,5 @@
-# the shipped residual_ppo's recipe (with --normalize): 256 native envs, 6M decisions
+# PPO on 256 native envs, 6M decisions; the shipped residual_ppo adds --normalize --residual-scale 0.5
+# --smoothness-weight 12.5 (the README gives its command)
 PipeRobotResidual-v0:
   n_timesteps: 6000000
   policy: MlpPolicy

@@ -2,10 +2,10 @@ config:
   algo: ppo
   env: residual
   scenario: randomized
-  out: runs/residual_ppo/seed_1
-  seed: 1
-  total_timesteps: 6000000
-  residual_scale: 0.2
+  out: runs/residual_ppo/seed_3
+  seed: 3
+  total_timesteps: null
+  residual_scale: 0.5
   residual_cutoff: null
   gain_range: 3.0
   opponent: antsmc_ndo
@@ -20,24 +20,20 @@ config:
   reward_scale:
   - 0.001
   - 0.005
-  smoothness_weight: 2.0
+  smoothness_weight: 12.5
   torque_variation_weight: 0.0
   caps_temporal_weight: 0.0
   caps_spatial_weight: 0.0
   caps_spatial_std: 0.05
   history: 1
   normalize: true
-  eval_freq: 200000
+  eval_freq: 500000
   eval_episodes: 5
   checkpoint_freq: 500000
   resume: false
   progress_bar: false
   device: cpu
-  hyperparams:
-    n_envs: 256
-    n_steps: 64
-    batch_size: 4096
-    n_epochs: 5
+  hyperparams: {}
 hyperparams:
   n_steps: 64
   batch_size: 4096
@@ -55,11 +51,10 @@ hyperparams:
   policy: MlpPolicy
   action_noise: null
 total_timesteps: 6000000
-command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/residual_ppo/seed_1
-  --seed 1 --timesteps 6000000 --residual-scale 0.2 --gain-range 3.0 --opponent antsmc_ndo
-  --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale 0.001
-  0.005 --smoothness-weight 2.0 --torque-variation-weight 0.0 --caps-temporal-weight
-  0.0 --caps-spatial-weight 0.0 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq
-  200000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu --hyperparams
-  n_envs=256 n_steps=64 batch_size=4096 n_epochs=5
-wall_seconds: 849.7
+command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/residual_ppo/seed_3
+  --seed 3 --residual-scale 0.5 --gain-range 3.0 --opponent antsmc_ndo --amplitude
+  45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale 0.001 0.005 --smoothness-weight
+  12.5 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight
+  0.0 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes
+  5 --checkpoint-freq 500000 --no-progress --device cpu
+wall_seconds: 1016.4

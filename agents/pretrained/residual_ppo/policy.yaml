@@ -1,7 +1,7 @@
 format: pipe-robot-policy/1
 algorithm: ppo
 env: residual
-weights: {file: policy.safetensors, sha256: cdb507468d8e51aa429964cd26acb86e234b1d75126b19818567c85c1693effb}
+weights: {file: policy.safetensors, sha256: 3eff7399b745e5ab648e401db2396a0b02187879945b5ed493dde04aa0fbbb01}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
@@ -27,7 +27,7 @@ action:
   low: [-1.0, -1.0]
   high: [1.0, 1.0]
 decision_period: 10
-residual_scale: 0.2
+residual_scale: 0.5
 residual_cutoff: null
 gain_range: null
 base_controller:
@@ -56,16 +56,16 @@ base_controller:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
 training:
-  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/residual_ppo/seed_1 --seed 1
-    --timesteps 6000000 --residual-scale 0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0
-    --decision-period 10 --reward-scale 0.001 0.005 --smoothness-weight 2.0 --torque-variation-weight 0.0 --caps-temporal-weight
-    0.0 --caps-spatial-weight 0.0 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 200000 --eval-episodes 5 --checkpoint-freq
-    500000 --no-progress --device cpu --hyperparams n_envs=256 n_steps=64 batch_size=4096 n_epochs=5
+  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/residual_ppo/seed_3 --seed 3 --residual-scale
+    0.5 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale
+    0.001 0.005 --smoothness-weight 12.5 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.0
+    --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress
+    --device cpu
   total_timesteps: 6000000
   scenario: randomized
-  seed: 1
+  seed: 3
   reward_scale: [0.001, 0.005]
-  smoothness_weight: 2.0
+  smoothness_weight: 12.5
   torque_variation_weight: 0.0
   caps_temporal_weight: 0.0
   caps_spatial_weight: 0.0
