@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from evaluation.episodes import episode_rows
-from evaluation.plots import pyplot
+from evaluation.plots import pyplot, save_figure
 from pipe_robot_env.presets import scenario_from_dict
 
 VALIDATION_SEED = 20_000
@@ -100,10 +100,7 @@ def plot(errors: dict[str, tuple[np.ndarray, np.ndarray, int]], out: Path) -> No
         axes[k].set_yscale("log")
     axes[0].legend(fontsize=8)
     fig.suptitle("The first 0.5 s of the randomized validation episodes")
-    fig.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save_figure(fig, out)
 
 
 def main() -> None:

@@ -31,7 +31,7 @@ from agents.checkpoints import checkpoint_step
 from agents.train import export_checkpoint, run_config
 from evaluation.episodes import episode_rows
 from evaluation.metrics import normalized_rmse
-from evaluation.plots import pyplot
+from evaluation.plots import legend_once, pyplot, save_figure
 from evaluation.runner import parallel_map
 
 VALIDATION = list(range(20_000, 20_020))
@@ -129,14 +129,9 @@ def plot(curves: list[dict], reference: float, out: Path) -> None:
     axes[0, 0].set_xscale("log")  # the pure agents train on 10x the decisions of the others
     axes[0, 0].set_ylabel("validation nRMSE (mean of RMSE / (1 mm, 5 mrad))")
     axes[1, 0].set_ylabel("validation episodes failed [%]")
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    unique = dict(zip(labels, handles, strict=True))
-    axes[0, 1].legend(unique.values(), unique.keys(), fontsize=8)
+    legend_once(axes[0, 0], axes[0, 1], fontsize=8)
     fig.suptitle("Learning curves on validation seeds 20000-20019 (randomized preset)")
-    fig.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save_figure(fig, out)
 
 
 def main() -> None:

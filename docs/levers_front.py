@@ -12,7 +12,7 @@ import argparse
 import csv
 from pathlib import Path
 
-from evaluation.plots import pyplot
+from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
 KINDS = (("CAPS", "^"), ("--smoothness-weight", "D"), ("--reward-scale", "D"), ("defaults", "o"))
@@ -55,14 +55,9 @@ def main() -> None:
         ax.set_ylim(-40, 20)
         ax.set_xlim(-20, 120)
         ax.grid(alpha=0.3)
-    handles, labels = axes[0].get_legend_handles_labels()
-    unique = dict(zip(labels, handles, strict=True))
-    axes[1].legend(unique.values(), unique.keys(), fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    legend_once(axes[0], axes[1], fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.suptitle("Residual levers on validation seeds 20000-20019: accuracy against chattering (lower left is better)")
-    fig.tight_layout()
-    out = args.table.with_suffix(".png")
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    out = save_figure(fig, args.table.with_suffix(".png"))
     print(f"wrote {out}")
 
 

@@ -17,15 +17,12 @@ import shutil
 import time
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 
 from agents.registry import all_controllers
 from evaluation.episodes import episode_rows
 from evaluation.falsify import Search, cost, falsify_all
+from evaluation.plots import pyplot, save_figure
 from pipe_robot_env.presets import load_scenario
 
 DOCS = Path(__file__).parent
@@ -135,7 +132,7 @@ def _page(summaries: list[dict], cross: dict, budget: int, seconds: float) -> st
 def _bars(summaries: list[dict], path: Path) -> None:
     names = [s["controller"] for s in summaries]
     x = np.arange(len(names))
-    fig, ax = plt.subplots(figsize=(8, 3.8))
+    fig, ax = pyplot().subplots(figsize=(8, 3.8))
     bars = ((-0.2, "search", "CMA-ES search", "C3"), (0.2, "random", "random episodes", "C0"))
     for offset, key, label, color in bars:
         ax.bar(x + offset, [s[key]["cost"] for s in summaries], 0.4, label=label, color=color)
@@ -145,9 +142,7 @@ def _bars(summaries: list[dict], path: Path) -> None:
     ax.set_ylabel("worst cost (nRMSE)")
     ax.set_title(f"worst case of {summaries[0]['episodes']} episodes on {SCENARIO}")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 if __name__ == "__main__":

@@ -24,6 +24,22 @@ def pyplot() -> Any:
     return plt
 
 
+def save_figure(fig: Any, path: Path, dpi: int = 110) -> Path:
+    """Lay out, write (making its folder) and close ``fig``; return ``path``."""
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=dpi)
+    pyplot().close(fig)
+    return path
+
+
+def legend_once(source: Any, target: Any, **kwargs: Any) -> None:
+    """A legend on ``target`` of ``source``'s labelled artists, each label once."""
+    handles, labels = source.get_legend_handles_labels()
+    unique = dict(zip(labels, handles, strict=True))
+    target.legend(unique.values(), unique.keys(), **kwargs)
+
+
 def make_figures(out: Path, rows: list[dict[str, Any]]) -> list[str]:
     """Write the figures into ``out/figures``; return their paths relative to ``out``."""
     figures = out / "figures"
@@ -89,11 +105,7 @@ def _traces(out: Path, scenario: str, figures: Path) -> Path | None:
     axes[3, 0].legend(fontsize=7, loc="upper right")
     fig.suptitle(f"{scenario}: the first seed (error axes clipped at the median controller's peak; "
                  "x and dotted line: an episode's failure)", fontsize=10)
-    fig.tight_layout()
-    path = figures / f"traces_{safe_name(scenario)}.png"
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return save_figure(fig, figures / f"traces_{safe_name(scenario)}.png", dpi=90)
 
 
 def _boxplots(rows: list[dict[str, Any]], scenarios: list[str], key: str, joint: int, figures: Path) -> Path:
@@ -123,11 +135,7 @@ def _boxplots(rows: list[dict[str, Any]], scenarios: list[str], key: str, joint:
     for ax in axes[:, 0]:
         ax.set_ylabel(f"RMSE {label} [{unit}]")
     fig.suptitle(f"RMSE {label} of the completed episodes (✗n: n failed episodes, not in the box)", fontsize=10)
-    fig.tight_layout()
-    path = figures / f"boxplot_{key}.png"
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return save_figure(fig, figures / f"boxplot_{key}.png", dpi=90)
 
 
 def _robustness(axis: str, rows: list[dict[str, Any]], figures: Path) -> Path:
@@ -152,8 +160,4 @@ def _robustness(axis: str, rows: list[dict[str, Any]], figures: Path) -> Path:
         axes[j].grid(alpha=0.3)
     axes[0].legend(fontsize=7)
     fig.suptitle(f"Robustness: {axis} (x: an episode failed; dashed: the error bound of the margin)")
-    fig.tight_layout()
-    path = figures / f"robustness_{axis}.png"
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return save_figure(fig, figures / f"robustness_{axis}.png", dpi=90)

@@ -28,7 +28,7 @@ import yaml
 
 from baselines import CONTROLLERS, ControllerGains, gains_from_dict
 from evaluation.episodes import episode_rows
-from evaluation.plots import pyplot
+from evaluation.plots import pyplot, save_figure
 from evaluation.results import write_text_atomic
 from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.scenario import Scenario
@@ -254,9 +254,7 @@ def plot_progress(finished: list[Any], pareto: bool, rung: str, path: Path) -> N
         ax.set(xlabel="trial", ylabel="objective (log)", yscale="log", title=f"{rung}: tuning progress")
         ax.legend(fontsize=8)
     ax.grid(alpha=0.3, which="both")
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+    save_figure(fig, path, dpi=90)
 
 
 def plot_fronts(studies: dict[str, Path], operating: dict[str, tuple[float, float]], path: Path) -> None:
@@ -280,7 +278,5 @@ def plot_fronts(studies: dict[str, Path], operating: dict[str, tuple[float, floa
     ax.title.set_fontsize(9)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save_figure(fig, path, dpi=100)
 

@@ -10,6 +10,7 @@ import pytest
 
 from evaluation.cli import main
 from evaluation.metrics import MEASURED, episode_metrics, settling_time
+from evaluation.plots import legend_once, pyplot, save_figure
 from evaluation.results import read_results
 from evaluation.rollout import Traces
 from evaluation.runner import Job, evaluate, run_job
@@ -216,3 +217,23 @@ def test_render_writes_an_animated_gif(tmp_path) -> None:  # type: ignore[no-unt
                  "--out", str(out)]) == 0
     with Image.open(out) as gif:
         assert gif.n_frames == 4  # the start and one frame per 100 ms
+
+
+def test_save_figure_writes_into_a_new_folder_and_closes(tmp_path) -> None:
+    plt = pyplot()
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    path = save_figure(fig, tmp_path / "new" / "figure.png")
+    assert path.read_bytes().startswith(b"\x89PNG")
+    assert not plt.fignum_exists(fig.number)
+
+
+def test_legend_once_lists_each_label_once() -> None:
+    plt = pyplot()
+    fig, (left, right) = plt.subplots(1, 2)
+    for seed in range(3):
+        left.plot([0, 1], [seed, seed], label="family A")
+    left.plot([0, 1], [1, 0], label="family B")
+    legend_once(left, right)
+    assert [t.get_text() for t in right.get_legend().get_texts()] == ["family A", "family B"]
+    plt.close(fig)
