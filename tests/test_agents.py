@@ -14,7 +14,7 @@ from agents.policies import LearnedController, load_model
 from agents.registry import PRETRAINED_DESCRIPTIONS, all_controllers, make_controller
 from agents.train import ENV_IDS, HYPERPARAMS, TrainConfig, load_hyperparams, make_vec_env, train, training_scenario
 from agents.vec_env import PipeRobotResidualSB3VecEnv
-from agents.weights import load_policy
+from agents.weights import WEIGHTS_FILE, load_policy
 from baselines import make_controller as make_classical
 
 TINY = {"learning_starts": 50, "batch_size": 32, "buffer_size": 2000, "train_freq": 4, "gradient_steps": 1,
@@ -104,6 +104,20 @@ def test_tiny_training_saves_loads_and_resumes(algo: str, tmp_path) -> None:  # 
     resumed = train(TrainConfig(**{**config.__dict__, "total_timesteps": 512, "resume": True}))
     assert load_model(resumed, "residual").num_timesteps >= 512
 
+
+@pytest.mark.parametrize("algo", ["sac", "ppo"])
+def test_the_same_seed_trains_the_same_weights_and_another_seed_others(algo: str, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    extra = {"n_steps": 32, "batch_size": 32, "n_envs": 2} if algo == "ppo" else TINY
+
+    def weights(seed: int, name: str) -> bytes:
+        config = TrainConfig(algo=algo, env="residual", out=str(tmp_path / name), seed=seed, total_timesteps=256,
+                             eval_freq=128, eval_episodes=1, checkpoint_freq=128, progress_bar=False,
+                             hyperparams=extra)
+        return (train(config).parent / WEIGHTS_FILE).read_bytes()
+
+    first = weights(0, "first")
+    assert weights(0, "again") == first
+    assert weights(1, "other") != first
 
 def _replay_matches_the_env(path: Path, env_id: str, seed: int, **env_kwargs: object) -> float:
     """Drive ``env_id`` with the weights-only policy in ``path`` and replay the same agent, as a
