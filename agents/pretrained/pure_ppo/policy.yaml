@@ -1,7 +1,7 @@
 format: pipe-robot-policy/1
 algorithm: ppo
 env: pure
-weights: {file: policy.safetensors, sha256: 0e1014dd4da79bf3b15b8b1980f3b3ef59a883211c49cdeebe62f460e0fae795}
+weights: {file: policy.safetensors, sha256: 90846fa57f60a79c948c4d5424f52c3736ed0ceb2a0c006f6c3d65190d8cccb6}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
@@ -44,14 +44,16 @@ residual_cutoff: null
 gain_range: null
 base_controller: null
 training:
-  command: pipe-robot train --algo ppo --env pure --scenario randomized --out runs/pure_ppo_h4/seed_0 --seed 0 --timesteps
-    12000000 --residual-scale 0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period
-    10 --reward-scale 0.01 0.05 --smoothness-weight 0.01 --torque-variation-weight 0.0 --history 4 --normalize --eval-freq
-    200000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu --hyperparams n_envs=256 n_steps=64 batch_size=4096
-    n_epochs=5
+  command: pipe-robot train --algo ppo --env pure --scenario randomized --out runs/pure_ppo/seed_4 --seed 4 --residual-scale
+    0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale
+    0.01 0.05 --smoothness-weight 0.01 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.0
+    --caps-spatial-std 0.05 --history 4 --normalize --eval-freq 200000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress
+    --device cpu
   total_timesteps: 12000000
   scenario: randomized
-  seed: 0
+  seed: 4
   reward_scale: [0.01, 0.05]
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  caps_temporal_weight: 0.0
+  caps_spatial_weight: 0.0
