@@ -2,8 +2,8 @@ config:
   algo: sac
   env: residual
   scenario: randomized
-  out: runs/residual_sac_caps/seed_2
-  seed: 2
+  out: runs/residual_sac/seed_0
+  seed: 0
   total_timesteps: null
   residual_scale: 0.2
   residual_cutoff: null
@@ -52,10 +52,10 @@ hyperparams:
   policy: MlpPolicy
   action_noise: null
 total_timesteps: 1200000
-command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac_caps/seed_2
-  --seed 2 --residual-scale 0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude
+command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac/seed_0
+  --seed 0 --residual-scale 0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude
   45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale 0.001 0.005 --smoothness-weight
   2.0 --torque-variation-weight 0.0 --caps-temporal-weight 1.0 --caps-spatial-weight
   1.0 --caps-spatial-std 0.01 --history 1 --eval-freq 10000 --eval-episodes 5 --checkpoint-freq
   20000 --no-progress --device cpu
-wall_seconds: 952.5
+wall_seconds: 3497.8

@@ -1,7 +1,7 @@
 format: pipe-robot-policy/1
 algorithm: sac
 env: residual
-weights: {file: policy.safetensors, sha256: 73417151959bbd08d25cec988be070568a550eaa704e6397d8e9efd104705bf4}
+weights: {file: policy.safetensors, sha256: 841c3fd6d11556c40824154494bb7842537578cab4c758d82b35117a40976f64}
 network:
   layers: [latent_pi.0, latent_pi.2, mu]
   net_arch: [64, 64]
@@ -56,14 +56,14 @@ base_controller:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
 training:
-  command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac_caps/seed_2 --seed
-    2 --residual-scale 0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period
-    10 --reward-scale 0.001 0.005 --smoothness-weight 2.0 --torque-variation-weight 0.0 --caps-temporal-weight 1.0 --caps-spatial-weight
-    1.0 --caps-spatial-std 0.01 --history 1 --eval-freq 10000 --eval-episodes 5 --checkpoint-freq 20000 --no-progress --device
+  command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac/seed_0 --seed 0 --residual-scale
+    0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale
+    0.001 0.005 --smoothness-weight 2.0 --torque-variation-weight 0.0 --caps-temporal-weight 1.0 --caps-spatial-weight 1.0
+    --caps-spatial-std 0.01 --history 1 --eval-freq 10000 --eval-episodes 5 --checkpoint-freq 20000 --no-progress --device
     cpu
   total_timesteps: 1200000
   scenario: randomized
-  seed: 2
+  seed: 0
   reward_scale: [0.001, 0.005]
   smoothness_weight: 2.0
   torque_variation_weight: 0.0
