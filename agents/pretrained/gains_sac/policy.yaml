@@ -1,7 +1,7 @@
 format: pipe-robot-policy/1
 algorithm: sac
 env: gains
-weights: {file: policy.safetensors, sha256: f4b85549b7631dff94e4806be59a24819ca6ea72ee8a9336ae286ac77fe431f3}
+weights: {file: policy.safetensors, sha256: f82e0f816219c7daca57277479a66b91c9670e687ec3e373449a16d0cfd5a757}
 network:
   layers: [latent_pi.0, latent_pi.2, mu]
   net_arch: [64, 64]
@@ -56,13 +56,16 @@ base_controller:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
 training:
-  command: pipe-robot train --algo sac --env gains --scenario randomized --out runs/gains_sac_w2_tv5/seed_3 --seed 3
-    --timesteps 1200000 --residual-scale 0.2 --gain-range 3.0 --decision-period 10 --reward-scale 0.001 0.005 --smoothness-weight
-    2.0 --torque-variation-weight 5.0 --history 1 --eval-freq 10000 --eval-episodes 5 --checkpoint-freq 20000 --no-progress
-    --device cpu
+  command: pipe-robot train --algo sac --env gains --scenario randomized --out runs/gains_sac/seed_3 --seed 3 --residual-scale
+    0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale
+    0.001 0.005 --smoothness-weight 2.0 --torque-variation-weight 5.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.0
+    --caps-spatial-std 0.05 --history 1 --eval-freq 10000 --eval-episodes 5 --checkpoint-freq 20000 --no-progress --device
+    cpu
   total_timesteps: 1200000
   scenario: randomized
   seed: 3
   reward_scale: [0.001, 0.005]
   smoothness_weight: 2.0
   torque_variation_weight: 5.0
+  caps_temporal_weight: 0.0
+  caps_spatial_weight: 0.0
