@@ -7,7 +7,9 @@ untouched), every controller every 1 ms tick on PipeRobot-v0, 10 s episodes:
   would have if its first 0.5 s tracked as well as the rest (the most a controller could gain
   by the start alone);
 - by source: antsmc_ndo's RMSE with one source of error taken out of the preset at a time;
-- the mean error over the first 0.5 s, as a figure beside the page.
+- the mean error over the first 0.5 s, as a figure beside the page;
+- where each agent's gain lies: its squared error and torque variation up to a cut, antsmc_ndo's
+  after it (an estimate: the states differ at the cut), against antsmc_ndo's whole episode.
 
     python docs/error_budget.py [--controllers antsmc_ndo,residual_ppo,residual_sac] [--seeds 20]
 """
@@ -27,6 +29,7 @@ from pipe_robot_env.presets import scenario_from_dict
 VALIDATION_SEED = 20_000
 WINDOWS = ((0.0, 0.15), (0.15, 0.5), (0.5, None))
 START = 0.5  # [s] the start the bound replaces
+CUTS = (0.15, 0.5, 1.0)  # [s] where the splice hands over to antsmc_ndo
 _NONE = 0.0
 _NO_MISMATCH = {"low": 0.0, "high": 0.0, "kind": "relative"}
 SOURCES: dict[str, dict[str, Any]] = {
@@ -86,6 +89,37 @@ def source_table(seeds: list[int]) -> list[str]:
     return lines
 
 
+def signals(controller: str, seeds: list[int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Tick times [s], squared errors (ticks, N, 2) and torque variation over tau_max (ticks, N, 2)."""
+    _, traces = episode_rows(controller, "randomized", seeds)
+    variation = np.abs(np.diff(traces.tau, axis=0, prepend=traces.tau[:1])) / np.array(traces.tau_max)
+    return traces.time, traces.error ** 2, variation
+
+
+def gain_table(agents: list[str], seeds: list[int]) -> list[str]:
+    time, base_error, base_variation = signals("antsmc_ndo", seeds)
+
+    def rmse(error: np.ndarray) -> np.ndarray:
+        return np.sqrt(np.nanmean(error, axis=(0, 1)))
+
+    def chattering(variation: np.ndarray) -> float:
+        return float(np.nansum(variation) / (variation.shape[1] * time[-1]))
+
+    heads = [f"agent up to {cut:g} s" for cut in CUTS] + ["whole episode"]
+    lines = ["| agent | " + " | ".join(f"{h}: RMSE x / θ / chattering" for h in heads) + " |",
+             "|---|" + "---|" * len(heads)]
+    for name in agents:
+        _, error, variation = signals(name, seeds)
+        cells = []
+        for cut in (*CUTS, np.inf):
+            agent_part = (time <= cut)[:, None, None]
+            change = rmse(np.where(agent_part, error, base_error)) / rmse(base_error) - 1.0
+            more = chattering(np.where(agent_part, variation, base_variation)) / chattering(base_variation) - 1.0
+            cells.append(f"{change[0]:+.1%} / {change[1]:+.1%} / {more:+.1%}")
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    return lines
+
+
 def plot(errors: dict[str, tuple[np.ndarray, np.ndarray, int]], out: Path) -> None:
     plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharex=True)
@@ -123,6 +157,11 @@ def main() -> None:
              "seeds, so a little above the mean of per-episode RMSEs that the other pages give.", "",
              "## By time", "", *time_table(errors), "",
              f"![the first {START:g} s]({figure.parent.name}/{figure.name})", "",
+             "## Where each agent's gain lies", "",
+             "The agent's squared error and torque variation up to the cut, antsmc_ndo's after it, against "
+             "antsmc_ndo's whole episode (an estimate: the two runs' states differ at the cut). Chattering "
+             "is the total variation of τ/τmax per second, as on the other pages.", "",
+             *gain_table([name for name in errors if name != "antsmc_ndo"], seeds), "",
              "## By source (antsmc_ndo)", "",
              "Each row takes one source out of the preset and keeps the rest.",
              "", *source_table(seeds), ""]
