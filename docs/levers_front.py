@@ -15,16 +15,18 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
-KINDS = (("CAPS", "^"), ("--smoothness-weight", "D"), ("--reward-scale", "D"), ("defaults", "o"))
+KINDS = (("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"), ("--reward-scale", "D"),
+         ("defaults", "o"))
 
 
 def kind(lever: str) -> tuple[str, str]:
     """The lever's kind, for the legend, and its marker."""
     for prefix, marker in KINDS:
         if lever.startswith(prefix) or prefix in lever:
-            name = {"--reward-scale": "reward shape", "--smoothness-weight": "reward shape"}.get(prefix, prefix)
+            name = {"--reward-scale": "reward shape", "--smoothness-weight": "reward shape",
+                    "--residual-cutoff": "low-pass residual"}.get(prefix, prefix)
             return name, marker
-    return "other (cutoff, TV, budget, period, episodes)", "X"
+    return "other (TV, budget, period, episodes)", "X"
 
 
 def main() -> None:
