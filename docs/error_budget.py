@@ -47,10 +47,13 @@ SOURCES: dict[str, dict[str, Any]] = {
 }
 
 
-def squared_error(controller: str, scenario: Any, seeds: list[int]) -> tuple[np.ndarray, np.ndarray, int]:
+def error_summary(rows: list[dict], traces: Any) -> tuple[np.ndarray, np.ndarray, int]:
     """(ticks, 2) mean squared error over the episodes, the tick times [s], and the failures."""
-    rows, traces = episode_rows(controller, scenario, seeds)
     return np.nanmean(traces.error ** 2, axis=1), traces.time, sum(bool(r["failed"]) for r in rows)
+
+
+def squared_error(controller: str, scenario: Any, seeds: list[int]) -> tuple[np.ndarray, np.ndarray, int]:
+    return error_summary(*episode_rows(controller, scenario, seeds))
 
 
 def rmse_cells(mse: np.ndarray) -> str:
@@ -89,15 +92,16 @@ def source_table(seeds: list[int]) -> list[str]:
     return lines
 
 
-def signals(controller: str, seeds: list[int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def signals(traces: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Tick times [s], squared errors (ticks, N, 2) and torque variation over tau_max (ticks, N, 2)."""
-    _, traces = episode_rows(controller, "randomized", seeds)
     variation = np.abs(np.diff(traces.tau, axis=0, prepend=traces.tau[:1])) / np.array(traces.tau_max)
     return traces.time, traces.error ** 2, variation
 
 
-def gain_table(agents: list[str], seeds: list[int]) -> list[str]:
-    time, base_error, base_variation = signals("antsmc_ndo", seeds)
+def gain_table(traces: dict[str, Any], seeds: list[int]) -> list[str]:
+    """The splice of each agent in ``traces`` onto antsmc_ndo's (run here if not among them)."""
+    base = traces["antsmc_ndo"] if "antsmc_ndo" in traces else episode_rows("antsmc_ndo", "randomized", seeds)[1]
+    time, base_error, base_variation = signals(base)
 
     def rmse(error: np.ndarray) -> np.ndarray:
         return np.sqrt(np.nanmean(error, axis=(0, 1)))
@@ -108,8 +112,8 @@ def gain_table(agents: list[str], seeds: list[int]) -> list[str]:
     heads = [f"agent up to {cut:g} s" for cut in CUTS] + ["whole episode"]
     lines = ["| agent | " + " | ".join(f"{h}: RMSE x / θ / chattering" for h in heads) + " |",
              "|---|" + "---|" * len(heads)]
-    for name in agents:
-        _, error, variation = signals(name, seeds)
+    for name in (name for name in traces if name != "antsmc_ndo"):
+        _, error, variation = signals(traces[name])
         cells = []
         for cut in (*CUTS, np.inf):
             agent_part = (time <= cut)[:, None, None]
@@ -147,7 +151,8 @@ def main() -> None:
     if args.seeds < 1:
         parser.error(f"--seeds must be at least 1, got {args.seeds}")
     seeds = list(range(VALIDATION_SEED, VALIDATION_SEED + args.seeds))
-    errors = {name: squared_error(name, "randomized", seeds) for name in args.controllers.split(",")}
+    runs = {name: episode_rows(name, "randomized", seeds) for name in args.controllers.split(",")}
+    errors = {name: error_summary(*run) for name, run in runs.items()}
     figure = args.out.parent / "figures" / "error_budget.png"
     plot(errors, figure)
     lines = ["# Where the tracking error lies", "",
@@ -161,7 +166,7 @@ def main() -> None:
              "The agent's squared error and torque variation up to the cut, antsmc_ndo's after it, against "
              "antsmc_ndo's whole episode (an estimate: the two runs' states differ at the cut). Chattering "
              "is the total variation of τ/τmax per second, as on the other pages.", "",
-             *gain_table([name for name in errors if name != "antsmc_ndo"], seeds), "",
+             *gain_table({name: traces for name, (_, traces) in runs.items()}, seeds), "",
              "## By source (antsmc_ndo)", "",
              "Each row takes one source out of the preset and keeps the rest.",
              "", *source_table(seeds), ""]
