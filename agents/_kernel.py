@@ -29,6 +29,8 @@ class Residual(NamedTuple):
     """Residual torque at |a| = 1, as a fraction of tau_max."""
     keep: float
     """The residual torque's low-pass decay per tick, exp(-2 pi f_c dt); 0: no filter."""
+    variation_weight: float
+    """Weight of the residual torque's total variation per tick / tau_max in the smoothness term."""
     previous: NDArray[np.float64]
     """(N, 2): the previous residual action (the smoothness reward's reference)."""
     added: NDArray[np.float64]
@@ -88,7 +90,8 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, added):
     and state row ``c``: each tick it acts on the newest measurement, (extra_x, extra_th) is
     added to its torque before saturation, the plant steps one tick. Leaves the period's mean
     tracking term (ticks after a termination count zero) and its torque-variation term (the sum
-    over its ticks) in the plant's outputs.
+    over its ticks) in the plant's outputs, and returns the added torque's own total variation
+    over its ticks, each joint / tau_max.
 
     The base controller reads the observation rounded to float32 (into the scratch row
     ``seen``) and its action is rounded to float32, as through ``PipeRobot-v0``'s spaces, so
@@ -96,16 +99,19 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, added):
     driven to a non-finite torque ends the episode as ``DIVERGED`` before the plant sees the
     torque, so the plant keeps its last finite state.
     """
-    o = plant.obs[i]
+    o, p = plant.obs[i], plant.params[i]
     tracking = 0.0
     variation = 0.0
+    added_variation = 0.0
     for _ in range(cfg.decision_period):
         for k in range(o.shape[0]):
             seen[k] = np.float32(o[k])
         # the added torque follows (extra_x, extra_th) through a first-order low-pass: with
         # keep = 0 it is (extra_x, extra_th) itself
+        last_x, last_th = added[0], added[1]
         added[0] = keep * added[0] + (1.0 - keep) * extra_x
         added[1] = keep * added[1] + (1.0 - keep) * extra_th
+        added_variation += abs(added[0] - last_x) / p[L.A_TAU_MAX] + abs(added[1] - last_th) / p[L.A_TAU_MAX + 1]
         a_x, a_th = control_env(kind, g, c, seen, added[0], added[1])
         a_x, a_th = float(np.float32(a_x)), float(np.float32(a_th))
         if not (np.isfinite(a_x) and np.isfinite(a_th)):
@@ -118,22 +124,24 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, added):
             break
     plant.out[i, L.O_TRACKING] = tracking / cfg.decision_period
     plant.out[i, L.O_TORQUE_VARIATION] = variation
+    return added_variation
 
 
 @_jit
 def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-untyped-def]
     """One decision of env i: the residual (r_x, r_th), a torque ``r * scale * tau_max``, is
     held for the decision period and added to the base controller's before saturation
-    (``base_ticks``). Effort and smoothness are on the residual, the agent's own action.
+    (``base_ticks``). Effort and smoothness are on the residual, the agent's own action; the
+    smoothness term adds ``variation_weight`` times the residual torque's total variation.
     """
     p = plant.params[i]
     extra_x = r_x * res.scale * p[L.A_TAU_MAX]
     extra_th = r_th * res.scale * p[L.A_TAU_MAX + 1]
-    base_ticks(plant, cfg, control.kind, control.gains, control.state[i], res.seen[i], i, extra_x, extra_th,
-               res.keep, res.added[i])
+    added_variation = base_ticks(plant, cfg, control.kind, control.gains, control.state[i], res.seen[i], i,
+                                 extra_x, extra_th, res.keep, res.added[i])
     d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
     plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * (r_x * r_x + r_th * r_th)
-    plant.out[i, L.O_SMOOTH] = -p[L.R_W_SMOOTH] * (d_x * d_x + d_th * d_th)
+    plant.out[i, L.O_SMOOTH] = -p[L.R_W_SMOOTH] * (d_x * d_x + d_th * d_th) - res.variation_weight * added_variation
     res.previous[i, 0], res.previous[i, 1] = r_x, r_th
     observe_env(plant, control, res, i)
 

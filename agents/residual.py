@@ -46,15 +46,24 @@ def residual_keep(cutoff: float | None, dt: float) -> float:
     return math.exp(-2.0 * math.pi * cutoff * dt)
 
 
+def checked_variation_weight(weight: float) -> float:
+    """``residual_variation_weight`` as a float, refused outside [0, 1000] in one line."""
+    if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not 0.0 <= weight <= 1000.0:
+        raise ValueError(f"residual_variation_weight must be in [0, 1000], got {weight!r}")
+    return float(weight)
+
+
 class ResidualCore(BatchCore):
     """The plant's batched core with a batched base controller inside."""
 
     def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | None = None,
-                 num_threads: int | None = None, residual_cutoff: float | None = None):
+                 num_threads: int | None = None, residual_cutoff: float | None = None,
+                 residual_variation_weight: float = 0.0):
         if not 0.0 < residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
         keep = residual_keep(residual_cutoff, scenario.control_dt)
+        variation_weight = checked_variation_weight(residual_variation_weight)
         super().__init__(scenario, num_envs, full_state, num_threads)
         controller = make_controller(base, scenario, num_envs, gains=gains)
         if not isinstance(controller, ClassicalController):
@@ -64,8 +73,8 @@ class ResidualCore(BatchCore):
         self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES)
         self.obs = np.zeros((num_envs, self.obs_dim))
         self.residual_cutoff = residual_cutoff
-        self.residual = _kernel.Residual(self.residual_scale, keep, np.zeros((num_envs, 2)), np.zeros((num_envs, 2)),
-                                         np.zeros_like(self.plant_obs), self.obs)
+        self.residual = _kernel.Residual(self.residual_scale, keep, variation_weight, np.zeros((num_envs, 2)),
+                                         np.zeros((num_envs, 2)), np.zeros_like(self.plant_obs), self.obs)
         self._bind()
 
     _BOUND = (*BatchCore._BOUND, "_residual_observe")
@@ -108,18 +117,20 @@ class _ResidualShell:
     _residual_scale: float
     _gains: ControllerGains | None
     _residual_cutoff: float | None
+    _residual_variation_weight: float
 
     def _set_residual(self, base: str, residual_scale: float, gains: ControllerGains | dict | None,
-                      residual_cutoff: float | None = None) -> None:
+                      residual_cutoff: float | None = None, residual_variation_weight: float = 0.0) -> None:
         self._base = base
         self._residual_scale = residual_scale
         self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
         self._residual_cutoff = residual_cutoff
+        self._residual_variation_weight = residual_variation_weight
 
     def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
                    ) -> BatchCore:
         return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains,
-                            num_threads, self._residual_cutoff)
+                            num_threads, self._residual_cutoff, self._residual_variation_weight)
 
 
 class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
@@ -159,6 +170,9 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     ## Rewards
 
     As ``PipeRobot-v0``'s tracking term; the effort and smoothness terms are on the residual.
+    The smoothness term also takes ``residual_variation_weight`` times the residual torque's
+    total variation over the decision's ticks (each joint / tau_max): the chattering metric's
+    measure of what the agent adds, without the base controller's own chatter in it.
 
     ## Arguments
 
@@ -167,8 +181,9 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     (the base controller's, a ``ControllerGains`` or a mapping) and ``residual_cutoff`` (None,
     the default, or a frequency [Hz] up to the control rate's Nyquist: the residual torque then
     follows the held action through a first-order low-pass, tick by tick, so the agent's
-    decisions reach the actuators as ramps rather than steps). Info adds ``tau_base`` and
-    ``tau_residual`` (the torque added at the last tick).
+    decisions reach the actuators as ramps rather than steps) and ``residual_variation_weight``
+    (in [0, 1000], default 0: see Rewards). Info adds ``tau_base`` and ``tau_residual`` (the
+    torque added at the last tick).
 
     ## Version History
 
@@ -177,8 +192,8 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
 
     def __init__(self, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
-                 residual_cutoff: float | None = None, **kwargs: Any):
-        self._set_residual(base, residual_scale, gains, residual_cutoff)
+                 residual_cutoff: float | None = None, residual_variation_weight: float = 0.0, **kwargs: Any):
+        self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight)
         super().__init__(scenario, **kwargs)
 
 
@@ -187,7 +202,7 @@ class PipeRobotResidualVectorEnv(_ResidualShell, PipeRobotVectorEnv):
 
     def __init__(self, num_envs: int = 1, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
-                 residual_cutoff: float | None = None, **kwargs: Any):
-        self._set_residual(base, residual_scale, gains, residual_cutoff)
+                 residual_cutoff: float | None = None, residual_variation_weight: float = 0.0, **kwargs: Any):
+        self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight)
         super().__init__(num_envs, scenario, **kwargs)
 

@@ -99,7 +99,8 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
     kwargs: dict[str, Any] = {"scenario": training_scenario(config), "decision_period": config.decision_period}
     if config.env == "residual":
         return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale,
-                                          residual_cutoff=config.residual_cutoff, **kwargs)
+                                          residual_cutoff=config.residual_cutoff,
+                                          residual_variation_weight=config.residual_variation_weight, **kwargs)
     if config.env == "gains":
         return PipeRobotGainsSB3VecEnv(num_envs, gain_range=config.gain_range, **kwargs)
     if config.env == "adversary":
@@ -295,6 +296,7 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
         training={**training, "scenario": config.scenario, "seed": config.seed,
                   "reward_scale": list(config.reward_scale), "smoothness_weight": config.smoothness_weight,
                   "torque_variation_weight": config.torque_variation_weight,
+                  "residual_variation_weight": config.residual_variation_weight,
                   "caps_temporal_weight": config.caps_temporal_weight,
                   "caps_spatial_weight": config.caps_spatial_weight},
         normalizer=normalizer)

@@ -49,6 +49,10 @@ class TrainConfig:
     """Residual torque at |a| = 1 as a fraction of tau_max (residual env only)."""
     residual_cutoff: float | None = None
     """Low-pass cutoff [Hz] of the residual torque, tick by tick (residual env only; unset: none)."""
+    residual_variation_weight: float = 0.0
+    """Weight of the residual torque's own total variation at 1 kHz, each joint / tau_max, in the
+    training reward (residual env only): the part of the chattering metric the agent adds, free
+    of the base controller's noise-driven chatter that torque_variation_weight also counts."""
     gain_range: float = DEFAULT_GAIN_RANGE
     """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
     opponent: str = "antsmc_ndo"
@@ -118,6 +122,10 @@ class TrainConfig:
         for name in ("caps_temporal_weight", "caps_spatial_weight"):
             if not 0.0 <= getattr(self, name) <= 1e6:
                 raise ValueError(f"{name} must be in [0, 1e6], got {getattr(self, name)}")
+        if not 0.0 <= self.residual_variation_weight <= 1000.0:
+            raise ValueError(f"residual_variation_weight must be in [0, 1000], got {self.residual_variation_weight}")
+        if self.residual_variation_weight and self.env != "residual":
+            raise ValueError(f"residual_variation_weight applies to the residual env only, not {self.env}")
         if not 0.0 < self.caps_spatial_std <= 1e3:
             raise ValueError(f"caps_spatial_std must be in (0, 1e3], got {self.caps_spatial_std}")
         if (self.caps_temporal_weight or self.caps_spatial_weight) and self.algo not in CAPS_ALGOS:

@@ -286,6 +286,36 @@ def test_a_residual_cutoff_is_refused_beyond_nyquist_in_one_line() -> None:
         gym.make("agents:PipeRobotResidual-v0", residual_cutoff=600.0)
 
 
+def test_the_residual_variation_weight_charges_the_residual_torques_total_variation() -> None:
+    weight, smoothness = 3.0, 0.01  # smoothness: the env's default weight on the squared action change
+    env = gym.make("agents:PipeRobotResidual-v0", scenario="nominal", decision_period=4, residual_cutoff=30.0,
+                   residual_variation_weight=weight)
+    tau_max = np.array(env.unwrapped.scenario.actuators.tau_max)
+    keep = np.exp(-2.0 * np.pi * 30.0 * env.unwrapped.scenario.control_dt)
+    env.reset(seed=0)
+    added, previous = np.zeros(2), np.zeros(2)
+    for action in ([1.0, -0.5], [-0.2, 0.7], [-0.2, 0.7]):
+        a = np.array(action, dtype=np.float32).astype(np.float64)  # the action space rounds to float32
+        variation = 0.0
+        for _ in range(4):  # the ticks of one decision, through the low-pass
+            moved = keep * added + (1.0 - keep) * a * 0.2 * tau_max
+            variation += float(np.sum(np.abs(moved - added) / tau_max))
+            added = moved
+        info = env.step(a)[4]
+        expected = -smoothness * float(np.sum((a - previous) ** 2)) - weight * variation
+        assert info["reward_smoothness"] == pytest.approx(expected, rel=1e-9)
+        np.testing.assert_allclose(info["tau_residual"], added, rtol=1e-12)
+        previous = a
+    assert variation > 0.0  # a held action still moves the filtered torque, and is charged for it
+
+
+def test_a_residual_variation_weight_out_of_range_is_refused_in_one_line() -> None:
+    with pytest.raises(ValueError, match=r"residual_variation_weight must be in \[0, 1000\], got -1.0"):
+        gym.make("agents:PipeRobotResidual-v0", residual_variation_weight=-1.0)
+    with pytest.raises(ValueError, match="residual_variation_weight applies to the residual env only, not pure"):
+        TrainConfig(env="pure", out="unused", residual_variation_weight=1.0)
+
+
 def test_learned_residual_controller_with_a_cutoff_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
     path = train(TrainConfig(algo="sac", out=str(tmp_path / "r"), total_timesteps=200, eval_freq=0,
                              checkpoint_freq=0, progress_bar=False, hyperparams=TINY, residual_cutoff=15.0))
