@@ -15,7 +15,7 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
-KINDS = (("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"), ("--reward-scale", "D"),
+KINDS = (("--residual-variation-weight", "v"), ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"), ("--reward-scale", "D"),
          ("defaults", "o"))
 
 
@@ -24,7 +24,8 @@ def kind(lever: str) -> tuple[str, str]:
     for prefix, marker in KINDS:
         if lever.startswith(prefix) or prefix in lever:
             name = {"--reward-scale": "reward shape", "--smoothness-weight": "reward shape",
-                    "--residual-cutoff": "low-pass residual"}.get(prefix, prefix)
+                    "--residual-cutoff": "low-pass residual",
+                    "--residual-variation-weight": "low-pass + residual variation"}.get(prefix, prefix)
             return name, marker
     return "other (TV, budget, period, episodes)", "X"
 
