@@ -87,10 +87,11 @@ def _parse_dict_call(text: str) -> dict[str, Any]:
 
 
 def training_scenario(config: TrainConfig) -> Scenario:
-    """The scenario with the training reward's error scales, smoothness and torque-variation weights."""
+    """The scenario with the training reward's error scales, smoothness, quadratic and torque-variation
+    weights."""
     scenario = resolve_scenario(config.scenario)
     reward = dataclasses.replace(scenario.reward, scale_x=config.reward_scale[0], scale_theta=config.reward_scale[1],
-                                 smoothness_weight=config.smoothness_weight,
+                                 smoothness_weight=config.smoothness_weight, quadratic_weight=config.quadratic_weight,
                                  torque_variation_weight=config.torque_variation_weight)
     return scenario.replace(reward=reward)
 
@@ -295,6 +296,7 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
         if config.env == "adversary" else None,
         training={**training, "scenario": config.scenario, "seed": config.seed,
                   "reward_scale": list(config.reward_scale), "smoothness_weight": config.smoothness_weight,
+                  "quadratic_weight": config.quadratic_weight,
                   "torque_variation_weight": config.torque_variation_weight,
                   "residual_variation_weight": config.residual_variation_weight,
                   "caps_temporal_weight": config.caps_temporal_weight,

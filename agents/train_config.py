@@ -75,6 +75,10 @@ class TrainConfig:
     smoothness_weight: float = 2.0
     """Weight of the squared change of the action per decision in the training reward (the env's
     default is 0.01): a residual that dithers adds chattering the base controller avoids."""
+    quadratic_weight: float = 0.0
+    """Weight of the tracking reward's bounded quadratic part while training (the env's default is
+    0; see the scenario's reward.quadratic_weight): the squared error's slope where the exp term
+    is flat, as at an episode's start, which holds about half of the RMSE's squared error."""
     torque_variation_weight: float = 0.0
     """Weight of the applied torques' total variation at 1 kHz in the training reward (the
     chattering metric's measure; the env's default is 0): where the base controller's torque
@@ -122,6 +126,8 @@ class TrainConfig:
         for name in ("caps_temporal_weight", "caps_spatial_weight"):
             if not 0.0 <= getattr(self, name) <= 1e6:
                 raise ValueError(f"{name} must be in [0, 1e6], got {getattr(self, name)}")
+        if not 0.0 <= self.quadratic_weight <= 1000.0:
+            raise ValueError(f"quadratic_weight must be in [0, 1000], got {self.quadratic_weight}")
         if not 0.0 <= self.residual_variation_weight <= 1000.0:
             raise ValueError(f"residual_variation_weight must be in [0, 1000], got {self.residual_variation_weight}")
         if self.residual_variation_weight and self.env != "residual":

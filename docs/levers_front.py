@@ -15,8 +15,8 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
-KINDS = (("--residual-variation-weight", "v"), ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"), ("--reward-scale", "D"),
-         ("defaults", "o"))
+KINDS = (("--residual-variation-weight", "v"), ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"),
+         ("--reward-scale", "D"), ("defaults", "o"))
 
 
 def kind(lever: str) -> tuple[str, str]:

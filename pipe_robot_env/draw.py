@@ -104,6 +104,7 @@ def draw_episode(
     p[L.R_SCALE : L.R_SCALE + 2] = sc.reward.scale_x, sc.reward.scale_theta
     p[L.R_W_EFFORT], p[L.R_W_SMOOTH] = sc.reward.effort_weight, sc.reward.smoothness_weight
     p[L.R_W_TORQUE_VARIATION] = sc.reward.torque_variation_weight
+    p[L.R_W_QUADRATIC] = sc.reward.quadratic_weight
 
     kind = _draw_reference(sc.reference, sc.episode_time, rng, u, ref)
     q0 = (_reference_start(ref[0]) + sc.initial_error_x.at(next(u)),

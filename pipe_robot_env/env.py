@@ -129,9 +129,11 @@ class PipeRobotEnv(ScenarioSpec, gym.Env[NDArray[np.float32], NDArray[np.float32
 
     Per step, the sum of four named terms, each in ``info``:
     ``reward_tracking`` (the sum over the step's ticks of
-    ``0.5 exp(-(e_x/scale_x)^2) + 0.5 exp(-(e_theta/scale_theta)^2)`` on the true state,
-    divided by ``decision_period``: in [0, 1], and ticks after a termination count zero, so
-    ending an episode early never pays), ``reward_effort`` (``-effort_weight * mean(a^2)``),
+    ``0.5 exp(-(e_x/scale_x)^2) + 0.5 exp(-(e_theta/scale_theta)^2)`` on the true state, plus
+    ``quadratic_weight * (1 - mean_j min((e_j/scale_j)^2, 100) / 100)`` (0 by default: the
+    squared error's slope out to 10 scales, where the exp term is flat), divided by
+    ``decision_period``: in [0, 1 + quadratic_weight], and ticks after a termination count
+    zero, so ending an episode early never pays), ``reward_effort`` (``-effort_weight * mean(a^2)``),
     ``reward_smoothness`` (``-smoothness_weight * |a - a_prev|^2``) and
     ``reward_torque_variation`` (``-torque_variation_weight`` times the applied torques' total
     variation over the step's ticks, each joint's over its limit; the weight is 0 by default).

@@ -98,6 +98,10 @@ class Settings(NamedTuple):
 MAX_SPEED = 1e3
 MAX_POSITION = 1e4
 CABLE_V_EPS = 0.01  # [m/s] smoothing of the cable drag's sign
+QUADRATIC_REACH = 10.0
+"""The tracking reward's quadratic part falls to zero at this many error scales and stays there
+(it covers an episode's starting error at the training scales: a few mm, some 30 mrad)."""
+_REACH_SQ = QUADRATIC_REACH * QUADRATIC_REACH
 
 
 @_jit
@@ -433,7 +437,9 @@ def advance_env(plant, i, a_x, a_th, ticks, cfg):  # type: ignore[no-untyped-def
         e_x, e_th = o[L.O_ERR], o[L.O_ERR + 1]
         r_x = e_x / p[L.R_SCALE]
         r_th = e_th / p[L.R_SCALE + 1]
-        tracking += 0.5 * math.exp(-r_x * r_x) + 0.5 * math.exp(-r_th * r_th)
+        q_x, q_th = min(r_x * r_x, _REACH_SQ), min(r_th * r_th, _REACH_SQ)
+        tracking += (0.5 * math.exp(-r_x * r_x) + 0.5 * math.exp(-r_th * r_th)
+                     + p[L.R_W_QUADRATIC] * (1.0 - 0.5 * (q_x + q_th) / _REACH_SQ))
         if abs(e_x) > p[L.E_ENV]:
             flag = L.LEFT_ENVELOPE_X
             break

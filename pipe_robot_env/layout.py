@@ -26,12 +26,12 @@ D_SEAM_FORCE, D_SEAM_SPACING, D_SEAM_PHASE, D_SEAM_WIDTH = 50, 51, 52, 53
 # a wrench set from outside the scenario (an adversary's), added every tick; zero after every
 # draw, so an episode that never sets it is the scenario's alone
 D_AGENT = 54
-E_ENV, R_SCALE, R_W_EFFORT, R_W_SMOOTH, R_W_TORQUE_VARIATION = 56, 58, 60, 61, 62
+E_ENV, R_SCALE, R_W_EFFORT, R_W_SMOOTH, R_W_TORQUE_VARIATION, R_W_QUADRATIC = 56, 58, 60, 61, 62, 63
 # kernel constants of the episode, written by draw_episode beside the values they come from
 # (so they never outlive a draw): cos/sin of the true and told inclination, and the actuator
 # lag's decay per tick exp(-dt / lag)
-K_COS_ALPHA, K_SIN_ALPHA, K_COS_TOLD, K_SIN_TOLD, K_LAG_KEEP = 63, 64, 65, 66, 67
-P_SIZE = 68
+K_COS_ALPHA, K_SIN_ALPHA, K_COS_TOLD, K_SIN_TOLD, K_LAG_KEEP = 64, 65, 66, 67, 68
+P_SIZE = 69
 
 # S: per-env state, shape (N, S_SIZE)
 X_POS, X_TH, X_VEL, X_THD, X_Z, X_TAU, X_TICK, X_PREV_A = 0, 1, 2, 3, 4, 6, 8, 9

@@ -286,6 +286,11 @@ class RewardConfig:
     torque_variation_weight: float = 0.0
     """Weight of the applied torques' total variation over the step's ticks, each joint's
     divided by its limit (the chattering metric's measure, at 1 kHz), in [0, 1000]."""
+    quadratic_weight: float = 0.0
+    """Weight of the tracking term's bounded quadratic part, 1 - mean_j min((e_j/scale_j)^2,
+    R^2) / R^2 with R = 10 scales (``kernel.QUADRATIC_REACH``), in [0, 1000]: where the exp term is flat
+    (errors of a few scales, as at an episode's start) it keeps the squared error's slope,
+    and it stays in [0, 1], so an early end still never pays."""
 
     def __post_init__(self) -> None:
         check_value("reward.scale_x", self.scale_x, 0.0, math.inf, low_open=True)
@@ -293,6 +298,7 @@ class RewardConfig:
         check_value("reward.effort_weight", self.effort_weight, 0.0, 1000.0)
         check_value("reward.smoothness_weight", self.smoothness_weight, 0.0, 1000.0)
         check_value("reward.torque_variation_weight", self.torque_variation_weight, 0.0, 1000.0)
+        check_value("reward.quadratic_weight", self.quadratic_weight, 0.0, 1000.0)
 
 
 @dataclass(frozen=True)

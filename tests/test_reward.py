@@ -158,3 +158,29 @@ def test_a_decisions_torque_variation_sums_its_ticks(env_id: str) -> None:
         if terminated or truncated:
             break
     assert total < 0.0  # the torques moved: the comparison is not of zeros
+
+
+def test_the_quadratic_part_keeps_the_squared_errors_slope_and_stays_bounded() -> None:
+    weight = 3.0
+    scenario = {"base": "randomized", "episode_time": 0.3,
+                "reward": {"scale_x": 0.001, "scale_theta": 0.005, "quadratic_weight": weight}}
+    env = gym.make("PipeRobot-v0", scenario=scenario, decision_period=1)
+    sc = env.unwrapped.scenario
+    controller = make_controller("antsmc_ndo", sc)
+    obs, _ = env.reset(seed=4)
+    reach = 10.0  # error scales: the quadratic part is zero beyond
+    seen_far, seen_near = False, False
+    for k in range(sc.episode_ticks):
+        obs, _, terminated, truncated, info = env.step(controller.predict(obs, episode_start=np.array([k == 0]))[0])
+        r = info["tracking_error"] / np.array([sc.reward.scale_x, sc.reward.scale_theta])
+        quadratic = 1.0 - float(np.mean(np.minimum(r**2, reach**2))) / reach**2
+        assert info["reward_tracking"] == pytest.approx(tick_tracking(info["tracking_error"], sc) + weight * quadratic,
+                                                        rel=1e-12)
+        assert 0.0 <= quadratic <= 1.0
+        seen_far |= bool(np.max(np.abs(r)) > 2.0)  # where exp(-r^2) is flat and only this part has a slope
+        seen_near |= bool(np.max(np.abs(r)) < 1.0)
+        if terminated or truncated:
+            break
+    assert seen_far and seen_near
+    with pytest.raises(ValueError, match=r"reward.quadratic_weight"):
+        gym.make("PipeRobot-v0", scenario={"base": "nominal", "reward": {"quadratic_weight": -1.0}})
