@@ -2,11 +2,12 @@ config:
   algo: ppo
   env: residual
   scenario: randomized
-  out: runs/residual_ppo/seed_0
+  out: runs/lp10_rsx07/seed_0
   seed: 0
   total_timesteps: null
-  residual_scale: 0.5
-  residual_cutoff: null
+  residual_scale: 1.0
+  residual_cutoff: 10.0
+  residual_variation_weight: 0.0
   gain_range: 3.0
   opponent: antsmc_ndo
   amplitude:
@@ -18,9 +19,9 @@ config:
   adversary: null
   decision_period: 10
   reward_scale:
-  - 0.001
+  - 0.0007
   - 0.005
-  smoothness_weight: 12.5
+  smoothness_weight: 2.0
   torque_variation_weight: 0.0
   caps_temporal_weight: 0.0
   caps_spatial_weight: 0.0
@@ -51,10 +52,11 @@ hyperparams:
   policy: MlpPolicy
   action_noise: null
 total_timesteps: 6000000
-command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/residual_ppo/seed_0
-  --seed 0 --residual-scale 0.5 --gain-range 3.0 --opponent antsmc_ndo --amplitude
-  45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale 0.001 0.005 --smoothness-weight
-  12.5 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight
-  0.0 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes
-  5 --checkpoint-freq 500000 --no-progress --device cpu
-wall_seconds: 967.4
+command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/lp10_rsx07/seed_0
+  --seed 0 --residual-scale 1.0 --residual-cutoff 10.0 --residual-variation-weight
+  0.0 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0
+  --decision-period 10 --reward-scale 0.0007 0.005 --smoothness-weight 2.0 --torque-variation-weight
+  0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.0 --caps-spatial-std 0.05
+  --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000
+  --no-progress --device cpu
+wall_seconds: 361.1

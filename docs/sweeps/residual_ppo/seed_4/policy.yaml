@@ -1,7 +1,7 @@
 format: pipe-robot-policy/1
 algorithm: ppo
 env: residual
-weights: {file: policy.safetensors, sha256: ab27330a24d38eb0f22acfe8da33be603a1ed0667a5b406912bcfae401b762ed}
+weights: {file: policy.safetensors, sha256: df062103b3f2545202b170dcc4edaca9851cba92f90b404ac1e799387f19b6c9}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
@@ -27,8 +27,8 @@ action:
   low: [-1.0, -1.0]
   high: [1.0, 1.0]
 decision_period: 10
-residual_scale: 0.5
-residual_cutoff: null
+residual_scale: 1.0
+residual_cutoff: 10.0
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -56,16 +56,17 @@ base_controller:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
 training:
-  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/residual_ppo/seed_4 --seed 4 --residual-scale
-    0.5 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale
-    0.001 0.005 --smoothness-weight 12.5 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.0
-    --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress
-    --device cpu
+  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/lp10_rsx07/seed_4 --seed 4 --residual-scale
+    1.0 --residual-cutoff 10.0 --residual-variation-weight 0.0 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3
+    --rate 4500.0 130.0 --decision-period 10 --reward-scale 0.0007 0.005 --smoothness-weight 2.0 --torque-variation-weight
+    0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.0 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000
+    --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
   total_timesteps: 6000000
   scenario: randomized
   seed: 4
-  reward_scale: [0.001, 0.005]
-  smoothness_weight: 12.5
+  reward_scale: [0.0007, 0.005]
+  smoothness_weight: 2.0
   torque_variation_weight: 0.0
+  residual_variation_weight: 0.0
   caps_temporal_weight: 0.0
   caps_spatial_weight: 0.0
