@@ -11,7 +11,7 @@ from typing import Any, Literal
 from agents.adversary import DEFAULT_AMPLITUDE, DEFAULT_RATE
 from agents.gain_scheduling import DEFAULT_GAIN_RANGE
 from agents.registry import all_controllers
-from agents.residual import DEFAULT_RESIDUAL_SCALE
+from agents.residual import DEFAULT_RESIDUAL_SCALE, checked_variation_weight
 
 ENV_IDS = {"residual": "PipeRobotResidual-v0", "gains": "PipeRobotGains-v0", "pure": "PipeRobot-v0",
            "adversary": "PipeRobotAdversary-v0"}
@@ -126,10 +126,7 @@ class TrainConfig:
         for name in ("caps_temporal_weight", "caps_spatial_weight"):
             if not 0.0 <= getattr(self, name) <= 1e6:
                 raise ValueError(f"{name} must be in [0, 1e6], got {getattr(self, name)}")
-        if not 0.0 <= self.quadratic_weight <= 1000.0:
-            raise ValueError(f"quadratic_weight must be in [0, 1000], got {self.quadratic_weight}")
-        if not 0.0 <= self.residual_variation_weight <= 1000.0:
-            raise ValueError(f"residual_variation_weight must be in [0, 1000], got {self.residual_variation_weight}")
+        checked_variation_weight(self.residual_variation_weight)
         if self.residual_variation_weight and self.env != "residual":
             raise ValueError(f"residual_variation_weight applies to the residual env only, not {self.env}")
         if not 0.0 < self.caps_spatial_std <= 1e3:

@@ -309,13 +309,14 @@ def test_the_residual_variation_weight_charges_the_residual_torques_total_variat
     assert variation > 0.0  # a held action still moves the filtered torque, and is charged for it
 
 
-def test_reward_weights_out_of_range_are_refused_in_one_line() -> None:
+def test_reward_weights_out_of_range_are_refused_in_one_line(tmp_path) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(ValueError, match=r"residual_variation_weight must be in \[0, 1000\], got -1.0"):
         gym.make("agents:PipeRobotResidual-v0", residual_variation_weight=-1.0)
     with pytest.raises(ValueError, match="residual_variation_weight applies to the residual env only, not pure"):
         TrainConfig(env="pure", out="unused", residual_variation_weight=1.0)
     with pytest.raises(ValueError, match=r"quadratic_weight must be in \[0, 1000\], got 2000.0"):
-        TrainConfig(out="unused", quadratic_weight=2000.0)
+        train(TrainConfig(out=str(tmp_path / "q"), quadratic_weight=2000.0))
+    assert not (tmp_path / "q").exists()  # refused by the scenario's check, before the folder is written
 
 
 def test_learned_residual_controller_with_a_cutoff_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
