@@ -28,13 +28,16 @@ class Residual(NamedTuple):
     scale: float
     """Residual torque at |a| = 1, as a fraction of tau_max."""
     keep: float
-    """The residual torque's low-pass decay per tick, exp(-2 pi f_c dt); 0: no filter."""
+    """The residual torque's low-pass decay per tick and stage, exp(-2 pi f_c dt); 0: no filter."""
+    stages: int
+    """First-order low-pass stages in cascade, 1 or 2 (the filter's order)."""
     variation_weight: float
     """Weight of the residual torque's total variation per tick / tau_max in the smoothness term."""
     previous: NDArray[np.float64]
     """(N, 2): the previous residual action (the smoothness reward's reference)."""
     added: NDArray[np.float64]
-    """(N, 2): the residual torque added at the last tick (the low-pass filter's state)."""
+    """(N, 4): the residual torque added at the last tick, then the first stage's output when
+    there are two (the low-pass filter's state)."""
     seen: NDArray[np.float64]
     """(N, plant obs dim): scratch, the plant's observation as the base controller reads it."""
     obs: NDArray[np.float64]
@@ -85,7 +88,7 @@ def observe_env(plant, control, res, i):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, added):  # type: ignore[no-untyped-def]
+def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages, added):  # type: ignore[no-untyped-def]
     """One decision period of env i under a base controller of ``kind`` with the gain row ``g``
     and state row ``c``: each tick it acts on the newest measurement, (extra_x, extra_th) is
     added to its torque before saturation, the plant steps one tick. Leaves the period's mean
@@ -106,11 +109,17 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, added):
     for _ in range(cfg.decision_period):
         for k in range(o.shape[0]):
             seen[k] = np.float32(o[k])
-        # the added torque follows (extra_x, extra_th) through a first-order low-pass: with
-        # keep = 0 it is (extra_x, extra_th) itself
+        # the added torque follows (extra_x, extra_th) through ``stages`` first-order low-pass
+        # stages in cascade (added[2:4] holds the first of two): with keep = 0 it is
+        # (extra_x, extra_th) itself
+        drive_x, drive_th = extra_x, extra_th
+        if stages == 2:
+            added[2] = keep * added[2] + (1.0 - keep) * extra_x
+            added[3] = keep * added[3] + (1.0 - keep) * extra_th
+            drive_x, drive_th = added[2], added[3]
         last_x, last_th = added[0], added[1]
-        added[0] = keep * added[0] + (1.0 - keep) * extra_x
-        added[1] = keep * added[1] + (1.0 - keep) * extra_th
+        added[0] = keep * added[0] + (1.0 - keep) * drive_x
+        added[1] = keep * added[1] + (1.0 - keep) * drive_th
         added_variation += abs(added[0] - last_x) / p[L.A_TAU_MAX] + abs(added[1] - last_th) / p[L.A_TAU_MAX + 1]
         a_x, a_th = control_env(kind, g, c, seen, added[0], added[1])
         a_x, a_th = float(np.float32(a_x)), float(np.float32(a_th))
@@ -138,7 +147,7 @@ def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-unt
     extra_x = r_x * res.scale * p[L.A_TAU_MAX]
     extra_th = r_th * res.scale * p[L.A_TAU_MAX + 1]
     added_variation = base_ticks(plant, cfg, control.kind, control.gains, control.state[i], res.seen[i], i,
-                                 extra_x, extra_th, res.keep, res.added[i])
+                                 extra_x, extra_th, res.keep, res.stages, res.added[i])
     d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
     plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * (r_x * r_x + r_th * r_th)
     plant.out[i, L.O_SMOOTH] = -p[L.R_W_SMOOTH] * (d_x * d_x + d_th * d_th) - res.variation_weight * added_variation
@@ -187,7 +196,8 @@ class Gains(NamedTuple):
     obs: NDArray[np.float64]
     """(N, plant obs dim + N_FEATURES): the agent's observation."""
     added: NDArray[np.float64]
-    """(N, 2): the torque added to the base controller's, zero: a gains agent adds none."""
+    """(N, 4): the torque added to the base controller's (and a filter stage), zero: a gains
+    agent adds none."""
 
 
 @_jit
@@ -220,7 +230,7 @@ def gains_env(plant, cfg, control, gs, i, a):  # type: ignore[no-untyped-def]
     """
     p, row = plant.params[i], gs.rows[i]
     scale_gains(control.gains, a, gs.gain_range, row, gs.multipliers[i])
-    base_ticks(plant, cfg, control.kind, row, control.state[i], gs.seen[i], i, 0.0, 0.0, 0.0, gs.added[i])
+    base_ticks(plant, cfg, control.kind, row, control.state[i], gs.seen[i], i, 0.0, 0.0, 0.0, 1, gs.added[i])
     effort = 0.0
     smooth = 0.0
     for k in range(N_GAIN_ACTIONS):

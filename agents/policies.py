@@ -23,7 +23,7 @@ import yaml
 from numpy.typing import NDArray
 
 from agents._kernel import scaled_gain_rows
-from agents.residual import BASE_FEATURES, base_features, residual_keep
+from agents.residual import BASE_FEATURES, base_features, low_pass_tick, residual_keep
 from agents.weights import load_policy
 from baselines.controllers import ClassicalController, make_controller
 from pipe_robot_env import OBS
@@ -92,12 +92,15 @@ class LearnedController:
         self.residual_scale = float(description["residual_scale"] or 0.0)
         self.gain_range = float(description.get("gain_range") or 0.0)
         self.residual_keep = residual_keep(description.get("residual_cutoff"), self.scenario.control_dt)
+        self.residual_filter_order = int(description.get("residual_filter_order") or 1)
         self.tau_max = np.array(self.scenario.actuators.tau_max)
         self.base: ClassicalController | None = None
         base = self.policy.base_controller
         if base is not None:
             self.base = make_controller(base["name"], self.scenario, num_envs, gains=base["gains"])
-        self.plant_obs_dim = PLANT_OBS_DIM[description["observation"]["full_state"]]
+        self.full_state: bool = description["observation"]["full_state"]
+        """Whether the policy observes the true state (an oracle): its env must be made with full_state."""
+        self.plant_obs_dim = PLANT_OBS_DIM[self.full_state]
         self.history = int(description["observation"].get("history", 1))
         step_dim = self.plant_obs_dim + (0 if self.base is None else BASE_OBS_DIM)
         if self.policy.observation_dim != self.history * step_dim:
@@ -108,7 +111,7 @@ class LearnedController:
         self._stack = np.zeros((num_envs, self.history * step_dim), np.float32)
         self._ticks = np.zeros(num_envs, dtype=np.int64)
         self._held = np.zeros((num_envs, int(description["action"]["shape"][0])))
-        self._added = np.zeros((num_envs, 2))  # the residual torque of the last tick (its low-pass state)
+        self._added = np.zeros((num_envs, 4))  # the residual torque of the last tick (its low-pass state)
         self._gain_rows = None if self.env_kind != "gains" or self.base is None else np.tile(
             self.base.arrays.gains, (num_envs, 1))
 
@@ -155,8 +158,8 @@ class LearnedController:
             out = self.base.act(obs, gain_rows=self._gain_rows)
         else:
             extra = self._held * self.residual_scale * self.tau_max
-            self._added = self.residual_keep * self._added + (1.0 - self.residual_keep) * extra  # as the env's kernel
-            out = self.base.act(obs, extra=self._added)
+            out = self.base.act(obs, extra=low_pass_tick(self._added, extra, self.residual_keep,
+                                                         self.residual_filter_order))
         return (out[0] if single else out), None
 
     @property

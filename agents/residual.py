@@ -46,6 +46,29 @@ def residual_keep(cutoff: float | None, dt: float) -> float:
     return math.exp(-2.0 * math.pi * cutoff * dt)
 
 
+def checked_filter_order(order: int, cutoff: float | None) -> int:
+    """``residual_filter_order`` (the residual low-pass's first-order stages in cascade), refused
+    in one line unless it is 1, or 2 with a cutoff."""
+    if isinstance(order, bool) or order not in (1, 2):
+        raise ValueError(f"residual_filter_order must be 1 or 2, got {order!r}")
+    if order == 2 and cutoff is None:
+        raise ValueError("residual_filter_order 2 needs a residual_cutoff (the frequency of both stages)")
+    return int(order)
+
+
+def low_pass_tick(state: NDArray[np.float64], extra: NDArray[np.float64], keep: float, order: int
+                  ) -> NDArray[np.float64]:
+    """One tick of the residual torque's low-pass, as the residual env's kernel runs it: ``state``
+    (N, 4), updated in place, holds the filtered torque then the first of two stages' output;
+    ``extra`` (N, 2) is the held residual torque. Returns the filtered torque, ``state[:, :2]``."""
+    drive = extra
+    if order == 2:
+        state[:, 2:] = keep * state[:, 2:] + (1.0 - keep) * extra
+        drive = state[:, 2:]
+    state[:, :2] = keep * state[:, :2] + (1.0 - keep) * drive
+    return state[:, :2]
+
+
 def checked_variation_weight(weight: float) -> float:
     """``residual_variation_weight`` as a float, refused outside [0, 1000] in one line."""
     if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not 0.0 <= weight <= 1000.0:
@@ -59,10 +82,11 @@ class ResidualCore(BatchCore):
     def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | None = None,
                  num_threads: int | None = None, residual_cutoff: float | None = None,
-                 residual_variation_weight: float = 0.0):
+                 residual_variation_weight: float = 0.0, residual_filter_order: int = 1):
         if not 0.0 < residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
         keep = residual_keep(residual_cutoff, scenario.control_dt)
+        order = checked_filter_order(residual_filter_order, residual_cutoff)
         variation_weight = checked_variation_weight(residual_variation_weight)
         super().__init__(scenario, num_envs, full_state, num_threads)
         controller = make_controller(base, scenario, num_envs, gains=gains)
@@ -73,8 +97,9 @@ class ResidualCore(BatchCore):
         self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES)
         self.obs = np.zeros((num_envs, self.obs_dim))
         self.residual_cutoff = residual_cutoff
-        self.residual = _kernel.Residual(self.residual_scale, keep, variation_weight, np.zeros((num_envs, 2)),
-                                         np.zeros((num_envs, 2)), np.zeros_like(self.plant_obs), self.obs)
+        self.residual_filter_order = order
+        self.residual = _kernel.Residual(self.residual_scale, keep, order, variation_weight, np.zeros((num_envs, 2)),
+                                         np.zeros((num_envs, 4)), np.zeros_like(self.plant_obs), self.obs)
         self._bind()
 
     _BOUND = (*BatchCore._BOUND, "_residual_observe")
@@ -118,19 +143,23 @@ class _ResidualShell:
     _gains: ControllerGains | None
     _residual_cutoff: float | None
     _residual_variation_weight: float
+    _residual_filter_order: int
 
     def _set_residual(self, base: str, residual_scale: float, gains: ControllerGains | dict | None,
-                      residual_cutoff: float | None = None, residual_variation_weight: float = 0.0) -> None:
+                      residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
+                      residual_filter_order: int = 1) -> None:
         self._base = base
         self._residual_scale = residual_scale
         self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
         self._residual_cutoff = residual_cutoff
         self._residual_variation_weight = residual_variation_weight
+        self._residual_filter_order = residual_filter_order
 
     def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
                    ) -> BatchCore:
         return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains,
-                            num_threads, self._residual_cutoff, self._residual_variation_weight)
+                            num_threads, self._residual_cutoff, self._residual_variation_weight,
+                            self._residual_filter_order)
 
 
 class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
@@ -181,7 +210,9 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     (the base controller's, a ``ControllerGains`` or a mapping) and ``residual_cutoff`` (None,
     the default, or a frequency [Hz] up to the control rate's Nyquist: the residual torque then
     follows the held action through a first-order low-pass, tick by tick, so the agent's
-    decisions reach the actuators as ramps rather than steps) and ``residual_variation_weight``
+    decisions reach the actuators as ramps rather than steps), ``residual_filter_order`` (1, the
+    default, or 2: two such stages in cascade, each at ``residual_cutoff``, a critically damped
+    filter that falls off at 40 dB a decade instead of 20) and ``residual_variation_weight``
     (in [0, 1000], default 0: see Rewards). Info adds ``tau_base`` and ``tau_residual`` (the
     torque added at the last tick).
 
@@ -192,8 +223,10 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
 
     def __init__(self, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
-                 residual_cutoff: float | None = None, residual_variation_weight: float = 0.0, **kwargs: Any):
-        self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight)
+                 residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
+                 residual_filter_order: int = 1, **kwargs: Any):
+        self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
+                           residual_filter_order)
         super().__init__(scenario, **kwargs)
 
 
@@ -202,7 +235,9 @@ class PipeRobotResidualVectorEnv(_ResidualShell, PipeRobotVectorEnv):
 
     def __init__(self, num_envs: int = 1, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
-                 residual_cutoff: float | None = None, residual_variation_weight: float = 0.0, **kwargs: Any):
-        self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight)
+                 residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
+                 residual_filter_order: int = 1, **kwargs: Any):
+        self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
+                           residual_filter_order)
         super().__init__(num_envs, scenario, **kwargs)
 

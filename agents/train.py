@@ -97,10 +97,12 @@ def training_scenario(config: TrainConfig) -> Scenario:
 
 
 def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
-    kwargs: dict[str, Any] = {"scenario": training_scenario(config), "decision_period": config.decision_period}
+    kwargs: dict[str, Any] = {"scenario": training_scenario(config), "decision_period": config.decision_period,
+                              "full_state": config.full_state}
     if config.env == "residual":
         return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale,
                                           residual_cutoff=config.residual_cutoff,
+                                          residual_filter_order=config.residual_filter_order,
                                           residual_variation_weight=config.residual_variation_weight, **kwargs)
     if config.env == "gains":
         return PipeRobotGainsSB3VecEnv(num_envs, gain_range=config.gain_range, **kwargs)
@@ -290,6 +292,7 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
         model, out, env=config.env, decision_period=config.decision_period, full_state=env.full_state,
         residual_scale=config.residual_scale if config.env == "residual" else None,
         residual_cutoff=config.residual_cutoff if config.env == "residual" else None,
+        residual_filter_order=config.residual_filter_order,
         gain_range=config.gain_range if config.env == "gains" else None, history=config.history,
         base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
         adversary={"opponent": config.opponent, "amplitude": list(config.amplitude), "rate": list(config.rate)}

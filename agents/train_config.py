@@ -11,7 +11,7 @@ from typing import Any, Literal
 from agents.adversary import DEFAULT_AMPLITUDE, DEFAULT_RATE
 from agents.gain_scheduling import DEFAULT_GAIN_RANGE
 from agents.registry import all_controllers
-from agents.residual import DEFAULT_RESIDUAL_SCALE, checked_variation_weight
+from agents.residual import DEFAULT_RESIDUAL_SCALE, checked_filter_order, checked_variation_weight
 
 ENV_IDS = {"residual": "PipeRobotResidual-v0", "gains": "PipeRobotGains-v0", "pure": "PipeRobot-v0",
            "adversary": "PipeRobotAdversary-v0"}
@@ -49,6 +49,9 @@ class TrainConfig:
     """Residual torque at |a| = 1 as a fraction of tau_max (residual env only)."""
     residual_cutoff: float | None = None
     """Low-pass cutoff [Hz] of the residual torque, tick by tick (residual env only; unset: none)."""
+    residual_filter_order: int = 1
+    """First-order stages of the residual's low-pass in cascade, 1 or 2, each at residual_cutoff
+    (residual env with a cutoff only): 2 falls off at 40 dB a decade above the cutoff."""
     residual_variation_weight: float = 0.0
     """Weight of the residual torque's own total variation at 1 kHz, each joint / tau_max, in the
     training reward (residual env only): the part of the chattering metric the agent adds, free
@@ -92,6 +95,10 @@ class TrainConfig:
     caps_spatial_std: float = 0.05
     """Standard deviation of CAPS's perturbation of the observation, in the policy's input units
     (normalized ones with normalize; SAC and PPO)."""
+    full_state: bool = False
+    """The policy also observes the true state (positions and velocities): an oracle, not a
+    deployable controller, that bounds what better state estimates could give (not for the
+    adversary env, whose observation holds the true state already)."""
     history: int = 1
     """Decisions of observations the policy sees, oldest first (SB3's VecFrameStack; 1: the
     current one). Velocities are not measured: a pure agent may want a few to infer them."""
@@ -127,6 +134,9 @@ class TrainConfig:
             if not 0.0 <= getattr(self, name) <= 1e6:
                 raise ValueError(f"{name} must be in [0, 1e6], got {getattr(self, name)}")
         checked_variation_weight(self.residual_variation_weight)
+        checked_filter_order(self.residual_filter_order, self.residual_cutoff)
+        if self.residual_filter_order != 1 and self.env != "residual":
+            raise ValueError(f"residual_filter_order applies to the residual env only, not {self.env}")
         if self.residual_variation_weight and self.env != "residual":
             raise ValueError(f"residual_variation_weight applies to the residual env only, not {self.env}")
         if not 0.0 < self.caps_spatial_std <= 1e3:
@@ -134,6 +144,9 @@ class TrainConfig:
         if (self.caps_temporal_weight or self.caps_spatial_weight) and self.algo not in CAPS_ALGOS:
             raise ValueError(f"caps_temporal_weight and caps_spatial_weight apply to {' and '.join(CAPS_ALGOS)} "
                              f"only, not {self.algo}")
+        if self.full_state and self.env == "adversary":
+            raise ValueError("full_state applies to the residual, gains and pure envs; the adversary env observes the "
+                             "true state already")
         if not 1 <= self.history <= 64:
             raise ValueError(f"history must be in [1, 64] decisions, got {self.history}")
         if not 1.0 < self.gain_range <= 100.0:

@@ -320,6 +320,9 @@ def check_description(d: Any, where: Path | str) -> None:
     cutoff = d.get("residual_cutoff")
     if cutoff is not None and not (d["env"] == "residual" and number(cutoff) and cutoff > 0):
         fail("residual_cutoff", "null, or a frequency > 0 [Hz] for a residual agent")
+    order = d.get("residual_filter_order")  # absent in files written before the option: 1
+    if order is not None and not (cutoff is not None and not isinstance(order, bool) and order in (1, 2)):
+        fail("residual_filter_order", "null, or 1 or 2 for a residual agent with a residual_cutoff")
     if d["env"] == "gains" and not (number(gain_range) and 1.0 < gain_range <= 100.0):
         fail("gain_range", "in (1, 100] for a gains agent")
     if d["env"] != "gains" and gain_range is not None:
@@ -330,7 +333,7 @@ def check_description(d: Any, where: Path | str) -> None:
 
 def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: int, full_state: bool = False,
                   residual_scale: float | None = None, residual_cutoff: float | None = None,
-                  gain_range: float | None = None, history: int = 1,
+                  residual_filter_order: int = 1, gain_range: float | None = None, history: int = 1,
                   base_controller: str | None = None,
                   base_gains: Any = None, training: dict[str, Any] | None = None, normalizer: Any = None,
                   adversary: dict[str, Any] | None = None) -> Path:
@@ -372,6 +375,8 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
         "decision_period": int(decision_period),
         "residual_scale": float(residual_scale or 0.0) if env == "residual" else None,
         "residual_cutoff": float(residual_cutoff) if env == "residual" and residual_cutoff is not None else None,
+        "residual_filter_order": int(residual_filter_order) if env == "residual" and residual_cutoff is not None
+        else None,
         "gain_range": float(gain_range or 0.0) if env == "gains" else None,
         "base_controller": base,
         **({"adversary": adversary} if env == "adversary" else {}),

@@ -1,7 +1,8 @@
 """Choose the shipped residual agent among training runs, on validation seeds only.
 
-Each candidate run folder is evaluated on the validation seeds 20_000..20_019 (held out from
-training, and disjoint from the test seeds 10_000.. of docs/learned.md). The choice follows the
+Each candidate run folder is evaluated on the validation seeds 20_000.. (20 of them unless
+``--seeds`` says more; held out from training, and disjoint from the test seeds 10_000.. of
+docs/learned.md). The choice follows the
 goal of the residual agent: the largest mean relative RMSE reduction against antsmc_ndo
 (both joints averaged) among the runs that chatter at most ``CHATTER_TOLERANCE`` more than
 antsmc_ndo and fail no episode. (The first version of this rule allowed no increase at all; no
@@ -9,24 +10,27 @@ run met it, and its fallback, the least chattering increase, picked a run whose 
 20% worse, so the tolerance was set at 10% after that first validation pass.)
 
     python docs/select_residual.py runs/residual_sac runs/residual_sac_w03 ...
+    python docs/select_residual.py --seeds 50 runs/residual_ppo/seed_*
 """
 
 from __future__ import annotations
 
-import sys
+import argparse
 
 import numpy as np
 
 from evaluation.episodes import episode_rows
 from evaluation.stats import paired
 
-VALIDATION = list(range(20_000, 20_020))
+VALIDATION_SEED = 20_000
 CHATTER_TOLERANCE = 0.10
 
 
-def main(folders: list[str]) -> None:
+def main(folders: list[str], episodes: int = 20) -> None:
+    validation = list(range(VALIDATION_SEED, VALIDATION_SEED + episodes))
+
     def metrics(controller: str) -> list[dict]:  # a registry name or a run folder
-        return episode_rows(controller, "randomized", VALIDATION)[0]
+        return episode_rows(controller, "randomized", validation)[0]
 
     base = metrics("antsmc_ndo")
     rows = []
@@ -46,4 +50,10 @@ def main(folders: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("folders", nargs="+", help="run folders (or registry names) to choose among")
+    parser.add_argument("--seeds", type=int, default=20, help="validation episodes, seeds 20000.. (default 20)")
+    args = parser.parse_args()
+    if args.seeds < 1:
+        parser.error(f"--seeds must be >= 1, got {args.seeds}")
+    main(args.folders, args.seeds)

@@ -89,8 +89,10 @@ def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int], episod
         "episode_scenarios": [_for_rollout(s, episode_time) for s in episode_scenarios]}
     # NEXT_STEP: the step that ends an episode reports that episode's own info; the env is then
     # left alone (its later actions are ignored) because only one episode per env is recorded
+    # an oracle policy (trained with full_state) observes the true state as well
     env = gym.make_vec("PipeRobot-v0", num_envs=n, vectorization_mode="vector_entry_point", scenario=sc,
-                       autoreset_mode=AutoresetMode.NEXT_STEP, **options)
+                       full_state=bool(getattr(policy, "full_state", False)), autoreset_mode=AutoresetMode.NEXT_STEP,
+                       **options)
     # VectorEnv.reset is annotated seed: int | None, but vector envs take a list: one seed per env
     obs, _ = env.reset(seed=cast(Any, list(seeds)))
     ticks = sc.episode_ticks

@@ -16,6 +16,7 @@ from agents.train import ENV_IDS, HYPERPARAMS, TrainConfig, load_hyperparams, ma
 from agents.vec_env import PipeRobotResidualSB3VecEnv
 from agents.weights import WEIGHTS_FILE, load_policy
 from baselines import make_controller as make_classical
+from evaluation.rollout import run_episodes
 
 TINY = {"learning_starts": 50, "batch_size": 32, "buffer_size": 2000, "train_freq": 4, "gradient_steps": 1,
         "n_envs": 2}
@@ -124,7 +125,8 @@ def _replay_matches_the_env(path: Path, env_id: str, seed: int, **env_kwargs: ob
     LearnedController, on PipeRobot-v0 every tick: the same true states, bit for bit. Returns the
     largest action the policy took."""
     env = gym.make(f"agents:{env_id}", scenario="randomized", **env_kwargs)
-    plain = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1)
+    plain = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1,
+                     full_state=bool(env_kwargs.get("full_state", False)))
     controller = LearnedController("tiny", path, "randomized")
     obs, _ = env.reset(seed=seed)
     obs_plain, _ = plain.reset(seed=seed)
@@ -281,6 +283,27 @@ def test_a_residual_cutoff_low_passes_the_residual_torque_tick_by_tick() -> None
         np.testing.assert_allclose(info["tau_residual"], (1.0 - keep**k) * 0.2 * tau_max, rtol=1e-12)
 
 
+def test_a_second_order_residual_filter_is_two_first_order_stages_in_cascade() -> None:
+    env = gym.make("agents:PipeRobotResidual-v0", scenario="nominal", decision_period=1, residual_cutoff=20.0,
+                   residual_filter_order=2)
+    tau_max = np.array(env.unwrapped.scenario.actuators.tau_max)
+    keep = np.exp(-2.0 * np.pi * 20.0 * env.unwrapped.scenario.control_dt)
+    env.reset(seed=0)
+    for k in range(1, 30):  # the critically damped step response, 1 - keep^k - k (1 - keep) keep^k
+        info = env.step(np.ones(2, np.float32))[4]
+        np.testing.assert_allclose(info["tau_residual"], (1.0 - keep**k - k * (1.0 - keep) * keep**k) * 0.2 * tau_max,
+                                   rtol=1e-12)
+
+
+def test_a_residual_filter_order_is_refused_in_one_line() -> None:
+    with pytest.raises(ValueError, match=r"residual_filter_order must be 1 or 2, got 3"):
+        gym.make("agents:PipeRobotResidual-v0", residual_cutoff=10.0, residual_filter_order=3)
+    with pytest.raises(ValueError, match=r"residual_filter_order 2 needs a residual_cutoff"):
+        TrainConfig(out="unused", residual_filter_order=2)
+    with pytest.raises(ValueError, match=r"residual_filter_order applies to the residual env only, not gains"):
+        TrainConfig(env="gains", out="unused", residual_cutoff=10.0, residual_filter_order=2)
+
+
 def test_a_residual_cutoff_is_refused_beyond_nyquist_in_one_line() -> None:
     with pytest.raises(ValueError, match=r"residual_cutoff must be None or a frequency in \(0, 500\] Hz"):
         gym.make("agents:PipeRobotResidual-v0", residual_cutoff=600.0)
@@ -319,11 +342,25 @@ def test_reward_weights_out_of_range_are_refused_in_one_line(tmp_path) -> None: 
     assert not (tmp_path / "q").exists()  # refused by the scenario's check, before the folder is written
 
 
-def test_learned_residual_controller_with_a_cutoff_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+@pytest.mark.parametrize("order", [1, 2])
+def test_learned_residual_controller_with_a_cutoff_matches_the_env(tmp_path, order) -> None:  # type: ignore[no-untyped-def]
     path = train(TrainConfig(algo="sac", out=str(tmp_path / "r"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, residual_cutoff=15.0))
-    assert load_policy(path.parent).description["residual_cutoff"] == 15.0
-    _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=2, residual_cutoff=15.0)
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, residual_cutoff=15.0,
+                             residual_filter_order=order))
+    description = load_policy(path.parent).description
+    assert (description["residual_cutoff"], description["residual_filter_order"]) == (15.0, order)
+    _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=2, residual_cutoff=15.0, residual_filter_order=order)
+
+
+def test_an_oracle_residual_agent_observes_the_true_state_in_evaluation_too(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", out=str(tmp_path / "o"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, full_state=True))
+    assert load_policy(path.parent).description["observation"]["full_state"] is True
+    _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=4, full_state=True)
+    traces = run_episodes(LearnedController("oracle", path, "nominal"), "nominal", [0], episode_time=0.05)
+    assert not traces.failed.any() and np.isfinite(traces.q).all()
+    with pytest.raises(ValueError, match=r"full_state applies to the residual, gains and pure envs"):
+        TrainConfig(env="adversary", out="unused", full_state=True)
 
 
 def test_a_history_agent_sees_the_stack_vec_frame_stack_built(tmp_path) -> None:  # type: ignore[no-untyped-def]
