@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 from baselines import layout as B
 from baselines.kernel import control_env
 from pipe_robot_env import layout as L
-from pipe_robot_env.kernel import advance_env
+from pipe_robot_env.kernel import advance_env, key_caches_on_sources
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 _jit_parallel = numba.njit(cache=True, nogil=True, error_model="numpy", parallel=True)
@@ -257,3 +257,6 @@ def gains_step_batch_parallel(plant, cfg, control, gs, actions, active):  # type
     for i in numba.prange(actions.shape[0]):
         if active[i]:
             gains_env(plant, cfg, control, gs, i, actions[i])
+
+
+key_caches_on_sources(globals(), ("pipe_robot_env", "baselines", "agents"))

@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 
 from baselines import layout as B
 from pipe_robot_env import layout as L
+from pipe_robot_env.kernel import key_caches_on_sources
 from pipe_robot_env.terms import acceleration, coriolis_term, gravity_terms, mass_terms, nominal_friction
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -218,3 +219,6 @@ def observe_batch(g, c, measured, applied, inclination, use_ndo):  # type: ignor
         ci[B.C_TAU_S], ci[B.C_TAU_S + 1] = applied[i, 0], applied[i, 1]
         alpha = inclination[i]
         _observe(g, ci, measured[i, 0], measured[i, 1], math.cos(alpha), math.sin(alpha), use_ndo)
+
+
+key_caches_on_sources(globals(), ("pipe_robot_env", "baselines"))

@@ -26,6 +26,17 @@ VALIDATION_SEED = 20_000
 CHATTER_TOLERANCE = 0.10
 
 
+def chattering_spread(mine: np.ndarray, base: np.ndarray) -> str:
+    """How the chattering change spreads over episodes: the rule's figure is the mean of
+    per-episode ratios, where an episode in which antsmc_ndo hardly chatters weighs as much as
+    a noisy one; pooled, and split by antsmc_ndo's own chattering, it reads differently."""
+    ratio = mine / base - 1.0
+    quiet = np.argsort(base)[: max(1, base.size // 5)]
+    return (f"chattering pooled {mine.sum() / base.sum() - 1.0:+.1%}, in the quietest fifth of episodes "
+            f"{ratio[quiet].mean():+.1%}, correlation of the change with antsmc_ndo's own "
+            f"{np.corrcoef(base, mine - base)[0, 1]:+.2f}")
+
+
 def main(folders: list[str], episodes: int = 20) -> None:
     validation = list(range(VALIDATION_SEED, VALIDATION_SEED + episodes))
 
@@ -41,6 +52,8 @@ def main(folders: list[str], episodes: int = 20) -> None:
         rows.append((folder, change, sum(r["failed"] for r in mine)))
         print(f"{folder}: rmse_x {change['rmse_x']:+.1%}, rmse_theta {change['rmse_theta']:+.1%}, "
               f"chattering {change['chattering']:+.1%}, failures {rows[-1][2]}")
+        print("  " + chattering_spread(np.array([r["chattering"] for r in mine]),
+                                       np.array([r["chattering"] for r in base])))
     calm = [r for r in rows if r[1]["chattering"] <= CHATTER_TOLERANCE and r[2] == 0]
     if not calm:
         print(f"no run kept its chattering within +{CHATTER_TOLERANCE:.0%} of antsmc_ndo's without failures")

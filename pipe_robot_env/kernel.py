@@ -9,7 +9,11 @@ come from ``pipe_robot_env.terms``, compiled here unchanged, so the physics exis
 
 from __future__ import annotations
 
+import hashlib
 import math
+import sys
+from pathlib import Path
+from types import ModuleType
 from typing import Any, NamedTuple
 
 import numba
@@ -35,6 +39,47 @@ def bind(kernel: Any, *args: Any) -> Any:
     signature = tuple(numba.typeof(a) for a in args)
     kernel.compile(signature)
     return kernel.overloads[signature].entry_point
+
+
+def key_caches_on_sources(namespace: dict[str, Any], packages: tuple[str, ...]) -> str:
+    """Key the on-disk cache of every cached Numba kernel in ``namespace`` (a kernel module's
+    globals, at its end) on the sources of the modules of ``packages`` it draws on, directly or
+    through them; return their digest.
+
+    Numba keys a cached kernel on its own file's time stamp alone, while it compiles in other
+    modules' constants (the layouts' columns) and functions. Without this, an edit there would
+    leave the kernel computing with the old ones, silently. A Numba version without the hook
+    gets no cache for the kernel: slower to start, never stale.
+    """
+    seen: set[str] = set()
+
+    def visit(values: list[Any]) -> None:
+        for value in values:
+            name = value.__name__ if isinstance(value, ModuleType) else getattr(value, "__module__", None)
+            if not isinstance(name, str) or name in seen or name.split(".")[0] not in packages:
+                continue
+            module = sys.modules.get(name)
+            if module is None or not getattr(module, "__file__", None):
+                continue
+            seen.add(name)
+            visit(list(vars(module).values()))
+
+    visit(list(namespace.values()))
+    digest = hashlib.sha256()
+    for name in sorted(seen):
+        digest.update(name.encode() + b"\0" + Path(sys.modules[name].__file__ or "").read_bytes())
+    key = digest.hexdigest()
+    for value in list(namespace.values()):
+        cache = getattr(value, "_cache", None)
+        if not isinstance(value, numba.core.registry.CPUDispatcher) or not isinstance(
+                cache, numba.core.caching.FunctionCache):
+            continue
+        index = getattr(cache, "_cache_file", None)
+        if index is None or not hasattr(index, "_source_stamp"):
+            value._cache = numba.core.caching.NullCache()  # type: ignore[attr-defined]  # Numba has no public way
+            continue
+        index._source_stamp = (index._source_stamp, key)
+    return key
 
 
 class Plant(NamedTuple):
@@ -521,3 +566,6 @@ def copy_returns_parallel(plant, obs, cfg, ret):  # type: ignore[no-untyped-def]
     static split of the envs as ``step_batch_parallel``'s)."""
     for i in numba.prange(obs.shape[0]):
         copy_returns_env(plant, obs, cfg, ret, i)
+
+
+key_caches_on_sources(globals(), ("pipe_robot_env",))
