@@ -17,6 +17,12 @@ from pipe_robot_env.kernel import advance_env, key_caches_on_sources
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 _jit_parallel = numba.njit(cache=True, nogil=True, error_model="numpy", parallel=True)
 
+CHATTER_PRIOR_PER_TICK = 0.0045
+"""The prior of the base controller's own torque variation per tick (each joint / tau_max,
+summed): antsmc_ndo's median chattering on the randomized preset, 4.5 per second at 1 kHz."""
+CHATTER_PRIOR_TICKS = 100
+"""Ticks the prior counts for in the running estimate of that variation (0.1 s)."""
+
 N_FEATURES = 10
 """Entries the residual env's observation adds after the plant's (five pairs)."""
 _FLOAT32_MAX = float(np.finfo(np.float32).max)  # beyond, the float32 observation would be inf
@@ -33,11 +39,16 @@ class Residual(NamedTuple):
     """First-order low-pass stages in cascade, 1 or 2 (the filter's order)."""
     variation_weight: float
     """Weight of the residual torque's total variation per tick / tau_max in the smoothness term."""
+    chattering_ratio_weight: float
+    """Weight of the decision's chattering ratio in the smoothness term (``residual_env``)."""
     previous: NDArray[np.float64]
     """(N, 2): the previous residual action (the smoothness reward's reference)."""
     added: NDArray[np.float64]
     """(N, 4): the residual torque added at the last tick, then the first stage's output when
     there are two (the low-pass filter's state)."""
+    chatter: NDArray[np.float64]
+    """(N, 3): the base controller's own torque variation summed since the episode's start (each
+    joint / tau_max), then its own torque at the last tick."""
     seen: NDArray[np.float64]
     """(N, plant obs dim): scratch, the plant's observation as the base controller reads it."""
     obs: NDArray[np.float64]
@@ -88,13 +99,15 @@ def observe_env(plant, control, res, i):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages, added):  # type: ignore[no-untyped-def]
+def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages, added,  # type: ignore[no-untyped-def]
+               chatter):
     """One decision period of env i under a base controller of ``kind`` with the gain row ``g``
     and state row ``c``: each tick it acts on the newest measurement, (extra_x, extra_th) is
     added to its torque before saturation, the plant steps one tick. Leaves the period's mean
     tracking term (ticks after a termination count zero) and its torque-variation term (the sum
-    over its ticks) in the plant's outputs, and returns the added torque's own total variation
-    over its ticks, each joint / tau_max.
+    over its ticks) in the plant's outputs, adds the base controller's own torque variation to
+    ``chatter`` (see ``Residual``), and returns the added torque's own total variation and the
+    applied torque's over its ticks, each joint / tau_max.
 
     The base controller reads the observation rounded to float32 (into the scratch row
     ``seen``) and its action is rounded to float32, as through ``PipeRobot-v0``'s spaces, so
@@ -106,6 +119,7 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages,
     tracking = 0.0
     variation = 0.0
     added_variation = 0.0
+    applied_variation = 0.0
     for _ in range(cfg.decision_period):
         for k in range(o.shape[0]):
             seen[k] = np.float32(o[k])
@@ -126,14 +140,20 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages,
         if not (np.isfinite(a_x) and np.isfinite(a_th)):
             plant.flags[i] = L.DIVERGED
             break
+        own_x, own_th = c[B.C_TAU] - c[B.C_EXTRA], c[B.C_TAU + 1] - c[B.C_EXTRA + 1]
+        chatter[0] += abs(own_x - chatter[1]) / p[L.A_TAU_MAX] + abs(own_th - chatter[2]) / p[L.A_TAU_MAX + 1]
+        chatter[1], chatter[2] = own_x, own_th
+        last_x, last_th = plant.out[i, L.O_TAU], plant.out[i, L.O_TAU + 1]
         advance_env(plant, i, a_x, a_th, 1, cfg)
+        applied_variation += (abs(plant.out[i, L.O_TAU] - last_x) / p[L.A_TAU_MAX]
+                              + abs(plant.out[i, L.O_TAU + 1] - last_th) / p[L.A_TAU_MAX + 1])
         tracking += plant.out[i, L.O_TRACKING]
         variation += plant.out[i, L.O_TORQUE_VARIATION]
         if plant.flags[i] != L.OK or plant.state[i, L.X_TICK] >= cfg.episode_ticks:
             break
     plant.out[i, L.O_TRACKING] = tracking / cfg.decision_period
     plant.out[i, L.O_TORQUE_VARIATION] = variation
-    return added_variation
+    return added_variation, applied_variation
 
 
 @_jit
@@ -141,16 +161,26 @@ def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-unt
     """One decision of env i: the residual (r_x, r_th), a torque ``r * scale * tau_max``, is
     held for the decision period and added to the base controller's before saturation
     (``base_ticks``). Effort and smoothness are on the residual, the agent's own action; the
-    smoothness term adds ``variation_weight`` times the residual torque's total variation.
+    smoothness term adds ``variation_weight`` times the residual torque's total variation, and
+    ``chattering_ratio_weight`` times the chattering ratio: the applied torque's variation over
+    the decision's ticks per tick, divided by the running estimate of the base controller's own
+    per tick in this episode (its sum so far with the prior's ``CHATTER_PRIOR_TICKS`` ticks at
+    ``CHATTER_PRIOR_PER_TICK``).
     """
     p = plant.params[i]
     extra_x = r_x * res.scale * p[L.A_TAU_MAX]
     extra_th = r_th * res.scale * p[L.A_TAU_MAX + 1]
-    added_variation = base_ticks(plant, cfg, control.kind, control.gains, control.state[i], res.seen[i], i,
-                                 extra_x, extra_th, res.keep, res.stages, res.added[i])
+    start = plant.state[i, L.X_TICK]
+    added_variation, applied_variation = base_ticks(plant, cfg, control.kind, control.gains, control.state[i],
+                                                    res.seen[i], i, extra_x, extra_th, res.keep, res.stages,
+                                                    res.added[i], res.chatter[i])
+    ticks = plant.state[i, L.X_TICK]
+    own_rate = ((res.chatter[i, 0] + CHATTER_PRIOR_PER_TICK * CHATTER_PRIOR_TICKS) / (ticks + CHATTER_PRIOR_TICKS))
+    ratio = applied_variation / (max(ticks - start, 1.0) * own_rate)
     d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
     plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * (r_x * r_x + r_th * r_th)
-    plant.out[i, L.O_SMOOTH] = -p[L.R_W_SMOOTH] * (d_x * d_x + d_th * d_th) - res.variation_weight * added_variation
+    plant.out[i, L.O_SMOOTH] = (-p[L.R_W_SMOOTH] * (d_x * d_x + d_th * d_th) - res.variation_weight * added_variation
+                                - res.chattering_ratio_weight * ratio)
     res.previous[i, 0], res.previous[i, 1] = r_x, r_th
     observe_env(plant, control, res, i)
 
@@ -198,6 +228,8 @@ class Gains(NamedTuple):
     added: NDArray[np.float64]
     """(N, 4): the torque added to the base controller's (and a filter stage), zero: a gains
     agent adds none."""
+    chatter: NDArray[np.float64]
+    """(N, 3): the base controller's own torque variation (see ``Residual``), unused."""
 
 
 @_jit
@@ -230,7 +262,8 @@ def gains_env(plant, cfg, control, gs, i, a):  # type: ignore[no-untyped-def]
     """
     p, row = plant.params[i], gs.rows[i]
     scale_gains(control.gains, a, gs.gain_range, row, gs.multipliers[i])
-    base_ticks(plant, cfg, control.kind, row, control.state[i], gs.seen[i], i, 0.0, 0.0, 0.0, 1, gs.added[i])
+    base_ticks(plant, cfg, control.kind, row, control.state[i], gs.seen[i], i, 0.0, 0.0, 0.0, 1, gs.added[i],
+               gs.chatter[i])
     effort = 0.0
     smooth = 0.0
     for k in range(N_GAIN_ACTIONS):

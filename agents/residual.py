@@ -69,10 +69,11 @@ def low_pass_tick(state: NDArray[np.float64], extra: NDArray[np.float64], keep: 
     return state[:, :2]
 
 
-def checked_variation_weight(weight: float) -> float:
-    """``residual_variation_weight`` as a float, refused outside [0, 1000] in one line."""
+def checked_variation_weight(weight: float, name: str = "residual_variation_weight") -> float:
+    """A weight of the residual env's smoothness term (``name``) as a float, refused outside
+    [0, 1000] in one line."""
     if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not 0.0 <= weight <= 1000.0:
-        raise ValueError(f"residual_variation_weight must be in [0, 1000], got {weight!r}")
+        raise ValueError(f"{name} must be in [0, 1000], got {weight!r}")
     return float(weight)
 
 
@@ -82,12 +83,14 @@ class ResidualCore(BatchCore):
     def __init__(self, scenario: Scenario, num_envs: int, full_state: bool = False, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | None = None,
                  num_threads: int | None = None, residual_cutoff: float | None = None,
-                 residual_variation_weight: float = 0.0, residual_filter_order: int = 1):
+                 residual_variation_weight: float = 0.0, residual_filter_order: int = 1,
+                 chattering_ratio_weight: float = 0.0):
         if not 0.0 < residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
         keep = residual_keep(residual_cutoff, scenario.control_dt)
         order = checked_filter_order(residual_filter_order, residual_cutoff)
         variation_weight = checked_variation_weight(residual_variation_weight)
+        ratio_weight = checked_variation_weight(chattering_ratio_weight, "chattering_ratio_weight")
         super().__init__(scenario, num_envs, full_state, num_threads)
         controller = make_controller(base, scenario, num_envs, gains=gains)
         if not isinstance(controller, ClassicalController):
@@ -98,8 +101,9 @@ class ResidualCore(BatchCore):
         self.obs = np.zeros((num_envs, self.obs_dim))
         self.residual_cutoff = residual_cutoff
         self.residual_filter_order = order
-        self.residual = _kernel.Residual(self.residual_scale, keep, order, variation_weight, np.zeros((num_envs, 2)),
-                                         np.zeros((num_envs, 4)), np.zeros_like(self.plant_obs), self.obs)
+        self.residual = _kernel.Residual(self.residual_scale, keep, order, variation_weight, ratio_weight,
+                                         np.zeros((num_envs, 2)), np.zeros((num_envs, 4)), np.zeros((num_envs, 3)),
+                                         np.zeros_like(self.plant_obs), self.obs)
         self._bind()
 
     _BOUND = (*BatchCore._BOUND, "_residual_observe")
@@ -117,6 +121,7 @@ class ResidualCore(BatchCore):
         self.base.reset([i])
         self.residual.previous[i] = 0.0
         self.residual.added[i] = 0.0
+        self.residual.chatter[i] = 0.0
         self._residual_observe(self.plant, self.base.arrays, self.residual, i)
         return drawn
 
@@ -144,22 +149,24 @@ class _ResidualShell:
     _residual_cutoff: float | None
     _residual_variation_weight: float
     _residual_filter_order: int
+    _chattering_ratio_weight: float
 
     def _set_residual(self, base: str, residual_scale: float, gains: ControllerGains | dict | None,
                       residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
-                      residual_filter_order: int = 1) -> None:
+                      residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0) -> None:
         self._base = base
         self._residual_scale = residual_scale
         self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
         self._residual_cutoff = residual_cutoff
         self._residual_variation_weight = residual_variation_weight
         self._residual_filter_order = residual_filter_order
+        self._chattering_ratio_weight = chattering_ratio_weight
 
     def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
                    ) -> BatchCore:
         return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains,
                             num_threads, self._residual_cutoff, self._residual_variation_weight,
-                            self._residual_filter_order)
+                            self._residual_filter_order, self._chattering_ratio_weight)
 
 
 class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
@@ -201,7 +208,12 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     As ``PipeRobot-v0``'s tracking term; the effort and smoothness terms are on the residual.
     The smoothness term also takes ``residual_variation_weight`` times the residual torque's
     total variation over the decision's ticks (each joint / tau_max): the chattering metric's
-    measure of what the agent adds, without the base controller's own chatter in it.
+    measure of what the agent adds, without the base controller's own chatter in it. And it
+    takes ``chattering_ratio_weight`` times the decision's chattering ratio: the applied torque's
+    total variation per tick over the decision, divided by a running estimate of the base
+    controller's own per tick in this episode (its sum so far, with a prior worth 0.1 s at
+    antsmc_ndo's median rate). The benchmark compares chattering as a ratio per episode, so a
+    given variation counts for more in an episode where the base controller hardly chatters.
 
     ## Arguments
 
@@ -212,9 +224,9 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     follows the held action through a first-order low-pass, tick by tick, so the agent's
     decisions reach the actuators as ramps rather than steps), ``residual_filter_order`` (1, the
     default, or 2: two such stages in cascade, each at ``residual_cutoff``, a critically damped
-    filter that falls off at 40 dB a decade instead of 20) and ``residual_variation_weight``
-    (in [0, 1000], default 0: see Rewards). Info adds ``tau_base`` and ``tau_residual`` (the
-    torque added at the last tick).
+    filter that falls off at 40 dB a decade instead of 20), ``residual_variation_weight`` and
+    ``chattering_ratio_weight`` (each in [0, 1000], default 0: see Rewards). Info adds
+    ``tau_base`` and ``tau_residual`` (the torque added at the last tick).
 
     ## Version History
 
@@ -224,9 +236,9 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     def __init__(self, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
-                 residual_filter_order: int = 1, **kwargs: Any):
+                 residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
-                           residual_filter_order)
+                           residual_filter_order, chattering_ratio_weight)
         super().__init__(scenario, **kwargs)
 
 
@@ -236,8 +248,8 @@ class PipeRobotResidualVectorEnv(_ResidualShell, PipeRobotVectorEnv):
     def __init__(self, num_envs: int = 1, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
-                 residual_filter_order: int = 1, **kwargs: Any):
+                 residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
-                           residual_filter_order)
+                           residual_filter_order, chattering_ratio_weight)
         super().__init__(num_envs, scenario, **kwargs)
 

@@ -103,6 +103,7 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
         return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale,
                                           residual_cutoff=config.residual_cutoff,
                                           residual_filter_order=config.residual_filter_order,
+                                          chattering_ratio_weight=config.chattering_ratio_weight,
                                           residual_variation_weight=config.residual_variation_weight, **kwargs)
     if config.env == "gains":
         return PipeRobotGainsSB3VecEnv(num_envs, gain_range=config.gain_range, **kwargs)
@@ -302,6 +303,7 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
                   "quadratic_weight": config.quadratic_weight,
                   "torque_variation_weight": config.torque_variation_weight,
                   "residual_variation_weight": config.residual_variation_weight,
+                  "chattering_ratio_weight": config.chattering_ratio_weight,
                   "caps_temporal_weight": config.caps_temporal_weight,
                   "caps_spatial_weight": config.caps_spatial_weight},
         normalizer=normalizer)

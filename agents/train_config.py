@@ -56,6 +56,10 @@ class TrainConfig:
     """Weight of the residual torque's own total variation at 1 kHz, each joint / tau_max, in the
     training reward (residual env only): the part of the chattering metric the agent adds, free
     of the base controller's noise-driven chatter that torque_variation_weight also counts."""
+    chattering_ratio_weight: float = 0.0
+    """Weight of the chattering ratio in the training reward (residual env only): each decision's
+    applied-torque variation over the base controller's own running rate in the episode, so that
+    variation costs more where the base hardly chatters, as in the benchmark's per-episode ratio."""
     gain_range: float = DEFAULT_GAIN_RANGE
     """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
     opponent: str = "antsmc_ndo"
@@ -137,8 +141,10 @@ class TrainConfig:
         checked_filter_order(self.residual_filter_order, self.residual_cutoff)
         if self.residual_filter_order != 1 and self.env != "residual":
             raise ValueError(f"residual_filter_order applies to the residual env only, not {self.env}")
-        if self.residual_variation_weight and self.env != "residual":
-            raise ValueError(f"residual_variation_weight applies to the residual env only, not {self.env}")
+        checked_variation_weight(self.chattering_ratio_weight, "chattering_ratio_weight")
+        for name in ("residual_variation_weight", "chattering_ratio_weight"):
+            if getattr(self, name) and self.env != "residual":
+                raise ValueError(f"{name} applies to the residual env only, not {self.env}")
         if not 0.0 < self.caps_spatial_std <= 1e3:
             raise ValueError(f"caps_spatial_std must be in (0, 1e3], got {self.caps_spatial_std}")
         if (self.caps_temporal_weight or self.caps_spatial_weight) and self.algo not in CAPS_ALGOS:

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import agents  # noqa: F401  (registers PipeRobotResidual-v0)
+from agents._kernel import CHATTER_PRIOR_PER_TICK, CHATTER_PRIOR_TICKS
 from agents.algos import ResidualSAC, ZeroResidualStart, zero_residual
 from agents.policies import LearnedController, load_model
 from agents.registry import PRETRAINED_DESCRIPTIONS, all_controllers, make_controller
@@ -332,7 +333,36 @@ def test_the_residual_variation_weight_charges_the_residual_torques_total_variat
     assert variation > 0.0  # a held action still moves the filtered torque, and is charged for it
 
 
+def test_the_chattering_ratio_charges_applied_variation_over_the_base_controllers_own_rate() -> None:
+    weight, smoothness = 2.0, 0.01
+    env = gym.make("agents:PipeRobotResidual-v0", scenario="randomized", decision_period=1,
+                   chattering_ratio_weight=weight)
+    tau_max = np.array(env.unwrapped.scenario.actuators.tau_max)
+    env.reset(seed=3)
+    rng = np.random.default_rng(0)
+    own_sum, own_last, applied_last, previous = 0.0, np.zeros(2), np.zeros(2), np.zeros(2)
+    ratios = []
+    for tick in range(1, 200):
+        a = rng.uniform(-0.3, 0.3, 2).astype(np.float32)
+        info = env.step(a)[4]
+        own_sum += float(np.sum(np.abs(info["tau_base"] - own_last) / tau_max))
+        own_last = info["tau_base"]
+        applied = float(np.sum(np.abs(info["tau_applied"] - applied_last) / tau_max))
+        applied_last = info["tau_applied"]
+        own_rate = (own_sum + CHATTER_PRIOR_PER_TICK * CHATTER_PRIOR_TICKS) / (tick + CHATTER_PRIOR_TICKS)
+        ratios.append(applied / own_rate)
+        a64 = a.astype(np.float64)
+        expected = -smoothness * float(np.sum((a64 - previous) ** 2)) - weight * ratios[-1]
+        assert info["reward_smoothness"] == pytest.approx(expected, rel=1e-9)
+        previous = a64
+    assert min(ratios) > 0.0 and max(ratios) > 1.0  # a dithering residual varies more than the base alone
+
+
 def test_reward_weights_out_of_range_are_refused_in_one_line(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(ValueError, match=r"chattering_ratio_weight must be in \[0, 1000\], got -2"):
+        gym.make("agents:PipeRobotResidual-v0", chattering_ratio_weight=-2)
+    with pytest.raises(ValueError, match="chattering_ratio_weight applies to the residual env only, not gains"):
+        TrainConfig(env="gains", out="unused", chattering_ratio_weight=1.0)
     with pytest.raises(ValueError, match=r"residual_variation_weight must be in \[0, 1000\], got -1.0"):
         gym.make("agents:PipeRobotResidual-v0", residual_variation_weight=-1.0)
     with pytest.raises(ValueError, match="residual_variation_weight applies to the residual env only, not pure"):
