@@ -25,6 +25,10 @@ CHATTER_PRIOR_TICKS = 100
 
 N_FEATURES = 10
 """Entries the residual env's observation adds after the plant's (five pairs)."""
+N_ESTIMATE = 4
+"""Entries the state estimator adds after those (two pairs), when it runs."""
+ESTIMATE_VELOCITY_SCALE_X, ESTIMATE_VELOCITY_SCALE_THETA = 0.1, 0.5
+"""Scales [m/s, rad/s] of the estimated velocity errors in the observation."""
 _FLOAT32_MAX = float(np.finfo(np.float32).max)  # beyond, the float32 observation would be inf
 
 
@@ -49,10 +53,68 @@ class Residual(NamedTuple):
     chatter: NDArray[np.float64]
     """(N, 3): the base controller's own torque variation summed since the episode's start (each
     joint / tau_max), then its own torque at the last tick."""
+    estimator_discount: float
+    """The state estimator's discount per tick, exp(-2 pi f dt) (``alpha_beta``); 0: none."""
+    dt: float
+    """The control tick [s]."""
+    estimate: NDArray[np.float64]
+    """(N, 5): the estimator's state: x, theta, their velocities, and 1 once it has started."""
     seen: NDArray[np.float64]
     """(N, plant obs dim): scratch, the plant's observation as the base controller reads it."""
     obs: NDArray[np.float64]
     """(N, plant obs dim + N_FEATURES): the agent's observation."""
+
+
+@_jit
+def alpha_beta(estimate, obs, discount, dt, out):  # type: ignore[no-untyped-def]
+    """One tick of the state estimator on the plant observation ``obs`` (read as float32, as
+    through the env's observation space), into ``out`` (x, theta, xd, thetad); ``estimate``
+    is left as it was. A critically damped alpha-beta filter (alpha = 1 - discount^2, beta =
+    (1 - discount)^2) whose prediction follows the reference's acceleration; it starts at the
+    first measurement, at rest."""
+    alpha, beta = 1.0 - discount * discount, (1.0 - discount) * (1.0 - discount)
+    for j in range(2):
+        measured = float(np.float32(obs[L.OBS_Q_MEASURED + j]))
+        if estimate[4] == 0.0:
+            out[j], out[2 + j] = measured, 0.0
+            continue
+        acc = float(np.float32(obs[L.OBS_REF_ACC + j]))
+        position = estimate[j] + dt * estimate[2 + j] + 0.5 * dt * dt * acc
+        innovation = measured - position
+        out[j] = position + alpha * innovation
+        out[2 + j] = estimate[2 + j] + dt * acc + beta / dt * innovation
+
+
+@_jit
+def estimate_features(estimate, obs, discount, dt, features):  # type: ignore[no-untyped-def]
+    """The estimator's entries of the agent's observation (``N_ESTIMATE``), after a tick on
+    ``obs`` as ``alpha_beta`` computes it: the estimated tracking errors, scaled as the
+    plant's, and velocity errors / (ESTIMATE_VELOCITY_SCALE_X, _THETA)."""
+    state = np.empty(4)
+    alpha_beta(estimate, obs, discount, dt, state)
+    for j in range(2):
+        scale = L.OBS_ERROR_SCALE_X if j == 0 else L.OBS_ERROR_SCALE_THETA
+        velocity_scale = ESTIMATE_VELOCITY_SCALE_X if j == 0 else ESTIMATE_VELOCITY_SCALE_THETA
+        features[j] = (state[j] - float(np.float32(obs[L.OBS_REF + j]))) / scale
+        features[2 + j] = (state[2 + j] - float(np.float32(obs[L.OBS_REF_VEL + j]))) / velocity_scale
+
+
+@_jit
+def estimate_tick(estimate, obs, discount, dt):  # type: ignore[no-untyped-def]
+    """Advance the estimator by one tick on ``obs``."""
+    state = np.empty(4)
+    alpha_beta(estimate, obs, discount, dt, state)
+    estimate[:4] = state
+    estimate[4] = 1.0
+
+
+@_jit
+def estimate_ticks(estimate, obs, discount, dt, features):  # type: ignore[no-untyped-def]
+    """``estimate_features`` then ``estimate_tick`` for every env: ``estimate`` (N, 5), ``obs``
+    (N, plant obs dim), ``features`` (N, N_ESTIMATE), as the residual env computes them."""
+    for i in range(obs.shape[0]):
+        estimate_features(estimate[i], obs[i], discount, dt, features[i])
+        estimate_tick(estimate[i], obs[i], discount, dt)
 
 
 @_jit
@@ -87,20 +149,29 @@ def base_features(control, plant_obs, features):  # type: ignore[no-untyped-def]
 
 @_jit
 def observe_env(plant, control, res, i):  # type: ignore[no-untyped-def]
-    """Env i's agent observation: the plant's, then the base controller's features. Features
-    that overflow end the episode as diverged, and the observation keeps its last finite ones."""
+    """Env i's agent observation: the plant's, then the base controller's features, then the
+    state estimator's when it runs (as its next tick, on this observation, will leave it).
+    Features that overflow end the episode as diverged, and the observation keeps its last
+    finite ones."""
     plant_dim = plant.obs.shape[1]
     features = np.empty(N_FEATURES)
     if features_env(control.gains, control.state[i], plant.obs[i], features):
-        res.obs[i, plant_dim:] = features
+        res.obs[i, plant_dim : plant_dim + N_FEATURES] = features
     else:
         plant.flags[i] = L.DIVERGED
+    if res.estimator_discount > 0.0:
+        estimated = np.empty(N_ESTIMATE)
+        estimate_features(res.estimate[i], plant.obs[i], res.estimator_discount, res.dt, estimated)
+        if np.isfinite(estimated).all() and np.abs(estimated).max() <= _FLOAT32_MAX:
+            res.obs[i, plant_dim + N_FEATURES :] = estimated
+        else:
+            plant.flags[i] = L.DIVERGED
     res.obs[i, :plant_dim] = plant.obs[i]
 
 
 @_jit
 def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages, added,  # type: ignore[no-untyped-def]
-               chatter):
+               chatter, discount, estimate):
     """One decision period of env i under a base controller of ``kind`` with the gain row ``g``
     and state row ``c``: each tick it acts on the newest measurement, (extra_x, extra_th) is
     added to its torque before saturation, the plant steps one tick. Leaves the period's mean
@@ -123,6 +194,8 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages,
     for _ in range(cfg.decision_period):
         for k in range(o.shape[0]):
             seen[k] = np.float32(o[k])
+        if discount > 0.0:
+            estimate_tick(estimate, o, discount, cfg.dt)
         # the added torque follows (extra_x, extra_th) through ``stages`` first-order low-pass
         # stages in cascade (added[2:4] holds the first of two): with keep = 0 it is
         # (extra_x, extra_th) itself
@@ -173,7 +246,8 @@ def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-unt
     start = plant.state[i, L.X_TICK]
     added_variation, applied_variation = base_ticks(plant, cfg, control.kind, control.gains, control.state[i],
                                                     res.seen[i], i, extra_x, extra_th, res.keep, res.stages,
-                                                    res.added[i], res.chatter[i])
+                                                    res.added[i], res.chatter[i], res.estimator_discount,
+                                                    res.estimate[i])
     ticks = plant.state[i, L.X_TICK]
     own_rate = ((res.chatter[i, 0] + CHATTER_PRIOR_PER_TICK * CHATTER_PRIOR_TICKS) / (ticks + CHATTER_PRIOR_TICKS))
     ratio = applied_variation / (max(ticks - start, 1.0) * own_rate)
@@ -230,6 +304,12 @@ class Gains(NamedTuple):
     agent adds none."""
     chatter: NDArray[np.float64]
     """(N, 3): the base controller's own torque variation (see ``Residual``), unused."""
+    estimator_discount: float
+    """0: a gains agent runs no state estimator."""
+    dt: float
+    """The control tick [s]."""
+    estimate: NDArray[np.float64]
+    """(N, 5): the state estimator's, unused."""
 
 
 @_jit
@@ -263,7 +343,7 @@ def gains_env(plant, cfg, control, gs, i, a):  # type: ignore[no-untyped-def]
     p, row = plant.params[i], gs.rows[i]
     scale_gains(control.gains, a, gs.gain_range, row, gs.multipliers[i])
     base_ticks(plant, cfg, control.kind, row, control.state[i], gs.seen[i], i, 0.0, 0.0, 0.0, 1, gs.added[i],
-               gs.chatter[i])
+               gs.chatter[i], 0.0, gs.estimate[i])
     effort = 0.0
     smooth = 0.0
     for k in range(N_GAIN_ACTIONS):

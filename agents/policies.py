@@ -22,8 +22,8 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
-from agents._kernel import scaled_gain_rows
-from agents.residual import BASE_FEATURES, base_features, low_pass_tick, residual_keep
+from agents._kernel import N_ESTIMATE, estimate_ticks, scaled_gain_rows
+from agents.residual import BASE_FEATURES, base_features, estimator_discount, low_pass_tick, residual_keep
 from agents.weights import load_policy
 from baselines.controllers import ClassicalController, make_controller
 from pipe_robot_env import OBS
@@ -102,7 +102,10 @@ class LearnedController:
         """Whether the policy observes the true state (an oracle): its env must be made with full_state."""
         self.plant_obs_dim = PLANT_OBS_DIM[self.full_state]
         self.history = int(description["observation"].get("history", 1))
-        step_dim = self.plant_obs_dim + (0 if self.base is None else BASE_OBS_DIM)
+        self.estimator_discount = estimator_discount(description.get("estimator_bandwidth"),
+                                                     self.scenario.control_dt)
+        step_dim = (self.plant_obs_dim + (0 if self.base is None else BASE_OBS_DIM)
+                    + (N_ESTIMATE if self.estimator_discount else 0))
         if self.policy.observation_dim != self.history * step_dim:
             raise ValueError(f"{path}: observation size {self.policy.observation_dim} fits no {self.env_kind} "
                              f"PipeRobot env (expected {self.history} x {step_dim})")
@@ -112,6 +115,8 @@ class LearnedController:
         self._ticks = np.zeros(num_envs, dtype=np.int64)
         self._held = np.zeros((num_envs, int(description["action"]["shape"][0])))
         self._added = np.zeros((num_envs, 4))  # the residual torque of the last tick (its low-pass state)
+        self._estimate = np.zeros((num_envs, 5))  # the state estimator's state, as the residual env's
+        self._estimated = np.zeros((num_envs, N_ESTIMATE))
         self._gain_rows = None if self.env_kind != "gains" or self.base is None else np.tile(
             self.base.arrays.gains, (num_envs, 1))
 
@@ -120,6 +125,7 @@ class LearnedController:
         self._ticks[rows] = 0
         self._held[rows] = 0.0
         self._added[rows] = 0.0
+        self._estimate[rows] = 0.0
         self._stack[rows] = 0.0
         if self.base is not None:
             self.base.reset(indices)
@@ -137,12 +143,17 @@ class LearnedController:
         if episode_start is not None:
             self.reset(np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)))
         deciding = self._ticks % self.decision_period == 0
+        if self.estimator_discount:  # every tick, as the env's kernel runs it
+            estimate_ticks(self._estimate, obs.astype(np.float64), self.estimator_discount, self.scenario.control_dt,
+                           self._estimated)
         if deciding.any():
             # a diverging plant's features overflow float32 to inf, as the env's do, and the policy's
             # non-finite action then fails the episode: nothing to warn about
             with np.errstate(over="ignore", invalid="ignore"):
                 policy_obs = obs if self.base is None else np.concatenate(
                     [obs, base_features(self.base, obs.astype(np.float64)).astype(np.float32)], axis=1)
+                if self.estimator_discount:
+                    policy_obs = np.concatenate([policy_obs, self._estimated.astype(np.float32)], axis=1)
                 step_dim = policy_obs.shape[1]
                 self._stack[deciding] = np.concatenate([self._stack[deciding, step_dim:], policy_obs[deciding]],
                                                        axis=1)

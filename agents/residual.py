@@ -46,6 +46,17 @@ def residual_keep(cutoff: float | None, dt: float) -> float:
     return math.exp(-2.0 * math.pi * cutoff * dt)
 
 
+def estimator_discount(bandwidth: float | None, dt: float) -> float:
+    """The state estimator's discount per tick exp(-2 pi f dt) at ``bandwidth`` [Hz] (0: no
+    estimator, for None)."""
+    if bandwidth is None:
+        return 0.0
+    if isinstance(bandwidth, bool) or not isinstance(bandwidth, (int, float)) or not 0.0 < bandwidth <= 0.5 / dt:
+        raise ValueError(f"estimator_bandwidth must be None or a frequency in (0, {0.5 / dt:g}] Hz (the control "
+                         f"rate's Nyquist), got {bandwidth!r}")
+    return math.exp(-2.0 * math.pi * bandwidth * dt)
+
+
 def checked_filter_order(order: int, cutoff: float | None) -> int:
     """``residual_filter_order`` (the residual low-pass's first-order stages in cascade), refused
     in one line unless it is 1, or 2 with a cutoff."""
@@ -84,25 +95,28 @@ class ResidualCore(BatchCore):
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | None = None,
                  num_threads: int | None = None, residual_cutoff: float | None = None,
                  residual_variation_weight: float = 0.0, residual_filter_order: int = 1,
-                 chattering_ratio_weight: float = 0.0):
+                 chattering_ratio_weight: float = 0.0, estimator_bandwidth: float | None = None):
         if not 0.0 < residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
         keep = residual_keep(residual_cutoff, scenario.control_dt)
         order = checked_filter_order(residual_filter_order, residual_cutoff)
         variation_weight = checked_variation_weight(residual_variation_weight)
         ratio_weight = checked_variation_weight(chattering_ratio_weight, "chattering_ratio_weight")
+        discount = estimator_discount(estimator_bandwidth, scenario.control_dt)
         super().__init__(scenario, num_envs, full_state, num_threads)
         controller = make_controller(base, scenario, num_envs, gains=gains)
         if not isinstance(controller, ClassicalController):
             raise ValueError(f"base must be a classical controller, got {base!r}")
         self.base: ClassicalController = controller
         self.residual_scale = float(residual_scale)
-        self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES)
+        self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES) + (_kernel.N_ESTIMATE if discount else 0)
         self.obs = np.zeros((num_envs, self.obs_dim))
         self.residual_cutoff = residual_cutoff
+        self.estimator_bandwidth = estimator_bandwidth
         self.residual_filter_order = order
         self.residual = _kernel.Residual(self.residual_scale, keep, order, variation_weight, ratio_weight,
                                          np.zeros((num_envs, 2)), np.zeros((num_envs, 4)), np.zeros((num_envs, 3)),
+                                         discount, scenario.control_dt, np.zeros((num_envs, 5)),
                                          np.zeros_like(self.plant_obs), self.obs)
         self._bind()
 
@@ -122,6 +136,7 @@ class ResidualCore(BatchCore):
         self.residual.previous[i] = 0.0
         self.residual.added[i] = 0.0
         self.residual.chatter[i] = 0.0
+        self.residual.estimate[i] = 0.0
         self._residual_observe(self.plant, self.base.arrays, self.residual, i)
         return drawn
 
@@ -150,10 +165,12 @@ class _ResidualShell:
     _residual_variation_weight: float
     _residual_filter_order: int
     _chattering_ratio_weight: float
+    _estimator_bandwidth: float | None
 
     def _set_residual(self, base: str, residual_scale: float, gains: ControllerGains | dict | None,
                       residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
-                      residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0) -> None:
+                      residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
+                      estimator_bandwidth: float | None = None) -> None:
         self._base = base
         self._residual_scale = residual_scale
         self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
@@ -161,12 +178,13 @@ class _ResidualShell:
         self._residual_variation_weight = residual_variation_weight
         self._residual_filter_order = residual_filter_order
         self._chattering_ratio_weight = chattering_ratio_weight
+        self._estimator_bandwidth = estimator_bandwidth
 
     def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
                    ) -> BatchCore:
         return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains,
                             num_threads, self._residual_cutoff, self._residual_variation_weight,
-                            self._residual_filter_order, self._chattering_ratio_weight)
+                            self._residual_filter_order, self._chattering_ratio_weight, self._estimator_bandwidth)
 
 
 class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
@@ -198,6 +216,12 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     | b+6, b+7   | adaptive switching gain k-hat                      | / k_max            |
     | b+8, b+9   | its own torque, before the residual and saturation | / tau_max          |
 
+    With ``estimator_bandwidth``, four entries follow, from ``b + 10``: a state estimator's
+    tracking errors (x and theta, scaled as the plant's error) and velocity errors (/ 0.1 m/s,
+    / 0.5 rad/s). It is a critically damped alpha-beta filter on the encoders, run every tick
+    (alpha = 1 - d^2, beta = (1 - d)^2, d = exp(-2 pi f dt)), whose prediction follows the
+    reference's acceleration; it starts from the first measurement at rest.
+
     Entries 10, 11 (the previous action) hold what the plant was last given: the base torque
     plus the residual, saturated, / tau_max. A base controller driven to a non-finite torque
     or signal ends the episode
@@ -225,7 +249,9 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     decisions reach the actuators as ramps rather than steps), ``residual_filter_order`` (1, the
     default, or 2: two such stages in cascade, each at ``residual_cutoff``, a critically damped
     filter that falls off at 40 dB a decade instead of 20), ``residual_variation_weight`` and
-    ``chattering_ratio_weight`` (each in [0, 1000], default 0: see Rewards). Info adds
+    ``chattering_ratio_weight`` (each in [0, 1000], default 0: see Rewards) and
+    ``estimator_bandwidth`` (None, the default, or a frequency [Hz] up to the control rate's
+    Nyquist: see Observation Space). Info adds
     ``tau_base`` and ``tau_residual`` (the torque added at the last tick).
 
     ## Version History
@@ -236,9 +262,10 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     def __init__(self, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
-                 residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0, **kwargs: Any):
+                 residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
+                 estimator_bandwidth: float | None = None, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
-                           residual_filter_order, chattering_ratio_weight)
+                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth)
         super().__init__(scenario, **kwargs)
 
 
@@ -248,8 +275,9 @@ class PipeRobotResidualVectorEnv(_ResidualShell, PipeRobotVectorEnv):
     def __init__(self, num_envs: int = 1, scenario: Any = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
-                 residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0, **kwargs: Any):
+                 residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
+                 estimator_bandwidth: float | None = None, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
-                           residual_filter_order, chattering_ratio_weight)
+                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth)
         super().__init__(num_envs, scenario, **kwargs)
 

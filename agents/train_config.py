@@ -60,6 +60,11 @@ class TrainConfig:
     """Weight of the chattering ratio in the training reward (residual env only): each decision's
     applied-torque variation over the base controller's own running rate in the episode, so that
     variation costs more where the base hardly chatters, as in the benchmark's per-episode ratio."""
+    estimator_bandwidth: float | None = None
+    """Bandwidth [Hz] of a state estimator whose estimates the residual agent also observes: an
+    alpha-beta filter on the encoders at 1 kHz, aided by the reference's acceleration (residual
+    env only; unset: none). Velocities are not measured, and the base controller's high-gain
+    observer passes much of the sensor noise through."""
     gain_range: float = DEFAULT_GAIN_RANGE
     """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
     opponent: str = "antsmc_ndo"
@@ -142,7 +147,7 @@ class TrainConfig:
         if self.residual_filter_order != 1 and self.env != "residual":
             raise ValueError(f"residual_filter_order applies to the residual env only, not {self.env}")
         checked_variation_weight(self.chattering_ratio_weight, "chattering_ratio_weight")
-        for name in ("residual_variation_weight", "chattering_ratio_weight"):
+        for name in ("residual_variation_weight", "chattering_ratio_weight", "estimator_bandwidth"):
             if getattr(self, name) and self.env != "residual":
                 raise ValueError(f"{name} applies to the residual env only, not {self.env}")
         if not 0.0 < self.caps_spatial_std <= 1e3:

@@ -227,9 +227,10 @@ class PipeRobotResidualSB3VecEnv(_ResidualShell, PipeRobotSB3VecEnv):
     def __init__(self, num_envs: int, scenario: ScenarioLike = "randomized", *, base: str = "antsmc_ndo",
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
-                 residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0, **kwargs: Any):
+                 residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
+                 estimator_bandwidth: float | None = None, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
-                           residual_filter_order, chattering_ratio_weight)
+                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth)
         super().__init__(num_envs, scenario, **kwargs)
 
 

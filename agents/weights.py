@@ -323,6 +323,9 @@ def check_description(d: Any, where: Path | str) -> None:
     order = d.get("residual_filter_order")  # absent in files written before the option: 1
     if order is not None and not (cutoff is not None and not isinstance(order, bool) and order in (1, 2)):
         fail("residual_filter_order", "null, or 1 or 2 for a residual agent with a residual_cutoff")
+    bandwidth = d.get("estimator_bandwidth")  # absent in files written before the option: none
+    if bandwidth is not None and not (d["env"] == "residual" and number(bandwidth) and bandwidth > 0):
+        fail("estimator_bandwidth", "null, or a frequency > 0 [Hz] for a residual agent")
     if d["env"] == "gains" and not (number(gain_range) and 1.0 < gain_range <= 100.0):
         fail("gain_range", "in (1, 100] for a gains agent")
     if d["env"] != "gains" and gain_range is not None:
@@ -333,8 +336,8 @@ def check_description(d: Any, where: Path | str) -> None:
 
 def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: int, full_state: bool = False,
                   residual_scale: float | None = None, residual_cutoff: float | None = None,
-                  residual_filter_order: int = 1, gain_range: float | None = None, history: int = 1,
-                  base_controller: str | None = None,
+                  residual_filter_order: int = 1, estimator_bandwidth: float | None = None,
+                  gain_range: float | None = None, history: int = 1, base_controller: str | None = None,
                   base_gains: Any = None, training: dict[str, Any] | None = None, normalizer: Any = None,
                   adversary: dict[str, Any] | None = None) -> Path:
     """Write ``policy.safetensors`` and ``policy.yaml`` for an SB3 SAC, TD3 or PPO ``model`` with
@@ -376,6 +379,8 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
         "residual_scale": float(residual_scale or 0.0) if env == "residual" else None,
         "residual_cutoff": float(residual_cutoff) if env == "residual" and residual_cutoff is not None else None,
         "residual_filter_order": int(residual_filter_order) if env == "residual" and residual_cutoff is not None
+        else None,
+        "estimator_bandwidth": float(estimator_bandwidth) if env == "residual" and estimator_bandwidth is not None
         else None,
         "gain_range": float(gain_range or 0.0) if env == "gains" else None,
         "base_controller": base,

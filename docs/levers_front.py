@@ -15,7 +15,8 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
-KINDS = (("--residual-variation-weight", "v"), ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"),
+KINDS = (("--full-state", "*"), ("--chattering-ratio-weight", "P"), ("--residual-variation-weight", "v"),
+         ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"),
          ("--reward-scale", "D"), ("defaults", "o"))
 
 
@@ -25,7 +26,9 @@ def kind(lever: str) -> tuple[str, str]:
         if lever.startswith(prefix) or prefix in lever:
             name = {"--reward-scale": "reward shape", "--smoothness-weight": "reward shape",
                     "--residual-cutoff": "low-pass residual",
-                    "--residual-variation-weight": "low-pass + residual variation"}.get(prefix, prefix)
+                    "--residual-variation-weight": "low-pass + residual variation",
+                    "--full-state": "oracle: observes the true state (not deployable)",
+                    "--chattering-ratio-weight": "low-pass + chattering ratio"}.get(prefix, prefix)
             return name, marker
     return "other (TV, budget, period, episodes)", "X"
 

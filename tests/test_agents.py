@@ -9,7 +9,12 @@ import numpy as np
 import pytest
 
 import agents  # noqa: F401  (registers PipeRobotResidual-v0)
-from agents._kernel import CHATTER_PRIOR_PER_TICK, CHATTER_PRIOR_TICKS
+from agents._kernel import (
+    CHATTER_PRIOR_PER_TICK,
+    CHATTER_PRIOR_TICKS,
+    ESTIMATE_VELOCITY_SCALE_THETA,
+    ESTIMATE_VELOCITY_SCALE_X,
+)
 from agents.algos import ResidualSAC, ZeroResidualStart, zero_residual
 from agents.policies import LearnedController, load_model
 from agents.registry import PRETRAINED_DESCRIPTIONS, all_controllers, make_controller
@@ -380,6 +385,39 @@ def test_learned_residual_controller_with_a_cutoff_matches_the_env(tmp_path, ord
     description = load_policy(path.parent).description
     assert (description["residual_cutoff"], description["residual_filter_order"]) == (15.0, order)
     _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=2, residual_cutoff=15.0, residual_filter_order=order)
+
+
+def test_the_state_estimator_follows_the_true_state() -> None:
+    env = gym.make("agents:PipeRobotResidual-v0", scenario="nominal", decision_period=1, estimator_bandwidth=30.0,
+                   full_state=True)
+    obs, _ = env.reset(seed=1)
+    assert obs.shape == (31,)  # 17 plant entries with the true state, 10 base features, 4 estimates
+    velocity_scale = np.array([ESTIMATE_VELOCITY_SCALE_X, ESTIMATE_VELOCITY_SCALE_THETA])
+    position_errors, velocity_errors, velocities = [], [], []
+    for tick in range(1500):
+        obs = env.step(np.zeros(2, np.float32))[0]
+        if tick >= 300:  # after the filter's start from rest
+            position = obs[27:29] * np.array([0.01, 0.05]) + obs[2:4]
+            velocity = obs[29:31] * velocity_scale + obs[4:6]
+            position_errors.append(position - obs[13:15])
+            velocity_errors.append(velocity - obs[15:17])
+            velocities.append(obs[15:17])
+    rms = [np.sqrt(np.mean(np.square(v), axis=0)) for v in (position_errors, velocity_errors, velocities)]
+    assert (rms[0] < [2e-5, 5e-5]).all()  # [m, rad]
+    assert (rms[1] < 0.02 * rms[2]).all()
+
+
+def test_learned_residual_controller_with_a_state_estimator_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", out=str(tmp_path / "e"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, estimator_bandwidth=25.0,
+                             residual_cutoff=10.0))
+    assert load_policy(path.parent).description["estimator_bandwidth"] == 25.0
+    assert _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=5, estimator_bandwidth=25.0,
+                                   residual_cutoff=10.0) > 0.0
+    with pytest.raises(ValueError, match=r"estimator_bandwidth must be None or a frequency in \(0, 500\] Hz"):
+        gym.make("agents:PipeRobotResidual-v0", estimator_bandwidth=600.0)
+    with pytest.raises(ValueError, match="estimator_bandwidth applies to the residual env only, not pure"):
+        TrainConfig(env="pure", out="unused", estimator_bandwidth=20.0)
 
 
 def test_an_oracle_residual_agent_observes_the_true_state_in_evaluation_too(tmp_path) -> None:  # type: ignore[no-untyped-def]
