@@ -174,6 +174,12 @@ class LearnedController:
         return (out[0] if single else out), None
 
     @property
+    def residual_torque(self) -> NDArray[np.float64]:
+        """(N, 2) [N, N m]: the torque a residual agent added at the last tick, after its low-pass
+        (zero for other agents)."""
+        return self._added[:, :2].copy()
+
+    @property
     def has_disturbance_observer(self) -> bool:
         """A residual agent estimates the disturbance when its base controller does."""
         return self.base is not None and self.base.has_disturbance_observer

@@ -238,6 +238,8 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     controller's own per tick in this episode (its sum so far, with a prior worth 0.1 s at
     antsmc_ndo's median rate). The benchmark compares chattering as a ratio per episode, so a
     given variation counts for more in an episode where the base controller hardly chatters.
+    (The base controller's rate is measured under the agent, so an agent can lower the ratio by
+    making the base chatter more.)
 
     ## Arguments
 

@@ -59,7 +59,9 @@ class TrainConfig:
     chattering_ratio_weight: float = 0.0
     """Weight of the chattering ratio in the training reward (residual env only): each decision's
     applied-torque variation over the base controller's own running rate in the episode, so that
-    variation costs more where the base hardly chatters, as in the benchmark's per-episode ratio."""
+    variation costs more where the base hardly chatters, as in the benchmark's per-episode ratio.
+    The base's rate is measured under the agent, which can raise it: docs/levers.md shows a run
+    that did, and chattered more."""
     estimator_bandwidth: float | None = None
     """Bandwidth [Hz] of a state estimator whose estimates the residual agent also observes: an
     alpha-beta filter on the encoders at 1 kHz, aided by the reference's acceleration (residual
