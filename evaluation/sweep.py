@@ -29,6 +29,12 @@ def is_finished(folder: Path) -> bool:
     return (folder / "policy.yaml").is_file() and (folder / "policy.safetensors").is_file()
 
 
+def other_seeds(out: str | Path, seeds: Sequence[int]) -> list[int]:
+    """Seeds with a run folder in ``out`` that ``seeds`` leaves out."""
+    found = (p.name.removeprefix("seed_") for p in Path(out).glob("seed_*") if p.is_dir())
+    return sorted(int(k) for k in found if k.isdigit() and int(k) not in set(seeds))
+
+
 def plan(config: TrainConfig, seeds: Sequence[int]) -> tuple[list[TrainConfig], list[int]]:
     """The runs still to do (each resuming if it has a checkpoint) and the seeds already done."""
     todo, done = [], []
@@ -48,6 +54,10 @@ def run_sweep(config: TrainConfig, seeds: Sequence[int], backend: str = "local",
     if config.resume:
         raise ValueError("--resume is implied by --seeds (each seed resumes on its own); leave it out")
     todo, done = plan(config, seeds)
+    others = other_seeds(config.out, seeds)
+    if others:  # a count such as --seeds 5 means seeds 0-4, whatever the folder holds
+        log(f"note: {config.out} also holds seeds {', '.join(map(str, others))}, which this sweep "
+            f"(seeds {', '.join(map(str, seeds))}) leaves as they are")
     if done:
         log(f"kept finished runs of seeds {', '.join(map(str, done))}")
     # closing: Ctrl-C stops the workers at once

@@ -57,6 +57,19 @@ def test_the_plan_resumes_a_seed_with_a_checkpoint_and_starts_a_new_one(tmp_path
                                                                  (1, False, str(out / "seed_1"))]
 
 
+def test_a_sweep_says_which_seeds_of_its_folder_it_leaves_out(tmp_path: Path, short_scenario: str) -> None:
+    out = tmp_path / "sweep"
+    for seed in (5, 7):
+        seed_folder(out, seed).mkdir(parents=True)
+    (out / "seed_notes").mkdir()  # not a seed
+    said: list[str] = []
+    run_sweep(_config(out, short_scenario), [0], workers=1, log=said.append)
+    assert said[0] == f"note: {out} also holds seeds 5, 7, which this sweep (seeds 0) leaves as they are"
+    said.clear()
+    run_sweep(_config(out, short_scenario), [0], workers=1, log=said.append)
+    assert said[0].startswith("note:") and said[1] == "kept finished runs of seeds 0"
+
+
 def test_resume_with_seeds_is_refused_in_one_line(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     assert main(["train", "--out", str(tmp_path / "s"), "--seeds", "0-1", "--resume", "--no-progress"]) == 2
     err = capsys.readouterr().err.strip()
