@@ -15,7 +15,8 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
-KINDS = (("--full-state", "*"), ("--chattering-ratio-weight", "P"), ("--residual-variation-weight", "v"),
+KINDS = (("--full-state", "*"), ("--chattering-ratio-weight", "P"), ("--estimator-bandwidth", "h"),
+         ("--residual-variation-weight", "v"),
          ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"),
          ("--reward-scale", "D"), ("defaults", "o"))
 
@@ -28,7 +29,8 @@ def kind(lever: str) -> tuple[str, str]:
                     "--residual-cutoff": "low-pass residual",
                     "--residual-variation-weight": "low-pass + residual variation",
                     "--full-state": "oracle: observes the true state (not deployable)",
-                    "--chattering-ratio-weight": "low-pass + chattering ratio"}.get(prefix, prefix)
+                    "--chattering-ratio-weight": "low-pass + chattering ratio",
+                    "--estimator-bandwidth": "low-pass + state estimator"}.get(prefix, prefix)
             return name, marker
     return "other (TV, budget, period, episodes)", "X"
 
