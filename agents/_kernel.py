@@ -62,7 +62,7 @@ class Residual(NamedTuple):
     seen: NDArray[np.float64]
     """(N, plant obs dim): scratch, the plant's observation as the base controller reads it."""
     obs: NDArray[np.float64]
-    """(N, plant obs dim + N_FEATURES): the agent's observation."""
+    """(N, plant obs dim + N_FEATURES, + N_ESTIMATE with the estimator): the agent's observation."""
 
 
 @_jit

@@ -214,6 +214,10 @@ def report(families: dict[str, list[Path]], seeds: list[int], curves: Path | Non
              "Paired on the same test seeds against antsmc_ndo (negative: lower): mean relative change "
              "[95% bootstrap interval], and the fraction of seeds where the agent is lower.", "",
              *shipped_table([name for name in medians if is_shipped(name)], seeds, reference_rows), ""]
+    recipes = [str(folder) for name, folder in medians.items() if not is_shipped(name)]
+    if recipes:
+        lines += ["The median runs of the recipes not shipped, paired the same way:", "",
+                  *shipped_table(recipes, seeds, reference_rows), ""]
     if curves is not None:
         figure = curves.with_suffix(".png")
         lines += ["## Learning curves", "",
