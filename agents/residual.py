@@ -35,26 +35,25 @@ tracking error on its estimates (scaled like the plant's error), sliding variabl
 disturbance estimate / tau_max, adaptive gain / k_max and its own torque / tau_max."""
 
 
-def residual_keep(cutoff: float | None, dt: float) -> float:
-    """The per-tick decay exp(-2 pi f_c dt) of the residual torque's low-pass filter at
-    ``cutoff`` [Hz] (0: no filter, for None)."""
-    if cutoff is None:
+def decay_per_tick(frequency: float | None, dt: float, name: str) -> float:
+    """exp(-2 pi f dt), a first-order filter's decay per tick at ``frequency`` [Hz] (0 for None),
+    refused in one line naming the option ``name`` beyond the control rate's Nyquist."""
+    if frequency is None:
         return 0.0
-    if isinstance(cutoff, bool) or not isinstance(cutoff, (int, float)) or not 0.0 < cutoff <= 0.5 / dt:
-        raise ValueError(f"residual_cutoff must be None or a frequency in (0, {0.5 / dt:g}] Hz (the control "
-                         f"rate's Nyquist), got {cutoff!r}")
-    return math.exp(-2.0 * math.pi * cutoff * dt)
+    if isinstance(frequency, bool) or not isinstance(frequency, (int, float)) or not 0.0 < frequency <= 0.5 / dt:
+        raise ValueError(f"{name} must be None or a frequency in (0, {0.5 / dt:g}] Hz (the control "
+                         f"rate's Nyquist), got {frequency!r}")
+    return math.exp(-2.0 * math.pi * frequency * dt)
+
+
+def residual_keep(cutoff: float | None, dt: float) -> float:
+    """The per-tick decay of the residual torque's low-pass filter at ``cutoff`` [Hz] (0: no filter)."""
+    return decay_per_tick(cutoff, dt, "residual_cutoff")
 
 
 def estimator_discount(bandwidth: float | None, dt: float) -> float:
-    """The state estimator's discount per tick exp(-2 pi f dt) at ``bandwidth`` [Hz] (0: no
-    estimator, for None)."""
-    if bandwidth is None:
-        return 0.0
-    if isinstance(bandwidth, bool) or not isinstance(bandwidth, (int, float)) or not 0.0 < bandwidth <= 0.5 / dt:
-        raise ValueError(f"estimator_bandwidth must be None or a frequency in (0, {0.5 / dt:g}] Hz (the control "
-                         f"rate's Nyquist), got {bandwidth!r}")
-    return math.exp(-2.0 * math.pi * bandwidth * dt)
+    """The state estimator's discount per tick at ``bandwidth`` [Hz] (0: no estimator)."""
+    return decay_per_tick(bandwidth, dt, "estimator_bandwidth")
 
 
 def checked_filter_order(order: int, cutoff: float | None) -> int:

@@ -37,8 +37,18 @@ def chattering_spread(mine: np.ndarray, base: np.ndarray) -> str:
             f"{np.corrcoef(base, mine - base)[0, 1]:+.2f}")
 
 
-def main(folders: list[str], episodes: int = 20) -> None:
-    validation = list(range(VALIDATION_SEED, VALIDATION_SEED + episodes))
+def add_validation_seeds(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--seeds", type=int, default=20, help="validation episodes, seeds 20000.. (default 20)")
+
+
+def validation_seeds(parser: argparse.ArgumentParser, count: int) -> list[int]:
+    """The first ``count`` validation seeds, or the parser's one-line error."""
+    if count < 1:
+        parser.error(f"--seeds must be >= 1, got {count}")
+    return list(range(VALIDATION_SEED, VALIDATION_SEED + count))
+
+
+def main(folders: list[str], validation: list[int]) -> None:
 
     def metrics(controller: str) -> list[dict]:  # a registry name or a run folder
         return episode_rows(controller, "randomized", validation)[0]
@@ -65,8 +75,6 @@ def main(folders: list[str], episodes: int = 20) -> None:
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("folders", nargs="+", help="run folders (or registry names) to choose among")
-    parser.add_argument("--seeds", type=int, default=20, help="validation episodes, seeds 20000.. (default 20)")
+    add_validation_seeds(parser)
     args = parser.parse_args()
-    if args.seeds < 1:
-        parser.error(f"--seeds must be >= 1, got {args.seeds}")
-    main(args.folders, args.seeds)
+    main(args.folders, validation_seeds(parser, args.seeds))

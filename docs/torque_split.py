@@ -13,13 +13,11 @@ import argparse
 
 import gymnasium as gym
 import numpy as np
+from select_residual import add_validation_seeds, validation_seeds
 
 from agents.policies import LearnedController
 from baselines import make_controller
 from pipe_robot_env.presets import resolve_scenario
-
-VALIDATION_SEED = 20_000
-
 
 SCENARIO = resolve_scenario("randomized").replace(decision_period=1)  # a rollout acts every tick
 
@@ -56,11 +54,9 @@ def variation_per_second(policy: LearnedController | None, seeds: list[int]) -> 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("runs", nargs="+", help="residual run folders (or their weights-only policies)")
-    parser.add_argument("--seeds", type=int, default=20, help="validation episodes, seeds 20000.. (default 20)")
+    add_validation_seeds(parser)
     args = parser.parse_args()
-    if args.seeds < 1:
-        parser.error(f"--seeds must be >= 1, got {args.seeds}")
-    seeds = list(range(VALIDATION_SEED, VALIDATION_SEED + args.seeds))
+    seeds = validation_seeds(parser, args.seeds)
     print("variation per second (applied / base part / residual part):")
     print("antsmc_ndo: " + " / ".join(f"{v:.2f}" for v in variation_per_second(None, seeds)))
     for run in args.runs:
