@@ -2,7 +2,8 @@
 
 Each candidate run folder is evaluated on the validation seeds 20_000.. (20 of them unless
 ``--seeds`` says more; held out from training, and disjoint from the test seeds 10_000.. of
-docs/learned.md). The choice follows the
+docs/learned.md). The table of docs/levers.md uses 20; recipes are chosen on 50, since 20
+episodes proved few for the chattering ratio. The choice follows the
 goal of the residual agent: the largest mean relative RMSE reduction against antsmc_ndo
 (both joints averaged) among the runs that chatter at most ``CHATTER_TOLERANCE`` more than
 antsmc_ndo and fail no episode. (The first version of this rule allowed no increase at all; no
