@@ -43,6 +43,7 @@ from agents.checkpoints import (
     write_whole,
 )
 from agents.flags import command_line, flag_for
+from agents.residual import estimator_discount, residual_keep
 from agents.train_config import CAPS_ALGOS, ENV_IDS, EVAL_SEED, STARTS_AS_BASE, TrainConfig
 from agents.vec_env import (
     AdversaryInTheLoop,
@@ -202,7 +203,9 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     started = time.perf_counter()
     out = Path(config.out)
     latest = check_run_folder(config)
-    training_scenario(config)  # a bad scenario stops here, before the folder is written
+    scenario = training_scenario(config)  # a bad scenario stops here, before the folder is written
+    residual_keep(config.residual_cutoff, scenario.control_dt)  # and so do frequencies beyond its Nyquist
+    estimator_discount(config.estimator_bandwidth, scenario.control_dt)
     params = load_hyperparams(config.algo, config.env, config.hyperparams)
     total = int(config.total_timesteps or params.pop("n_timesteps"))
     params.pop("n_timesteps", None)

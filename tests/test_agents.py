@@ -375,6 +375,10 @@ def test_reward_weights_out_of_range_are_refused_in_one_line(tmp_path) -> None: 
     with pytest.raises(ValueError, match=r"quadratic_weight must be in \[0, 1000\], got 2000.0"):
         train(TrainConfig(out=str(tmp_path / "q"), quadratic_weight=2000.0))
     assert not (tmp_path / "q").exists()  # refused by the scenario's check, before the folder is written
+    for name in ("residual_cutoff", "estimator_bandwidth"):
+        with pytest.raises(ValueError, match=name + r" must be None or a frequency in \(0, 500\] Hz"):
+            train(TrainConfig(out=str(tmp_path / name), **{name: 600.0}))  # type: ignore[arg-type]
+        assert not (tmp_path / name).exists()
 
 
 @pytest.mark.parametrize("order", [1, 2])
