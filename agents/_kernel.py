@@ -86,12 +86,10 @@ def alpha_beta(estimate, obs, discount, dt, out):  # type: ignore[no-untyped-def
 
 
 @_jit
-def estimate_features(estimate, obs, discount, dt, features):  # type: ignore[no-untyped-def]
-    """The estimator's entries of the agent's observation (``N_ESTIMATE``), after a tick on
-    ``obs`` as ``alpha_beta`` computes it: the estimated tracking errors, scaled as the
-    plant's, and velocity errors / (ESTIMATE_VELOCITY_SCALE_X, _THETA)."""
-    state = np.empty(4)
-    alpha_beta(estimate, obs, discount, dt, state)
+def _estimate_entries(state, obs, features):  # type: ignore[no-untyped-def]
+    """The estimator's entries of the agent's observation (``N_ESTIMATE``) from its ``state``
+    (x, theta, xd, thetad): the estimated tracking errors, scaled as the plant's, and velocity
+    errors / (ESTIMATE_VELOCITY_SCALE_X, _THETA), against the reference in ``obs``."""
     for j in range(2):
         scale = L.OBS_ERROR_SCALE_X if j == 0 else L.OBS_ERROR_SCALE_THETA
         velocity_scale = ESTIMATE_VELOCITY_SCALE_X if j == 0 else ESTIMATE_VELOCITY_SCALE_THETA
@@ -100,21 +98,31 @@ def estimate_features(estimate, obs, discount, dt, features):  # type: ignore[no
 
 
 @_jit
+def estimate_features(estimate, obs, discount, dt, features):  # type: ignore[no-untyped-def]
+    """The estimator's entries of the agent's observation after a tick on ``obs``, as
+    ``alpha_beta`` computes it, leaving ``estimate`` as it was."""
+    state = np.empty(4)
+    alpha_beta(estimate, obs, discount, dt, state)
+    _estimate_entries(state, obs, features)
+
+
+@_jit
 def estimate_tick(estimate, obs, discount, dt):  # type: ignore[no-untyped-def]
-    """Advance the estimator by one tick on ``obs``."""
+    """Advance the estimator by one tick on ``obs``; return its new (x, theta, xd, thetad)."""
     state = np.empty(4)
     alpha_beta(estimate, obs, discount, dt, state)
     estimate[:4] = state
     estimate[4] = 1.0
+    return state
 
 
 @_jit
 def estimate_ticks(estimate, obs, discount, dt, features):  # type: ignore[no-untyped-def]
-    """``estimate_features`` then ``estimate_tick`` for every env: ``estimate`` (N, 5), ``obs``
-    (N, plant obs dim), ``features`` (N, N_ESTIMATE), as the residual env computes them."""
+    """``estimate_tick`` for every env, with its observation entries into ``features``:
+    ``estimate`` (N, 5), ``obs`` (N, plant obs dim), ``features`` (N, N_ESTIMATE), as the
+    residual env computes them."""
     for i in range(obs.shape[0]):
-        estimate_features(estimate[i], obs[i], discount, dt, features[i])
-        estimate_tick(estimate[i], obs[i], discount, dt)
+        _estimate_entries(estimate_tick(estimate[i], obs[i], discount, dt), obs[i], features[i])
 
 
 @_jit

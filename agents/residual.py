@@ -111,8 +111,6 @@ class ResidualCore(BatchCore):
         self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES) + (_kernel.N_ESTIMATE if discount else 0)
         self.obs = np.zeros((num_envs, self.obs_dim))
         self.residual_cutoff = residual_cutoff
-        self.estimator_bandwidth = estimator_bandwidth
-        self.residual_filter_order = order
         self.residual = _kernel.Residual(self.residual_scale, keep, order, variation_weight, ratio_weight,
                                          np.zeros((num_envs, 2)), np.zeros((num_envs, 4)), np.zeros((num_envs, 3)),
                                          discount, scenario.control_dt, np.zeros((num_envs, 5)),

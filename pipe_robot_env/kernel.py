@@ -41,10 +41,10 @@ def bind(kernel: Any, *args: Any) -> Any:
     return kernel.overloads[signature].entry_point
 
 
-def key_caches_on_sources(namespace: dict[str, Any], packages: tuple[str, ...]) -> str:
+def key_caches_on_sources(namespace: dict[str, Any], packages: tuple[str, ...]) -> None:
     """Key the on-disk cache of every cached Numba kernel in ``namespace`` (a kernel module's
     globals, at its end) on the sources of the modules of ``packages`` it draws on, directly or
-    through them; return their digest.
+    through them.
 
     Numba keys a cached kernel on its own file's time stamp alone, while it compiles in other
     modules' constants (the layouts' columns) and functions. Without this, an edit there would
@@ -79,7 +79,6 @@ def key_caches_on_sources(namespace: dict[str, Any], packages: tuple[str, ...]) 
             value._cache = numba.core.caching.NullCache()  # type: ignore[attr-defined]  # Numba has no public way
             continue
         index._source_stamp = (index._source_stamp, key)
-    return key
 
 
 class Plant(NamedTuple):
