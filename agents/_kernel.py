@@ -22,6 +22,8 @@ CHATTER_PRIOR_PER_TICK = 0.0045
 summed): antsmc_ndo's median chattering on the randomized preset, 4.5 per second at 1 kHz."""
 CHATTER_PRIOR_TICKS = 100
 """Ticks the prior counts for in the running estimate of that variation (0.1 s)."""
+N_CHATTER_RATE = 1
+"""Entries the base controller's running chattering rate adds last, with the chattering ratio."""
 
 N_FEATURES = 10
 """Entries the residual env's observation adds after the plant's (five pairs)."""
@@ -44,7 +46,8 @@ class Residual(NamedTuple):
     variation_weight: float
     """Weight of the residual torque's total variation per tick / tau_max in the smoothness term."""
     chattering_ratio_weight: float
-    """Weight of the decision's chattering ratio in the smoothness term (``residual_env``)."""
+    """Weight of the decision's chattering ratio in the smoothness term (``residual_env``); > 0
+    also puts the base controller's running chattering rate in the observation."""
     previous: NDArray[np.float64]
     """(N, 2): the previous residual action (the smoothness reward's reference)."""
     added: NDArray[np.float64]
@@ -52,7 +55,10 @@ class Residual(NamedTuple):
     there are two (the low-pass filter's state)."""
     chatter: NDArray[np.float64]
     """(N, 3): the base controller's own torque variation summed since the episode's start (each
-    joint / tau_max), then its own torque at the last tick."""
+    joint / the tau_max of its gains), then its own torque at the last tick."""
+    base_rate: NDArray[np.float64]
+    """(N,): the applied torque's variation per tick (each joint / tau_max) over the episode
+    with the base controller alone (``base_alone_rate``): the chattering ratio's denominator."""
     estimator_discount: float
     """The state estimator's discount per tick, exp(-2 pi f dt) (``alpha_beta``); 0: none."""
     dt: float
@@ -156,9 +162,37 @@ def base_features(control, plant_obs, features):  # type: ignore[no-untyped-def]
 
 
 @_jit
+def own_chatter_tick(g, c, chatter):  # type: ignore[no-untyped-def]
+    """Add the base controller's own torque variation at this tick (its state row ``c``, each
+    joint / the tau_max of its gains ``g``) to ``chatter[0]``; ``chatter[1:3]`` hold its own
+    torque of the last tick. The gains' tau_max, not the plant's: a deployed agent knows only it."""
+    own_x, own_th = c[B.C_TAU] - c[B.C_EXTRA], c[B.C_TAU + 1] - c[B.C_EXTRA + 1]
+    chatter[0] += abs(own_x - chatter[1]) / g[B.G_TAU_MAX] + abs(own_th - chatter[2]) / g[B.G_TAU_MAX + 1]
+    chatter[1], chatter[2] = own_x, own_th
+
+
+@_jit
+def own_chatter_ticks(control, chatter):  # type: ignore[no-untyped-def]
+    """``own_chatter_tick`` for every env: ``chatter`` (N, 3), as the residual env keeps it."""
+    for i in range(chatter.shape[0]):
+        own_chatter_tick(control.gains, control.state[i], chatter[i])
+
+
+@_jit
+def chatter_rate(own_variation, ticks):  # type: ignore[no-untyped-def]
+    """The observation's chattering entry: the base controller's own torque variation per tick
+    over the episode's ``ticks`` so far (``own_variation`` summed), with the prior's
+    ``CHATTER_PRIOR_TICKS`` ticks at ``CHATTER_PRIOR_PER_TICK``, / CHATTER_PRIOR_PER_TICK: about 1
+    in a typical episode, less where the encoders are quiet."""
+    return ((own_variation + CHATTER_PRIOR_PER_TICK * CHATTER_PRIOR_TICKS)
+            / ((ticks + CHATTER_PRIOR_TICKS) * CHATTER_PRIOR_PER_TICK))
+
+
+@_jit
 def observe_env(plant, control, res, i):  # type: ignore[no-untyped-def]
     """Env i's agent observation: the plant's, then the base controller's features, then the
-    state estimator's when it runs (as its next tick, on this observation, will leave it).
+    state estimator's when it runs (as its next tick, on this observation, will leave it),
+    then the base controller's running chattering rate (``chatter_rate``) with the chattering ratio.
     Features that overflow end the episode as diverged, and the observation keeps its last
     finite ones."""
     plant_dim = plant.obs.shape[1]
@@ -167,11 +201,19 @@ def observe_env(plant, control, res, i):  # type: ignore[no-untyped-def]
         res.obs[i, plant_dim : plant_dim + N_FEATURES] = features
     else:
         plant.flags[i] = L.DIVERGED
+    start = plant_dim + N_FEATURES
     if res.estimator_discount > 0.0:
         estimated = np.empty(N_ESTIMATE)
         estimate_features(res.estimate[i], plant.obs[i], res.estimator_discount, res.dt, estimated)
         if np.isfinite(estimated).all() and np.abs(estimated).max() <= _FLOAT32_MAX:
-            res.obs[i, plant_dim + N_FEATURES :] = estimated
+            res.obs[i, start : start + N_ESTIMATE] = estimated
+        else:
+            plant.flags[i] = L.DIVERGED
+        start += N_ESTIMATE
+    if res.chattering_ratio_weight > 0.0:
+        rate = chatter_rate(res.chatter[i, 0], plant.state[i, L.X_TICK])
+        if rate <= _FLOAT32_MAX:
+            res.obs[i, start] = rate
         else:
             plant.flags[i] = L.DIVERGED
     res.obs[i, :plant_dim] = plant.obs[i]
@@ -221,9 +263,7 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages,
         if not (np.isfinite(a_x) and np.isfinite(a_th)):
             plant.flags[i] = L.DIVERGED
             break
-        own_x, own_th = c[B.C_TAU] - c[B.C_EXTRA], c[B.C_TAU + 1] - c[B.C_EXTRA + 1]
-        chatter[0] += abs(own_x - chatter[1]) / p[L.A_TAU_MAX] + abs(own_th - chatter[2]) / p[L.A_TAU_MAX + 1]
-        chatter[1], chatter[2] = own_x, own_th
+        own_chatter_tick(g, c, chatter)
         last_x, last_th = plant.out[i, L.O_TAU], plant.out[i, L.O_TAU + 1]
         advance_env(plant, i, a_x, a_th, 1, cfg)
         applied_variation += (abs(plant.out[i, L.O_TAU] - last_x) / p[L.A_TAU_MAX]
@@ -244,9 +284,8 @@ def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-unt
     (``base_ticks``). Effort and smoothness are on the residual, the agent's own action; the
     smoothness term adds ``variation_weight`` times the residual torque's total variation, and
     ``chattering_ratio_weight`` times the chattering ratio: the applied torque's variation over
-    the decision's ticks per tick, divided by the running estimate of the base controller's own
-    per tick in this episode (its sum so far with the prior's ``CHATTER_PRIOR_TICKS`` ticks at
-    ``CHATTER_PRIOR_PER_TICK``).
+    the decision's ticks per tick, divided by the base controller's alone in this episode
+    (``Residual.base_rate``), which the agent cannot change.
     """
     p = plant.params[i]
     extra_x = r_x * res.scale * p[L.A_TAU_MAX]
@@ -256,15 +295,31 @@ def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-unt
                                                     res.seen[i], i, extra_x, extra_th, res.keep, res.stages,
                                                     res.added[i], res.chatter[i], res.estimator_discount,
                                                     res.estimate[i])
-    ticks = plant.state[i, L.X_TICK]
-    own_rate = ((res.chatter[i, 0] + CHATTER_PRIOR_PER_TICK * CHATTER_PRIOR_TICKS) / (ticks + CHATTER_PRIOR_TICKS))
-    ratio = applied_variation / (max(ticks - start, 1.0) * own_rate)
+    ratio = applied_variation / (max(plant.state[i, L.X_TICK] - start, 1.0) * res.base_rate[i])
     d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
     plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * (r_x * r_x + r_th * r_th)
     plant.out[i, L.O_SMOOTH] = (-p[L.R_W_SMOOTH] * (d_x * d_x + d_th * d_th) - res.variation_weight * added_variation
                                 - res.chattering_ratio_weight * ratio)
     res.previous[i, 0], res.previous[i, 1] = r_x, r_th
     observe_env(plant, control, res, i)
+
+
+@_jit
+def base_alone_rate(plant, first, rest, kind, g, c, seen, added, chatter,  # type: ignore[no-untyped-def]
+                    estimate):
+    """The applied torque's variation per tick (each joint / tau_max) over env 0's episode in
+    ``plant``, fresh from its reset, with the base controller of ``kind`` alone: ``first`` and
+    ``rest`` are the settings with decision periods of one tick and of the episode (the scratch
+    rows as ``base_ticks`` takes them). The first tick's step from rest is left out, as the
+    benchmark's chattering leaves it, which divides by all the episode's ticks: per second /
+    1000, this is that figure for that controller on that episode. Floored at a thousandth of
+    the prior, so that the ratio stays finite."""
+    start = plant.state[0, L.X_TICK]
+    base_ticks(plant, first, kind, g, c, seen, 0, 0.0, 0.0, 0.0, 1, added, chatter, 0.0, estimate)
+    applied = 0.0
+    if plant.flags[0] == L.OK:
+        applied = base_ticks(plant, rest, kind, g, c, seen, 0, 0.0, 0.0, 0.0, 1, added, chatter, 0.0, estimate)[1]
+    return max(applied / max(plant.state[0, L.X_TICK] - start, 1.0), 1e-3 * CHATTER_PRIOR_PER_TICK)
 
 
 # Each env reads and writes only its own rows: the serial and the parallel loop give the same
@@ -312,6 +367,8 @@ class Gains(NamedTuple):
     agent adds none."""
     chatter: NDArray[np.float64]
     """(N, 3): the base controller's own torque variation (see ``Residual``), unused."""
+    chattering_ratio_weight: float
+    """0: no chattering entry in a gains agent's observation."""
     estimator_discount: float
     """0: a gains agent runs no state estimator."""
     dt: float

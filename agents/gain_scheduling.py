@@ -68,7 +68,7 @@ class GainsCore(BatchCore):
         n, k = num_envs, _kernel.N_GAIN_ACTIONS
         self.gain_arrays = _kernel.Gains(self.gain_range, np.ones((n, k)), np.zeros((n, k)),
                                          np.tile(controller.arrays.gains, (n, 1)), np.zeros_like(self.plant_obs),
-                                         self.obs, np.zeros((n, 4)), np.zeros((n, 3)), 0.0, scenario.control_dt,
+                                         self.obs, np.zeros((n, 4)), np.zeros((n, 3)), 0.0, 0.0, scenario.control_dt,
                                          np.zeros((n, 5)))
         self._bind()
 

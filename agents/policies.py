@@ -22,7 +22,7 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
-from agents._kernel import N_ESTIMATE, estimate_ticks, scaled_gain_rows
+from agents._kernel import N_CHATTER_RATE, N_ESTIMATE, chatter_rate, estimate_ticks, own_chatter_ticks, scaled_gain_rows
 from agents.residual import BASE_FEATURES, base_features, estimator_discount, low_pass_tick, residual_keep
 from agents.weights import load_policy
 from baselines.controllers import ClassicalController, make_controller
@@ -104,8 +104,11 @@ class LearnedController:
         self.history = int(description["observation"].get("history", 1))
         self.estimator_discount = estimator_discount(description.get("estimator_bandwidth"),
                                                      self.scenario.control_dt)
+        self.chattering_rate_observed = bool(description["observation"].get("chattering_rate", False))
+        """Whether the policy observes its base controller's running chattering rate."""
         step_dim = (self.plant_obs_dim + (0 if self.base is None else BASE_OBS_DIM)
-                    + (N_ESTIMATE if self.estimator_discount else 0))
+                    + (N_ESTIMATE if self.estimator_discount else 0)
+                    + (N_CHATTER_RATE if self.chattering_rate_observed else 0))
         if self.policy.observation_dim != self.history * step_dim:
             raise ValueError(f"{path}: observation size {self.policy.observation_dim} fits no {self.env_kind} "
                              f"PipeRobot env (expected {self.history} x {step_dim})")
@@ -117,6 +120,7 @@ class LearnedController:
         self._added = np.zeros((num_envs, 4))  # the residual torque of the last tick (its low-pass state)
         self._estimate = np.zeros((num_envs, 5))  # the state estimator's state, as the residual env's
         self._estimated = np.zeros((num_envs, N_ESTIMATE))
+        self._chatter = np.zeros((num_envs, 3))  # the base controller's own torque variation, as the residual env's
         self._gain_rows = None if self.env_kind != "gains" or self.base is None else np.tile(
             self.base.arrays.gains, (num_envs, 1))
 
@@ -126,6 +130,7 @@ class LearnedController:
         self._held[rows] = 0.0
         self._added[rows] = 0.0
         self._estimate[rows] = 0.0
+        self._chatter[rows] = 0.0
         self._stack[rows] = 0.0
         if self.base is not None:
             self.base.reset(indices)
@@ -154,6 +159,10 @@ class LearnedController:
                     [obs, base_features(self.base, obs.astype(np.float64)).astype(np.float32)], axis=1)
                 if self.estimator_discount:
                     policy_obs = np.concatenate([policy_obs, self._estimated.astype(np.float32)], axis=1)
+                if self.chattering_rate_observed:
+                    rates = [chatter_rate(own, ticks)
+                             for own, ticks in zip(self._chatter[:, 0], self._ticks, strict=True)]
+                    policy_obs = np.concatenate([policy_obs, np.array(rates, np.float32)[:, None]], axis=1)
                 step_dim = policy_obs.shape[1]
                 self._stack[deciding] = np.concatenate([self._stack[deciding, step_dim:], policy_obs[deciding]],
                                                        axis=1)
@@ -171,6 +180,8 @@ class LearnedController:
             extra = self._held * self.residual_scale * self.tau_max
             out = self.base.act(obs, extra=low_pass_tick(self._added, extra, self.residual_keep,
                                                          self.residual_filter_order))
+            if self.chattering_rate_observed:
+                own_chatter_ticks(self.base.arrays, self._chatter)
         return (out[0] if single else out), None
 
     @property

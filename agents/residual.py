@@ -21,7 +21,7 @@ from baselines.controllers import ClassicalController, make_controller
 from baselines.gains import ControllerGains, gains_from_dict
 from pipe_robot_env.core import BatchCore
 from pipe_robot_env.env import PipeRobotEnv
-from pipe_robot_env.kernel import bind
+from pipe_robot_env.kernel import Plant, bind
 from pipe_robot_env.scenario import Scenario
 from pipe_robot_env.vector_env import PipeRobotVectorEnv
 
@@ -108,13 +108,19 @@ class ResidualCore(BatchCore):
             raise ValueError(f"base must be a classical controller, got {base!r}")
         self.base: ClassicalController = controller
         self.residual_scale = float(residual_scale)
-        self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES) + (_kernel.N_ESTIMATE if discount else 0)
+        self.obs_dim = (self.plant_obs.shape[1] + 2 * len(BASE_FEATURES) + (_kernel.N_ESTIMATE if discount else 0)
+                        + (_kernel.N_CHATTER_RATE if ratio_weight else 0))
         self.obs = np.zeros((num_envs, self.obs_dim))
         self.residual_cutoff = residual_cutoff
         self.residual = _kernel.Residual(self.residual_scale, keep, order, variation_weight, ratio_weight,
                                          np.zeros((num_envs, 2)), np.zeros((num_envs, 4)), np.zeros((num_envs, 3)),
-                                         discount, scenario.control_dt, np.zeros((num_envs, 5)),
+                                         np.ones(num_envs), discount, scenario.control_dt, np.zeros((num_envs, 5)),
                                          np.zeros_like(self.plant_obs), self.obs)
+        # the chattering ratio's denominator: each episode replayed with the base controller alone
+        self._alone: tuple[Plant, Any] | None = None
+        if ratio_weight:
+            rows: list[Any] = [np.zeros_like(array[:1]) for array in self.plant]
+            self._alone = (Plant(*rows), make_controller(base, scenario, 1, gains=gains))
         self._bind()
 
     _BOUND = (*BatchCore._BOUND, "_residual_observe")
@@ -134,8 +140,24 @@ class ResidualCore(BatchCore):
         self.residual.added[i] = 0.0
         self.residual.chatter[i] = 0.0
         self.residual.estimate[i] = 0.0
+        if self._alone is not None:
+            self.residual.base_rate[i] = self._base_alone_rate(i)
         self._residual_observe(self.plant, self.base.arrays, self.residual, i)
         return drawn
+
+    def _base_alone_rate(self, i: int) -> float:
+        """Env i's freshly drawn episode run to its end with the base controller alone, on a copy
+        of its rows (the same noise stream): its applied torque's variation per tick."""
+        assert self._alone is not None
+        plant, base = self._alone
+        for copy, array in zip(plant, self.plant, strict=True):
+            copy[0] = array[i]
+        base.reset([0])
+        first = self.settings._replace(decision_period=1)
+        rest = self.settings._replace(decision_period=self.settings.episode_ticks)
+        return float(_kernel.base_alone_rate(plant, first, rest, base.arrays.kind, base.arrays.gains,
+                                             base.arrays.state[0], np.zeros(plant.obs.shape[1]), np.zeros(4),
+                                             np.zeros(3), np.zeros(5)))
 
     def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         c = self.base.state[rows]
@@ -200,7 +222,8 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
 
     ## Observation Space
 
-    ``Box(-3.4e38, 3.4e38, (23,), float32)`` (27 with ``full_state``): the observation of
+    ``Box(-3.4e38, 3.4e38, (23,), float32)`` (27 with ``full_state``; more with the options
+    below): the observation of
     ``PipeRobot-v0`` (entries 0-12, or 0-16 with ``full_state``), then the base controller's
     signals as its last tick left them (all zero before its first tick), from index
     ``b = 13`` (``b = 17`` with ``full_state``):
@@ -217,7 +240,11 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     tracking errors (x and theta, scaled as the plant's error) and velocity errors (/ 0.1 m/s,
     / 0.5 rad/s). It is a critically damped alpha-beta filter on the encoders, run every tick
     (alpha = 1 - d^2, beta = (1 - d)^2, d = exp(-2 pi f dt)), whose prediction follows the
-    reference's acceleration; it starts from the first measurement at rest.
+    reference's acceleration; it starts from the first measurement at rest. With
+    ``chattering_ratio_weight`` > 0, one entry follows last: the base controller's own torque
+    variation per tick in the episode so far (each joint / the tau_max of its gains), with a
+    prior worth 0.1 s at antsmc_ndo's median rate, / that rate. It tells the agent how quiet the
+    episode is, which the ratio's weighting depends on.
 
     Entries 10, 11 (the previous action) hold what the plant was last given: the base torque
     plus the residual, saturated, / tau_max. A base controller driven to a non-finite torque
@@ -231,12 +258,12 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     total variation over the decision's ticks (each joint / tau_max): the chattering metric's
     measure of what the agent adds, without the base controller's own chatter in it. And it
     takes ``chattering_ratio_weight`` times the decision's chattering ratio: the applied torque's
-    total variation per tick over the decision, divided by a running estimate of the base
-    controller's own per tick in this episode (its sum so far, with a prior worth 0.1 s at
-    antsmc_ndo's median rate). The benchmark compares chattering as a ratio per episode, so a
-    given variation counts for more in an episode where the base controller hardly chatters.
-    (The base controller's rate is measured under the agent, so an agent can lower the ratio by
-    making the base chatter more.)
+    total variation per tick over the decision, divided by the base controller's alone over
+    the same episode. The benchmark compares chattering as a ratio per episode, so a given
+    variation counts for more in an episode where the base controller hardly chatters. At each
+    reset the env runs the drawn episode to its end with the base controller alone, on a copy
+    (the same noise), for that denominator: the benchmark's chattering of the base on that
+    episode, / 1000, which the agent cannot change.
 
     ## Arguments
 

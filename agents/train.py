@@ -299,6 +299,7 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
         residual_cutoff=config.residual_cutoff if config.env == "residual" else None,
         residual_filter_order=config.residual_filter_order,
         estimator_bandwidth=config.estimator_bandwidth if config.env == "residual" else None,
+        chattering_rate=config.env == "residual" and config.chattering_ratio_weight > 0,
         gain_range=config.gain_range if config.env == "gains" else None, history=config.history,
         base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,
         adversary={"opponent": config.opponent, "amplitude": list(config.amplitude), "rate": list(config.rate)}

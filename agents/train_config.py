@@ -58,10 +58,10 @@ class TrainConfig:
     of the base controller's noise-driven chatter that torque_variation_weight also counts."""
     chattering_ratio_weight: float = 0.0
     """Weight of the chattering ratio in the training reward (residual env only): each decision's
-    applied-torque variation over the base controller's own running rate in the episode, so that
-    variation costs more where the base hardly chatters, as in the benchmark's per-episode ratio.
-    The base's rate is measured under the agent, which can raise it: docs/levers.md shows a run
-    that did, and chattered more."""
+    applied-torque variation over the base controller's rate alone on the same episode (run at
+    each reset), so that variation costs more where the base hardly chatters, as in the
+    benchmark's per-episode ratio. The agent then also observes the base's running chattering
+    rate, to tell a quiet episode from a noisy one."""
     estimator_bandwidth: float | None = None
     """Bandwidth [Hz] of a state estimator whose estimates the residual agent also observes: an
     alpha-beta filter on the encoders at 1 kHz, aided by the reference's acceleration (residual

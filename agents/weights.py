@@ -288,6 +288,9 @@ def check_description(d: Any, where: Path | str) -> None:
         fail("observation.normalization", "'none' or {kind: mean_std, clip: > 0, epsilon: > 0}")
     if not isinstance(d["observation"].get("full_state"), bool):
         fail("observation.full_state", "true or false")
+    chattering_rate = d["observation"].get("chattering_rate", False)  # absent before the option: false
+    if not isinstance(chattering_rate, bool) or (chattering_rate and d["env"] != "residual"):
+        fail("observation.chattering_rate", "true or false, and true for a residual agent only")
     history = d["observation"].get("history", 1)
     if not (is_int(history) and d["observation"]["shape"][0] % history == 0):
         fail("observation.history", "an integer >= 1 that divides observation.shape")
@@ -337,14 +340,17 @@ def check_description(d: Any, where: Path | str) -> None:
 def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: int, full_state: bool = False,
                   residual_scale: float | None = None, residual_cutoff: float | None = None,
                   residual_filter_order: int = 1, estimator_bandwidth: float | None = None,
-                  gain_range: float | None = None, history: int = 1, base_controller: str | None = None,
+                  chattering_rate: bool = False, gain_range: float | None = None, history: int = 1,
+                  base_controller: str | None = None,
                   base_gains: Any = None, training: dict[str, Any] | None = None, normalizer: Any = None,
                   adversary: dict[str, Any] | None = None) -> Path:
     """Write ``policy.safetensors`` and ``policy.yaml`` for an SB3 SAC, TD3 or PPO ``model`` with
     an MLP policy on a Box observation; return the description's path. ``base_gains`` (a
     ``ControllerGains``) are those the residual env's base controller trained with;
     ``normalizer`` the SB3 ``VecNormalize`` whose observation statistics the model learned on;
-    ``adversary`` an adversary's opponent and budgets (``{opponent, amplitude, rate}``)."""
+    ``adversary`` an adversary's opponent and budgets (``{opponent, amplitude, rate}``);
+    ``chattering_rate``: a residual agent observes its base controller's running chattering rate
+    (trained with the chattering ratio)."""
     algorithm, layers, activation, output, state = _actor(model)
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
@@ -373,7 +379,8 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
                     "activation": activation, "output": output},
         "observation": {"shape": list(obs_space.shape), "low": _floats(obs_space.low),
                         "high": _floats(obs_space.high), "normalization": normalization,
-                        "full_state": bool(full_state), "history": int(history)},
+                        "full_state": bool(full_state), "history": int(history),
+                        **({"chattering_rate": True} if chattering_rate else {})},
         "action": {"shape": list(act_space.shape), "low": _floats(act_space.low), "high": _floats(act_space.high)},
         "decision_period": int(decision_period),
         "residual_scale": float(residual_scale or 0.0) if env == "residual" else None,

@@ -106,7 +106,8 @@ def _parser() -> argparse.ArgumentParser:
     ev = add("evaluate", "evaluate controllers on a suite or a scenario")
     ev.add_argument("--suite", default=None, help="standard or stress (or give --scenario)")
     ev.add_argument("--scenario", default=None, help="a preset name or a scenario YAML file")
-    ev.add_argument("--controllers", default=None, help="comma-separated names (default: all of them)")
+    ev.add_argument("--controllers", default=None,
+                    help="comma-separated registry names or run folders (their policy.yaml; default: the registry)")
     _evaluation_options(ev, None)
     plot = add("plot", "figures and report from a results folder")
     plot.add_argument("folder")
@@ -262,15 +263,11 @@ def _tune(args: argparse.Namespace) -> int:
 
 
 def _falsify(args: argparse.Namespace) -> int:
-    from agents.registry import all_controllers
+    from evaluation.episodes import check_controllers
     from evaluation.falsify import Search, falsify, falsify_all
 
     names = [c.strip() for c in args.controllers.split(",")]
-    registry = all_controllers()
-    for name in names:
-        if name not in registry and not (Path(name) / "policy.yaml").is_file():
-            raise ValueError(f"unknown controller {name!r}: neither a registry name ({', '.join(registry)}) nor a "
-                             "folder holding a weights-only policy (policy.yaml)")
+    check_controllers(names)
     gains = _gains_option(args.gains)
     for name in gains:
         if name not in names:

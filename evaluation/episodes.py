@@ -20,6 +20,16 @@ from pipe_robot_env.scenario import Scenario
 GainsLike = ControllerGains | dict[str, Any] | str | None
 
 
+def check_controllers(names: list[str]) -> None:
+    """Refuse, in one line, names that are neither in the controller registry nor a folder
+    holding a weights-only policy (a run's ``policy.yaml``)."""
+    registry = all_controllers()
+    unknown = [n for n in names if n not in registry and not (Path(n) / DESCRIPTION_FILE).is_file()]
+    if unknown:
+        raise ValueError(f"unknown controller(s) {', '.join(unknown)}; valid: {', '.join(registry)}, or a folder "
+                         f"holding a weights-only policy ({DESCRIPTION_FILE})")
+
+
 def episode_rows(controller: str | Any, scenario: Scenario | str, seeds: list[int], *, gains: GainsLike = None,
                  episode_time: float | None = None, episode_scenarios: list[Scenario] | None = None,
                  ) -> tuple[list[dict[str, Any]], Traces]:

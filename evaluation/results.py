@@ -103,11 +103,13 @@ def traces_of(out: Path, scenario: str) -> dict[str, dict[str, np.ndarray]]:
     safe = safe_name(scenario)
     found = {}
     for npz in sorted((out / "parts").glob(f"*_{safe}__*.npz")):
-        controller = npz.stem.split("__", 1)[1]
         with np.load(npz) as data:
-            found[controller] = {k: data[k] for k in data.files}
+            # parts written before the name was kept in them are named after their controller
+            controller = str(data["controller"]) if "controller" in data.files else npz.stem.split("__", 1)[1]
+            found[controller] = {k: data[k] for k in data.files if k != "controller"}
     return found
 
 
-def safe_name(scenario: str) -> str:
-    return scenario.replace("/", "_").replace(" ", "_")
+def safe_name(name: str) -> str:
+    """A scenario's or controller's name (a run folder's path) as a part of a file name."""
+    return name.replace("/", "_").replace("\\", "_").replace(" ", "_")

@@ -30,10 +30,9 @@ from typing import Any, TypeVar
 import numba
 import numpy as np
 
-from agents.registry import all_controllers
 from baselines import CONTROLLERS as CLASSICAL
 from baselines import default_gains, load_gains
-from evaluation.episodes import episode_rows
+from evaluation.episodes import check_controllers, episode_rows
 from evaluation.results import part_problem, safe_name, save_part, write_text_atomic
 from evaluation.suites import SuiteScenario
 from pipe_robot_env.config import to_dict
@@ -69,6 +68,7 @@ def run_job(job: Job) -> JobResult:
     figure_traces = {name: getattr(traces, name)[sample, 0] for name in
                      ("q", "q_ref", "tau", "disturbance", "d_hat", "k_hat")}
     figure_traces["time"] = traces.time[sample]
+    figure_traces["controller"] = np.array(job.controller)  # a run folder's key is made path-safe
     figure_traces["tau_max"] = np.array(traces.tau_max)
     figure_traces["failure_time"] = np.array(rows[0]["failure_time"] if rows[0]["failed"] else np.nan)
     return rows, figure_traces
@@ -94,8 +94,8 @@ def make_jobs(entries: list[SuiteScenario], controllers: list[str], seeds: list[
     for i, entry in enumerate(entries):
         safe = safe_name(entry.scenario.name)
         for name in controllers:
-            jobs.append(Job(f"{i:03d}_{safe}__{name}", entry.scenario, entry.axis, entry.severity, name, tuple(seeds),
-                            gains.get(name)))
+            jobs.append(Job(f"{i:03d}_{safe}__{safe_name(name)}", entry.scenario, entry.axis, entry.severity, name,
+                            tuple(seeds), gains.get(name)))
     return jobs
 
 
@@ -120,10 +120,7 @@ def evaluate(entries: list[SuiteScenario], controllers: list[str], seeds: list[i
         raise ValueError(f"unknown backend {backend!r}; valid: {', '.join(BACKENDS)}")
     if backend == "ray":
         _import_ray()
-    registry = all_controllers()
-    unknown = [c for c in controllers if c not in registry]
-    if unknown:
-        raise ValueError(f"unknown controller(s) {', '.join(unknown)}; valid: {', '.join(registry)}")
+    check_controllers(controllers)
     jobs = make_jobs(entries, controllers, seeds, resolve_gains(gains, controllers))
     wanted = manifest(jobs, seeds, label)
     manifest_path, parts = out / "manifest.json", out / "parts"

@@ -22,6 +22,7 @@ from agents.train import ENV_IDS, HYPERPARAMS, TrainConfig, load_hyperparams, ma
 from agents.vec_env import PipeRobotResidualSB3VecEnv
 from agents.weights import WEIGHTS_FILE, load_policy
 from baselines import make_controller as make_classical
+from evaluation.episodes import episode_rows
 from evaluation.rollout import run_episodes
 
 TINY = {"learning_starts": 50, "batch_size": 32, "buffer_size": 2000, "train_freq": 4, "gradient_steps": 1,
@@ -338,29 +339,44 @@ def test_the_residual_variation_weight_charges_the_residual_torques_total_variat
     assert variation > 0.0  # a held action still moves the filtered torque, and is charged for it
 
 
-def test_the_chattering_ratio_charges_applied_variation_over_the_base_controllers_own_rate() -> None:
-    weight, smoothness = 2.0, 0.01
+def test_the_chattering_ratio_charges_applied_variation_over_the_base_controller_alone() -> None:
+    weight, smoothness, seed = 2.0, 0.01, 3
     env = gym.make("agents:PipeRobotResidual-v0", scenario="randomized", decision_period=1,
                    chattering_ratio_weight=weight)
     tau_max = np.array(env.unwrapped.scenario.actuators.tau_max)
-    env.reset(seed=3)
+    obs, _ = env.reset(seed=seed)
+    assert obs.shape == (24,) and obs[-1] == 1.0  # 13 plant entries, 10 base features, the rate at its prior
+    # the denominator is the episode run with the base controller alone: the benchmark's figure
+    alone = episode_rows("antsmc_ndo", "randomized", [seed])[0][0]["chattering"] / 1000.0
     rng = np.random.default_rng(0)
     own_sum, own_last, applied_last, previous = 0.0, np.zeros(2), np.zeros(2), np.zeros(2)
     ratios = []
     for tick in range(1, 200):
         a = rng.uniform(-0.3, 0.3, 2).astype(np.float32)
-        info = env.step(a)[4]
+        obs, _, _, _, info = env.step(a)
         own_sum += float(np.sum(np.abs(info["tau_base"] - own_last) / tau_max))
         own_last = info["tau_base"]
         applied = float(np.sum(np.abs(info["tau_applied"] - applied_last) / tau_max))
         applied_last = info["tau_applied"]
-        own_rate = (own_sum + CHATTER_PRIOR_PER_TICK * CHATTER_PRIOR_TICKS) / (tick + CHATTER_PRIOR_TICKS)
-        ratios.append(applied / own_rate)
+        ratios.append(applied / alone)
         a64 = a.astype(np.float64)
         expected = -smoothness * float(np.sum((a64 - previous) ** 2)) - weight * ratios[-1]
         assert info["reward_smoothness"] == pytest.approx(expected, rel=1e-9)
+        own_rate = (own_sum + CHATTER_PRIOR_PER_TICK * CHATTER_PRIOR_TICKS) / (tick + CHATTER_PRIOR_TICKS)
+        assert obs[-1] == pytest.approx(own_rate / CHATTER_PRIOR_PER_TICK, rel=1e-6)  # float32
         previous = a64
     assert min(ratios) > 0.0 and max(ratios) > 1.0  # a dithering residual varies more than the base alone
+    assert own_rate > 2.0 * CHATTER_PRIOR_PER_TICK  # and makes the base's own torque vary too, as observed
+
+
+def test_learned_residual_controller_with_the_chattering_ratio_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", out=str(tmp_path / "c"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, chattering_ratio_weight=1.0,
+                             estimator_bandwidth=25.0))
+    description = load_policy(path.parent).description
+    assert description["observation"]["chattering_rate"] is True and description["observation"]["shape"] == [28]
+    assert _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=6, chattering_ratio_weight=1.0,
+                                   estimator_bandwidth=25.0) > 0.0
 
 
 def test_reward_weights_out_of_range_are_refused_in_one_line(tmp_path) -> None:  # type: ignore[no-untyped-def]

@@ -4,14 +4,16 @@ from __future__ import annotations
 
 import json
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+import agents
 from evaluation.cli import main
 from evaluation.metrics import MEASURED, episode_metrics, settling_time
 from evaluation.plots import legend_once, pyplot, save_figure
-from evaluation.results import read_results
+from evaluation.results import read_results, traces_of
 from evaluation.rollout import Traces
 from evaluation.runner import Job, evaluate, run_job
 from evaluation.stats import bootstrap_ci, paired, summarize
@@ -163,6 +165,23 @@ def test_tiny_suite_end_to_end_through_the_cli(tmp_path, capsys) -> None:  # typ
     assert json.loads((out / "manifest.json").read_text())["seeds"] == [0, 1]
     shutil.rmtree(out / "figures")
     assert main(["plot", str(out)]) == 0 and (out / "figures" / "traces_paper.png").exists()
+
+
+def test_evaluate_takes_a_run_folder_beside_registry_names(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    run = tmp_path / "runs" / "mine"
+    shutil.copytree(Path(agents.__file__).parent / "pretrained" / "residual_ppo", run)
+    out = tmp_path / "cli"
+    assert main(["evaluate", "--scenario", "paper", "--controllers", f"antsmc_ndo,{run}", "--seeds", "2",
+                 "--episode-time", str(SHORT), "--out", str(out), "--no-progress", "--workers", "1"]) == 0
+    rows = read_results(out / "results.jsonl")
+    assert [r["controller"] for r in rows] == ["antsmc_ndo"] * 2 + [str(run)] * 2
+    # the folder's rows are the shipped agent's, whose copy it is
+    shipped = read_results(evaluate(suite_scenarios(None, "paper"), ["residual_ppo"], [0, 1], tmp_path / "shipped",
+                                    episode_time=SHORT, progress=False))
+    assert [r["rmse_x"] for r in rows[2:]] == [r["rmse_x"] for r in shipped]
+    assert all("/" not in p.name for p in (out / "parts").iterdir())
+    assert set(traces_of(out, "paper")) == {"antsmc_ndo", str(run)}
+    assert str(run) in (out / "report.md").read_text()
 
 
 @pytest.mark.parametrize("argv, message", [
