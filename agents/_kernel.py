@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from baselines import layout as B
-from baselines.kernel import control_env
+from baselines.kernel import control_env, observe_tick
 from pipe_robot_env import layout as L
 from pipe_robot_env.kernel import advance_env, key_caches_on_sources
 
@@ -64,11 +64,16 @@ class Residual(NamedTuple):
     dt: float
     """The control tick [s]."""
     estimate: NDArray[np.float64]
-    """(N, 5): the estimator's state: x, theta, their velocities, and 1 once it has started."""
+    """(N, 5): the alpha-beta estimator's state: x, theta, their velocities, and 1 once it has started."""
+    observer_gains: NDArray[np.float64]
+    """(G_SIZE,): the gain row of the observer estimator (``observer_tick``); (0,): none."""
+    observer: NDArray[np.float64]
+    """(N, C_SIZE): the observer estimator's state rows, as a base controller's."""
     seen: NDArray[np.float64]
     """(N, plant obs dim): scratch, the plant's observation as the base controller reads it."""
     obs: NDArray[np.float64]
-    """(N, plant obs dim + N_FEATURES, + N_ESTIMATE with the estimator): the agent's observation."""
+    """(N, plant obs dim + N_FEATURES, + N_ESTIMATE with an estimator, + N_CHATTER_RATE with the
+    chattering ratio): the agent's observation."""
 
 
 @_jit
@@ -129,6 +134,42 @@ def estimate_ticks(estimate, obs, discount, dt, features):  # type: ignore[no-un
     residual env computes them."""
     for i in range(obs.shape[0]):
         _estimate_entries(estimate_tick(estimate[i], obs[i], discount, dt), obs[i], features[i])
+
+
+@_jit
+def observer_tick(g, row, obs, c):  # type: ignore[no-untyped-def]
+    """One tick of the observer estimator: the base controller's pair of observers (high-gain
+    and disturbance) with the gain row ``g``, on its own state ``row``, fed the measurement in
+    ``obs`` (read as float32) and the torque the base controller's row ``c`` applied last."""
+    y_x, y_th = float(np.float32(obs[L.OBS_Q_MEASURED])), float(np.float32(obs[L.OBS_Q_MEASURED + 1]))
+    observe_tick(g, row, y_x, y_th, c[B.C_TAU_S], c[B.C_TAU_S + 1], float(np.float32(obs[L.OBS_INCLINATION])), True)
+
+
+@_jit
+def _observer_entries(row, obs, features):  # type: ignore[no-untyped-def]
+    """The observer estimator's entries of the agent's observation, as ``_estimate_entries``."""
+    state = np.empty(4)
+    for j in range(2):
+        state[j], state[2 + j] = row[B.C_QH + j], row[B.C_VH + j]
+    _estimate_entries(state, obs, features)
+
+
+@_jit
+def observer_features(g, row, obs, c, features):  # type: ignore[no-untyped-def]
+    """The observer estimator's entries after a tick on ``obs``, leaving ``row`` as it was."""
+    peek = row.copy()
+    observer_tick(g, peek, obs, c)
+    _observer_entries(peek, obs, features)
+
+
+@_jit
+def observer_ticks(g, rows, obs, control, features):  # type: ignore[no-untyped-def]
+    """``observer_tick`` for every env, with its observation entries into ``features`` (N,
+    N_ESTIMATE): ``rows`` (N, C_SIZE), ``obs`` (N, plant obs dim), the base controller's
+    ``control`` arrays, as the residual env computes them."""
+    for i in range(obs.shape[0]):
+        observer_tick(g, rows[i], obs[i], control.state[i])
+        _observer_entries(rows[i], obs[i], features[i])
 
 
 @_jit
@@ -202,9 +243,13 @@ def observe_env(plant, control, res, i):  # type: ignore[no-untyped-def]
     else:
         plant.flags[i] = L.DIVERGED
     start = plant_dim + N_FEATURES
-    if res.estimator_discount > 0.0:
+    observed = res.observer_gains.shape[0] > 0
+    if res.estimator_discount > 0.0 or observed:
         estimated = np.empty(N_ESTIMATE)
-        estimate_features(res.estimate[i], plant.obs[i], res.estimator_discount, res.dt, estimated)
+        if observed:
+            observer_features(res.observer_gains, res.observer[i], plant.obs[i], control.state[i], estimated)
+        else:
+            estimate_features(res.estimate[i], plant.obs[i], res.estimator_discount, res.dt, estimated)
         if np.isfinite(estimated).all() and np.abs(estimated).max() <= _FLOAT32_MAX:
             res.obs[i, start : start + N_ESTIMATE] = estimated
         else:
@@ -221,7 +266,7 @@ def observe_env(plant, control, res, i):  # type: ignore[no-untyped-def]
 
 @_jit
 def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages, added,  # type: ignore[no-untyped-def]
-               chatter, discount, estimate):
+               chatter, discount, estimate, observer_g, observer):
     """One decision period of env i under a base controller of ``kind`` with the gain row ``g``
     and state row ``c``: each tick it acts on the newest measurement, (extra_x, extra_th) is
     added to its torque before saturation, the plant steps one tick. Leaves the period's mean
@@ -246,6 +291,8 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages,
             seen[k] = np.float32(o[k])
         if discount > 0.0:
             estimate_tick(estimate, o, discount, cfg.dt)
+        elif observer_g.shape[0] > 0:
+            observer_tick(observer_g, observer, o, c)
         # the added torque follows (extra_x, extra_th) through ``stages`` first-order low-pass
         # stages in cascade (added[2:4] holds the first of two): with keep = 0 it is
         # (extra_x, extra_th) itself
@@ -294,7 +341,7 @@ def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-unt
     added_variation, applied_variation = base_ticks(plant, cfg, control.kind, control.gains, control.state[i],
                                                     res.seen[i], i, extra_x, extra_th, res.keep, res.stages,
                                                     res.added[i], res.chatter[i], res.estimator_discount,
-                                                    res.estimate[i])
+                                                    res.estimate[i], res.observer_gains, res.observer[i])
     ratio = applied_variation / (max(plant.state[i, L.X_TICK] - start, 1.0) * res.base_rate[i])
     d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
     plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * (r_x * r_x + r_th * r_th)
@@ -315,10 +362,12 @@ def base_alone_rate(plant, first, rest, kind, g, c, seen, added, chatter,  # typ
     1000, this is that figure for that controller on that episode. Floored at a thousandth of
     the prior, so that the ratio stays finite."""
     start = plant.state[0, L.X_TICK]
-    base_ticks(plant, first, kind, g, c, seen, 0, 0.0, 0.0, 0.0, 1, added, chatter, 0.0, estimate)
+    none = np.empty(0)
+    base_ticks(plant, first, kind, g, c, seen, 0, 0.0, 0.0, 0.0, 1, added, chatter, 0.0, estimate, none, c)
     applied = 0.0
     if plant.flags[0] == L.OK:
-        applied = base_ticks(plant, rest, kind, g, c, seen, 0, 0.0, 0.0, 0.0, 1, added, chatter, 0.0, estimate)[1]
+        applied = base_ticks(plant, rest, kind, g, c, seen, 0, 0.0, 0.0, 0.0, 1, added, chatter, 0.0, estimate,
+                             none, c)[1]
     return max(applied / max(plant.state[0, L.X_TICK] - start, 1.0), 1e-3 * CHATTER_PRIOR_PER_TICK)
 
 
@@ -375,6 +424,10 @@ class Gains(NamedTuple):
     """The control tick [s]."""
     estimate: NDArray[np.float64]
     """(N, 5): the state estimator's, unused."""
+    observer_gains: NDArray[np.float64]
+    """(0,): a gains agent runs no observer estimator."""
+    observer: NDArray[np.float64]
+    """(N, C_SIZE): unused."""
 
 
 @_jit
@@ -408,7 +461,7 @@ def gains_env(plant, cfg, control, gs, i, a):  # type: ignore[no-untyped-def]
     p, row = plant.params[i], gs.rows[i]
     scale_gains(control.gains, a, gs.gain_range, row, gs.multipliers[i])
     base_ticks(plant, cfg, control.kind, row, control.state[i], gs.seen[i], i, 0.0, 0.0, 0.0, 1, gs.added[i],
-               gs.chatter[i], 0.0, gs.estimate[i])
+               gs.chatter[i], 0.0, gs.estimate[i], gs.observer_gains, gs.observer[i])
     effort = 0.0
     smooth = 0.0
     for k in range(N_GAIN_ACTIONS):

@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 
 from agents import _kernel
 from agents.residual import BASE_FEATURES
+from baselines import layout as B
 from baselines.controllers import ClassicalController, make_controller
 from baselines.gains import ControllerGains, gains_from_dict
 from pipe_robot_env.core import BatchCore
@@ -69,7 +70,7 @@ class GainsCore(BatchCore):
         self.gain_arrays = _kernel.Gains(self.gain_range, np.ones((n, k)), np.zeros((n, k)),
                                          np.tile(controller.arrays.gains, (n, 1)), np.zeros_like(self.plant_obs),
                                          self.obs, np.zeros((n, 4)), np.zeros((n, 3)), 0.0, 0.0, scenario.control_dt,
-                                         np.zeros((n, 5)))
+                                         np.zeros((n, 5)), np.empty(0), np.zeros((n, B.C_SIZE)))
         self._bind()
 
     _BOUND = (*BatchCore._BOUND, "_gains_observe")

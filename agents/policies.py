@@ -22,9 +22,18 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
-from agents._kernel import N_CHATTER_RATE, N_ESTIMATE, chatter_rate, estimate_ticks, own_chatter_ticks, scaled_gain_rows
-from agents.residual import BASE_FEATURES, base_features, estimator_discount, low_pass_tick, residual_keep
+from agents._kernel import (
+    N_CHATTER_RATE,
+    N_ESTIMATE,
+    chatter_rate,
+    estimate_ticks,
+    observer_ticks,
+    own_chatter_ticks,
+    scaled_gain_rows,
+)
+from agents.residual import BASE_FEATURES, base_features, estimator_setup, low_pass_tick, residual_keep
 from agents.weights import load_policy
+from baselines import layout as B
 from baselines.controllers import ClassicalController, make_controller
 from pipe_robot_env import OBS
 from pipe_robot_env.presets import resolve_scenario
@@ -102,12 +111,15 @@ class LearnedController:
         """Whether the policy observes the true state (an oracle): its env must be made with full_state."""
         self.plant_obs_dim = PLANT_OBS_DIM[self.full_state]
         self.history = int(description["observation"].get("history", 1))
-        self.estimator_discount = estimator_discount(description.get("estimator_bandwidth"),
-                                                     self.scenario.control_dt)
+        bandwidth = description.get("estimator_bandwidth")
+        self._estimating = bandwidth is not None
+        self.estimator_discount, self._observer_gains = estimator_setup(
+            description.get("estimator") or "alpha-beta", bandwidth, self.scenario.control_dt,
+            np.empty(0) if self.base is None else self.base.arrays.gains)
         self.chattering_rate_observed = bool(description["observation"].get("chattering_rate", False))
         """Whether the policy observes its base controller's running chattering rate."""
         step_dim = (self.plant_obs_dim + (0 if self.base is None else BASE_OBS_DIM)
-                    + (N_ESTIMATE if self.estimator_discount else 0)
+                    + (N_ESTIMATE if self._estimating else 0)
                     + (N_CHATTER_RATE if self.chattering_rate_observed else 0))
         if self.policy.observation_dim != self.history * step_dim:
             raise ValueError(f"{path}: observation size {self.policy.observation_dim} fits no {self.env_kind} "
@@ -120,6 +132,7 @@ class LearnedController:
         self._added = np.zeros((num_envs, 4))  # the residual torque of the last tick (its low-pass state)
         self._estimate = np.zeros((num_envs, 5))  # the state estimator's state, as the residual env's
         self._estimated = np.zeros((num_envs, N_ESTIMATE))
+        self._observer = np.zeros((num_envs, B.C_SIZE))  # the observer estimator's rows, as the residual env's
         self._chatter = np.zeros((num_envs, 3))  # the base controller's own torque variation, as the residual env's
         self._gain_rows = None if self.env_kind != "gains" or self.base is None else np.tile(
             self.base.arrays.gains, (num_envs, 1))
@@ -130,6 +143,7 @@ class LearnedController:
         self._held[rows] = 0.0
         self._added[rows] = 0.0
         self._estimate[rows] = 0.0
+        self._observer[rows] = 0.0
         self._chatter[rows] = 0.0
         self._stack[rows] = 0.0
         if self.base is not None:
@@ -148,8 +162,13 @@ class LearnedController:
         if episode_start is not None:
             self.reset(np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)))
         deciding = self._ticks % self.decision_period == 0
-        if self.estimator_discount:  # every tick, as the env's kernel runs it
+        # every tick, as the env's kernel runs it (the observer before the base acts: it takes the
+        # torque of the tick before)
+        if self.estimator_discount:
             estimate_ticks(self._estimate, obs.astype(np.float64), self.estimator_discount, self.scenario.control_dt,
+                           self._estimated)
+        elif self._observer_gains.size and self.base is not None:
+            observer_ticks(self._observer_gains, self._observer, obs.astype(np.float64), self.base.arrays,
                            self._estimated)
         if deciding.any():
             # a diverging plant's features overflow float32 to inf, as the env's do, and the policy's
@@ -157,7 +176,7 @@ class LearnedController:
             with np.errstate(over="ignore", invalid="ignore"):
                 policy_obs = obs if self.base is None else np.concatenate(
                     [obs, base_features(self.base, obs.astype(np.float64)).astype(np.float32)], axis=1)
-                if self.estimator_discount:
+                if self._estimating:
                     policy_obs = np.concatenate([policy_obs, self._estimated.astype(np.float32)], axis=1)
                 if self.chattering_rate_observed:
                     rates = [chatter_rate(own, ticks)

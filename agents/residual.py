@@ -56,6 +56,29 @@ def estimator_discount(bandwidth: float | None, dt: float) -> float:
     return decay_per_tick(bandwidth, dt, "estimator_bandwidth")
 
 
+ESTIMATORS = ("alpha-beta", "observer")
+"""State estimators the residual agent can observe: a critically damped alpha-beta filter on
+the encoders, aided by the reference's acceleration; or a twin of the base controller's
+observers (high-gain and disturbance, on the nominal model, driven by the applied torque) with
+the high-gain observer's poles at the estimator's bandwidth."""
+
+
+def estimator_setup(estimator: str, bandwidth: float | None, dt: float, base_gains: NDArray[np.float64]
+                    ) -> tuple[float, NDArray[np.float64]]:
+    """The alpha-beta discount per tick (0: none) and the observer estimator's gain row ((0,):
+    none) for ``estimator`` at ``bandwidth`` [Hz] over a base controller's gain row: its
+    observers' with eps = 1 / (2 pi bandwidth), the double pole of s^2 + a1 s + a2 / eps at
+    the default a1 = 2, a2 = 1. Refused in one line beyond the control rate's Nyquist."""
+    if estimator not in ESTIMATORS:
+        raise ValueError(f"estimator must be one of {', '.join(ESTIMATORS)}, got {estimator!r}")
+    discount = estimator_discount(bandwidth, dt)
+    if estimator == "alpha-beta" or bandwidth is None:
+        return discount, np.empty(0)
+    row = np.array(base_gains, dtype=np.float64)
+    row[B.G_EPS] = 1.0 / (2.0 * math.pi * bandwidth)
+    return 0.0, row
+
+
 def checked_filter_order(order: int, cutoff: float | None) -> int:
     """``residual_filter_order`` (the residual low-pass's first-order stages in cascade), refused
     in one line unless it is 1, or 2 with a cutoff."""
@@ -94,27 +117,32 @@ class ResidualCore(BatchCore):
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | None = None,
                  num_threads: int | None = None, residual_cutoff: float | None = None,
                  residual_variation_weight: float = 0.0, residual_filter_order: int = 1,
-                 chattering_ratio_weight: float = 0.0, estimator_bandwidth: float | None = None):
+                 chattering_ratio_weight: float = 0.0, estimator_bandwidth: float | None = None,
+                 estimator: str = "alpha-beta"):
         if not 0.0 < residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
         keep = residual_keep(residual_cutoff, scenario.control_dt)
         order = checked_filter_order(residual_filter_order, residual_cutoff)
         variation_weight = checked_variation_weight(residual_variation_weight)
         ratio_weight = checked_variation_weight(chattering_ratio_weight, "chattering_ratio_weight")
-        discount = estimator_discount(estimator_bandwidth, scenario.control_dt)
+        estimator_discount(estimator_bandwidth, scenario.control_dt)  # refused before anything is built
         super().__init__(scenario, num_envs, full_state, num_threads)
         controller = make_controller(base, scenario, num_envs, gains=gains)
         if not isinstance(controller, ClassicalController):
             raise ValueError(f"base must be a classical controller, got {base!r}")
+        discount, observer_gains = estimator_setup(estimator, estimator_bandwidth, scenario.control_dt,
+                                                   controller.arrays.gains)
         self.base: ClassicalController = controller
         self.residual_scale = float(residual_scale)
-        self.obs_dim = (self.plant_obs.shape[1] + 2 * len(BASE_FEATURES) + (_kernel.N_ESTIMATE if discount else 0)
+        self.obs_dim = (self.plant_obs.shape[1] + 2 * len(BASE_FEATURES)
+                        + (_kernel.N_ESTIMATE if estimator_bandwidth is not None else 0)
                         + (_kernel.N_CHATTER_RATE if ratio_weight else 0))
         self.obs = np.zeros((num_envs, self.obs_dim))
         self.residual_cutoff = residual_cutoff
         self.residual = _kernel.Residual(self.residual_scale, keep, order, variation_weight, ratio_weight,
                                          np.zeros((num_envs, 2)), np.zeros((num_envs, 4)), np.zeros((num_envs, 3)),
                                          np.ones(num_envs), discount, scenario.control_dt, np.zeros((num_envs, 5)),
+                                         observer_gains, np.zeros((num_envs, B.C_SIZE)),
                                          np.zeros_like(self.plant_obs), self.obs)
         # the chattering ratio's denominator: each episode replayed with the base controller alone
         self._alone: tuple[Plant, Any] | None = None
@@ -140,6 +168,7 @@ class ResidualCore(BatchCore):
         self.residual.added[i] = 0.0
         self.residual.chatter[i] = 0.0
         self.residual.estimate[i] = 0.0
+        self.residual.observer[i] = 0.0
         if self._alone is not None:
             self.residual.base_rate[i] = self._base_alone_rate(i)
         self._residual_observe(self.plant, self.base.arrays, self.residual, i)
@@ -185,11 +214,12 @@ class _ResidualShell:
     _residual_filter_order: int
     _chattering_ratio_weight: float
     _estimator_bandwidth: float | None
+    _estimator: str
 
     def _set_residual(self, base: str, residual_scale: float, gains: ControllerGains | dict | None,
                       residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                       residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
-                      estimator_bandwidth: float | None = None) -> None:
+                      estimator_bandwidth: float | None = None, estimator: str = "alpha-beta") -> None:
         self._base = base
         self._residual_scale = residual_scale
         self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
@@ -198,12 +228,14 @@ class _ResidualShell:
         self._residual_filter_order = residual_filter_order
         self._chattering_ratio_weight = chattering_ratio_weight
         self._estimator_bandwidth = estimator_bandwidth
+        self._estimator = estimator
 
     def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
                    ) -> BatchCore:
         return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains,
                             num_threads, self._residual_cutoff, self._residual_variation_weight,
-                            self._residual_filter_order, self._chattering_ratio_weight, self._estimator_bandwidth)
+                            self._residual_filter_order, self._chattering_ratio_weight, self._estimator_bandwidth,
+                            self._estimator)
 
 
 class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
@@ -238,9 +270,13 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
 
     With ``estimator_bandwidth``, four entries follow, from ``b + 10``: a state estimator's
     tracking errors (x and theta, scaled as the plant's error) and velocity errors (/ 0.1 m/s,
-    / 0.5 rad/s). It is a critically damped alpha-beta filter on the encoders, run every tick
-    (alpha = 1 - d^2, beta = (1 - d)^2, d = exp(-2 pi f dt)), whose prediction follows the
-    reference's acceleration; it starts from the first measurement at rest. With
+    / 0.5 rad/s). With ``estimator="alpha-beta"`` (the default) it is a critically damped
+    alpha-beta filter on the encoders, run every tick (alpha = 1 - d^2, beta = (1 - d)^2, d =
+    exp(-2 pi f dt)), whose prediction follows the reference's acceleration; it starts from the
+    first measurement at rest. With ``estimator="observer"`` it is a twin of the base
+    controller's observers (the high-gain observer and the disturbance observer, on the nominal
+    model, fed the measurement and the applied torque every tick) whose high-gain observer has
+    its poles at f (eps = 1 / (2 pi f)) instead of the base's. With
     ``chattering_ratio_weight`` > 0, one entry follows last: the base controller's own torque
     variation per tick in the episode so far (each joint / the tau_max of its gains), with a
     prior worth 0.1 s at antsmc_ndo's median rate, / that rate. It tells the agent how quiet the
@@ -277,7 +313,7 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     filter that falls off at 40 dB a decade instead of 20), ``residual_variation_weight`` and
     ``chattering_ratio_weight`` (each in [0, 1000], default 0: see Rewards) and
     ``estimator_bandwidth`` (None, the default, or a frequency [Hz] up to the control rate's
-    Nyquist: see Observation Space). Info adds
+    Nyquist) and ``estimator`` (``"alpha-beta"`` or ``"observer"``): see Observation Space. Info adds
     ``tau_base`` and ``tau_residual`` (the torque added at the last tick).
 
     ## Version History
@@ -289,9 +325,9 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                  residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
-                 estimator_bandwidth: float | None = None, **kwargs: Any):
+                 estimator_bandwidth: float | None = None, estimator: str = "alpha-beta", **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
-                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth)
+                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator)
         super().__init__(scenario, **kwargs)
 
 
@@ -302,8 +338,8 @@ class PipeRobotResidualVectorEnv(_ResidualShell, PipeRobotVectorEnv):
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                  residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
-                 estimator_bandwidth: float | None = None, **kwargs: Any):
+                 estimator_bandwidth: float | None = None, estimator: str = "alpha-beta", **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
-                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth)
+                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator)
         super().__init__(num_envs, scenario, **kwargs)
 

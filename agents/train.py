@@ -106,6 +106,7 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
                                           residual_filter_order=config.residual_filter_order,
                                           chattering_ratio_weight=config.chattering_ratio_weight,
                                           estimator_bandwidth=config.estimator_bandwidth,
+                                          estimator=config.estimator,
                                           residual_variation_weight=config.residual_variation_weight, **kwargs)
     if config.env == "gains":
         return PipeRobotGainsSB3VecEnv(num_envs, gain_range=config.gain_range, **kwargs)
@@ -299,6 +300,7 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
         residual_cutoff=config.residual_cutoff if config.env == "residual" else None,
         residual_filter_order=config.residual_filter_order,
         estimator_bandwidth=config.estimator_bandwidth if config.env == "residual" else None,
+        estimator=config.estimator,
         chattering_rate=config.env == "residual" and config.chattering_ratio_weight > 0,
         gain_range=config.gain_range if config.env == "gains" else None, history=config.history,
         base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,

@@ -67,6 +67,10 @@ class TrainConfig:
     alpha-beta filter on the encoders at 1 kHz, aided by the reference's acceleration (residual
     env only; unset: none). Velocities are not measured, and the base controller's high-gain
     observer passes much of the sensor noise through."""
+    estimator: Literal["alpha-beta", "observer"] = "alpha-beta"
+    """Which state estimator runs at estimator_bandwidth: the alpha-beta filter, or a twin of the
+    base controller's observers (high-gain and disturbance, on the nominal model, driven by the
+    applied torque) with the high-gain observer's poles at that bandwidth."""
     gain_range: float = DEFAULT_GAIN_RANGE
     """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
     opponent: str = "antsmc_ndo"
@@ -152,6 +156,8 @@ class TrainConfig:
         for name in ("residual_variation_weight", "chattering_ratio_weight", "estimator_bandwidth"):
             if getattr(self, name) and self.env != "residual":
                 raise ValueError(f"{name} applies to the residual env only, not {self.env}")
+        if self.estimator != "alpha-beta" and self.estimator_bandwidth is None:
+            raise ValueError(f"estimator {self.estimator} needs an estimator_bandwidth (its poles' frequency)")
         if not 0.0 < self.caps_spatial_std <= 1e3:
             raise ValueError(f"caps_spatial_std must be in (0, 1e3], got {self.caps_spatial_std}")
         if (self.caps_temporal_weight or self.caps_spatial_weight) and self.algo not in CAPS_ALGOS:

@@ -329,6 +329,9 @@ def check_description(d: Any, where: Path | str) -> None:
     bandwidth = d.get("estimator_bandwidth")  # absent in files written before the option: none
     if bandwidth is not None and not (d["env"] == "residual" and number(bandwidth) and bandwidth > 0):
         fail("estimator_bandwidth", "null, or a frequency > 0 [Hz] for a residual agent")
+    if d.get("estimator", "alpha-beta") not in ("alpha-beta", "observer") or (
+            d.get("estimator") == "observer" and bandwidth is None):  # absent before the option: alpha-beta
+        fail("estimator", "alpha-beta, or observer with an estimator_bandwidth")
     if d["env"] == "gains" and not (number(gain_range) and 1.0 < gain_range <= 100.0):
         fail("gain_range", "in (1, 100] for a gains agent")
     if d["env"] != "gains" and gain_range is not None:
@@ -340,15 +343,16 @@ def check_description(d: Any, where: Path | str) -> None:
 def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: int, full_state: bool = False,
                   residual_scale: float | None = None, residual_cutoff: float | None = None,
                   residual_filter_order: int = 1, estimator_bandwidth: float | None = None,
-                  chattering_rate: bool = False, gain_range: float | None = None, history: int = 1,
-                  base_controller: str | None = None,
-                  base_gains: Any = None, training: dict[str, Any] | None = None, normalizer: Any = None,
+                  estimator: str = "alpha-beta", chattering_rate: bool = False, gain_range: float | None = None,
+                  history: int = 1, base_controller: str | None = None, base_gains: Any = None,
+                  training: dict[str, Any] | None = None, normalizer: Any = None,
                   adversary: dict[str, Any] | None = None) -> Path:
     """Write ``policy.safetensors`` and ``policy.yaml`` for an SB3 SAC, TD3 or PPO ``model`` with
     an MLP policy on a Box observation; return the description's path. ``base_gains`` (a
     ``ControllerGains``) are those the residual env's base controller trained with;
     ``normalizer`` the SB3 ``VecNormalize`` whose observation statistics the model learned on;
     ``adversary`` an adversary's opponent and budgets (``{opponent, amplitude, rate}``);
+    ``estimator``: which state estimator runs at ``estimator_bandwidth`` (``agents.residual.ESTIMATORS``);
     ``chattering_rate``: a residual agent observes its base controller's running chattering rate
     (trained with the chattering ratio)."""
     algorithm, layers, activation, output, state = _actor(model)
@@ -389,6 +393,7 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
         else None,
         "estimator_bandwidth": float(estimator_bandwidth) if env == "residual" and estimator_bandwidth is not None
         else None,
+        **({"estimator": estimator} if env == "residual" and estimator_bandwidth is not None else {}),
         "gain_range": float(gain_range or 0.0) if env == "gains" else None,
         "base_controller": base,
         **({"adversary": adversary} if env == "adversary" else {}),

@@ -209,16 +209,21 @@ def _surface(g, j, e, ed, acc_ref, terminal):  # type: ignore[no-untyped-def]
 
 
 @_jit
+def observe_tick(g, c, y_x, y_th, applied_x, applied_th, inclination, use_ndo):  # type: ignore[no-untyped-def]
+    """The observers alone, on one env's state row ``c``: a new measurement (y_x, y_th) and the
+    torque applied since the previous one; the first call after a reset starts them."""
+    if c[B.C_STARTED] == 0.0:
+        _start(g, c, y_x, y_th)
+        return
+    c[B.C_TAU_S], c[B.C_TAU_S + 1] = applied_x, applied_th
+    _observe(g, c, y_x, y_th, math.cos(inclination), math.sin(inclination), use_ndo)
+
+
+@_jit
 def observe_batch(g, c, measured, applied, inclination, use_ndo):  # type: ignore[no-untyped-def]
-    """The observers alone: a new measurement and the torque applied since the previous one."""
+    """``observe_tick`` for every env: ``measured`` and ``applied`` (N, 2), ``inclination`` (N,)."""
     for i in range(measured.shape[0]):
-        ci = c[i]
-        if ci[B.C_STARTED] == 0.0:
-            _start(g, ci, measured[i, 0], measured[i, 1])
-            continue
-        ci[B.C_TAU_S], ci[B.C_TAU_S + 1] = applied[i, 0], applied[i, 1]
-        alpha = inclination[i]
-        _observe(g, ci, measured[i, 0], measured[i, 1], math.cos(alpha), math.sin(alpha), use_ndo)
+        observe_tick(g, c[i], measured[i, 0], measured[i, 1], applied[i, 0], applied[i, 1], inclination[i], use_ndo)
 
 
 key_caches_on_sources(globals(), ("pipe_robot_env", "baselines"))

@@ -16,7 +16,8 @@ EXAMPLES = {
                 "  pipe-robot evaluate --suite standard --controllers pid,antsmc_ndo --seeds 20 --out results/a\n"
                 "  pipe-robot evaluate --suite stress --seeds 10 --out results/stress --backend ray\n"
                 "  pipe-robot evaluate --scenario my.yaml --controllers antsmc_ndo,residual_sac --seeds 9000-9049 "
-                "--out results/b",
+                "--out results/b\n"
+                "  pipe-robot evaluate --scenario randomized --controllers antsmc_ndo,runs/mine/seed_0 --out results/c",
     "plot": "example:\n  pipe-robot plot results/benchmark",
     "render": "examples:\n  pipe-robot render --controller antsmc_ndo --scenario paper --out rollout.gif\n"
               "  pipe-robot render --controller residual_sac --scenario randomized --seed 3 --seconds 5",

@@ -427,6 +427,33 @@ def test_the_state_estimator_follows_the_true_state() -> None:
     assert (rms[1] < 0.02 * rms[2]).all()
 
 
+def test_the_observer_estimator_at_the_base_controllers_poles_is_its_observer() -> None:
+    eps = make_classical("antsmc_ndo", "randomized").gains.observer.eps
+    env = gym.make("agents:PipeRobotResidual-v0", scenario="randomized", decision_period=1, estimator="observer",
+                   estimator_bandwidth=1.0 / (2.0 * np.pi * eps))
+    obs, _ = env.reset(seed=2)
+    scale = np.array([0.01, 0.05])
+    twin = []  # its estimates after a tick on each observation, then the base's after the same tick
+    base = []
+    for _ in range(300):
+        twin.append(obs[23:25] * scale + obs[2:4])
+        obs = env.step(np.zeros(2, np.float32))[0]
+        base.append(obs[13:15] * scale + obs[2:4])
+    gap = np.abs(np.array(twin) - np.array(base))
+    assert (gap.max(axis=0) < [2e-7, 1e-6]).all(), gap.max(axis=0)  # [m, rad]: float32 entries
+    with pytest.raises(ValueError, match="estimator observer needs an estimator_bandwidth"):
+        TrainConfig(out="unused", estimator="observer")
+
+
+def test_learned_residual_controller_with_the_observer_estimator_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", out=str(tmp_path / "e"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, estimator_bandwidth=4.0,
+                             estimator="observer", residual_cutoff=10.0))
+    assert load_policy(path.parent).description["estimator"] == "observer"
+    assert _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=5, estimator_bandwidth=4.0,
+                                   estimator="observer", residual_cutoff=10.0) > 0.0
+
+
 def test_learned_residual_controller_with_a_state_estimator_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
     path = train(TrainConfig(algo="sac", out=str(tmp_path / "e"), total_timesteps=200, eval_freq=0,
                              checkpoint_freq=0, progress_bar=False, hyperparams=TINY, estimator_bandwidth=25.0,

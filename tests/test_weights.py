@@ -159,6 +159,11 @@ def _tamper(folder: Path, case: str) -> str:
         d["observation"]["normalization"] = {"kind": "mean_std", "clip": -1.0, "epsilon": 1e-8}
         desc.write_text(yaml.safe_dump(d))
         return "observation.normalization must be"
+    if case == "chattering rate not a bool":
+        d = yaml.safe_load(desc.read_text())
+        d["observation"]["chattering_rate"] = 1
+        desc.write_text(yaml.safe_dump(d))
+        return "observation.chattering_rate must be true or false"
     if case == "weights outside the folder":
         d = yaml.safe_load(desc.read_text())
         d["weights"]["file"] = "../policy.safetensors"
@@ -169,7 +174,8 @@ def _tamper(folder: Path, case: str) -> str:
 
 @pytest.mark.parametrize("case", ["truncated", "truncated, rehashed", "a pickle, rehashed", "header garbage, rehashed",
                                   "wrong shape, rehashed", "nan, rehashed", "too large", "malformed yaml",
-                                  "not a mapping", "no base gains", "bad normalization", "weights outside the folder"])
+                                  "not a mapping", "no base gains", "bad normalization", "chattering rate not a bool",
+                                  "weights outside the folder"])
 def test_tampered_or_malformed_agent_files_give_a_one_line_value_error(agent_copy: Path, case: str) -> None:
     fragment = _tamper(agent_copy, case)
     with pytest.raises(ValueError) as err:
