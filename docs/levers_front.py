@@ -15,7 +15,8 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
-KINDS = (("--full-state", "*"), ("--chattering-ratio-weight", "P"), ("--estimator-bandwidth", "h"),
+KINDS = (("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
+         ("--chattering-ratio-weight", "P"), ("--estimator-bandwidth", "h"),
          ("--residual-variation-weight", "v"),
          ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"),
          ("--reward-scale", "D"), ("defaults", "o"))
@@ -30,7 +31,9 @@ def kind(lever: str) -> tuple[str, str]:
                     "--residual-variation-weight": "low-pass + residual variation",
                     "--full-state": "oracle: observes the true state (not deployable)",
                     "--chattering-ratio-weight": "low-pass + chattering ratio",
-                    "--estimator-bandwidth": "low-pass + state estimator"}.get(prefix, prefix)
+                    "(first denominator)": "low-pass + chattering ratio, first (gameable) denominator",
+                    "--estimator observer": "low-pass + observer twin estimator (and ratio)",
+                    "--estimator-bandwidth": "low-pass + alpha-beta estimator"}.get(prefix, prefix)
             return name, marker
     return "other (TV, budget, period, episodes)", "X"
 

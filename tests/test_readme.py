@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import re
 import shlex
@@ -62,3 +63,26 @@ def test_every_pipe_robot_command_in_the_readme_exists_and_its_options_parse() -
             _parser().parse_args(words)
         except SystemExit:
             pytest.fail(f"README command does not parse: pipe-robot {' '.join(words)}")
+
+
+def test_the_readmes_training_commands_reproduce_the_shipped_agents_settings() -> None:
+    from agents.flags import config_from_args
+    from agents.registry import PRETRAINED_DIR
+    from agents.train_config import TrainConfig
+
+    checked = []
+    for words in _command_lines():
+        args = _parser().parse_args(words)
+        name = Path(getattr(args, "out", "") or "").name
+        # the recipes are the sweeps (--seeds) into a shipped agent's name
+        if words[0] != "train" or not args.seeds or not (PRETRAINED_DIR / name / "config.yaml").is_file():
+            continue
+        readme = dataclasses.asdict(config_from_args(TrainConfig, args))
+        shipped = yaml.safe_load((PRETRAINED_DIR / name / "config.yaml").read_text())["config"]
+        for key, value in shipped.items():
+            if key in ("out", "seed", "progress_bar"):  # where and which seed of the sweep
+                continue
+            mine = list(readme[key]) if isinstance(readme[key], tuple) else readme[key]
+            assert mine == value, f"{name}: the README's command gives {key}={mine!r}, the shipped run had {value!r}"
+        checked.append(name)
+    assert "residual_ppo" in checked and len(checked) >= 3, checked

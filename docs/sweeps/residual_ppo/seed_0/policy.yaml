@@ -1,24 +1,26 @@
 format: pipe-robot-policy/1
 algorithm: ppo
 env: residual
-weights: {file: policy.safetensors, sha256: 2d207f57d252103d0e974e20b3f7ed771c28286a9b16b991798e4a20589b7814}
+weights: {file: policy.safetensors, sha256: fa1c9150710f5af5046187b0ded589c9611555d384ae3585f5e416908864d835}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
   activation: tanh
   output: clip
 observation:
-  shape: [23]
+  shape: [27]
   low: [-3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38,
     -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38,
     -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38,
     -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38,
-    -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38]
+    -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38, -3.4028234663852886e+38,
+    -3.4028234663852886e+38, -3.4028234663852886e+38]
   high: [3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38,
     3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38,
     3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38,
     3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38,
-    3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38]
+    3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38, 3.4028234663852886e+38,
+    3.4028234663852886e+38, 3.4028234663852886e+38]
   normalization: {kind: mean_std, clip: 10.0, epsilon: 1.0e-08}
   full_state: false
   history: 1
@@ -30,7 +32,8 @@ decision_period: 5
 residual_scale: 1.0
 residual_cutoff: 10.0
 residual_filter_order: 1
-estimator_bandwidth: null
+estimator_bandwidth: 25.0
+estimator: observer
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -58,16 +61,17 @@ base_controller:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
 training:
-  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/dp5_sw5_rv0.5/seed_0 --seed 0 --residual-scale
-    1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --gain-range
-    3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
-    5.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.0 --caps-spatial-std
-    0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
+  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/obs25_sw8/seed_0 --seed 0 --residual-scale
+    1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
+    25.0 --estimator observer --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period
+    5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight
+    0.0 --caps-spatial-weight 0.0 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+    500000 --no-progress --device cpu
   total_timesteps: 6000000
   scenario: randomized
   seed: 0
   reward_scale: [0.0007, 0.005]
-  smoothness_weight: 5.0
+  smoothness_weight: 8.0
   quadratic_weight: 0.0
   torque_variation_weight: 0.0
   residual_variation_weight: 0.5

@@ -2,7 +2,7 @@ config:
   algo: ppo
   env: residual
   scenario: randomized
-  out: runs/dp5_sw5_rv0.5/seed_2
+  out: runs/obs25_sw8/seed_2
   seed: 2
   total_timesteps: null
   residual_scale: 1.0
@@ -10,7 +10,8 @@ config:
   residual_filter_order: 1
   residual_variation_weight: 0.5
   chattering_ratio_weight: 0.0
-  estimator_bandwidth: null
+  estimator_bandwidth: 25.0
+  estimator: observer
   gain_range: 3.0
   opponent: antsmc_ndo
   amplitude:
@@ -24,7 +25,7 @@ config:
   reward_scale:
   - 0.0007
   - 0.005
-  smoothness_weight: 5.0
+  smoothness_weight: 8.0
   quadratic_weight: 0.0
   torque_variation_weight: 0.0
   caps_temporal_weight: 0.0
@@ -57,11 +58,12 @@ hyperparams:
   policy: MlpPolicy
   action_noise: null
 total_timesteps: 6000000
-command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/dp5_sw5_rv0.5/seed_2
+command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/obs25_sw8/seed_2
   --seed 2 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight
-  0.5 --chattering-ratio-weight 0.0 --gain-range 3.0 --opponent antsmc_ndo --amplitude
-  45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
-  5.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight
-  0.0 --caps-spatial-weight 0.0 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq
-  500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
-wall_seconds: 332.9
+  0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth 25.0 --estimator observer
+  --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0
+  --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
+  0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight
+  0.0 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes
+  5 --checkpoint-freq 500000 --no-progress --device cpu
+wall_seconds: 567.8
