@@ -347,6 +347,29 @@ def export_checkpoint(checkpoint: Path, out: Path) -> Path:
                    {"checkpoint": checkpoint.name, "total_timesteps": int(model.num_timesteps)})
 
 
+def export_run(folder: str | Path) -> Path:
+    """The weights-only pair of a finished run folder's ``model.zip``, for a run older than the
+    export at the end of training, from the settings its ``config.yaml`` records. A normalized
+    run's statistics are kept only beside its checkpoints, so it needs the checkpoint of its last
+    step. Loading the zip unpickles it: convert only run folders you trust."""
+    folder = Path(folder)
+    for name in ("config.yaml", "model.zip"):
+        if not (folder / name).is_file():
+            raise ValueError(f"{folder}: no {name} (a run folder of pipe-robot train holds model.zip and config.yaml)")
+    config = run_config(folder)
+    env = make_vec_env(config, 1)
+    model = ALGOS[config.algo, config.env in STARTS_AS_BASE].load(folder / "model.zip", device="cpu")
+    normalizer = None
+    if config.normalize:
+        stats = normalizer_path(folder / "checkpoints" / f"model_{model.num_timesteps}_steps.zip")
+        if not stats.is_file():
+            raise ValueError(f"{folder}: a normalized run needs its last step's statistics, {stats} is missing")
+        normalizer = VecNormalize.load(str(stats), _stacked(VecMonitor(env), config))
+    record = yaml.safe_load((folder / "config.yaml").read_text())
+    training = {key: record[key] for key in ("command", "total_timesteps") if key in record}
+    return _export(model, config, env, folder, normalizer, training)
+
+
 def plot_curve(csv_path: Path, png_path: Path, title: str) -> None:
     import matplotlib
 
@@ -366,3 +389,11 @@ def plot_curve(csv_path: Path, png_path: Path, title: str) -> None:
     fig.savefig(png_path, dpi=100)
     plt.close(fig)
 
+
+if __name__ == "__main__":
+    import sys
+
+    if len(sys.argv) < 2:
+        sys.exit("usage: python -m agents.train RUN_FOLDER [RUN_FOLDER ...]  (trusted folders only)")
+    for arg in sys.argv[1:]:
+        print(f"wrote {export_run(arg)}")

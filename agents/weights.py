@@ -15,7 +15,7 @@ neither torch nor stable-baselines3; a malformed or tampered file is refused wit
 ``ValueError``. SB3's ``model.zip`` is different: loading it unpickles its ``data`` entry, so a
 tampered zip runs code. Run folders keep their ``model.zip`` and checkpoints for resuming
 training only, and must be trusted input; :func:`export_policy` (run at the end of every
-training, or ``python -m agents.weights RUN_FOLDER`` on an older run) writes the weights-only
+training, or ``python -m agents.train RUN_FOLDER`` on an older run) writes the weights-only
 pair beside them.
 """
 
@@ -25,7 +25,6 @@ import hashlib
 import json
 import math
 import struct
-import sys
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -183,7 +182,7 @@ def load_policy(path: str | Path) -> WeightsPolicy:
     desc_path = description_path(path)
     if not desc_path.is_file():
         raise ValueError(f"{desc_path}: no weights-only policy here (convert an SB3 run folder with "
-                         f"`python -m agents.weights {desc_path.parent}`)")
+                         f"`python -m agents.train {desc_path.parent}`)")
     try:
         description = yaml.safe_load(desc_path.read_text())
     except (yaml.YAMLError, UnicodeDecodeError) as err:
@@ -450,43 +449,3 @@ def _actor(model: Any) -> tuple[str, list[str], str, str, dict[str, Any]]:
     if len(activations) > 1:
         raise ValueError(f"export needs one activation function, got {sorted(activations)}")
     return name, layers, (activations.pop() if activations else "relu"), output, net.state_dict()
-
-
-def convert_run(folder: str | Path, base_gains: Any = None) -> Path:
-    """Export the weights-only pair of an SB3 run folder (``model.zip`` and ``config.yaml``).
-    This loads the zip, which unpickles: convert only run folders you trust. The base
-    controller's gains are ``base_gains`` or, when None, today's defaults (what ``agents.train``
-    trains with)."""
-    from agents.algos import ALGOS
-    from agents.residual import BASE_FEATURES, DEFAULT_RESIDUAL_SCALE
-    from baselines.gains import ControllerGains
-    from pipe_robot_env import OBS
-
-    folder = Path(folder)
-    config_path, model_path = folder / "config.yaml", folder / "model.zip"
-    for p in (config_path, model_path):
-        if not p.is_file():
-            raise ValueError(f"{folder}: no {p.name} (a run folder of agents.train holds model.zip and config.yaml)")
-    record = yaml.safe_load(config_path.read_text())
-    run = record["config"]
-    model = ALGOS[run["algo"], run["env"] == "residual"].load(model_path, device="cpu")
-    residual = run["env"] == "residual"
-    shape = model.observation_space.shape
-    if shape is None or len(shape) != 1:
-        raise ValueError(f"{model_path}: expected a flat observation space, got {model.observation_space}")
-    plant = shape[0] - (2 * len(BASE_FEATURES) if residual else 0)
-    training = {key: record[key] for key in ("command", "total_timesteps", "wall_seconds") if key in record}
-    training.update(scenario=run["scenario"], seed=run["seed"], reward_scale=list(run["reward_scale"]),
-                    smoothness_weight=run["smoothness_weight"])
-    return export_policy(model, folder, env=run["env"], decision_period=run["decision_period"],
-                         full_state=plant > OBS["true_q"],
-                         residual_scale=run.get("residual_scale", DEFAULT_RESIDUAL_SCALE) if residual else None,
-                         base_controller="antsmc_ndo" if residual else None,
-                         base_gains=(base_gains or ControllerGains()) if residual else None, training=training)
-
-
-if __name__ == "__main__":
-    if len(sys.argv) < 2:
-        sys.exit("usage: python -m agents.weights RUN_FOLDER [RUN_FOLDER ...]  (trusted folders only)")
-    for arg in sys.argv[1:]:
-        print(f"wrote {convert_run(arg)}")

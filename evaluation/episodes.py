@@ -52,7 +52,7 @@ def episode_rows(controller: str | Any, scenario: Scenario | str, seeds: list[in
         if controller not in all_controllers() and Path(controller).is_dir():
             if not (Path(controller) / DESCRIPTION_FILE).is_file():
                 raise ValueError(f"{controller}: a folder without {DESCRIPTION_FILE}, so no finished run (python -m "
-                                 f"agents.weights RUN writes it for a run that has model.zip)")
+                                 f"agents.train RUN writes it for a run that has model.zip)")
             from agents.policies import LearnedController  # as the registry does: only when needed
 
             policy = LearnedController(controller, Path(controller), sc, len(seeds))

@@ -18,9 +18,18 @@ from agents._kernel import (
 from agents.algos import ResidualSAC, ZeroResidualStart, zero_residual
 from agents.policies import LearnedController, load_model
 from agents.registry import PRETRAINED_DESCRIPTIONS, all_controllers, make_controller
-from agents.train import ENV_IDS, HYPERPARAMS, TrainConfig, load_hyperparams, make_vec_env, train, training_scenario
+from agents.train import (
+    ENV_IDS,
+    HYPERPARAMS,
+    TrainConfig,
+    export_run,
+    load_hyperparams,
+    make_vec_env,
+    train,
+    training_scenario,
+)
 from agents.vec_env import PipeRobotResidualSB3VecEnv
-from agents.weights import WEIGHTS_FILE, load_policy
+from agents.weights import DESCRIPTION_FILE, WEIGHTS_FILE, load_policy
 from baselines import make_controller as make_classical
 from evaluation.episodes import episode_rows
 from evaluation.rollout import run_episodes
@@ -452,6 +461,17 @@ def test_learned_residual_controller_with_the_observer_estimator_matches_the_env
     assert load_policy(path.parent).description["estimator"] == "observer"
     assert _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=5, estimator_bandwidth=4.0,
                                    estimator="observer", residual_cutoff=10.0) > 0.0
+    # an older run's export, from its model.zip and config.yaml, is the one training wrote
+    exported = {name: (path.parent / name).read_bytes() for name in (DESCRIPTION_FILE, WEIGHTS_FILE)}
+    for name in exported:
+        (path.parent / name).unlink()
+    export_run(path.parent)
+    for name, content in exported.items():
+        assert (path.parent / name).read_bytes() == content, name
+    config = path.parent / "config.yaml"
+    config.write_text(config.read_text().replace("normalize: false", "normalize: true"))
+    with pytest.raises(ValueError, match="a normalized run needs its last step's statistics"):
+        export_run(path.parent)
 
 
 def test_learned_residual_controller_with_a_state_estimator_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
