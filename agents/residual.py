@@ -10,7 +10,8 @@ actuators apply. With a zero action the env reproduces the base controller exact
 from __future__ import annotations
 
 import math
-from typing import Any
+import typing
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -56,7 +57,8 @@ def estimator_discount(bandwidth: float | None, dt: float) -> float:
     return decay_per_tick(bandwidth, dt, "estimator_bandwidth")
 
 
-ESTIMATORS = ("alpha-beta", "observer")
+Estimator = Literal["alpha-beta", "observer"]
+ESTIMATORS: tuple[str, ...] = typing.get_args(Estimator)
 """State estimators the residual agent can observe: a critically damped alpha-beta filter on
 the encoders, aided by the reference's acceleration; or a twin of the base controller's
 observers (high-gain and disturbance, on the nominal model, driven by the applied torque) with

@@ -11,7 +11,7 @@ from typing import Any, Literal
 from agents.adversary import DEFAULT_AMPLITUDE, DEFAULT_RATE
 from agents.gain_scheduling import DEFAULT_GAIN_RANGE
 from agents.registry import all_controllers
-from agents.residual import DEFAULT_RESIDUAL_SCALE, checked_filter_order, checked_variation_weight
+from agents.residual import DEFAULT_RESIDUAL_SCALE, Estimator, checked_filter_order, checked_variation_weight
 
 ENV_IDS = {"residual": "PipeRobotResidual-v0", "gains": "PipeRobotGains-v0", "pure": "PipeRobot-v0",
            "adversary": "PipeRobotAdversary-v0"}
@@ -67,7 +67,7 @@ class TrainConfig:
     alpha-beta filter on the encoders at 1 kHz, aided by the reference's acceleration (residual
     env only; unset: none). Velocities are not measured, and the base controller's high-gain
     observer passes much of the sensor noise through."""
-    estimator: Literal["alpha-beta", "observer"] = "alpha-beta"
+    estimator: Estimator = "alpha-beta"
     """Which state estimator runs at estimator_bandwidth: the alpha-beta filter, or a twin of the
     base controller's observers (high-gain and disturbance, on the nominal model, driven by the
     applied torque) with the high-gain observer's poles at that bandwidth."""

@@ -34,6 +34,8 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
+from agents.residual import ESTIMATORS
+
 FORMAT = "pipe-robot-policy/1"
 WEIGHTS_FILE = "policy.safetensors"
 DESCRIPTION_FILE = "policy.yaml"
@@ -328,7 +330,7 @@ def check_description(d: Any, where: Path | str) -> None:
     bandwidth = d.get("estimator_bandwidth")  # absent in files written before the option: none
     if bandwidth is not None and not (d["env"] == "residual" and number(bandwidth) and bandwidth > 0):
         fail("estimator_bandwidth", "null, or a frequency > 0 [Hz] for a residual agent")
-    if d.get("estimator", "alpha-beta") not in ("alpha-beta", "observer") or (
+    if d.get("estimator", ESTIMATORS[0]) not in ESTIMATORS or (
             d.get("estimator") == "observer" and bandwidth is None):  # absent before the option: alpha-beta
         fail("estimator", "alpha-beta, or observer with an estimator_bandwidth")
     if d["env"] == "gains" and not (number(gain_range) and 1.0 < gain_range <= 100.0):
