@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -40,6 +41,13 @@ def legend_once(source: Any, target: Any, **kwargs: Any) -> None:
     target.legend(unique.values(), unique.keys(), **kwargs)
 
 
+def short_names(controllers: list[str]) -> dict[str, str]:
+    """Each controller's label in a figure: a run folder's path (evaluate takes them) cut to its
+    last two parts, as ``residual_ppo/seed_1``, unless that would give two controllers one label."""
+    short = {c: "/".join(Path(c).parts[-2:]) if "/" in c else c for c in controllers}
+    return short if len(set(short.values())) == len(short) else {c: c for c in controllers}
+
+
 def make_figures(out: Path, rows: list[dict[str, Any]]) -> list[str]:
     """Write the figures into ``out/figures``; return their paths relative to ``out``."""
     figures = out / "figures"
@@ -67,7 +75,9 @@ def _traces(out: Path, scenario: str, figures: Path) -> Path | None:
         return None
     plt = pyplot()
     fig, axes = plt.subplots(5, 2, figsize=(12, 13), sharex=True)
-    for c, (name, tr) in enumerate(parts.items()):
+    labels = short_names(list(parts))
+    for c, (controller, tr) in enumerate(parts.items()):
+        name = labels[controller]
         colour = f"C{c}"
         t = tr["time"]
         err = tr["q"] - tr["q_ref"]
@@ -112,6 +122,7 @@ def _boxplots(rows: list[dict[str, Any]], scenarios: list[str], key: str, joint:
     plt = pyplot()
     groups = group(rows)
     controllers = list(dict.fromkeys(r["controller"] for r in rows))
+    labels = short_names(controllers)
     cols = min(len(scenarios), 5)
     nrows = math.ceil(len(scenarios) / cols)
     fig, axes = plt.subplots(nrows, cols, figsize=(3.2 * cols, 3.2 * nrows), squeeze=False)
@@ -121,7 +132,7 @@ def _boxplots(rows: list[dict[str, Any]], scenarios: list[str], key: str, joint:
         # the boxes show the completed episodes; the failed ones are counted above them
         data = [[scale * r[key] for r in rows_c if not r["failed"]] or [np.nan] for rows_c in items]
         ax.boxplot(data, showfliers=True)
-        ax.set_xticks(range(1, len(controllers) + 1), controllers, rotation=60, fontsize=7)
+        ax.set_xticks(range(1, len(controllers) + 1), [labels[c] for c in controllers], rotation=60, fontsize=7)
         ax.set_yscale("log")
         for c, rows_c in enumerate(items, 1):
             fails = sum(r["failed"] for r in rows_c)
@@ -134,7 +145,8 @@ def _boxplots(rows: list[dict[str, Any]], scenarios: list[str], key: str, joint:
         ax.set_visible(False)
     for ax in axes[:, 0]:
         ax.set_ylabel(f"RMSE {label} [{unit}]")
-    fig.suptitle(f"RMSE {label} of the completed episodes (✗n: n failed episodes, not in the box)", fontsize=10)
+    title = f"RMSE {label} of the completed episodes (✗n: n failed episodes, not in the box)"
+    fig.suptitle(textwrap.fill(title, width=28 * cols), fontsize=10)  # one column of boxes is narrow
     return save_figure(fig, figures / f"boxplot_{key}.png", dpi=90)
 
 
@@ -142,6 +154,7 @@ def _robustness(axis: str, rows: list[dict[str, Any]], figures: Path) -> Path:
     plt = pyplot()
     description, values, _ = STRESS_AXES[axis]
     controllers = list(dict.fromkeys(r["controller"] for r in rows))
+    labels = short_names(controllers)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     for j, (label, scale, unit) in enumerate(JOINTS):
         key = "rmse_x" if j == 0 else "rmse_theta"
@@ -151,7 +164,7 @@ def _robustness(axis: str, rows: list[dict[str, Any]], figures: Path) -> Path:
                 at = [r for r in rows if r["controller"] == controller and r["severity"] == value]
                 means.append(scale * np.mean([r[key] for r in at]) if at else np.nan)
                 failed.append(any(r["failed"] for r in at))
-            axes[j].plot(values, means, "o-", color=f"C{c}", label=controller, ms=4)
+            axes[j].plot(values, means, "o-", color=f"C{c}", label=labels[controller], ms=4)
             bad = np.array(failed)
             if bad.any():
                 axes[j].plot(np.array(values)[bad], np.array(means)[bad], "x", color=f"C{c}", ms=10, mew=2)

@@ -12,7 +12,7 @@ import pytest
 import agents
 from evaluation.cli import main
 from evaluation.metrics import MEASURED, episode_metrics, settling_time
-from evaluation.plots import legend_once, pyplot, save_figure
+from evaluation.plots import legend_once, pyplot, save_figure, short_names
 from evaluation.results import read_results, traces_of
 from evaluation.rollout import Traces
 from evaluation.runner import Job, evaluate, run_job
@@ -182,6 +182,13 @@ def test_evaluate_takes_a_run_folder_beside_registry_names(tmp_path) -> None:  #
     assert all("/" not in p.name for p in (out / "parts").iterdir())
     assert set(traces_of(out, "paper")) == {"antsmc_ndo", str(run)}
     assert str(run) in (out / "report.md").read_text()
+
+
+def test_figures_label_a_run_folder_by_its_last_two_parts_unless_two_would_share_one() -> None:
+    assert short_names(["antsmc_ndo", "/home/me/runs/a/seed_1", "runs/b/seed_1"]) == {
+        "antsmc_ndo": "antsmc_ndo", "/home/me/runs/a/seed_1": "a/seed_1", "runs/b/seed_1": "b/seed_1"}
+    clash = ["one/runs/seed_1", "two/runs/seed_1"]
+    assert short_names(clash) == {c: c for c in clash}
 
 
 @pytest.mark.parametrize("argv, message", [
