@@ -32,7 +32,7 @@ def kind(lever: str) -> tuple[str, str]:
                     "--full-state": "oracle: observes the true state (not deployable)",
                     "--chattering-ratio-weight": "low-pass + chattering ratio",
                     "(first denominator)": "low-pass + chattering ratio, first (gameable) denominator",
-                    "--estimator observer": "low-pass + observer twin estimator (and ratio)",
+                    "--estimator observer": "low-pass + observer twin estimator (with ratio or CAPS)",
                     "--estimator-bandwidth": "low-pass + alpha-beta estimator"}.get(prefix, prefix)
             return name, marker
     return "other (TV, budget, period, episodes)", "X"
