@@ -6,7 +6,10 @@ docs/learned.md). The table of docs/levers.md uses 20; recipes are chosen on 50,
 episodes proved few for the chattering ratio. The choice follows the
 goal of the residual agent: the largest mean relative RMSE reduction against antsmc_ndo
 (both joints averaged) among the runs that chatter at most ``CHATTER_TOLERANCE`` more than
-antsmc_ndo and fail no episode. (The first version of this rule allowed no increase at all; no
+antsmc_ndo and fail no episode. A recipe (a training command over its five seeds) qualifies when
+each of its seeds does; among qualified recipes whose seed mean meets the RMSE half of the goal
+(20% less on both joints), the one that chatters least is taken, since past that half the RMSE
+cut is no longer what the goal asks for; when none meets it, the largest mean RMSE cut. (The first version of this rule allowed no increase at all; no
 run met it, and its fallback, the least chattering increase, picked a run whose axial error was
 20% worse, so the tolerance was set at 10% after that first validation pass.)
 
