@@ -1,6 +1,7 @@
 # PPO on 256 native envs, 6M decisions; the shipped residual_ppo adds --normalize --residual-scale 1.0
 # --residual-cutoff 10 --reward-scale 0.0007 0.005 --decision-period 5 --smoothness-weight 8
-# --residual-variation-weight 0.5 --estimator observer --estimator-bandwidth 25 (the README gives its command)
+# --residual-variation-weight 0.5 --estimator observer --estimator-bandwidth 25 --caps-spatial-weight 0.05
+# --caps-spatial-std 0.05 (the README gives its command)
 PipeRobotResidual-v0:
   n_timesteps: 6000000
   policy: MlpPolicy

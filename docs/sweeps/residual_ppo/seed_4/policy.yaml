@@ -1,7 +1,7 @@
 format: pipe-robot-policy/1
 algorithm: ppo
 env: residual
-weights: {file: policy.safetensors, sha256: 283362e75d9b2a9171bc5507372b5473fef6e674fa4101a669df7fce5175b796}
+weights: {file: policy.safetensors, sha256: b7c4e2d0b15524dda73a1ebacf4e35606d5de7e0b604bdc9a472b11381777f62}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
@@ -61,11 +61,11 @@ base_controller:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
 training:
-  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/obs25_sw8/seed_4 --seed 4 --residual-scale
+  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/obs25_sw8_cs0.05/seed_4 --seed 4 --residual-scale
     1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
     25.0 --estimator observer --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period
     5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight
-    0.0 --caps-spatial-weight 0.0 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+    0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
     500000 --no-progress --device cpu
   total_timesteps: 6000000
   scenario: randomized
@@ -77,4 +77,4 @@ training:
   residual_variation_weight: 0.5
   chattering_ratio_weight: 0.0
   caps_temporal_weight: 0.0
-  caps_spatial_weight: 0.0
+  caps_spatial_weight: 0.05
