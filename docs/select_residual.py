@@ -9,9 +9,10 @@ goal of the residual agent: the largest mean relative RMSE reduction against ant
 antsmc_ndo and fail no episode. A recipe (a training command over its five seeds) qualifies when
 each of its seeds does; among qualified recipes whose seed mean meets the RMSE half of the goal
 (20% less on both joints), the one that chatters least is taken, since past that half the RMSE
-cut is no longer what the goal asks for; when none meets it, the largest mean RMSE cut. (The first version of this rule allowed no increase at all; no
-run met it, and its fallback, the least chattering increase, picked a run whose axial error was
-20% worse, so the tolerance was set at 10% after that first validation pass.)
+cut is no longer what the goal asks for; when none meets it, the largest mean RMSE cut. (The
+first version of this rule allowed no increase at all; no run met it, and its fallback, the
+least chattering increase, picked a run whose axial error was 20% worse, so the tolerance was
+set at 10% after that first validation pass.)
 
     python docs/select_residual.py runs/residual_sac runs/residual_sac_w03 ...
     python docs/select_residual.py --seeds 50 runs/residual_ppo/seed_*
