@@ -331,18 +331,28 @@ def run_config(folder: Path) -> TrainConfig:
     return TrainConfig(**recorded)
 
 
+def _load_saved(folder: Path, model_path: Path) -> tuple[TrainConfig, PipeRobotSB3VecEnv, Any, VecNormalize | None]:
+    """A run folder's config, a one-env vec env of it, the model saved at ``model_path`` and, for
+    a normalized run, the statistics saved beside the checkpoint of the model's step (refused in
+    one line when missing). Loading the model unpickles it: only for run folders you trust."""
+    config = run_config(folder)
+    env = make_vec_env(config, 1)
+    model = ALGOS[config.algo, config.env in STARTS_AS_BASE].load(model_path, device="cpu")
+    normalizer = None
+    if config.normalize:
+        stats = normalizer_path(folder / "checkpoints" / f"model_{model.num_timesteps}_steps.zip")
+        if not stats.is_file():
+            raise ValueError(f"{folder}: a normalized run needs its step's statistics, {stats} is missing")
+        normalizer = VecNormalize.load(str(stats), _stacked(VecMonitor(env), config))
+    return config, env, model, normalizer
+
+
 def export_checkpoint(checkpoint: Path, out: Path) -> Path:
     """The weights-only pair of a run's checkpoint (``RUN/checkpoints/model_N_steps.zip``, with
     its normalization statistics if the run normalized) into ``out``, as the run's own export
     would have been at that step: for learning curves. Loading the checkpoint unpickles it, so
     only for run folders you trust."""
-    folder = checkpoint.parent.parent
-    config = run_config(folder)
-    env = make_vec_env(config, 1)
-    model = ALGOS[config.algo, config.env in STARTS_AS_BASE].load(checkpoint, device="cpu")
-    normalizer = None
-    if config.normalize:
-        normalizer = VecNormalize.load(str(normalizer_path(checkpoint)), _stacked(VecMonitor(env), config))
+    config, env, model, normalizer = _load_saved(checkpoint.parent.parent, checkpoint)
     return _export(model, config, env, out, normalizer,
                    {"checkpoint": checkpoint.name, "total_timesteps": int(model.num_timesteps)})
 
@@ -356,15 +366,7 @@ def export_run(folder: str | Path) -> Path:
     for name in ("config.yaml", "model.zip"):
         if not (folder / name).is_file():
             raise ValueError(f"{folder}: no {name} (a run folder of pipe-robot train holds model.zip and config.yaml)")
-    config = run_config(folder)
-    env = make_vec_env(config, 1)
-    model = ALGOS[config.algo, config.env in STARTS_AS_BASE].load(folder / "model.zip", device="cpu")
-    normalizer = None
-    if config.normalize:
-        stats = normalizer_path(folder / "checkpoints" / f"model_{model.num_timesteps}_steps.zip")
-        if not stats.is_file():
-            raise ValueError(f"{folder}: a normalized run needs its last step's statistics, {stats} is missing")
-        normalizer = VecNormalize.load(str(stats), _stacked(VecMonitor(env), config))
+    config, env, model, normalizer = _load_saved(folder, folder / "model.zip")
     record = yaml.safe_load((folder / "config.yaml").read_text())
     training = {key: record[key] for key in ("command", "total_timesteps") if key in record}
     return _export(model, config, env, folder, normalizer, training)

@@ -470,7 +470,7 @@ def test_learned_residual_controller_with_the_observer_estimator_matches_the_env
         assert (path.parent / name).read_bytes() == content, name
     config = path.parent / "config.yaml"
     config.write_text(config.read_text().replace("normalize: false", "normalize: true"))
-    with pytest.raises(ValueError, match="a normalized run needs its last step's statistics"):
+    with pytest.raises(ValueError, match="a normalized run needs its step's statistics"):
         export_run(path.parent)
 
 
