@@ -19,8 +19,11 @@ import ast
 import copy
 import csv
 import dataclasses
+import signal
+import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -165,7 +168,29 @@ class HeldOutEvaluation(BaseCallback):
 
 
 class TrainingInterrupted(KeyboardInterrupt):
-    """Ctrl-C during training, after the final checkpoint was saved; the message says where."""
+    """Ctrl-C (or SIGTERM) during training, after the final checkpoint was saved; the message
+    says where."""
+
+
+@contextmanager
+def sigterm_interrupts() -> Iterator[None]:
+    """Within the block, SIGTERM (``kill``, a batch scheduler's stop, a sweep stopping its
+    workers) raises KeyboardInterrupt as Ctrl-C does, so training saves its final checkpoint;
+    a second SIGTERM, while that is saved, is ignored. Outside the main thread, where signals
+    cannot be handled, nothing changes."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum: int, frame: Any) -> None:
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def check_run_folder(config: TrainConfig) -> Path | None:
@@ -200,7 +225,8 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     the weights-only ``policy.yaml`` beside it is what evaluation loads). ``callbacks`` run
     after the built-in ones; ``log`` gets what a resume loaded and dropped.
 
-    Ctrl-C saves a checkpoint of the step reached, then raises :class:`TrainingInterrupted`."""
+    Ctrl-C or SIGTERM saves a checkpoint of the step reached, then raises
+    :class:`TrainingInterrupted`."""
     started = time.perf_counter()
     out = Path(config.out)
     latest = check_run_folder(config)
@@ -269,15 +295,16 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     steps += [*callbacks, *([bar] if bar is not None else [])]
     remaining = total - model.num_timesteps
     if remaining > 0:
-        try:
-            model.learn(remaining, callback=CallbackList(steps), reset_num_timesteps=latest is None,
-                        tb_log_name="run")
-        except KeyboardInterrupt:
-            if bar is not None and hasattr(bar, "pbar"):
-                bar.pbar.close()
-            path = save_checkpoint(model, checkpoints)
-            raise TrainingInterrupted(f"saved a checkpoint at step {model.num_timesteps} ({path}): add "
-                                      f"{flag_for(TrainConfig, 'resume')} to continue") from None
+        with sigterm_interrupts():
+            try:
+                model.learn(remaining, callback=CallbackList(steps), reset_num_timesteps=latest is None,
+                            tb_log_name="run")
+            except KeyboardInterrupt:
+                if bar is not None and hasattr(bar, "pbar"):
+                    bar.pbar.close()
+                path = save_checkpoint(model, checkpoints)
+                raise TrainingInterrupted(f"saved a checkpoint at step {model.num_timesteps} ({path}): add "
+                                          f"{flag_for(TrainConfig, 'resume')} to continue") from None
     path = out / "model.zip"
     write_whole(path, model.save)
     record = yaml.safe_load((out / "config.yaml").read_text())

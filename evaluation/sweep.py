@@ -5,18 +5,23 @@ One run folder per seed (``OUT/seed_K``), trained by ``agents.train.train`` with
 config but for its seed. A sweep resumes seed by seed: a finished run (its weights-only policy
 written) is kept, an unfinished one goes on from its latest checkpoint, a new one starts. Runs
 go to local worker processes (one per core by default, each on one thread) or to Ray.
+Ctrl-C or SIGTERM stops the sweep: each local worker saves its run's checkpoint of the step
+reached (one line each on stderr) before it exits.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import multiprocessing
+import os
+import sys
 from collections.abc import Sequence
 from contextlib import closing
 from pathlib import Path
 from typing import Any
 
 from agents.checkpoints import latest_checkpoint
-from agents.train import TrainConfig, train
+from agents.train import TrainConfig, TrainingInterrupted, sigterm_interrupts, train
 from evaluation.runner import parallel_map
 
 
@@ -60,8 +65,8 @@ def run_sweep(config: TrainConfig, seeds: Sequence[int], backend: str = "local",
             f"(seeds {', '.join(map(str, seeds))}) leaves as they are")
     if done:
         log(f"kept finished runs of seeds {', '.join(map(str, done))}")
-    # closing: Ctrl-C stops the workers at once
-    with closing(parallel_map(_train_one, todo, backend, workers, address)) as finished:
+    # closing: Ctrl-C or SIGTERM stops the workers at once (with SIGTERM, which has them checkpoint)
+    with sigterm_interrupts(), closing(parallel_map(_train_one, todo, backend, workers, address)) as finished:
         for run in finished:
             log(f"finished seed {run.seed}: {run.out}")
     return [seed_folder(config.out, seed) for seed in seeds]
@@ -74,5 +79,13 @@ def _train_one(config: TrainConfig) -> TrainConfig:
 
     torch.set_num_threads(1)
     numba.set_num_threads(1)
-    train(config)
+    try:
+        train(config)
+    except TrainingInterrupted as stop:
+        if multiprocessing.parent_process() is None:  # run in the sweep's own process: its CLI says it
+            raise
+        # a local worker stopped by the pool: say what it kept, and exit rather than wait for a next run
+        sys.stderr.flush()
+        os.write(2, f"seed {config.seed}: {stop}\n".encode())  # one write: the workers' lines never interleave
+        os._exit(130)
     return config

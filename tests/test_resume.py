@@ -1,6 +1,6 @@
 """Training a user can trust to resume: what a resume loads is said, a folder it cannot continue is
 refused before anything is written, evaluations never go back in steps, one replay buffer is
-kept, and Ctrl-C leaves a checkpoint to resume from."""
+kept, and Ctrl-C or SIGTERM leaves a checkpoint to resume from."""
 
 from __future__ import annotations
 
@@ -148,8 +148,9 @@ def test_a_fresh_run_over_an_earlier_runs_checkpoints_is_refused(tmp_path: Path)
     assert sorted(p.name for p in out.rglob("*")) == ["checkpoints", "model_64_steps.zip"]
 
 
-def test_sigint_to_pipe_robot_train_saves_a_checkpoint_and_exits_130_with_one_line(tmp_path: Path,
-                                                                                  short_scenario: str) -> None:
+@pytest.mark.parametrize("stop", [signal.SIGINT, signal.SIGTERM], ids=["ctrl-c", "sigterm"])
+def test_a_stopped_pipe_robot_train_saves_a_checkpoint_and_exits_130_with_one_line(tmp_path: Path, short_scenario: str,
+                                                                                   stop: signal.Signals) -> None:
     out = tmp_path / "run"
     items = [f"{key}={value!r}" for key, value in TINY.items()]
     argv = [sys.executable, "-m", "evaluation.cli", "train", "--out", str(out), "--scenario", short_scenario,
@@ -164,7 +165,7 @@ def test_sigint_to_pipe_robot_train_saves_a_checkpoint_and_exits_130_with_one_li
         while not (out / "checkpoints" / "model_100_steps.zip").exists():  # training is under way
             assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()[1][-2000:]
             time.sleep(0.2)
-        proc.send_signal(signal.SIGINT)
+        proc.send_signal(stop)
         _, err = proc.communicate(timeout=120)
     finally:
         proc.kill()

@@ -2,6 +2,12 @@
 
 from __future__ import annotations
 
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -11,6 +17,7 @@ from agents.train import TrainConfig
 from evaluation.cli import main
 from evaluation.sweep import plan, run_sweep, seed_folder
 
+ROOT = Path(__file__).resolve().parents[1]
 TINY = {"learning_starts": 20, "batch_size": 16, "buffer_size": 1000, "train_freq": 4, "gradient_steps": 1,
         "n_envs": 1, "policy_kwargs": {"net_arch": [8]}}
 
@@ -75,3 +82,57 @@ def test_resume_with_seeds_is_refused_in_one_line(tmp_path: Path, capsys) -> Non
     err = capsys.readouterr().err.strip()
     assert "--resume is implied by --seeds" in err and "\n" not in err
     assert not (tmp_path / "s").exists()
+
+
+@pytest.mark.parametrize("stop", [signal.SIGINT, signal.SIGTERM], ids=["ctrl-c", "sigterm"])
+def test_a_stopped_sweep_has_each_worker_save_its_checkpoint_and_leaves_no_process(tmp_path: Path, short_scenario: str,
+                                                                                  stop: signal.Signals) -> None:
+    out = tmp_path / "sweep"
+    items = [f"{key}={value!r}" for key, value in TINY.items()]
+    argv = [sys.executable, "-m", "evaluation.cli", "train", "--out", str(out), "--scenario", short_scenario,
+            "--seeds", "0-1", "--workers", "2", "--timesteps", "1000000", "--eval-freq", "0",
+            "--checkpoint-freq", "100", "--hyperparams", *items]
+    # its own process group, signalled whole, as a terminal's Ctrl-C or a scheduler's stop is; with a
+    # terminal's default SIGINT (a CI job run in the background may hand its children SIGINT ignored)
+    proc = subprocess.Popen(argv, cwd=tmp_path, env={**os.environ, "PYTHONPATH": str(ROOT)}, start_new_session=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    try:
+        deadline = time.monotonic() + 240
+        while not all((seed_folder(out, k) / "checkpoints" / "model_100_steps.zip").exists() for k in (0, 1)):
+            assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()[1][-2000:]
+            time.sleep(0.2)
+        os.killpg(proc.pid, stop)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        left = _wait_group_gone(proc.pid, 10)
+        if left:
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert proc.returncode == 130, err[-2000:]
+    lines = err.strip().splitlines()
+    assert lines[-1] == "pipe-robot train: interrupted; finished work is kept: run the same command again to resume"
+    saved = sorted(lines[:-1])
+    assert len(saved) == 2, err
+    for seed, line in enumerate(saved):
+        found = re.fullmatch(rf"seed {seed}: saved a checkpoint at step (\d+) \((.*)\): add --resume to continue", line)
+        assert found, err
+        checkpoint = seed_folder(out, seed) / "checkpoints" / f"model_{found[1]}_steps.zip"
+        assert int(found[1]) >= 100 and Path(found[2]) == checkpoint and checkpoint.is_file()
+    assert not left, f"processes of the sweep outlived it: {left}"
+
+
+def _wait_group_gone(group: int, seconds: float) -> list[str]:
+    """The command lines of the processes still in ``group`` after up to ``seconds``."""
+    deadline = time.monotonic() + seconds
+    while True:
+        left = []
+        for stat in Path("/proc").glob("[0-9]*/stat"):
+            try:
+                fields = stat.read_text().rsplit(")", 1)[1].split()
+                if int(fields[2]) == group and fields[0] != "Z":
+                    left.append((stat.parent / "cmdline").read_bytes().replace(b"\0", b" ").decode())
+            except (FileNotFoundError, ProcessLookupError):
+                continue
+        if not left or time.monotonic() > deadline:
+            return left
+        time.sleep(0.2)
