@@ -47,7 +47,7 @@ from agents.checkpoints import (
 )
 from agents.flags import command_line, flag_for
 from agents.residual import estimator_discount, residual_keep
-from agents.train_config import CAPS_ALGOS, ENV_IDS, EVAL_SEED, STARTS_AS_BASE, TrainConfig
+from agents.train_config import BASE_CONTROLLER, CAPS_ALGOS, ENV_IDS, EVAL_SEED, STARTS_AS_BASE, TrainConfig
 from agents.vec_env import (
     AdversaryInTheLoop,
     PipeRobotAdversarySB3VecEnv,
@@ -56,6 +56,7 @@ from agents.vec_env import (
     PipeRobotSB3VecEnv,
 )
 from agents.weights import export_policy
+from baselines import default_gains, load_gains
 from pipe_robot_env.config import to_dict
 from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.scenario import Scenario
@@ -103,6 +104,8 @@ def training_scenario(config: TrainConfig) -> Scenario:
 def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
     kwargs: dict[str, Any] = {"scenario": training_scenario(config), "decision_period": config.decision_period,
                               "full_state": config.full_state}
+    if config.base_gains is not None:
+        kwargs["gains"] = load_gains(config.base_gains, default_gains(BASE_CONTROLLER))
     if config.env == "residual":
         return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale,
                                           residual_cutoff=config.residual_cutoff,

@@ -12,6 +12,7 @@ from agents.adversary import DEFAULT_AMPLITUDE, DEFAULT_RATE
 from agents.gain_scheduling import DEFAULT_GAIN_RANGE
 from agents.registry import all_controllers
 from agents.residual import DEFAULT_RESIDUAL_SCALE, Estimator, checked_filter_order, checked_variation_weight
+from baselines import load_gains
 
 ENV_IDS = {"residual": "PipeRobotResidual-v0", "gains": "PipeRobotGains-v0", "pure": "PipeRobot-v0",
            "adversary": "PipeRobotAdversary-v0"}
@@ -20,6 +21,8 @@ STARTS_AS_BASE = ("residual", "gains")
 """The envs whose policy starts as exactly their base controller (a zero output) and warms up
 with it: a torque-correcting agent should begin where the tuned controller is. An adversary
 starts as plain SB3 does, exploring the whole wrench box."""
+BASE_CONTROLLER = "antsmc_ndo"
+"""The base controller of the residual and gains envs in training (their default)."""
 CAPS_ALGOS = ("sac", "ppo")
 """The algorithms that take the CAPS smoothness terms (agents.algos.SmoothSAC, SmoothPPO)."""
 EVAL_SEED = 20_000
@@ -71,6 +74,10 @@ class TrainConfig:
     """Which state estimator runs at estimator_bandwidth: the alpha-beta filter, or a twin of the
     base controller's observers (high-gain and disturbance, on the nominal model, driven by the
     applied torque) with the high-gain observer's poles at that bandwidth."""
+    base_gains: str | None = None
+    """YAML file of the base controller's gains, over its shipped tuned ones, e.g. ``sliding: {phi:
+    [0.11, 0.28]}`` (residual and gains envs; unset: the tuned gains). The agent ships with them:
+    a wider boundary layer chatters less, and the agent can win back its accuracy."""
     gain_range: float = DEFAULT_GAIN_RANGE
     """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
     opponent: str = "antsmc_ndo"
@@ -156,6 +163,10 @@ class TrainConfig:
         for name in ("residual_variation_weight", "chattering_ratio_weight", "estimator_bandwidth"):
             if getattr(self, name) and self.env != "residual":
                 raise ValueError(f"{name} applies to the residual env only, not {self.env}")
+        if self.base_gains is not None and self.env not in STARTS_AS_BASE:
+            raise ValueError(f"base_gains applies to the {' and '.join(STARTS_AS_BASE)} envs only, not {self.env}")
+        if self.base_gains is not None:
+            load_gains(self.base_gains)  # a missing or malformed file is refused before anything is written
         if self.estimator != "alpha-beta" and self.estimator_bandwidth is None:
             raise ValueError(f"estimator {self.estimator} needs an estimator_bandwidth (its poles' frequency)")
         if not 0.0 < self.caps_spatial_std <= 1e3:

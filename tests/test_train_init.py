@@ -11,7 +11,7 @@ import pytest
 import agents  # noqa: F401  (registers PipeRobotResidual-v0)
 from agents.policies import LearnedController, load_model
 from agents.train import TrainConfig, train
-from baselines import make_controller
+from baselines import default_gains, load_gains, make_controller
 
 # learning_rate 0: the optimizers run but cannot move a weight, so the saved model is the one
 # train() built, whatever the budget makes SB3 do (PPO updates after its first rollout). Copied per
@@ -64,3 +64,34 @@ def test_train_builds_an_agent_that_is_the_base_controller(untrained) -> None:  
         if steps[1][2] or steps[1][3]:
             break
     assert k > 100
+
+
+def test_an_agent_trained_on_other_base_gains_ships_with_them(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """--base-gains: the untrained agent is antsmc_ndo with those gains over its tuned ones, tick by tick."""
+    gains_file = tmp_path / "wide.yaml"
+    gains_file.write_text("sliding:\n  phi: [0.11, 0.28]\n")
+    path = train(TrainConfig(algo="sac", env="residual", out=str(tmp_path / "run"), total_timesteps=32, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, base_gains=str(gains_file),
+                             hyperparams=copy.deepcopy(UNTRAINED)))
+    learned = LearnedController("wide", path.parent, "randomized")
+    expected = load_gains(gains_file, default_gains("antsmc_ndo"))
+    assert learned.base.gains == expected and expected != default_gains("antsmc_ndo")
+    assert expected.observer == default_gains("antsmc_ndo").observer  # the rest stays as tuned
+    base = make_controller("antsmc_ndo", "randomized", gains=expected)
+    env = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1)
+    obs, _ = env.reset(seed=5)
+    for k in range(200):
+        start = np.array([k == 0])
+        a_learned, _ = learned.predict(obs, episode_start=start)
+        np.testing.assert_array_equal(a_learned, base.predict(obs, episode_start=start)[0])
+        obs, *_ = env.step(a_learned)
+
+
+@pytest.mark.parametrize(("kwargs", "message"), [
+    ({"env": "pure", "base_gains": "x.yaml"}, "base_gains applies to the residual and gains envs only, not pure"),
+    ({"env": "residual", "base_gains": "missing.yaml"}, "gains file 'missing.yaml' does not exist"),
+])
+def test_base_gains_are_refused_in_one_line_before_anything_is_written(kwargs, message, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(ValueError, match=message):
+        TrainConfig(out=str(tmp_path / "run"), **kwargs)
+    assert not (tmp_path / "run").exists()
