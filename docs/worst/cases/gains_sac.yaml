@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2333178284059007
-    high: 0.2333178284059007
+    low: 0.2753385842276756
+    high: 0.2753385842276756
     kind: relative
   m_arm:
-    low: 0.29154053363564975
-    high: 0.29154053363564975
+    low: 0.2831893131528332
+    high: 0.2831893131528332
     kind: relative
   inertia_arm:
-    low: 0.20546638782662469
-    high: 0.20546638782662469
+    low: -0.1297622413350076
+    high: -0.1297622413350076
     kind: relative
   l_com:
-    low: 0.29480390034849885
-    high: 0.29480390034849885
+    low: 0.06651078344667716
+    high: 0.06651078344667716
     kind: relative
   inclination:
-    low: 0.4954245146103138
-    high: 0.4954245146103138
+    low: -1.5501873574712997
+    high: -1.5501873574712997
     kind: absolute
   inclination_error:
-    low: -0.003531773517166145
-    high: -0.003531773517166145
+    low: 0.0265708804849146
+    high: 0.0265708804849146
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: -0.23305363154914027
-    high: -0.23305363154914027
+    low: 0.29981570406341956
+    high: 0.29981570406341956
     kind: relative
 disturbances:
   constant_x:
-    low: -11.811777642640536
-    high: -11.811777642640536
+    low: 14.8629335037296
+    high: 14.8629335037296
     kind: absolute
   constant_theta:
-    low: -0.4978812944437136
-    high: -0.4978812944437136
+    low: 0.49836356287532213
+    high: 0.49836356287532213
     kind: absolute
   step_x:
-    low: -6.743281385531244
-    high: -6.743281385531244
+    low: 19.097015540171675
+    high: 19.097015540171675
     kind: absolute
   step_theta:
-    low: -0.14590136477676202
-    high: -0.14590136477676202
+    low: 0.32815786908884825
+    high: 0.32815786908884825
     kind: absolute
   step_time:
-    low: 1.9084000901135947
-    high: 1.9084000901135947
+    low: 5.6940182116107145
+    high: 5.6940182116107145
     kind: absolute
   sine_x:
-    low: 1.3332130521155297
-    high: 1.3332130521155297
+    low: 0.0014210846242462393
+    high: 0.0014210846242462393
     kind: absolute
   sine_theta:
-    low: 0.26634464748989445
-    high: 0.26634464748989445
+    low: 0.09516134847389275
+    high: 0.09516134847389275
     kind: absolute
   sine_frequency:
-    low: 1.3233658713247007
-    high: 1.3233658713247007
+    low: 1.7276635098611535
+    high: 1.7276635098611535
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 38.775367266940954
-    high: 38.775367266940954
+    low: 42.75646203045768
+    high: 42.75646203045768
     kind: absolute
   impact_theta:
-    low: 1.7299075753046345
-    high: 1.7299075753046345
+    low: 1.735226564202968
+    high: 1.735226564202968
     kind: absolute
   impact_duration:
-    low: 0.049167601866618636
-    high: 0.049167601866618636
+    low: 0.07216922184054109
+    high: 0.07216922184054109
     kind: absolute
   cable_base:
-    low: 4.9961545815268105
-    high: 4.9961545815268105
+    low: 0.13549262524022473
+    high: 0.13549262524022473
     kind: absolute
   cable_gain:
-    low: 5.435272148062807
-    high: 5.435272148062807
+    low: 5.503347925698228
+    high: 5.503347925698228
     kind: absolute
   seam_force:
-    low: 14.384006490504634
-    high: 14.384006490504634
+    low: 19.01523639965302
+    high: 19.01523639965302
     kind: absolute
   seam_spacing:
-    low: 0.21624029019910382
-    high: 0.21624029019910382
+    low: 0.4247699843759529
+    high: 0.4247699843759529
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 3.522014615506806e-05
-    high: 3.522014615506806e-05
+    low: 3.9088015995356775e-05
+    high: 3.9088015995356775e-05
     kind: absolute
   noise_theta:
-    low: 0.000999947846903705
-    high: 0.000999947846903705
+    low: 0.00037959848720553637
+    high: 0.00037959848720553637
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.004908738132573758
-    high: 0.004908738132573758
+    low: 0.00259567585417231
+    high: 0.00259567585417231
     kind: absolute
 reference:
-  kind: min_jerk
+  kind: multisine
   amplitude_x:
-    low: 0.1949811918584789
-    high: 0.1949811918584789
+    low: 0.19832807715283624
+    high: 0.19832807715283624
     kind: absolute
   amplitude_theta:
-    low: 0.36493752519900224
-    high: 0.36493752519900224
+    low: 0.3657581176285035
+    high: 0.3657581176285035
     kind: absolute
   frequency_x:
-    low: 0.3835806977641386
-    high: 0.3835806977641386
+    low: 0.2904438220622471
+    high: 0.2904438220622471
     kind: absolute
   frequency_theta:
-    low: 0.7689212721320109
-    high: 0.7689212721320109
+    low: 0.5564685785588481
+    high: 0.5564685785588481
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.684901435520402
-    high: 1.684901435520402
+    low: 1.8664018356491103
+    high: 1.8664018356491103
     kind: absolute
   scan_step:
-    low: 0.07303263234785408
-    high: 0.07303263234785408
+    low: 0.08173008738974737
+    high: 0.08173008738974737
     kind: absolute
 reward:
   scale_x: 0.01
@@ -180,13 +180,14 @@ reward:
   effort_weight: 0.01
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  quadratic_weight: 0.0
 initial_error_x:
-  low: -0.003763092549083835
-  high: -0.003763092549083835
+  low: 0.004750888450281221
+  high: 0.004750888450281221
   kind: absolute
 initial_error_theta:
-  low: -0.03288992075780489
-  high: -0.03288992075780489
+  low: 0.0446041020649966
+  high: 0.0446041020649966
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.19897235685859876
-    high: 0.19897235685859876
+    low: 0.27393671382238444
+    high: 0.27393671382238444
     kind: relative
   m_arm:
-    low: 0.014091376597688887
-    high: 0.014091376597688887
+    low: 0.035727745136711064
+    high: 0.035727745136711064
     kind: relative
   inertia_arm:
-    low: 0.11000985292602428
-    high: 0.11000985292602428
+    low: -0.11440376730723648
+    high: -0.11440376730723648
     kind: relative
   l_com:
-    low: 0.27948000066554696
-    high: 0.27948000066554696
+    low: 0.169489503793049
+    high: 0.169489503793049
     kind: relative
   inclination:
-    low: -1.5684912498277197
-    high: -1.5684912498277197
+    low: -1.548223105448887
+    high: -1.548223105448887
     kind: absolute
   inclination_error:
-    low: -0.027314454561448008
-    high: -0.027314454561448008
+    low: -0.0003083841884373509
+    high: -0.0003083841884373509
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.2234597509139909
-    high: 0.2234597509139909
+    low: 0.29654997911888464
+    high: 0.29654997911888464
     kind: relative
 disturbances:
   constant_x:
-    low: 14.442418375871075
-    high: 14.442418375871075
+    low: 8.875574314269763
+    high: 8.875574314269763
     kind: absolute
   constant_theta:
-    low: 0.09263963788077678
-    high: 0.09263963788077678
+    low: -0.48240873829658326
+    high: -0.48240873829658326
     kind: absolute
   step_x:
-    low: -8.193692061127072
-    high: -8.193692061127072
+    low: 18.994079907962806
+    high: 18.994079907962806
     kind: absolute
   step_theta:
-    low: 0.2708149902462931
-    high: 0.2708149902462931
+    low: -0.37683882005972147
+    high: -0.37683882005972147
     kind: absolute
   step_time:
-    low: 7.891446900892106
-    high: 7.891446900892106
+    low: 5.376872387639772
+    high: 5.376872387639772
     kind: absolute
   sine_x:
-    low: 5.105493201430801
-    high: 5.105493201430801
+    low: 0.19452458667584083
+    high: 0.19452458667584083
     kind: absolute
   sine_theta:
-    low: 0.04541732628904316
-    high: 0.04541732628904316
+    low: 0.1748475605975434
+    high: 0.1748475605975434
     kind: absolute
   sine_frequency:
-    low: 0.991159158780961
-    high: 0.991159158780961
+    low: 0.6623559892211464
+    high: 0.6623559892211464
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 59.68157702758113
-    high: 59.68157702758113
+    low: 22.529424771499816
+    high: 22.529424771499816
     kind: absolute
   impact_theta:
-    low: 1.6076105300713874
-    high: 1.6076105300713874
+    low: 0.918628062084675
+    high: 0.918628062084675
     kind: absolute
   impact_duration:
-    low: 0.07153366748191378
-    high: 0.07153366748191378
+    low: 0.05940101712836643
+    high: 0.05940101712836643
     kind: absolute
   cable_base:
-    low: 0.6162654185009004
-    high: 0.6162654185009004
+    low: 4.817209646588546
+    high: 4.817209646588546
     kind: absolute
   cable_gain:
-    low: 13.074840504109696
-    high: 13.074840504109696
+    low: 18.8806623706283
+    high: 18.8806623706283
     kind: absolute
   seam_force:
-    low: 19.502045986469604
-    high: 19.502045986469604
+    low: 8.168133600957182
+    high: 8.168133600957182
     kind: absolute
   seam_spacing:
-    low: 0.40924025344327913
-    high: 0.40924025344327913
+    low: 0.37992996835271897
+    high: 0.37992996835271897
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 8.530414000947932e-05
-    high: 8.530414000947932e-05
+    low: 3.573706818011009e-05
+    high: 3.573706818011009e-05
     kind: absolute
   noise_theta:
-    low: 0.0007521842686675391
-    high: 0.0007521842686675391
+    low: 0.0007621071350828233
+    high: 0.0007621071350828233
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0005337711466138182
-    high: 0.0005337711466138182
+    low: 3.208006307642282e-05
+    high: 3.208006307642282e-05
     kind: absolute
 reference:
-  kind: multisine
+  kind: min_jerk
   amplitude_x:
-    low: 0.1826709003025161
-    high: 0.1826709003025161
+    low: 0.1867625579580532
+    high: 0.1867625579580532
     kind: absolute
   amplitude_theta:
-    low: 0.38000528446662096
-    high: 0.38000528446662096
+    low: 0.599561462599873
+    high: 0.599561462599873
     kind: absolute
   frequency_x:
-    low: 0.3997307220166194
-    high: 0.3997307220166194
+    low: 0.340376176262849
+    high: 0.340376176262849
     kind: absolute
   frequency_theta:
-    low: 0.6113228397736581
-    high: 0.6113228397736581
+    low: 0.6035502134884624
+    high: 0.6035502134884624
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.7318965850551207
-    high: 2.7318965850551207
+    low: 1.472060601219174
+    high: 1.472060601219174
     kind: absolute
   scan_step:
-    low: 0.0354938798255849
-    high: 0.0354938798255849
+    low: 0.04937091494400644
+    high: 0.04937091494400644
     kind: absolute
 reward:
   scale_x: 0.01
@@ -180,13 +180,14 @@ reward:
   effort_weight: 0.01
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  quadratic_weight: 0.0
 initial_error_x:
-  low: -0.0013086532808822297
-  high: -0.0013086532808822297
+  low: -0.0014254888974482485
+  high: -0.0014254888974482485
   kind: absolute
 initial_error_theta:
-  low: 0.020455956064151376
-  high: 0.020455956064151376
+  low: -0.03286320147580986
+  high: -0.03286320147580986
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

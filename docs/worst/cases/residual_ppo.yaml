@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.29464277748615403
-    high: 0.29464277748615403
+    low: 0.2911400601062553
+    high: 0.2911400601062553
     kind: relative
   m_arm:
-    low: 0.17226605481559681
-    high: 0.17226605481559681
+    low: 0.2188083727170354
+    high: 0.2188083727170354
     kind: relative
   inertia_arm:
-    low: -0.008905146662407715
-    high: -0.008905146662407715
+    low: 0.07858879956421777
+    high: 0.07858879956421777
     kind: relative
   l_com:
-    low: 0.24503124778614488
-    high: 0.24503124778614488
+    low: -0.24571362344997638
+    high: -0.24571362344997638
     kind: relative
   inclination:
-    low: 1.5357058596740845
-    high: 1.5357058596740845
+    low: -1.382802938962865
+    high: -1.382802938962865
     kind: absolute
   inclination_error:
-    low: 0.000982853888094229
-    high: 0.000982853888094229
+    low: -0.029622745596942848
+    high: -0.029622745596942848
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.037396288506547914
-    high: 0.037396288506547914
+    low: 0.29425755160517447
+    high: 0.29425755160517447
     kind: relative
 disturbances:
   constant_x:
-    low: 1.765354196750362
-    high: 1.765354196750362
+    low: 14.96374596073225
+    high: 14.96374596073225
     kind: absolute
   constant_theta:
-    low: 0.3162202776298836
-    high: 0.3162202776298836
+    low: 0.21198419527845835
+    high: 0.21198419527845835
     kind: absolute
   step_x:
-    low: -8.7604261779592
-    high: -8.7604261779592
+    low: 19.022016326566657
+    high: 19.022016326566657
     kind: absolute
   step_theta:
-    low: -0.2928678280690739
-    high: -0.2928678280690739
+    low: -0.4844812318120887
+    high: -0.4844812318120887
     kind: absolute
   step_time:
-    low: 1.717455007795291
-    high: 1.717455007795291
+    low: 3.446051402679326
+    high: 3.446051402679326
     kind: absolute
   sine_x:
-    low: 1.8423533861991777
-    high: 1.8423533861991777
+    low: 2.9344201951832014
+    high: 2.9344201951832014
     kind: absolute
   sine_theta:
-    low: 0.2137929558116358
-    high: 0.2137929558116358
+    low: 0.023237467974811903
+    high: 0.023237467974811903
     kind: absolute
   sine_frequency:
-    low: 1.7809690097675033
-    high: 1.7809690097675033
+    low: 0.5254949157178778
+    high: 0.5254949157178778
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 48.11604074526484
-    high: 48.11604074526484
+    low: 58.572186805429624
+    high: 58.572186805429624
     kind: absolute
   impact_theta:
-    low: 1.689878959479396
-    high: 1.689878959479396
+    low: 1.644489920296293
+    high: 1.644489920296293
     kind: absolute
   impact_duration:
-    low: 0.05511650054353165
-    high: 0.05511650054353165
+    low: 0.056827922164026795
+    high: 0.056827922164026795
     kind: absolute
   cable_base:
-    low: 1.6161138047016468
-    high: 1.6161138047016468
+    low: 2.9418062941203256
+    high: 2.9418062941203256
     kind: absolute
   cable_gain:
-    low: 11.75909374600082
-    high: 11.75909374600082
+    low: 11.328781443379157
+    high: 11.328781443379157
     kind: absolute
   seam_force:
-    low: 19.99996744352908
-    high: 19.99996744352908
+    low: 16.991528246058365
+    high: 16.991528246058365
     kind: absolute
   seam_spacing:
-    low: 0.2270344101821953
-    high: 0.2270344101821953
+    low: 0.2329079445479968
+    high: 0.2329079445479968
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 9.572173498820313e-05
-    high: 9.572173498820313e-05
+    low: 1.9614532387956202e-05
+    high: 1.9614532387956202e-05
     kind: absolute
   noise_theta:
-    low: 0.0006555875520329867
-    high: 0.0006555875520329867
+    low: 0.0009184606821858235
+    high: 0.0009184606821858235
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.003916872716540155
-    high: 0.003916872716540155
+    low: 0.003330374097550573
+    high: 0.003330374097550573
     kind: absolute
 reference:
-  kind: scan
+  kind: sinusoid
   amplitude_x:
-    low: 0.19769435234118166
-    high: 0.19769435234118166
+    low: 0.18192978318012903
+    high: 0.18192978318012903
     kind: absolute
   amplitude_theta:
-    low: 0.45758186949368107
-    high: 0.45758186949368107
+    low: 0.11333633761534719
+    high: 0.11333633761534719
     kind: absolute
   frequency_x:
-    low: 0.39242530760488004
-    high: 0.39242530760488004
+    low: 0.3991633797713302
+    high: 0.3991633797713302
     kind: absolute
   frequency_theta:
-    low: 0.4977349900290907
-    high: 0.4977349900290907
+    low: 0.7704571563797391
+    high: 0.7704571563797391
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.0666245127255258
-    high: 1.0666245127255258
+    low: 2.9981482127936
+    high: 2.9981482127936
     kind: absolute
   scan_step:
-    low: 0.09986828378703042
-    high: 0.09986828378703042
+    low: 0.08377672842677639
+    high: 0.08377672842677639
     kind: absolute
 reward:
   scale_x: 0.01
@@ -180,13 +180,14 @@ reward:
   effort_weight: 0.01
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  quadratic_weight: 0.0
 initial_error_x:
-  low: 0.0007948251798676233
-  high: 0.0007948251798676233
+  low: -0.0010639868445256181
+  high: -0.0010639868445256181
   kind: absolute
 initial_error_theta:
-  low: -0.03663392870796513
-  high: -0.03663392870796513
+  low: -0.0014175568047617437
+  high: -0.0014175568047617437
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

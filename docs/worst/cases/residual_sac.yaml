@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.29545788826233094
-    high: 0.29545788826233094
+    low: 0.2608540316541261
+    high: 0.2608540316541261
     kind: relative
   m_arm:
-    low: 0.299622361121277
-    high: 0.299622361121277
+    low: 0.2968182780419602
+    high: 0.2968182780419602
     kind: relative
   inertia_arm:
-    low: -0.2833776634645979
-    high: -0.2833776634645979
+    low: -0.03813041687685059
+    high: -0.03813041687685059
     kind: relative
   l_com:
-    low: 0.25512132626082235
-    high: 0.25512132626082235
+    low: 0.05140233177951986
+    high: 0.05140233177951986
     kind: relative
   inclination:
-    low: 1.5599393229548695
-    high: 1.5599393229548695
+    low: -1.5462086211819646
+    high: -1.5462086211819646
     kind: absolute
   inclination_error:
-    low: 0.00976883781783855
-    high: 0.00976883781783855
+    low: -0.0037844135400726606
+    high: -0.0037844135400726606
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.08548892965265315
-    high: 0.08548892965265315
+    low: 0.2960786391357059
+    high: 0.2960786391357059
     kind: relative
 disturbances:
   constant_x:
-    low: -9.159092996100878
-    high: -9.159092996100878
+    low: 10.156593566360506
+    high: 10.156593566360506
     kind: absolute
   constant_theta:
-    low: 0.3602831263344981
-    high: 0.3602831263344981
+    low: -0.39478689906524916
+    high: -0.39478689906524916
     kind: absolute
   step_x:
-    low: -16.839241199645237
-    high: -16.839241199645237
+    low: 15.377408227137629
+    high: 15.377408227137629
     kind: absolute
   step_theta:
-    low: 0.06969069442884168
-    high: 0.06969069442884168
+    low: 0.45708471922459537
+    high: 0.45708471922459537
     kind: absolute
   step_time:
-    low: 1.0655663592880782
-    high: 1.0655663592880782
+    low: 4.652332275524191
+    high: 4.652332275524191
     kind: absolute
   sine_x:
-    low: 7.815355917035115
-    high: 7.815355917035115
+    low: 5.368885865024229
+    high: 5.368885865024229
     kind: absolute
   sine_theta:
-    low: 0.26708147317114744
-    high: 0.26708147317114744
+    low: 0.288460764162405
+    high: 0.288460764162405
     kind: absolute
   sine_frequency:
-    low: 1.8128341356041942
-    high: 1.8128341356041942
+    low: 0.5109264399251854
+    high: 0.5109264399251854
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 51.374114946050106
-    high: 51.374114946050106
+    low: 53.67473809122902
+    high: 53.67473809122902
     kind: absolute
   impact_theta:
-    low: 1.5080300043542787
-    high: 1.5080300043542787
+    low: 1.7099011866636302
+    high: 1.7099011866636302
     kind: absolute
   impact_duration:
-    low: 0.03703135053194309
-    high: 0.03703135053194309
+    low: 0.054193911173177886
+    high: 0.054193911173177886
     kind: absolute
   cable_base:
-    low: 0.8986035401748562
-    high: 0.8986035401748562
+    low: 2.739617171217655
+    high: 2.739617171217655
     kind: absolute
   cable_gain:
-    low: 5.000105517708717
-    high: 5.000105517708717
+    low: 9.921307977829443
+    high: 9.921307977829443
     kind: absolute
   seam_force:
-    low: 8.685528184497958
-    high: 8.685528184497958
+    low: 9.189449981880417
+    high: 9.189449981880417
     kind: absolute
   seam_spacing:
-    low: 0.4929520610974312
-    high: 0.4929520610974312
+    low: 0.49781430828550177
+    high: 0.49781430828550177
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 4.187973259124952e-05
-    high: 4.187973259124952e-05
+    low: 2.8848757181788144e-05
+    high: 2.8848757181788144e-05
     kind: absolute
   noise_theta:
-    low: 0.0005598094538158234
-    high: 0.0005598094538158234
+    low: 0.0008775555535921125
+    high: 0.0008775555535921125
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.000937187931201216
-    high: 0.000937187931201216
+    low: 0.002103481340560955
+    high: 0.002103481340560955
     kind: absolute
 reference:
-  kind: scan
+  kind: sinusoid
   amplitude_x:
-    low: 0.17803380857406537
-    high: 0.17803380857406537
+    low: 0.1776038529172414
+    high: 0.1776038529172414
     kind: absolute
   amplitude_theta:
-    low: 0.2925500788506863
-    high: 0.2925500788506863
+    low: 0.17783733313936745
+    high: 0.17783733313936745
     kind: absolute
   frequency_x:
-    low: 0.18689149711520203
-    high: 0.18689149711520203
+    low: 0.38568289749190476
+    high: 0.38568289749190476
     kind: absolute
   frequency_theta:
-    low: 0.43689954239747897
-    high: 0.43689954239747897
+    low: 0.7521423078288525
+    high: 0.7521423078288525
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.2256103925244637
-    high: 1.2256103925244637
+    low: 2.1162896668916797
+    high: 2.1162896668916797
     kind: absolute
   scan_step:
-    low: 0.09078969595953588
-    high: 0.09078969595953588
+    low: 0.04305868373869834
+    high: 0.04305868373869834
     kind: absolute
 reward:
   scale_x: 0.01
@@ -180,13 +180,14 @@ reward:
   effort_weight: 0.01
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  quadratic_weight: 0.0
 initial_error_x:
-  low: 0.004805227868805111
-  high: 0.004805227868805111
+  low: 0.004110696955801746
+  high: 0.004110696955801746
   kind: absolute
 initial_error_theta:
-  low: -0.0031091267421466257
-  high: -0.0031091267421466257
+  low: -0.029794675100186397
+  high: -0.029794675100186397
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
