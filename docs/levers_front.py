@@ -15,7 +15,7 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
-KINDS = (("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
+KINDS = (("--base-gains", "8"), ("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
          ("--chattering-ratio-weight", "P"), ("--estimator-bandwidth", "h"),
          ("--residual-variation-weight", "v"),
          ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"),
@@ -33,7 +33,8 @@ def kind(lever: str) -> tuple[str, str]:
                     "--chattering-ratio-weight": "low-pass + chattering ratio",
                     "(first denominator)": "low-pass + chattering ratio, first (gameable) denominator",
                     "--estimator observer": "low-pass + observer twin estimator (with ratio or CAPS)",
-                    "--estimator-bandwidth": "low-pass + alpha-beta estimator"}.get(prefix, prefix)
+                    "--estimator-bandwidth": "low-pass + alpha-beta estimator",
+                    "--base-gains": "CAPS recipe on a wider base boundary layer (--base-gains)"}.get(prefix, prefix)
             return name, marker
     return "other (TV, budget, period, episodes)", "X"
 

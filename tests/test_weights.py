@@ -15,7 +15,7 @@ import yaml
 
 from agents.registry import PRETRAINED_DESCRIPTIONS, PRETRAINED_DIR, make_controller
 from agents.weights import DESCRIPTION_FILE, WEIGHTS_FILE, export_policy, load_policy, write_safetensors
-from baselines import ControllerGains, default_gains
+from baselines import ControllerGains, default_gains, load_gains
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -187,9 +187,15 @@ def test_tampered_or_malformed_agent_files_give_a_one_line_value_error(agent_cop
 
 @pytest.mark.parametrize("name", ["residual_ppo", "residual_sac", "gains_sac"])
 def test_shipped_agents_on_antsmc_ndo_were_trained_on_its_tuned_gains(name: str) -> None:
+    """The tuned gains, with the run's --base-gains file over them where it gave one (a file of
+    the repository, recorded relative to its root)."""
     recorded = yaml.safe_load((PRETRAINED_DIR / name / DESCRIPTION_FILE).read_text())["base_controller"]
     assert recorded["name"] == "antsmc_ndo"
-    assert recorded["gains"] == default_gains("antsmc_ndo").to_dict() != ControllerGains().to_dict()
+    tuned = default_gains("antsmc_ndo")
+    assert tuned.to_dict() != ControllerGains().to_dict()
+    base_gains = yaml.safe_load((PRETRAINED_DIR / name / "config.yaml").read_text())["config"].get("base_gains")
+    expected = tuned if base_gains is None else load_gains(ROOT / base_gains, tuned)
+    assert recorded["gains"] == expected.to_dict()
 
 
 def test_residual_agent_builds_its_base_from_the_recorded_gains(agent_copy: Path) -> None:
