@@ -15,7 +15,7 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
-KINDS = (("--base-gains", "8"), ("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
+KINDS = (("--base-gains", "<"), ("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
          ("--chattering-ratio-weight", "P"), ("--estimator-bandwidth", "h"),
          ("--residual-variation-weight", "v"),
          ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"),
