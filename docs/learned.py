@@ -196,6 +196,15 @@ def training_lines(families: dict[str, list[Path]]) -> list[str]:
     return lines
 
 
+def base_gains_note(families: dict[str, list[Path]]) -> str:
+    """Which families trained on other base gains over the tuned ones (``--base-gains``), which
+    they ship with."""
+    files = {name: run_config(folders[0]).base_gains for name, folders in families.items()}
+    named = [f"{name} with `{path}` over them, the base it ships with" for name, path in files.items()
+             if path is not None]
+    return f" ({'; '.join(named)})" if named else ""
+
+
 def report(families: dict[str, list[Path]], seeds: list[int], curves: Path | None) -> str:
     reference_rows = episode_rows("antsmc_ndo", "randomized", seeds)[0]
     reference = scores(reference_rows)
@@ -207,7 +216,8 @@ def report(families: dict[str, list[Path]], seeds: list[int], curves: Path | Non
              "decision period of its own, 10 or 5 ticks, and holds its action). A failed episode scores the "
              "envelope bound (250 mm, 1000 mrad) from its failure on. antsmc_ndo runs with the shipped tuned "
              "gains (docs/TUNING.md), and the residual and gains agents "
-             "were trained on top of those gains. nRMSE is the mean of RMSE x / 1 mm and RMSE θ / 5 mrad.", "",
+             f"were trained on top of those gains{base_gains_note(families)}. nRMSE is the mean of RMSE x / 1 mm "
+             "and RMSE θ / 5 mrad.", "",
              "## Every family over its training seeds", "",
              "IQM over (training seeds x test episodes) [95% stratified-bootstrap interval]. P(lower) is the "
              "probability that a run of the family scores lower than antsmc_ndo on an episode (ties count half).",

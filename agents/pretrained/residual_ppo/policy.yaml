@@ -1,7 +1,7 @@
 format: pipe-robot-policy/1
 algorithm: ppo
 env: residual
-weights: {file: policy.safetensors, sha256: 214111d9f97b863058a7d87feca308415293b1892509fe0f3ec6870841eefd0f}
+weights: {file: policy.safetensors, sha256: f5d9911d5bcde7a40dd4e55dfc25a76de9f81b2f0952cdbf675378435562e345}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
@@ -46,7 +46,7 @@ base_controller:
       gamma: 0.4472452473594355
       mu: 0.008416492661938968
       reaching: [6.0162013616702055, 21.141798973575124]
-      phi: [0.07591359220437244, 0.18946717341631844]
+      phi: [0.083505, 0.208414]
       switching: [3.0, 25.0]
     adaptive:
       eta: 679.1199872318786
@@ -61,15 +61,15 @@ base_controller:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
 training:
-  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/obs25_sw8_cs0.05/seed_3 --seed 3 --residual-scale
+  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/residual_ppo/seed_2 --seed 2 --residual-scale
     1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-    25.0 --estimator observer --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period
-    5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight
-    0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
-    500000 --no-progress --device cpu
+    25.0 --estimator observer --base-gains docs/levers/base_phi_x1.1.yaml --gain-range 3.0 --opponent antsmc_ndo --amplitude
+    45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
+    0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.02 --caps-spatial-std 0.05 --history
+    1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
   total_timesteps: 6000000
   scenario: randomized
-  seed: 3
+  seed: 2
   reward_scale: [0.0007, 0.005]
   smoothness_weight: 8.0
   quadratic_weight: 0.0
@@ -77,4 +77,4 @@ training:
   residual_variation_weight: 0.5
   chattering_ratio_weight: 0.0
   caps_temporal_weight: 0.0
-  caps_spatial_weight: 0.05
+  caps_spatial_weight: 0.02
