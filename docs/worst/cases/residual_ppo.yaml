@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2911400601062553
-    high: 0.2911400601062553
+    low: 0.29998650604836846
+    high: 0.29998650604836846
     kind: relative
   m_arm:
-    low: 0.2188083727170354
-    high: 0.2188083727170354
+    low: 0.22513489381588941
+    high: 0.22513489381588941
     kind: relative
   inertia_arm:
-    low: 0.07858879956421777
-    high: 0.07858879956421777
+    low: 0.15941062209125145
+    high: 0.15941062209125145
     kind: relative
   l_com:
-    low: -0.24571362344997638
-    high: -0.24571362344997638
+    low: 0.203248365642329
+    high: 0.203248365642329
     kind: relative
   inclination:
-    low: -1.382802938962865
-    high: -1.382802938962865
+    low: 1.544635251157167
+    high: 1.544635251157167
     kind: absolute
   inclination_error:
-    low: -0.029622745596942848
-    high: -0.029622745596942848
+    low: -0.01477621722556055
+    high: -0.01477621722556055
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.29425755160517447
-    high: 0.29425755160517447
+    low: 0.008406151405132345
+    high: 0.008406151405132345
     kind: relative
 disturbances:
   constant_x:
-    low: 14.96374596073225
-    high: 14.96374596073225
+    low: -7.128148999561673
+    high: -7.128148999561673
     kind: absolute
   constant_theta:
-    low: 0.21198419527845835
-    high: 0.21198419527845835
+    low: -0.4144649746661735
+    high: -0.4144649746661735
     kind: absolute
   step_x:
-    low: 19.022016326566657
-    high: 19.022016326566657
+    low: -9.385603783969994
+    high: -9.385603783969994
     kind: absolute
   step_theta:
-    low: -0.4844812318120887
-    high: -0.4844812318120887
+    low: -0.1937155946173481
+    high: -0.1937155946173481
     kind: absolute
   step_time:
-    low: 3.446051402679326
-    high: 3.446051402679326
+    low: 1.0026267753635032
+    high: 1.0026267753635032
     kind: absolute
   sine_x:
-    low: 2.9344201951832014
-    high: 2.9344201951832014
+    low: 9.135169069943714
+    high: 9.135169069943714
     kind: absolute
   sine_theta:
-    low: 0.023237467974811903
-    high: 0.023237467974811903
+    low: 0.16972965838483148
+    high: 0.16972965838483148
     kind: absolute
   sine_frequency:
-    low: 0.5254949157178778
-    high: 0.5254949157178778
+    low: 1.7875171330385098
+    high: 1.7875171330385098
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 58.572186805429624
-    high: 58.572186805429624
+    low: 42.05424095007656
+    high: 42.05424095007656
     kind: absolute
   impact_theta:
-    low: 1.644489920296293
-    high: 1.644489920296293
+    low: 0.8343685020058875
+    high: 0.8343685020058875
     kind: absolute
   impact_duration:
-    low: 0.056827922164026795
-    high: 0.056827922164026795
+    low: 0.07904844877931645
+    high: 0.07904844877931645
     kind: absolute
   cable_base:
-    low: 2.9418062941203256
-    high: 2.9418062941203256
+    low: 4.397068192431218
+    high: 4.397068192431218
     kind: absolute
   cable_gain:
-    low: 11.328781443379157
-    high: 11.328781443379157
+    low: 19.14143960421501
+    high: 19.14143960421501
     kind: absolute
   seam_force:
-    low: 16.991528246058365
-    high: 16.991528246058365
+    low: 15.263646830732558
+    high: 15.263646830732558
     kind: absolute
   seam_spacing:
-    low: 0.2329079445479968
-    high: 0.2329079445479968
+    low: 0.40360904580673646
+    high: 0.40360904580673646
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 1.9614532387956202e-05
-    high: 1.9614532387956202e-05
+    low: 6.10795577703616e-05
+    high: 6.10795577703616e-05
     kind: absolute
   noise_theta:
-    low: 0.0009184606821858235
-    high: 0.0009184606821858235
+    low: 0.0007641359378308326
+    high: 0.0007641359378308326
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.003330374097550573
-    high: 0.003330374097550573
+    low: 0.0015276269346599684
+    high: 0.0015276269346599684
     kind: absolute
 reference:
-  kind: sinusoid
+  kind: multisine
   amplitude_x:
-    low: 0.18192978318012903
-    high: 0.18192978318012903
+    low: 0.19998942948966247
+    high: 0.19998942948966247
     kind: absolute
   amplitude_theta:
-    low: 0.11333633761534719
-    high: 0.11333633761534719
+    low: 0.5822816071714125
+    high: 0.5822816071714125
     kind: absolute
   frequency_x:
-    low: 0.3991633797713302
-    high: 0.3991633797713302
+    low: 0.2955188331919704
+    high: 0.2955188331919704
     kind: absolute
   frequency_theta:
-    low: 0.7704571563797391
-    high: 0.7704571563797391
+    low: 0.3122539220631361
+    high: 0.3122539220631361
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.9981482127936
-    high: 2.9981482127936
+    low: 1.2711013830949982
+    high: 1.2711013830949982
     kind: absolute
   scan_step:
-    low: 0.08377672842677639
-    high: 0.08377672842677639
+    low: 0.06111194600636044
+    high: 0.06111194600636044
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: -0.0010639868445256181
-  high: -0.0010639868445256181
+  low: -0.0045049563229682755
+  high: -0.0045049563229682755
   kind: absolute
 initial_error_theta:
-  low: -0.0014175568047617437
-  high: -0.0014175568047617437
+  low: -0.025108458190688344
+  high: -0.025108458190688344
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
