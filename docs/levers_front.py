@@ -34,7 +34,7 @@ def kind(lever: str) -> tuple[str, str]:
                     "(first denominator)": "low-pass + chattering ratio, first (gameable) denominator",
                     "--estimator observer": "low-pass + observer twin estimator (with ratio or CAPS)",
                     "--estimator-bandwidth": "low-pass + alpha-beta estimator",
-                    "--base-gains": "CAPS recipe on a wider base boundary layer (--base-gains)"}.get(prefix, prefix)
+                    "--base-gains": "twin recipe on other base gains (--base-gains)"}.get(prefix, prefix)
             return name, marker
     return "other (TV, budget, period, episodes)", "X"
 

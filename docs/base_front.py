@@ -1,0 +1,83 @@
+"""antsmc_ndo with some of its gains scaled, alone, against itself as tuned: the base
+controller's own accuracy-chattering front that ``pipe-robot train --base-gains`` moves an
+agent's base along (docs/levers.md). Mean relative change per episode on the validation seeds.
+
+    python docs/base_front.py --seeds 50 [SETTING ...]
+
+A setting scales one or more knobs, comma-separated: ``phi=1.1`` widens the boundary layer,
+``phi=1.1,ndo=0.7`` also lowers the disturbance observer's gain. Knobs: phi (boundary layer),
+ndo (disturbance observer gain), reaching (reaching rate), eta (adaptation rate), eps (high-gain
+observer's time constant).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from collections.abc import Callable
+
+import numpy as np
+from select_residual import add_validation_seeds, validation_seeds
+
+from baselines import ControllerGains, default_gains
+from evaluation.episodes import episode_rows
+
+
+def _scaled(values: tuple[float, ...], factor: float) -> tuple[float, ...]:
+    return tuple(factor * v for v in values)
+
+
+KNOBS: dict[str, Callable[[ControllerGains, float], ControllerGains]] = {
+    "phi": lambda g, f: dataclasses.replace(g, sliding=dataclasses.replace(g.sliding, phi=_scaled(g.sliding.phi, f))),
+    "reaching": lambda g, f: dataclasses.replace(
+        g, sliding=dataclasses.replace(g.sliding, reaching=_scaled(g.sliding.reaching, f))),
+    "ndo": lambda g, f: dataclasses.replace(g, ndo=dataclasses.replace(g.ndo, gain=f * g.ndo.gain)),
+    "eta": lambda g, f: dataclasses.replace(g, adaptive=dataclasses.replace(g.adaptive, eta=f * g.adaptive.eta)),
+    "eps": lambda g, f: dataclasses.replace(g, observer=dataclasses.replace(g.observer, eps=f * g.observer.eps)),
+}
+DEFAULT_SETTINGS = ["phi=1.1", "phi=1.25", "phi=1.5", "phi=2", "phi=3", "eps=1.5", "reaching=0.85", "reaching=0.7",
+                    "eta=0.7", "ndo=0.7", "ndo=0.5", "phi=1.1,ndo=0.7", "phi=1.1,ndo=0.5"]
+
+
+def parse_setting(parser: argparse.ArgumentParser, setting: str) -> list[tuple[str, float]]:
+    """``"phi=1.1,ndo=0.7"`` -> [("phi", 1.1), ("ndo", 0.7)], or a one-line parser error."""
+    pairs = []
+    for item in setting.split(","):
+        knob, _, value = item.partition("=")
+        if knob not in KNOBS:
+            parser.error(f"setting {setting!r}: knob {knob!r} must be one of {', '.join(KNOBS)}")
+        try:
+            factor = float(value)
+        except ValueError:
+            parser.error(f"setting {setting!r}: {knob} needs a factor > 0, as {knob}=1.1")
+        if not factor > 0:
+            parser.error(f"setting {setting!r}: the factor of {knob} must be > 0, got {value}")
+        pairs.append((knob, factor))
+    return pairs
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("settings", nargs="*", default=DEFAULT_SETTINGS, metavar="SETTING",
+                        help=f"knob=factor[,knob=factor] (default: {' '.join(DEFAULT_SETTINGS)})")
+    add_validation_seeds(parser)
+    args = parser.parse_args()
+    seeds = validation_seeds(parser, args.seeds)
+    settings = [parse_setting(parser, setting) for setting in args.settings]
+    tuned = default_gains("antsmc_ndo")
+    reference = episode_rows("antsmc_ndo", "randomized", seeds, gains=tuned)[0]
+    print("| base | RMSE x | RMSE θ | chattering | failed |\n|---|---|---|---|---|")
+    for pairs in settings:
+        gains = tuned
+        for knob, factor in pairs:
+            gains = KNOBS[knob](gains, factor)
+        rows = episode_rows("antsmc_ndo", "randomized", seeds, gains=gains)[0]
+        change = {k: np.mean([r[k] / b[k] - 1.0 for r, b in zip(rows, reference, strict=True)])
+                  for k in ("rmse_x", "rmse_theta", "chattering")}
+        label = ", ".join(f"{knob} x{factor:g}" for knob, factor in pairs)
+        print(f"| {label} | {change['rmse_x']:+.1%} | {change['rmse_theta']:+.1%} | {change['chattering']:+.1%} "
+              f"| {sum(r['failed'] for r in rows)}/{len(rows)} |")
+
+
+if __name__ == "__main__":
+    main()
