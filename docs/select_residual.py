@@ -2,8 +2,9 @@
 
 Each candidate run folder is evaluated on the validation seeds 20_000.. (20 of them unless
 ``--seeds`` says more; held out from training, and disjoint from the test seeds 10_000.. of
-docs/learned.md). The table of docs/levers.md uses 20; recipes are chosen on 50, since 20
-episodes proved few for the chattering ratio. The choice follows the
+docs/learned.md). The table of docs/levers.md uses 20; recipes are chosen on 200, since 20
+episodes proved few for the chattering ratio and 50 too few to rank recipes a point apart
+(every recipe read 1-2 points less chattering on the first 50 than on 200). The choice follows the
 goal of the residual agent: the largest mean relative RMSE reduction against antsmc_ndo
 (both joints averaged) among the runs that chatter at most ``CHATTER_TOLERANCE`` more than
 antsmc_ndo and fail no episode. A recipe (a training command over its five seeds) qualifies when
@@ -15,7 +16,7 @@ least chattering increase, picked a run whose axial error was 20% worse, so the 
 set at 10% after that first validation pass.)
 
     python docs/select_residual.py runs/residual_sac runs/residual_sac_w03 ...
-    python docs/select_residual.py --seeds 50 runs/residual_ppo/seed_*
+    python docs/select_residual.py --seeds 200 runs/residual_ppo/seed_*
 """
 
 from __future__ import annotations
