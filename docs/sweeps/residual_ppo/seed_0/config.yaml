@@ -30,7 +30,7 @@ config:
   quadratic_weight: 0.0
   torque_variation_weight: 0.0
   caps_temporal_weight: 0.0
-  caps_spatial_weight: 0.02
+  caps_spatial_weight: 0.05
   caps_spatial_std: 0.05
   full_state: false
   history: 1
@@ -65,7 +65,7 @@ command: pipe-robot train --algo ppo --env residual --scenario randomized --out 
   --base-gains docs/levers/base_phi_x1.1.yaml --gain-range 3.0 --opponent
   antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
   0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight
-  0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.02 --caps-spatial-std 0.05
+  0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05
   --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000
   --no-progress --device cpu
-wall_seconds: 386.7
+wall_seconds: 349.2

@@ -1,7 +1,7 @@
 format: pipe-robot-policy/1
 algorithm: ppo
 env: residual
-weights: {file: policy.safetensors, sha256: f5d9911d5bcde7a40dd4e55dfc25a76de9f81b2f0952cdbf675378435562e345}
+weights: {file: policy.safetensors, sha256: 9b9a7ac2bc01f69905930fd5018c469312aec43fc10aaaeb29698854759652fc}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
@@ -65,7 +65,7 @@ training:
     1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
     25.0 --estimator observer --base-gains docs/levers/base_phi_x1.1.yaml --gain-range 3.0 --opponent antsmc_ndo --amplitude
     45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
-    0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.02 --caps-spatial-std 0.05 --history
+    0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history
     1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
   total_timesteps: 6000000
   scenario: randomized
@@ -77,4 +77,4 @@ training:
   residual_variation_weight: 0.5
   chattering_ratio_weight: 0.0
   caps_temporal_weight: 0.0
-  caps_spatial_weight: 0.02
+  caps_spatial_weight: 0.05
