@@ -6,10 +6,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
-import os
 import signal
-import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -22,7 +19,6 @@ from agents.train import TrainConfig, TrainingInterrupted, train
 from evaluation.cli import main
 from pipe_robot_env.config import to_dict
 
-ROOT = Path(__file__).resolve().parents[1]
 # off-policy with its buffer, on one env, learning from the first steps; 0.5 s episodes
 TINY = {"learning_starts": 20, "batch_size": 16, "buffer_size": 1000, "train_freq": 4, "gradient_steps": 1,
         "n_envs": 1, "policy_kwargs": {"net_arch": [8]}}
@@ -150,16 +146,11 @@ def test_a_fresh_run_over_an_earlier_runs_checkpoints_is_refused(tmp_path: Path)
 
 @pytest.mark.parametrize("stop", [signal.SIGINT, signal.SIGTERM], ids=["ctrl-c", "sigterm"])
 def test_a_stopped_pipe_robot_train_saves_a_checkpoint_and_exits_130_with_one_line(tmp_path: Path, short_scenario: str,
-                                                                                   stop: signal.Signals) -> None:
+                                                                                   stop: signal.Signals,
+                                                                                   start_train) -> None:  # type: ignore[no-untyped-def]
     out = tmp_path / "run"
-    items = [f"{key}={value!r}" for key, value in TINY.items()]
-    argv = [sys.executable, "-m", "evaluation.cli", "train", "--out", str(out), "--scenario", short_scenario,
-            "--timesteps", "1000000", "--eval-freq", "0", "--checkpoint-freq", "100", "--no-progress",
-            "--hyperparams", *items]
-    # a terminal's default SIGINT: a CI job run in the background may hand its children SIGINT ignored
-    proc = subprocess.Popen(argv, cwd=tmp_path, env={**os.environ, "PYTHONPATH": str(ROOT)},
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    proc = start_train(tmp_path, ["--out", str(out), "--scenario", short_scenario, "--timesteps", "1000000",
+                                  "--eval-freq", "0", "--checkpoint-freq", "100", "--no-progress"], TINY)
     try:
         deadline = time.monotonic() + 240
         while not (out / "checkpoints" / "model_100_steps.zip").exists():  # training is under way

@@ -5,8 +5,6 @@ from __future__ import annotations
 import os
 import re
 import signal
-import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -17,7 +15,6 @@ from agents.train import TrainConfig
 from evaluation.cli import main
 from evaluation.sweep import plan, run_sweep, seed_folder
 
-ROOT = Path(__file__).resolve().parents[1]
 TINY = {"learning_starts": 20, "batch_size": 16, "buffer_size": 1000, "train_freq": 4, "gradient_steps": 1,
         "n_envs": 1, "policy_kwargs": {"net_arch": [8]}}
 
@@ -86,17 +83,13 @@ def test_resume_with_seeds_is_refused_in_one_line(tmp_path: Path, capsys) -> Non
 
 @pytest.mark.parametrize("stop", [signal.SIGINT, signal.SIGTERM], ids=["ctrl-c", "sigterm"])
 def test_a_stopped_sweep_has_each_worker_save_its_checkpoint_and_leaves_no_process(tmp_path: Path, short_scenario: str,
-                                                                                  stop: signal.Signals) -> None:
+                                                                                  stop: signal.Signals,
+                                                                                  start_train) -> None:  # type: ignore[no-untyped-def]
     out = tmp_path / "sweep"
-    items = [f"{key}={value!r}" for key, value in TINY.items()]
-    argv = [sys.executable, "-m", "evaluation.cli", "train", "--out", str(out), "--scenario", short_scenario,
-            "--seeds", "0-1", "--workers", "2", "--timesteps", "1000000", "--eval-freq", "0",
-            "--checkpoint-freq", "100", "--hyperparams", *items]
-    # its own process group, signalled whole, as a terminal's Ctrl-C or a scheduler's stop is; with a
-    # terminal's default SIGINT (a CI job run in the background may hand its children SIGINT ignored)
-    proc = subprocess.Popen(argv, cwd=tmp_path, env={**os.environ, "PYTHONPATH": str(ROOT)}, start_new_session=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    # its own process group, signalled whole, as a terminal's Ctrl-C or a scheduler's stop is
+    proc = start_train(tmp_path, ["--out", str(out), "--scenario", short_scenario, "--seeds", "0-1", "--workers", "2",
+                                  "--timesteps", "1000000", "--eval-freq", "0", "--checkpoint-freq", "100"],
+                       TINY, start_new_session=True)
     try:
         deadline = time.monotonic() + 240
         while not all((seed_folder(out, k) / "checkpoints" / "model_100_steps.zip").exists() for k in (0, 1)):
