@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.29998650604836846
-    high: 0.29998650604836846
+    low: 0.29745739168336754
+    high: 0.29745739168336754
     kind: relative
   m_arm:
-    low: 0.22513489381588941
-    high: 0.22513489381588941
+    low: 0.29568533721771856
+    high: 0.29568533721771856
     kind: relative
   inertia_arm:
-    low: 0.15941062209125145
-    high: 0.15941062209125145
+    low: 0.012258313109966279
+    high: 0.012258313109966279
     kind: relative
   l_com:
-    low: 0.203248365642329
-    high: 0.203248365642329
+    low: 0.2999496366254633
+    high: 0.2999496366254633
     kind: relative
   inclination:
-    low: 1.544635251157167
-    high: 1.544635251157167
+    low: 0.8181529915710102
+    high: 0.8181529915710102
     kind: absolute
   inclination_error:
-    low: -0.01477621722556055
-    high: -0.01477621722556055
+    low: 0.03128141876109735
+    high: 0.03128141876109735
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.008406151405132345
-    high: 0.008406151405132345
+    low: 0.08326470230679384
+    high: 0.08326470230679384
     kind: relative
 disturbances:
   constant_x:
-    low: -7.128148999561673
-    high: -7.128148999561673
+    low: -9.144219271360605
+    high: -9.144219271360605
     kind: absolute
   constant_theta:
-    low: -0.4144649746661735
-    high: -0.4144649746661735
+    low: -0.26253202053194186
+    high: -0.26253202053194186
     kind: absolute
   step_x:
-    low: -9.385603783969994
-    high: -9.385603783969994
+    low: -14.31917667407844
+    high: -14.31917667407844
     kind: absolute
   step_theta:
-    low: -0.1937155946173481
-    high: -0.1937155946173481
+    low: 0.4928536872416083
+    high: 0.4928536872416083
     kind: absolute
   step_time:
-    low: 1.0026267753635032
-    high: 1.0026267753635032
+    low: 7.632331878772359
+    high: 7.632331878772359
     kind: absolute
   sine_x:
-    low: 9.135169069943714
-    high: 9.135169069943714
+    low: 7.518936855320816
+    high: 7.518936855320816
     kind: absolute
   sine_theta:
-    low: 0.16972965838483148
-    high: 0.16972965838483148
+    low: 0.2823016857502427
+    high: 0.2823016857502427
     kind: absolute
   sine_frequency:
-    low: 1.7875171330385098
-    high: 1.7875171330385098
+    low: 0.701520278052255
+    high: 0.701520278052255
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 42.05424095007656
-    high: 42.05424095007656
+    low: 57.03564214570698
+    high: 57.03564214570698
     kind: absolute
   impact_theta:
-    low: 0.8343685020058875
-    high: 0.8343685020058875
+    low: 1.0749874577950256
+    high: 1.0749874577950256
     kind: absolute
   impact_duration:
-    low: 0.07904844877931645
-    high: 0.07904844877931645
+    low: 0.053647700163249074
+    high: 0.053647700163249074
     kind: absolute
   cable_base:
-    low: 4.397068192431218
-    high: 4.397068192431218
+    low: 4.612802257546102
+    high: 4.612802257546102
     kind: absolute
   cable_gain:
-    low: 19.14143960421501
-    high: 19.14143960421501
+    low: 6.681858982034833
+    high: 6.681858982034833
     kind: absolute
   seam_force:
-    low: 15.263646830732558
-    high: 15.263646830732558
+    low: 8.023964536771183
+    high: 8.023964536771183
     kind: absolute
   seam_spacing:
-    low: 0.40360904580673646
-    high: 0.40360904580673646
+    low: 0.29833663464029575
+    high: 0.29833663464029575
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 6.10795577703616e-05
-    high: 6.10795577703616e-05
+    low: 8.615711811120747e-05
+    high: 8.615711811120747e-05
     kind: absolute
   noise_theta:
-    low: 0.0007641359378308326
-    high: 0.0007641359378308326
+    low: 0.0006832816317798075
+    high: 0.0006832816317798075
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0015276269346599684
-    high: 0.0015276269346599684
+    low: 0.004982021547320121
+    high: 0.004982021547320121
     kind: absolute
 reference:
-  kind: multisine
+  kind: sinusoid
   amplitude_x:
-    low: 0.19998942948966247
-    high: 0.19998942948966247
+    low: 0.1635412639538382
+    high: 0.1635412639538382
     kind: absolute
   amplitude_theta:
-    low: 0.5822816071714125
-    high: 0.5822816071714125
+    low: 0.4555233132833302
+    high: 0.4555233132833302
     kind: absolute
   frequency_x:
-    low: 0.2955188331919704
-    high: 0.2955188331919704
+    low: 0.38585543168998115
+    high: 0.38585543168998115
     kind: absolute
   frequency_theta:
-    low: 0.3122539220631361
-    high: 0.3122539220631361
+    low: 0.7899351232762368
+    high: 0.7899351232762368
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.2711013830949982
-    high: 1.2711013830949982
+    low: 1.736125524734279
+    high: 1.736125524734279
     kind: absolute
   scan_step:
-    low: 0.06111194600636044
-    high: 0.06111194600636044
+    low: 0.08233057680420604
+    high: 0.08233057680420604
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: -0.0045049563229682755
-  high: -0.0045049563229682755
+  low: 3.651967420097244e-05
+  high: 3.651967420097244e-05
   kind: absolute
 initial_error_theta:
-  low: -0.025108458190688344
-  high: -0.025108458190688344
+  low: 0.004335245247228656
+  high: 0.004335245247228656
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
