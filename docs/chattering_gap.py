@@ -1,0 +1,54 @@
+"""Why the test seeds read more chattering than validation: an agent's chattering change
+against antsmc_ndo, per episode, by antsmc_ndo's own chattering in that episode, on the 200
+validation seeds and on the 50 test seeds of docs/learned.md. The goal's figure is the mean of
+per-episode ratios, in which an episode where antsmc_ndo hardly chatters weighs as much as a
+noisy one; pooled (total over total) it reads differently. The table of docs/levers.md ("The
+recipes on 200 validation seeds").
+
+    python docs/chattering_gap.py [AGENT]   # AGENT: residual_ppo (default) or a run folder
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+from learned import TEST_SEED
+from select_residual import VALIDATION_SEED
+
+from evaluation.episodes import check_controllers, episode_rows
+
+BINS = (0.0, 2.5, 3.5, 5.0, np.inf)  # antsmc_ndo's chattering in the episode [1/s]
+RANGES = list(zip(BINS[:-1], BINS[1:], strict=True))
+SETS = {"validation (200)": (VALIDATION_SEED, 200), "test (50)": (TEST_SEED, 50)}
+
+
+def chattering(controller: str, seeds: list[int]) -> np.ndarray:
+    return np.array([r["chattering"] for r in episode_rows(controller, "randomized", seeds)[0]])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("agent", nargs="?", default="residual_ppo", help="a registry name or a run folder")
+    args = parser.parse_args()
+    try:
+        check_controllers([args.agent])
+    except ValueError as error:
+        parser.error(str(error))
+    bins = [f"{lo:g}-{hi:g}/s" if np.isfinite(hi) else f">= {lo:g}/s" for lo, hi in RANGES]
+    print("episodes (their share) and mean ratio, by antsmc_ndo's chattering in the episode")
+    print("| seeds | mean of ratios | pooled | " + " | ".join(bins) + " |")
+    print("|---" * (3 + len(bins)) + "|")
+    for name, (first, count) in SETS.items():
+        seeds = list(range(first, first + count))
+        base, mine = chattering("antsmc_ndo", seeds), chattering(args.agent, seeds)
+        ratio = mine / base - 1.0
+        cells = []
+        for lo, hi in RANGES:
+            inside = (base >= lo) & (base < hi)
+            cells.append(f"{inside.sum()} ({inside.mean():.0%}), {ratio[inside].mean():+.1%}" if inside.any() else "0")
+        print(f"| {name} | {ratio.mean():+.1%} | {mine.sum() / base.sum() - 1.0:+.1%} | " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    main()
