@@ -107,7 +107,7 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
     if config.base_gains is not None:
         kwargs["gains"] = load_gains(config.base_gains, default_gains(BASE_CONTROLLER))
     if config.env == "residual":
-        return PipeRobotResidualSB3VecEnv(num_envs, residual_scale=config.residual_scale,
+        return PipeRobotResidualSB3VecEnv(num_envs, base=BASE_CONTROLLER, residual_scale=config.residual_scale,
                                           residual_cutoff=config.residual_cutoff,
                                           residual_filter_order=config.residual_filter_order,
                                           chattering_ratio_weight=config.chattering_ratio_weight,
@@ -115,7 +115,7 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
                                           estimator=config.estimator,
                                           residual_variation_weight=config.residual_variation_weight, **kwargs)
     if config.env == "gains":
-        return PipeRobotGainsSB3VecEnv(num_envs, gain_range=config.gain_range, **kwargs)
+        return PipeRobotGainsSB3VecEnv(num_envs, base=BASE_CONTROLLER, gain_range=config.gain_range, **kwargs)
     if config.env == "adversary":
         return PipeRobotAdversarySB3VecEnv(num_envs, controller=config.opponent, amplitude=config.amplitude,
                                            rate=config.rate, **kwargs)

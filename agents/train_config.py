@@ -163,9 +163,9 @@ class TrainConfig:
         for name in ("residual_variation_weight", "chattering_ratio_weight", "estimator_bandwidth"):
             if getattr(self, name) and self.env != "residual":
                 raise ValueError(f"{name} applies to the residual env only, not {self.env}")
-        if self.base_gains is not None and self.env not in STARTS_AS_BASE:
-            raise ValueError(f"base_gains applies to the {' and '.join(STARTS_AS_BASE)} envs only, not {self.env}")
         if self.base_gains is not None:
+            if self.env not in STARTS_AS_BASE:
+                raise ValueError(f"base_gains applies to the {' and '.join(STARTS_AS_BASE)} envs only, not {self.env}")
             load_gains(self.base_gains)  # a missing or malformed file is refused before anything is written
         if self.estimator != "alpha-beta" and self.estimator_bandwidth is None:
             raise ValueError(f"estimator {self.estimator} needs an estimator_bandwidth (its poles' frequency)")

@@ -16,11 +16,11 @@ import argparse
 import dataclasses
 from collections.abc import Callable
 
-import numpy as np
 from select_residual import add_validation_seeds, validation_seeds
 
 from baselines import ControllerGains, default_gains
 from evaluation.episodes import episode_rows
+from evaluation.stats import paired
 
 
 def _scaled(values: tuple[float, ...], factor: float) -> tuple[float, ...]:
@@ -72,7 +72,7 @@ def main() -> None:
         for knob, factor in pairs:
             gains = KNOBS[knob](gains, factor)
         rows = episode_rows("antsmc_ndo", "randomized", seeds, gains=gains)[0]
-        change = {k: np.mean([r[k] / b[k] - 1.0 for r, b in zip(rows, reference, strict=True)])
+        change = {k: paired([r[k] for r in rows], [b[k] for b in reference])["relative_mean"]
                   for k in ("rmse_x", "rmse_theta", "chattering")}
         label = ", ".join(f"{knob} x{factor:g}" for knob, factor in pairs)
         print(f"| {label} | {change['rmse_x']:+.1%} | {change['rmse_theta']:+.1%} | {change['chattering']:+.1%} "
