@@ -49,7 +49,7 @@ class Residual(NamedTuple):
     """Weight of the decision's chattering ratio in the smoothness term (``residual_env``); > 0
     also puts the base controller's running chattering rate in the observation."""
     previous: NDArray[np.float64]
-    """(N, 2): the previous residual action (the smoothness reward's reference)."""
+    """(N, action entries): the previous action (the smoothness reward's reference)."""
     added: NDArray[np.float64]
     """(N, 4): the residual torque added at the last tick, then the first stage's output when
     there are two (the low-pass filter's state)."""
@@ -74,6 +74,12 @@ class Residual(NamedTuple):
     obs: NDArray[np.float64]
     """(N, plant obs dim + N_FEATURES, + N_ESTIMATE with an estimator, + N_CHATTER_RATE with the
     chattering ratio): the agent's observation."""
+    boundary_layer_range: float
+    """The multiplier on the base controller's boundary layers at |a| = 1 of the action's last two
+    entries (``residual_env``); 0: the action is the residual alone."""
+    rows: NDArray[np.float64]
+    """(N, G_SIZE): each env's gain row, the base controller's with the boundary-layer multipliers
+    applied (with ``boundary_layer_range`` only)."""
 
 
 @_jit
@@ -325,29 +331,58 @@ def base_ticks(plant, cfg, kind, g, c, seen, i, extra_x, extra_th, keep, stages,
 
 
 @_jit
-def residual_env(plant, cfg, control, res, i, r_x, r_th):  # type: ignore[no-untyped-def]
-    """One decision of env i: the residual (r_x, r_th), a torque ``r * scale * tau_max``, is
+def scale_boundary_layers(base, a, boundary_layer_range, row):  # type: ignore[no-untyped-def]
+    """``row``'s boundary layers = the gain row ``base``'s times ``boundary_layer_range ** a``
+    (a: one exponent a joint); its other entries are left as they are."""
+    for j in range(2):
+        row[B.G_PHI + j] = base[B.G_PHI + j] * boundary_layer_range ** a[j]
+
+
+@_jit
+def boundary_layer_rows(base, exponents, boundary_layer_range, rows):  # type: ignore[no-untyped-def]
+    """``scale_boundary_layers`` for every row of ``exponents`` (N, 2) into ``rows`` (N, G_SIZE)."""
+    for i in range(exponents.shape[0]):
+        scale_boundary_layers(base, exponents[i], boundary_layer_range, rows[i])
+
+
+@_jit
+def residual_env(plant, cfg, control, res, i, a):  # type: ignore[no-untyped-def]
+    """One decision of env i: the residual (a[0], a[1]), a torque ``a * scale * tau_max``, is
     held for the decision period and added to the base controller's before saturation
-    (``base_ticks``). Effort and smoothness are on the residual, the agent's own action; the
-    smoothness term adds ``variation_weight`` times the residual torque's total variation, and
+    (``base_ticks``). With ``boundary_layer_range``, a[2:4] also set the base controller's
+    boundary layers to ``boundary_layer_range ** a`` times its own for the period (a zero
+    exponent: its own). Effort and smoothness are on the agent's action; the smoothness term
+    adds ``variation_weight`` times the residual torque's total variation, and
     ``chattering_ratio_weight`` times the chattering ratio: the applied torque's variation over
     the decision's ticks per tick, divided by the base controller's alone in this episode
     (``Residual.base_rate``), which the agent cannot change.
     """
     p = plant.params[i]
+    r_x, r_th = a[0], a[1]
     extra_x = r_x * res.scale * p[L.A_TAU_MAX]
     extra_th = r_th * res.scale * p[L.A_TAU_MAX + 1]
+    d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
+    effort = r_x * r_x + r_th * r_th
+    smooth = d_x * d_x + d_th * d_th
+    g = control.gains
+    if res.boundary_layer_range > 0.0:
+        g = res.rows[i]
+        scale_boundary_layers(control.gains, a[2:], res.boundary_layer_range, g)
+        for k in range(2, 4):
+            d = a[k] - res.previous[i, k]
+            effort += a[k] * a[k]
+            smooth += d * d
     start = plant.state[i, L.X_TICK]
-    added_variation, applied_variation = base_ticks(plant, cfg, control.kind, control.gains, control.state[i],
+    added_variation, applied_variation = base_ticks(plant, cfg, control.kind, g, control.state[i],
                                                     res.seen[i], i, extra_x, extra_th, res.keep, res.stages,
                                                     res.added[i], res.chatter[i], res.estimator_discount,
                                                     res.estimate[i], res.observer_gains, res.observer[i])
     ratio = applied_variation / (max(plant.state[i, L.X_TICK] - start, 1.0) * res.base_rate[i])
-    d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
-    plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * (r_x * r_x + r_th * r_th)
-    plant.out[i, L.O_SMOOTH] = (-p[L.R_W_SMOOTH] * (d_x * d_x + d_th * d_th) - res.variation_weight * added_variation
+    plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * effort
+    plant.out[i, L.O_SMOOTH] = (-p[L.R_W_SMOOTH] * smooth - res.variation_weight * added_variation
                                 - res.chattering_ratio_weight * ratio)
-    res.previous[i, 0], res.previous[i, 1] = r_x, r_th
+    for k in range(a.shape[0]):
+        res.previous[i, k] = a[k]
     observe_env(plant, control, res, i)
 
 
@@ -380,7 +415,7 @@ def residual_step_batch(plant, cfg, control, res, residual, active):  # type: ig
     """``residual_env`` for the active envs, one after the other."""
     for i in range(residual.shape[0]):
         if active[i]:
-            residual_env(plant, cfg, control, res, i, residual[i, 0], residual[i, 1])
+            residual_env(plant, cfg, control, res, i, residual[i])
 
 
 @_jit_parallel
@@ -388,7 +423,7 @@ def residual_step_batch_parallel(plant, cfg, control, res, residual, active):  #
     """``residual_step_batch`` with the envs shared among Numba's threads."""
     for i in numba.prange(residual.shape[0]):
         if active[i]:
-            residual_env(plant, cfg, control, res, i, residual[i, 0], residual[i, 1])
+            residual_env(plant, cfg, control, res, i, residual[i])
 
 
 N_GAIN_ACTIONS = 6

@@ -25,6 +25,7 @@ from numpy.typing import NDArray
 from agents._kernel import (
     N_CHATTER_RATE,
     N_ESTIMATE,
+    boundary_layer_rows,
     chatter_rate,
     estimate_ticks,
     observer_ticks,
@@ -134,8 +135,10 @@ class LearnedController:
         self._estimated = np.zeros((num_envs, N_ESTIMATE))
         self._observer = np.zeros((num_envs, B.C_SIZE))  # the observer estimator's rows, as the residual env's
         self._chatter = np.zeros((num_envs, 3))  # the base controller's own torque variation, as the residual env's
-        self._gain_rows = None if self.env_kind != "gains" or self.base is None else np.tile(
-            self.base.arrays.gains, (num_envs, 1))
+        self.boundary_layer_range = float(description.get("boundary_layer_range") or 0.0)
+        """A residual agent's multiplier on its base's boundary layers at |a| = 1 (0: none)."""
+        self._gain_rows = None if self.base is None or not (self.env_kind == "gains" or self.boundary_layer_range) \
+            else np.tile(self.base.arrays.gains, (num_envs, 1))
 
     def reset(self, indices: NDArray[np.int64] | list[int] | None = None) -> None:
         rows = slice(None) if indices is None else np.asarray(indices, dtype=np.int64)
@@ -188,17 +191,20 @@ class LearnedController:
                 self._held[deciding] = np.clip(self.policy.act(self._stack[deciding]), -1.0, 1.0)
             if self._gain_rows is not None and self.base is not None:
                 rows, held = self._gain_rows[deciding], self._held[deciding]
-                scaled_gain_rows(self.base.arrays.gains, held, self.gain_range, rows, np.empty_like(held))
+                if self.env_kind == "gains":
+                    scaled_gain_rows(self.base.arrays.gains, held, self.gain_range, rows, np.empty_like(held))
+                else:
+                    boundary_layer_rows(self.base.arrays.gains, held[:, 2:], self.boundary_layer_range, rows)
                 self._gain_rows[deciding] = rows
         self._ticks += 1
         if self.base is None:
             out = self._held.astype(np.float32)
-        elif self._gain_rows is not None:
+        elif self.env_kind == "gains":
             out = self.base.act(obs, gain_rows=self._gain_rows)
         else:
-            extra = self._held * self.residual_scale * self.tau_max
+            extra = self._held[:, :2] * self.residual_scale * self.tau_max
             out = self.base.act(obs, extra=low_pass_tick(self._added, extra, self.residual_keep,
-                                                         self.residual_filter_order))
+                                                         self.residual_filter_order), gain_rows=self._gain_rows)
             if self.chattering_rate_observed:
                 own_chatter_ticks(self.base.arrays, self._chatter)
         return (out[0] if single else out), None

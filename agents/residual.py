@@ -20,7 +20,7 @@ from agents import _kernel
 from baselines import layout as B
 from baselines.controllers import ClassicalController, make_controller
 from baselines.gains import ControllerGains, gains_from_dict
-from pipe_robot_env.core import BatchCore
+from pipe_robot_env.core import PLANT_ACTIONS, BatchCore
 from pipe_robot_env.env import PipeRobotEnv
 from pipe_robot_env.kernel import Plant, bind
 from pipe_robot_env.scenario import Scenario
@@ -30,6 +30,12 @@ DEFAULT_RESIDUAL_SCALE = 0.2
 """Residual torque at |a| = 1, as a fraction of tau_max: large enough to correct the base
 controller's errors (its steady torques are a few percent of the limits), small enough that a
 poor policy cannot take the robot far from what the base controller does."""
+MAX_BOUNDARY_LAYER_RANGE = 10.0
+"""The largest ``boundary_layer_range``: a tenth of the tuned boundary layer already chatters
+several times as much, and ten times it tracks no better than a far weaker controller."""
+BOUNDARY_LAYER_ACTIONS = ("boundary layer x", "boundary layer theta")
+"""The action's entries after the residual's with ``boundary_layer_range``: exponents of the
+multipliers on the base controller's boundary layers."""
 BASE_FEATURES = ("error", "sliding", "d_hat", "k_hat", "tau_base")
 """Observation entries after the plant's, each a pair (axial, arm): the base controller's
 tracking error on its estimates (scaled like the plant's error), sliding variable / phi,
@@ -112,6 +118,17 @@ def checked_variation_weight(weight: float, name: str = "residual_variation_weig
     return float(weight)
 
 
+def checked_boundary_layer_range(value: float | None) -> float | None:
+    """``boundary_layer_range`` as a float (None: the action is the residual alone), refused
+    outside (1, MAX_BOUNDARY_LAYER_RANGE] in one line."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 1.0 < value <= MAX_BOUNDARY_LAYER_RANGE:
+        raise ValueError(f"boundary_layer_range must be None or a number in (1, {MAX_BOUNDARY_LAYER_RANGE:g}] (the "
+                         f"multiplier on the base controller's boundary layers at |a| = 1), got {value!r}")
+    return float(value)
+
+
 class ResidualCore(BatchCore):
     """The plant's batched core with a batched base controller inside."""
 
@@ -120,7 +137,7 @@ class ResidualCore(BatchCore):
                  num_threads: int | None = None, residual_cutoff: float | None = None,
                  residual_variation_weight: float = 0.0, residual_filter_order: int = 1,
                  chattering_ratio_weight: float = 0.0, estimator_bandwidth: float | None = None,
-                 estimator: str = "alpha-beta"):
+                 estimator: str = "alpha-beta", boundary_layer_range: float | None = None):
         if not 0.0 < residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
         keep = residual_keep(residual_cutoff, scenario.control_dt)
@@ -128,6 +145,10 @@ class ResidualCore(BatchCore):
         variation_weight = checked_variation_weight(residual_variation_weight)
         ratio_weight = checked_variation_weight(chattering_ratio_weight, "chattering_ratio_weight")
         estimator_discount(estimator_bandwidth, scenario.control_dt)  # refused before anything is built
+        self.boundary_layer_range = checked_boundary_layer_range(boundary_layer_range)
+        if self.boundary_layer_range is not None:
+            self.action_entries = (*PLANT_ACTIONS, *BOUNDARY_LAYER_ACTIONS)
+            self.action_meaning = "residual torques and boundary-layer exponents"
         super().__init__(scenario, num_envs, full_state, num_threads)
         controller = make_controller(base, scenario, num_envs, gains=gains)
         if not isinstance(controller, ClassicalController):
@@ -142,10 +163,11 @@ class ResidualCore(BatchCore):
         self.obs = np.zeros((num_envs, self.obs_dim))
         self.residual_cutoff = residual_cutoff
         self.residual = _kernel.Residual(self.residual_scale, keep, order, variation_weight, ratio_weight,
-                                         np.zeros((num_envs, 2)), np.zeros((num_envs, 4)), np.zeros((num_envs, 3)),
-                                         np.ones(num_envs), discount, scenario.control_dt, np.zeros((num_envs, 5)),
-                                         observer_gains, np.zeros((num_envs, B.C_SIZE)),
-                                         np.zeros_like(self.plant_obs), self.obs)
+                                         np.zeros((num_envs, self.action_dim)), np.zeros((num_envs, 4)),
+                                         np.zeros((num_envs, 3)), np.ones(num_envs), discount, scenario.control_dt,
+                                         np.zeros((num_envs, 5)), observer_gains, np.zeros((num_envs, B.C_SIZE)),
+                                         np.zeros_like(self.plant_obs), self.obs, self.boundary_layer_range or 0.0,
+                                         np.tile(controller.arrays.gains, (num_envs, 1)))
         # the chattering ratio's denominator: each episode replayed with the base controller alone
         self._alone: tuple[Plant, Any] | None = None
         if ratio_weight:
@@ -217,11 +239,13 @@ class _ResidualShell:
     _chattering_ratio_weight: float
     _estimator_bandwidth: float | None
     _estimator: str
+    _boundary_layer_range: float | None
 
     def _set_residual(self, base: str, residual_scale: float, gains: ControllerGains | dict | None,
                       residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                       residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
-                      estimator_bandwidth: float | None = None, estimator: str = "alpha-beta") -> None:
+                      estimator_bandwidth: float | None = None, estimator: str = "alpha-beta",
+                      boundary_layer_range: float | None = None) -> None:
         self._base = base
         self._residual_scale = residual_scale
         self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
@@ -231,13 +255,14 @@ class _ResidualShell:
         self._chattering_ratio_weight = chattering_ratio_weight
         self._estimator_bandwidth = estimator_bandwidth
         self._estimator = estimator
+        self._boundary_layer_range = boundary_layer_range
 
     def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
                    ) -> BatchCore:
         return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains,
                             num_threads, self._residual_cutoff, self._residual_variation_weight,
                             self._residual_filter_order, self._chattering_ratio_weight, self._estimator_bandwidth,
-                            self._estimator)
+                            self._estimator, self._boundary_layer_range)
 
 
 class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
@@ -253,6 +278,13 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     ``Box(-1, 1, (2,), float32)``: the residual ``a * residual_scale * tau_max`` [N, N m],
     held for ``decision_period`` ticks and added to the base torque before saturation. A zero
     action is the base controller alone, bit for bit.
+
+    With ``boundary_layer_range`` (r), ``Box(-1, 1, (4,), float32)``: the residual, then two
+    exponents that set the base controller's boundary layers phi (x, theta) to ``r ** a``
+    times its own, held for the same period. The boundary layer is also the adaptation's dead
+    zone, so it scales both; the observation's sliding variable stays scaled by the base's own
+    phi. A sliding-mode law with a wider layer chatters less and tracks less tightly: the agent
+    can trade the two episode by episode, and win accuracy back with the residual.
 
     ## Observation Space
 
@@ -291,7 +323,8 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
 
     ## Rewards
 
-    As ``PipeRobot-v0``'s tracking term; the effort and smoothness terms are on the residual.
+    As ``PipeRobot-v0``'s tracking term; the effort and smoothness terms are on the agent's
+    action (the residual, and the boundary-layer exponents with ``boundary_layer_range``).
     The smoothness term also takes ``residual_variation_weight`` times the residual torque's
     total variation over the decision's ticks (each joint / tau_max): the chattering metric's
     measure of what the agent adds, without the base controller's own chatter in it. And it
@@ -315,7 +348,8 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     filter that falls off at 40 dB a decade instead of 20), ``residual_variation_weight`` and
     ``chattering_ratio_weight`` (each in [0, 1000], default 0: see Rewards) and
     ``estimator_bandwidth`` (None, the default, or a frequency [Hz] up to the control rate's
-    Nyquist) and ``estimator`` (``"alpha-beta"`` or ``"observer"``): see Observation Space. Info adds
+    Nyquist) and ``estimator`` (``"alpha-beta"`` or ``"observer"``): see Observation Space;
+    ``boundary_layer_range`` (None, the default, or a number in (1, 10]): see Action Space. Info adds
     ``tau_base`` and ``tau_residual`` (the torque added at the last tick).
 
     ## Version History
@@ -327,9 +361,11 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                  residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
-                 estimator_bandwidth: float | None = None, estimator: str = "alpha-beta", **kwargs: Any):
+                 estimator_bandwidth: float | None = None, estimator: str = "alpha-beta",
+                 boundary_layer_range: float | None = None, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
-                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator)
+                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator,
+                           boundary_layer_range)
         super().__init__(scenario, **kwargs)
 
 
@@ -340,8 +376,10 @@ class PipeRobotResidualVectorEnv(_ResidualShell, PipeRobotVectorEnv):
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                  residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
-                 estimator_bandwidth: float | None = None, estimator: str = "alpha-beta", **kwargs: Any):
+                 estimator_bandwidth: float | None = None, estimator: str = "alpha-beta",
+                 boundary_layer_range: float | None = None, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
-                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator)
+                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator,
+                           boundary_layer_range)
         super().__init__(num_envs, scenario, **kwargs)
 

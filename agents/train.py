@@ -113,7 +113,8 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
                                           chattering_ratio_weight=config.chattering_ratio_weight,
                                           estimator_bandwidth=config.estimator_bandwidth,
                                           estimator=config.estimator,
-                                          residual_variation_weight=config.residual_variation_weight, **kwargs)
+                                          residual_variation_weight=config.residual_variation_weight,
+                                          boundary_layer_range=config.boundary_layer_range, **kwargs)
     if config.env == "gains":
         return PipeRobotGainsSB3VecEnv(num_envs, base=BASE_CONTROLLER, gain_range=config.gain_range, **kwargs)
     if config.env == "adversary":
@@ -242,8 +243,6 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     n_envs = int(params.pop("n_envs", 1))
     policy = params.pop("policy", "MlpPolicy")
     noise_type, noise_std = params.pop("noise_type", None), params.pop("noise_std", 0.1)
-    if noise_type == "normal":
-        params["action_noise"] = NormalActionNoise(np.zeros(2), noise_std * np.ones(2))
     saved = {**params, "n_envs": n_envs, "policy": policy,
              "action_noise": f"{noise_type}({noise_std})" if noise_type else None}
     out.mkdir(parents=True, exist_ok=True)
@@ -251,6 +250,9 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
         {"config": to_dict(config), "hyperparams": saved, "total_timesteps": total}, sort_keys=False))
 
     train_env = make_vec_env(config, n_envs)
+    if noise_type == "normal":
+        entries = train_env.action_space.shape[0]
+        params["action_noise"] = NormalActionNoise(np.zeros(entries), noise_std * np.ones(entries))
     driven = train_env if config.adversary is None else AdversaryInTheLoop(train_env, config.adversary,
                                                                             adversary_scales(config.adversary))
     env = _stacked(VecMonitor(driven), config)
@@ -330,7 +332,7 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
         residual_cutoff=config.residual_cutoff if config.env == "residual" else None,
         residual_filter_order=config.residual_filter_order,
         estimator_bandwidth=config.estimator_bandwidth if config.env == "residual" else None,
-        estimator=config.estimator,
+        estimator=config.estimator, boundary_layer_range=config.boundary_layer_range,
         chattering_rate=config.env == "residual" and config.chattering_ratio_weight > 0,
         gain_range=config.gain_range if config.env == "gains" else None, history=config.history,
         base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,

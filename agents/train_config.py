@@ -11,7 +11,13 @@ from typing import Any, Literal
 from agents.adversary import DEFAULT_AMPLITUDE, DEFAULT_RATE
 from agents.gain_scheduling import DEFAULT_GAIN_RANGE
 from agents.registry import all_controllers
-from agents.residual import DEFAULT_RESIDUAL_SCALE, Estimator, checked_filter_order, checked_variation_weight
+from agents.residual import (
+    DEFAULT_RESIDUAL_SCALE,
+    Estimator,
+    checked_boundary_layer_range,
+    checked_filter_order,
+    checked_variation_weight,
+)
 from baselines import load_gains
 
 ENV_IDS = {"residual": "PipeRobotResidual-v0", "gains": "PipeRobotGains-v0", "pure": "PipeRobot-v0",
@@ -78,6 +84,12 @@ class TrainConfig:
     """YAML file of the base controller's gains, over its shipped tuned ones, e.g. ``sliding: {phi:
     [0.11, 0.28]}`` (residual and gains envs; unset: the tuned gains). The agent ships with them:
     a wider boundary layer chatters less, and the agent can win back its accuracy."""
+    boundary_layer_range: float | None = None
+    """The multiplier on the base controller's boundary layers at |a| = 1, in (1, 10] (residual
+    env only; unset: none): the action gains two exponents, one a joint, that widen or narrow
+    the base's boundary layer by up to this factor, besides the residual torque. A wider layer
+    chatters less and tracks less tightly; with a chattering term in the reward the agent can
+    trade the two where it pays."""
     gain_range: float = DEFAULT_GAIN_RANGE
     """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
     opponent: str = "antsmc_ndo"
@@ -160,7 +172,9 @@ class TrainConfig:
         if self.residual_filter_order != 1 and self.env != "residual":
             raise ValueError(f"residual_filter_order applies to the residual env only, not {self.env}")
         checked_variation_weight(self.chattering_ratio_weight, "chattering_ratio_weight")
-        for name in ("residual_variation_weight", "chattering_ratio_weight", "estimator_bandwidth"):
+        checked_boundary_layer_range(self.boundary_layer_range)
+        for name in ("residual_variation_weight", "chattering_ratio_weight", "estimator_bandwidth",
+                     "boundary_layer_range"):
             if getattr(self, name) and self.env != "residual":
                 raise ValueError(f"{name} applies to the residual env only, not {self.env}")
         if self.base_gains is not None:

@@ -228,9 +228,11 @@ class PipeRobotResidualSB3VecEnv(_ResidualShell, PipeRobotSB3VecEnv):
                  residual_scale: float = DEFAULT_RESIDUAL_SCALE, gains: ControllerGains | dict | None = None,
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                  residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
-                 estimator_bandwidth: float | None = None, estimator: str = "alpha-beta", **kwargs: Any):
+                 estimator_bandwidth: float | None = None, estimator: str = "alpha-beta",
+                 boundary_layer_range: float | None = None, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
-                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator)
+                           residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator,
+                           boundary_layer_range)
         super().__init__(num_envs, scenario, **kwargs)
 
 

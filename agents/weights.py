@@ -34,7 +34,7 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
-from agents.residual import ESTIMATORS
+from agents.residual import ESTIMATORS, MAX_BOUNDARY_LAYER_RANGE
 
 FORMAT = "pipe-robot-policy/1"
 WEIGHTS_FILE = "policy.safetensors"
@@ -333,6 +333,12 @@ def check_description(d: Any, where: Path | str) -> None:
     if d.get("estimator", ESTIMATORS[0]) not in ESTIMATORS or (
             d.get("estimator") == "observer" and bandwidth is None):  # absent before the option: alpha-beta
         fail("estimator", "alpha-beta, or observer with an estimator_bandwidth")
+    layers = d.get("boundary_layer_range")  # absent in files written before the option: none
+    if layers is not None and not (d["env"] == "residual" and number(layers)
+                                   and 1.0 < layers <= MAX_BOUNDARY_LAYER_RANGE):
+        fail("boundary_layer_range", f"null, or in (1, {MAX_BOUNDARY_LAYER_RANGE:g}] for a residual agent")
+    if d["env"] == "residual" and d["action"]["shape"] != [2 if layers is None else 4]:
+        fail("action.shape", "[2] for a residual agent, [4] with a boundary_layer_range")
     if d["env"] == "gains" and not (number(gain_range) and 1.0 < gain_range <= 100.0):
         fail("gain_range", "in (1, 100] for a gains agent")
     if d["env"] != "gains" and gain_range is not None:
@@ -344,7 +350,8 @@ def check_description(d: Any, where: Path | str) -> None:
 def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: int, full_state: bool = False,
                   residual_scale: float | None = None, residual_cutoff: float | None = None,
                   residual_filter_order: int = 1, estimator_bandwidth: float | None = None,
-                  estimator: str = "alpha-beta", chattering_rate: bool = False, gain_range: float | None = None,
+                  estimator: str = "alpha-beta", boundary_layer_range: float | None = None,
+                  chattering_rate: bool = False, gain_range: float | None = None,
                   history: int = 1, base_controller: str | None = None, base_gains: Any = None,
                   training: dict[str, Any] | None = None, normalizer: Any = None,
                   adversary: dict[str, Any] | None = None) -> Path:
@@ -354,7 +361,8 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
     ``normalizer`` the SB3 ``VecNormalize`` whose observation statistics the model learned on;
     ``adversary`` an adversary's opponent and budgets (``{opponent, amplitude, rate}``);
     ``estimator``: which state estimator runs at ``estimator_bandwidth`` (``agents.residual.ESTIMATORS``);
-    ``chattering_rate``: a residual agent observes its base controller's running chattering rate
+    ``boundary_layer_range``: a residual agent's action also scales its base controller's
+    boundary layers (``agents.residual.PipeRobotResidualEnv``); ``chattering_rate``: a residual agent observes its base controller's running chattering rate
     (trained with the chattering ratio)."""
     algorithm, layers, activation, output, state = _actor(model)
     folder = Path(folder)
@@ -395,6 +403,8 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
         "estimator_bandwidth": float(estimator_bandwidth) if env == "residual" and estimator_bandwidth is not None
         else None,
         **({"estimator": estimator} if env == "residual" and estimator_bandwidth is not None else {}),
+        **({"boundary_layer_range": float(boundary_layer_range)}
+           if env == "residual" and boundary_layer_range is not None else {}),
         "gain_range": float(gain_range or 0.0) if env == "gains" else None,
         "base_controller": base,
         **({"adversary": adversary} if env == "adversary" else {}),

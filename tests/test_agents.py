@@ -7,6 +7,7 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import pytest
+from numpy.typing import NDArray
 
 import agents  # noqa: F401  (registers PipeRobotResidual-v0)
 from agents._kernel import (
@@ -30,6 +31,7 @@ from agents.train import (
 )
 from agents.vec_env import PipeRobotResidualSB3VecEnv
 from agents.weights import DESCRIPTION_FILE, WEIGHTS_FILE, load_policy
+from baselines import default_gains
 from baselines import make_controller as make_classical
 from evaluation.episodes import episode_rows
 from evaluation.rollout import run_episodes
@@ -136,21 +138,21 @@ def test_the_same_seed_trains_the_same_weights_and_another_seed_others(algo: str
     assert weights(0, "again") == first
     assert weights(1, "other") != first
 
-def _replay_matches_the_env(path: Path, env_id: str, seed: int, **env_kwargs: object) -> float:
+def _replay_matches_the_env(path: Path, env_id: str, seed: int, **env_kwargs: object) -> NDArray[np.float32]:
     """Drive ``env_id`` with the weights-only policy in ``path`` and replay the same agent, as a
     LearnedController, on PipeRobot-v0 every tick: the same true states, bit for bit. Returns the
-    largest action the policy took."""
+    largest action the policy took, entry by entry."""
     env = gym.make(f"agents:{env_id}", scenario="randomized", **env_kwargs)
     plain = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1,
                      full_state=bool(env_kwargs.get("full_state", False)))
     controller = LearnedController("tiny", path, "randomized")
     obs, _ = env.reset(seed=seed)
     obs_plain, _ = plain.reset(seed=seed)
-    largest = 0.0
+    largest = np.zeros(env.action_space.shape, np.float32)
     for k in range(60):
         # the weights-only policy the controller loads (its actions equal SB3's: tests/test_weights.py)
         action = controller.policy.act(obs[None])[0]
-        largest = max(largest, float(np.abs(action).max()))
+        largest = np.maximum(largest, np.abs(action))
         obs, _, term, trunc, info = env.step(action)
         for tick in range(10):
             a, _ = controller.predict(obs_plain, episode_start=np.array([k == 0 and tick == 0]))
@@ -167,11 +169,49 @@ def test_learned_residual_controller_matches_the_residual_env(tmp_path) -> None:
     _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=9)
 
 
+def test_learned_residual_controller_with_boundary_layers_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    path = train(TrainConfig(algo="sac", out=str(tmp_path / "b"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, boundary_layer_range=2.0))
+    description = load_policy(path.parent).description
+    assert (description["boundary_layer_range"], description["action"]["shape"]) == (2.0, [4])
+    largest = _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=6, boundary_layer_range=2.0)
+    assert largest[2:].min() > 1e-3, "the policy never moved a boundary layer: the replay would not check them"
+
+
+def test_the_boundary_layer_exponents_scale_the_base_controllers_boundary_layers() -> None:
+    # a held exponent is the base controller with its boundary layers scaled, and zero is the base itself
+    gains = default_gains("antsmc_ndo").to_dict()
+    exponents = np.array([0.5, -0.75])
+    gains["sliding"]["phi"] = list(np.array(gains["sliding"]["phi"]) * 2.0 ** exponents)
+    for held, base_gains in ((exponents, gains), (np.zeros(2), None)):
+        hybrid = gym.make("agents:PipeRobotResidual-v0", boundary_layer_range=2.0)
+        alone = gym.make("agents:PipeRobotResidual-v0", gains=base_gains)
+        hybrid.reset(seed=8)
+        alone.reset(seed=8)
+        for _ in range(200):
+            info = hybrid.step(np.concatenate([np.zeros(2), held]).astype(np.float32))[4]
+            info_alone = alone.step(np.zeros(2, np.float32))[4]
+            np.testing.assert_array_equal(info["q"], info_alone["q"])
+            np.testing.assert_array_equal(info["tau_applied"], info_alone["tau_applied"])
+
+
+def test_a_bad_boundary_layer_range_is_refused_in_one_line() -> None:
+    for bad in (1.0, 20.0, True):
+        with pytest.raises(ValueError, match=r"boundary_layer_range must be None or a number in \(1, 10\]"):
+            gym.make("agents:PipeRobotResidual-v0", boundary_layer_range=bad)
+    with pytest.raises(ValueError, match="boundary_layer_range applies to the residual env only, not gains"):
+        TrainConfig(env="gains", out="unused", boundary_layer_range=2.0)
+    env = gym.make("agents:PipeRobotResidual-v0", boundary_layer_range=2.0)
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=r"action must have shape \(4,\)"):
+        env.step(np.zeros(2, np.float32))
+
+
 def test_learned_gains_controller_matches_the_gains_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
     path = train(TrainConfig(algo="sac", env="gains", out=str(tmp_path / "g"), total_timesteps=200, eval_freq=0,
                              checkpoint_freq=0, progress_bar=False, hyperparams=TINY))
     assert load_policy(path.parent).description["gain_range"] == 3.0
-    largest = _replay_matches_the_env(path, "PipeRobotGains-v0", seed=4)
+    largest = _replay_matches_the_env(path, "PipeRobotGains-v0", seed=4).max()
     assert largest > 1e-3, "the policy never moved the gains: the comparison would be the base controller's"
 
 
@@ -385,7 +425,7 @@ def test_learned_residual_controller_with_the_chattering_ratio_matches_the_env(t
     description = load_policy(path.parent).description
     assert description["observation"]["chattering_rate"] is True and description["observation"]["shape"] == [28]
     assert _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=6, chattering_ratio_weight=1.0,
-                                   estimator_bandwidth=25.0) > 0.0
+                                   estimator_bandwidth=25.0).max() > 0.0
 
 
 def test_reward_weights_out_of_range_are_refused_in_one_line(tmp_path) -> None:  # type: ignore[no-untyped-def]
@@ -460,7 +500,7 @@ def test_learned_residual_controller_with_the_observer_estimator_matches_the_env
                              estimator="observer", residual_cutoff=10.0))
     assert load_policy(path.parent).description["estimator"] == "observer"
     assert _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=5, estimator_bandwidth=4.0,
-                                   estimator="observer", residual_cutoff=10.0) > 0.0
+                                   estimator="observer", residual_cutoff=10.0).max() > 0.0
     # an older run's export, from its model.zip and config.yaml, is the one training wrote
     exported = {name: (path.parent / name).read_bytes() for name in (DESCRIPTION_FILE, WEIGHTS_FILE)}
     for name in exported:
@@ -480,7 +520,7 @@ def test_learned_residual_controller_with_a_state_estimator_matches_the_env(tmp_
                              residual_cutoff=10.0))
     assert load_policy(path.parent).description["estimator_bandwidth"] == 25.0
     assert _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=5, estimator_bandwidth=25.0,
-                                   residual_cutoff=10.0) > 0.0
+                                   residual_cutoff=10.0).max() > 0.0
     with pytest.raises(ValueError, match=r"estimator_bandwidth must be None or a frequency in \(0, 500\] Hz"):
         gym.make("agents:PipeRobotResidual-v0", estimator_bandwidth=600.0)
     with pytest.raises(ValueError, match="estimator_bandwidth applies to the residual env only, not pure"):
