@@ -49,7 +49,7 @@ class Residual(NamedTuple):
     """Weight of the decision's chattering ratio in the smoothness term (``residual_env``); > 0
     also puts the base controller's running chattering rate in the observation."""
     previous: NDArray[np.float64]
-    """(N, action entries): the previous action (the smoothness reward's reference)."""
+    """(N, 2): the previous residual action (the smoothness reward's reference)."""
     added: NDArray[np.float64]
     """(N, 4): the residual torque added at the last tick, then the first stage's output when
     there are two (the low-pass filter's state)."""
@@ -351,7 +351,8 @@ def residual_env(plant, cfg, control, res, i, a):  # type: ignore[no-untyped-def
     held for the decision period and added to the base controller's before saturation
     (``base_ticks``). With ``boundary_layer_range``, a[2:4] also set the base controller's
     boundary layers to ``boundary_layer_range ** a`` times its own for the period (a zero
-    exponent: its own). Effort and smoothness are on the agent's action; the smoothness term
+    exponent: its own). Effort and smoothness are on the residual: what a boundary layer costs
+    is what it does to the torque, which the chattering ratio measures. The smoothness term
     adds ``variation_weight`` times the residual torque's total variation, and
     ``chattering_ratio_weight`` times the chattering ratio: the applied torque's variation over
     the decision's ticks per tick, divided by the base controller's alone in this episode
@@ -362,27 +363,20 @@ def residual_env(plant, cfg, control, res, i, a):  # type: ignore[no-untyped-def
     extra_x = r_x * res.scale * p[L.A_TAU_MAX]
     extra_th = r_th * res.scale * p[L.A_TAU_MAX + 1]
     d_x, d_th = r_x - res.previous[i, 0], r_th - res.previous[i, 1]
-    effort = r_x * r_x + r_th * r_th
-    smooth = d_x * d_x + d_th * d_th
     g = control.gains
     if res.boundary_layer_range > 0.0:
         g = res.rows[i]
         scale_boundary_layers(control.gains, a[2:], res.boundary_layer_range, g)
-        for k in range(2, 4):
-            d = a[k] - res.previous[i, k]
-            effort += a[k] * a[k]
-            smooth += d * d
     start = plant.state[i, L.X_TICK]
     added_variation, applied_variation = base_ticks(plant, cfg, control.kind, g, control.state[i],
                                                     res.seen[i], i, extra_x, extra_th, res.keep, res.stages,
                                                     res.added[i], res.chatter[i], res.estimator_discount,
                                                     res.estimate[i], res.observer_gains, res.observer[i])
     ratio = applied_variation / (max(plant.state[i, L.X_TICK] - start, 1.0) * res.base_rate[i])
-    plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * effort
-    plant.out[i, L.O_SMOOTH] = (-p[L.R_W_SMOOTH] * smooth - res.variation_weight * added_variation
+    plant.out[i, L.O_EFFORT] = -p[L.R_W_EFFORT] * 0.5 * (r_x * r_x + r_th * r_th)
+    plant.out[i, L.O_SMOOTH] = (-p[L.R_W_SMOOTH] * (d_x * d_x + d_th * d_th) - res.variation_weight * added_variation
                                 - res.chattering_ratio_weight * ratio)
-    for k in range(a.shape[0]):
-        res.previous[i, k] = a[k]
+    res.previous[i, 0], res.previous[i, 1] = r_x, r_th
     observe_env(plant, control, res, i)
 
 

@@ -210,6 +210,11 @@ class LearnedController:
         return (out[0] if single else out), None
 
     @property
+    def held_action(self) -> NDArray[np.float64]:
+        """(N, action entries): the action the policy holds until its next decision, in [-1, 1]."""
+        return self._held.copy()
+
+    @property
     def residual_torque(self) -> NDArray[np.float64]:
         """(N, 2) [N, N m]: the torque a residual agent added at the last tick, after its low-pass
         (zero for other agents)."""

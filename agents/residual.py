@@ -163,7 +163,7 @@ class ResidualCore(BatchCore):
         self.obs = np.zeros((num_envs, self.obs_dim))
         self.residual_cutoff = residual_cutoff
         self.residual = _kernel.Residual(self.residual_scale, keep, order, variation_weight, ratio_weight,
-                                         np.zeros((num_envs, self.action_dim)), np.zeros((num_envs, 4)),
+                                         np.zeros((num_envs, 2)), np.zeros((num_envs, 4)),
                                          np.zeros((num_envs, 3)), np.ones(num_envs), discount, scenario.control_dt,
                                          np.zeros((num_envs, 5)), observer_gains, np.zeros((num_envs, B.C_SIZE)),
                                          np.zeros_like(self.plant_obs), self.obs, self.boundary_layer_range or 0.0,
@@ -323,8 +323,9 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
 
     ## Rewards
 
-    As ``PipeRobot-v0``'s tracking term; the effort and smoothness terms are on the agent's
-    action (the residual, and the boundary-layer exponents with ``boundary_layer_range``).
+    As ``PipeRobot-v0``'s tracking term; the effort and smoothness terms are on the residual
+    (not on the boundary-layer exponents, whose cost is what they do to the torque: the
+    chattering ratio below measures it).
     The smoothness term also takes ``residual_variation_weight`` times the residual torque's
     total variation over the decision's ticks (each joint / tau_max): the chattering metric's
     measure of what the agent adds, without the base controller's own chatter in it. And it

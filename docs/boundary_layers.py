@@ -1,0 +1,62 @@
+"""How far a residual agent trained with ``--boundary-layer-range`` moves its base controller's
+boundary layers, on validation seeds: the multiplier it holds on each joint's phi, over every
+tick of each episode (its mean, and the 10th and 90th percentiles over the ticks), and over all
+the episodes together.
+
+    python docs/boundary_layers.py runs/residual_ppo_blr/seed_1 --seeds 10
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import gymnasium as gym
+import numpy as np
+
+import agents  # noqa: F401  (registers the envs)
+from agents.policies import LearnedController
+
+VALIDATION_SEED = 20_000
+
+
+def multipliers(run: str, seed: int) -> np.ndarray:
+    """(ticks, 2): the boundary-layer multipliers the agent in ``run`` holds at each tick of the
+    validation episode ``seed``, driving PipeRobot-v0 as the benchmark does."""
+    controller = LearnedController("agent", run, "randomized")
+    if not controller.boundary_layer_range:
+        raise SystemExit(f"{run}: trained without --boundary-layer-range, it holds its base's boundary layers")
+    env = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1)
+    obs, _ = env.reset(seed=seed)
+    held = []
+    done = False
+    while not done:
+        action, _ = controller.predict(obs)
+        held.append(controller.boundary_layer_range ** controller.held_action[0, 2:])
+        obs, _, terminated, truncated, _ = env.step(action)
+        done = terminated or truncated
+    return np.array(held)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("run", help="a run folder (or policy.yaml) of a residual agent with boundary-layer exponents")
+    parser.add_argument("--seeds", type=int, default=10, help="validation episodes, from seed 20000 (default 10)")
+    args = parser.parse_args()
+    if args.seeds < 1:
+        parser.error(f"--seeds must be >= 1, got {args.seeds}")
+    every = []
+    print("seed: mean multiplier x, theta (10th-90th percentile over the ticks)")
+    for k in range(args.seeds):
+        held = multipliers(args.run, VALIDATION_SEED + k)
+        every.append(held)
+        low, high = np.percentile(held, [10, 90], axis=0)
+        print(f"{VALIDATION_SEED + k}: " + ", ".join(f"{m:.3f} ({lo:.3f}-{hi:.3f})"
+                                                      for m, lo, hi in zip(held.mean(0), low, high, strict=True)))
+    pooled = np.concatenate(every)
+    low, high = np.percentile(pooled, [1, 99], axis=0)
+    print("all ticks: mean " + ", ".join(f"{m:.3f}" for m in pooled.mean(0))
+          + "; 1st-99th percentile " + ", ".join(f"{lo:.3f}-{hi:.3f}" for lo, hi in zip(low, high, strict=True)))
+
+
+if __name__ == "__main__":
+    main()
