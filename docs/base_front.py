@@ -8,6 +8,14 @@ A setting scales one or more knobs, comma-separated: ``phi=1.1`` widens the boun
 ``phi=1.1,ndo=0.7`` also lowers the disturbance observer's gain. Knobs: phi (boundary layer),
 ndo (disturbance observer gain), reaching (reaching rate), eta (adaptation rate), eps (high-gain
 observer's time constant).
+
+With ``--hindsight``, it also gives the front of a per-episode choice among the tuned gains and
+the settings, made with hindsight: in each episode the setting that minimizes its chattering
+change plus ``lam`` times its axial RMSE change, for a few weights ``lam``. No controller can
+choose so well, but it bounds what scheduling those gains episode by episode could buy over
+the best fixed setting.
+
+    python docs/base_front.py --seeds 100 --hindsight phi=1.1 phi=1.25 phi=1.5 phi=2
 """
 
 from __future__ import annotations
@@ -16,11 +24,16 @@ import argparse
 import dataclasses
 from collections.abc import Callable
 
+import numpy as np
+
 from select_residual import add_validation_seeds, validation_seeds
 
 from baselines import ControllerGains, default_gains
 from evaluation.episodes import episode_rows
 from evaluation.stats import paired
+
+HINDSIGHT_WEIGHTS = (1.0, 2.0, 3.0, 5.0)
+"""The weights lam of the axial RMSE change against the chattering change in ``--hindsight``'s choice."""
 
 
 def _scaled(values: tuple[float, ...], factor: float) -> tuple[float, ...]:
@@ -60,6 +73,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("settings", nargs="*", default=DEFAULT_SETTINGS, metavar="SETTING",
                         help=f"knob=factor[,knob=factor] (default: {' '.join(DEFAULT_SETTINGS)})")
+    parser.add_argument("--hindsight", action="store_true",
+                        help="also the front of the best setting chosen per episode with hindsight")
     add_validation_seeds(parser)
     args = parser.parse_args()
     seeds = validation_seeds(parser, args.seeds)
@@ -67,6 +82,7 @@ def main() -> None:
     tuned = default_gains("antsmc_ndo")
     reference = episode_rows("antsmc_ndo", "randomized", seeds, gains=tuned)[0]
     print("| base | RMSE x | RMSE θ | chattering | failed |\n|---|---|---|---|---|")
+    changes = [np.zeros((len(seeds), 3))]  # per episode and setting, the tuned gains' first
     for pairs in settings:
         gains = tuned
         for knob, factor in pairs:
@@ -77,6 +93,23 @@ def main() -> None:
         label = ", ".join(f"{knob} x{factor:g}" for knob, factor in pairs)
         print(f"| {label} | {change['rmse_x']:+.1%} | {change['rmse_theta']:+.1%} | {change['chattering']:+.1%} "
               f"| {sum(r['failed'] for r in rows)}/{len(rows)} |")
+        changes.append(np.array([[r[k] / b[k] - 1.0 for k in ("rmse_x", "rmse_theta", "chattering")]
+                                 for r, b in zip(rows, reference, strict=True)]))
+    if args.hindsight:
+        hindsight(np.stack(changes), ["tuned", *args.settings])
+
+
+def hindsight(changes: np.ndarray, labels: list[str]) -> None:
+    """The per-episode choice with hindsight among the settings of ``changes`` (setting, episode,
+    (x, θ, chattering) relative changes): mean changes, and how often each setting is chosen."""
+    print("\n| choice per episode, with hindsight | RMSE x | RMSE θ | chattering | chosen |\n|---|---|---|---|---|")
+    episodes = np.arange(changes.shape[1])
+    for lam in HINDSIGHT_WEIGHTS:
+        chosen = (changes[:, :, 2] + lam * changes[:, :, 0]).argmin(axis=0)
+        mean = changes[chosen, episodes].mean(axis=0)
+        counts = ", ".join(f"{label} {n}" for label, n in zip(labels, np.bincount(chosen, minlength=len(labels)),
+                                                             strict=True) if n)
+        print(f"| chattering + {lam:g} x RMSE x | {mean[0]:+.1%} | {mean[1]:+.1%} | {mean[2]:+.1%} | {counts} |")
 
 
 if __name__ == "__main__":

@@ -13,10 +13,10 @@ import argparse
 import gymnasium as gym
 import numpy as np
 
+from select_residual import add_validation_seeds, validation_seeds
+
 import agents  # noqa: F401  (registers the envs)
 from agents.policies import LearnedController
-
-VALIDATION_SEED = 20_000
 
 
 def multipliers(run: str, seed: int) -> np.ndarray:
@@ -40,17 +40,15 @@ def multipliers(run: str, seed: int) -> np.ndarray:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("run", help="a run folder (or policy.yaml) of a residual agent with boundary-layer exponents")
-    parser.add_argument("--seeds", type=int, default=10, help="validation episodes, from seed 20000 (default 10)")
+    add_validation_seeds(parser)
     args = parser.parse_args()
-    if args.seeds < 1:
-        parser.error(f"--seeds must be >= 1, got {args.seeds}")
     every = []
     print("seed: mean multiplier x, theta (10th-90th percentile over the ticks)")
-    for k in range(args.seeds):
-        held = multipliers(args.run, VALIDATION_SEED + k)
+    for seed in validation_seeds(parser, args.seeds):
+        held = multipliers(args.run, seed)
         every.append(held)
         low, high = np.percentile(held, [10, 90], axis=0)
-        print(f"{VALIDATION_SEED + k}: " + ", ".join(f"{m:.3f} ({lo:.3f}-{hi:.3f})"
+        print(f"{seed}: " + ", ".join(f"{m:.3f} ({lo:.3f}-{hi:.3f})"
                                                       for m, lo, hi in zip(held.mean(0), low, high, strict=True)))
     pooled = np.concatenate(every)
     low, high = np.percentile(pooled, [1, 99], axis=0)

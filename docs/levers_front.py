@@ -15,7 +15,7 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
-KINDS = (("--base-gains", "<"), ("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
+KINDS = (("--boundary-layer-range", ">"), ("--base-gains", "<"), ("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
          ("--chattering-ratio-weight", "P"), ("--estimator-bandwidth", "h"),
          ("--residual-variation-weight", "v"),
          ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"),
@@ -34,7 +34,9 @@ def kind(lever: str) -> tuple[str, str]:
                     "(first denominator)": "low-pass + chattering ratio, first (gameable) denominator",
                     "--estimator observer": "low-pass + observer twin estimator (with ratio or CAPS)",
                     "--estimator-bandwidth": "low-pass + alpha-beta estimator",
-                    "--base-gains": "twin recipe on other base gains (--base-gains)"}.get(prefix, prefix)
+                    "--base-gains": "twin recipe on other base gains (--base-gains)",
+                    "--boundary-layer-range": "twin recipe, the agent also scales the boundary layers"}.get(prefix,
+                                                                                                          prefix)
             return name, marker
     return "other (TV, budget, period, episodes)", "X"
 
