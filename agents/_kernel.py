@@ -80,6 +80,9 @@ class Residual(NamedTuple):
     rows: NDArray[np.float64]
     """(N, G_SIZE): each env's gain row, the base controller's with the boundary-layer multipliers
     applied (with ``boundary_layer_range`` only)."""
+    boundary_layer_hold: int
+    """Decisions each boundary-layer choice holds: the exponents act at the episode's decisions
+    0, hold, 2 hold, ... and are ignored in between."""
 
 
 @_jit
@@ -350,8 +353,8 @@ def residual_env(plant, cfg, control, res, i, a):  # type: ignore[no-untyped-def
     """One decision of env i: the residual (a[0], a[1]), a torque ``a * scale * tau_max``, is
     held for the decision period and added to the base controller's before saturation
     (``base_ticks``). With ``boundary_layer_range``, a[2:4] also set the base controller's
-    boundary layers to ``boundary_layer_range ** a`` times its own for the period (a zero
-    exponent: its own). Effort and smoothness are on the residual: what a boundary layer costs
+    boundary layers to ``boundary_layer_range ** a`` times its own (a zero exponent: its own),
+    at every ``boundary_layer_hold``-th decision of the episode; the layers hold in between. Effort and smoothness are on the residual: what a boundary layer costs
     is what it does to the torque, which the chattering ratio measures. The smoothness term
     adds ``variation_weight`` times the residual torque's total variation, and
     ``chattering_ratio_weight`` times the chattering ratio: the applied torque's variation over
@@ -366,7 +369,8 @@ def residual_env(plant, cfg, control, res, i, a):  # type: ignore[no-untyped-def
     g = control.gains
     if res.boundary_layer_range > 0.0:
         g = res.rows[i]
-        scale_boundary_layers(control.gains, a[2:], res.boundary_layer_range, g)
+        if int(plant.state[i, L.X_TICK]) // cfg.decision_period % res.boundary_layer_hold == 0:
+            scale_boundary_layers(control.gains, a[2:], res.boundary_layer_range, g)
     start = plant.state[i, L.X_TICK]
     added_variation, applied_variation = base_ticks(plant, cfg, control.kind, g, control.state[i],
                                                     res.seen[i], i, extra_x, extra_th, res.keep, res.stages,

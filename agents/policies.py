@@ -137,6 +137,8 @@ class LearnedController:
         self._chatter = np.zeros((num_envs, 3))  # the base controller's own torque variation, as the residual env's
         self.boundary_layer_range = float(description.get("boundary_layer_range") or 0.0)
         """A residual agent's multiplier on its base's boundary layers at |a| = 1 (0: none)."""
+        self.boundary_layer_hold = int(description.get("boundary_layer_hold") or 1)
+        """Decisions each of its boundary-layer choices holds."""
         self._gain_rows = None if self.base is None or not (self.env_kind == "gains" or self.boundary_layer_range) \
             else np.tile(self.base.arrays.gains, (num_envs, 1))
 
@@ -190,12 +192,16 @@ class LearnedController:
                                                        axis=1)
                 self._held[deciding] = np.clip(self.policy.act(self._stack[deciding]), -1.0, 1.0)
             if self._gain_rows is not None and self.base is not None:
-                rows, held = self._gain_rows[deciding], self._held[deciding]
                 if self.env_kind == "gains":
+                    rows, held = self._gain_rows[deciding], self._held[deciding]
                     scaled_gain_rows(self.base.arrays.gains, held, self.gain_range, rows, np.empty_like(held))
-                else:
-                    boundary_layer_rows(self.base.arrays.gains, held[:, 2:], self.boundary_layer_range, rows)
-                self._gain_rows[deciding] = rows
+                    self._gain_rows[deciding] = rows
+                else:  # the layers change at every boundary_layer_hold-th decision only
+                    choosing = deciding & (self._ticks // self.decision_period % self.boundary_layer_hold == 0)
+                    rows = self._gain_rows[choosing]
+                    boundary_layer_rows(self.base.arrays.gains, self._held[choosing, 2:], self.boundary_layer_range,
+                                        rows)
+                    self._gain_rows[choosing] = rows
         self._ticks += 1
         if self.base is None:
             out = self._held.astype(np.float32)

@@ -118,6 +118,16 @@ def checked_variation_weight(weight: float, name: str = "residual_variation_weig
     return float(weight)
 
 
+def checked_boundary_layer_hold(hold: int, boundary_layer_range: float | None) -> int:
+    """``boundary_layer_hold`` (decisions each boundary-layer choice holds), refused in one line
+    unless it is an integer in [1, 10000], and 1 without a ``boundary_layer_range``."""
+    if isinstance(hold, bool) or not isinstance(hold, int) or not 1 <= hold <= 10_000:
+        raise ValueError(f"boundary_layer_hold must be an integer in [1, 10000] (decisions), got {hold!r}")
+    if hold != 1 and boundary_layer_range is None:
+        raise ValueError("boundary_layer_hold needs a boundary_layer_range (the layers it holds)")
+    return hold
+
+
 def checked_boundary_layer_range(value: float | None) -> float | None:
     """``boundary_layer_range`` as a float (None: the action is the residual alone), refused
     outside (1, MAX_BOUNDARY_LAYER_RANGE] in one line."""
@@ -137,7 +147,8 @@ class ResidualCore(BatchCore):
                  num_threads: int | None = None, residual_cutoff: float | None = None,
                  residual_variation_weight: float = 0.0, residual_filter_order: int = 1,
                  chattering_ratio_weight: float = 0.0, estimator_bandwidth: float | None = None,
-                 estimator: str = "alpha-beta", boundary_layer_range: float | None = None):
+                 estimator: str = "alpha-beta", boundary_layer_range: float | None = None,
+                 boundary_layer_hold: int = 1):
         if not 0.0 < residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
         keep = residual_keep(residual_cutoff, scenario.control_dt)
@@ -146,6 +157,7 @@ class ResidualCore(BatchCore):
         ratio_weight = checked_variation_weight(chattering_ratio_weight, "chattering_ratio_weight")
         estimator_discount(estimator_bandwidth, scenario.control_dt)  # refused before anything is built
         self.boundary_layer_range = checked_boundary_layer_range(boundary_layer_range)
+        hold = checked_boundary_layer_hold(boundary_layer_hold, self.boundary_layer_range)
         if self.boundary_layer_range is not None:
             self.action_entries = (*PLANT_ACTIONS, *BOUNDARY_LAYER_ACTIONS)
             self.action_meaning = "residual torques and boundary-layer exponents"
@@ -167,7 +179,7 @@ class ResidualCore(BatchCore):
                                          np.zeros((num_envs, 3)), np.ones(num_envs), discount, scenario.control_dt,
                                          np.zeros((num_envs, 5)), observer_gains, np.zeros((num_envs, B.C_SIZE)),
                                          np.zeros_like(self.plant_obs), self.obs, self.boundary_layer_range or 0.0,
-                                         np.tile(controller.arrays.gains, (num_envs, 1)))
+                                         np.tile(controller.arrays.gains, (num_envs, 1)), hold)
         # the chattering ratio's denominator: each episode replayed with the base controller alone
         self._alone: tuple[Plant, Any] | None = None
         if ratio_weight:
@@ -240,12 +252,13 @@ class _ResidualShell:
     _estimator_bandwidth: float | None
     _estimator: str
     _boundary_layer_range: float | None
+    _boundary_layer_hold: int
 
     def _set_residual(self, base: str, residual_scale: float, gains: ControllerGains | dict | None,
                       residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                       residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
                       estimator_bandwidth: float | None = None, estimator: str = "alpha-beta",
-                      boundary_layer_range: float | None = None) -> None:
+                      boundary_layer_range: float | None = None, boundary_layer_hold: int = 1) -> None:
         self._base = base
         self._residual_scale = residual_scale
         self._gains = gains_from_dict(gains) if isinstance(gains, dict) else gains
@@ -256,13 +269,14 @@ class _ResidualShell:
         self._estimator_bandwidth = estimator_bandwidth
         self._estimator = estimator
         self._boundary_layer_range = boundary_layer_range
+        self._boundary_layer_hold = boundary_layer_hold
 
     def _make_core(self, scenario: Scenario, num_envs: int, full_state: bool, num_threads: int | None = None
                    ) -> BatchCore:
         return ResidualCore(scenario, num_envs, full_state, self._base, self._residual_scale, self._gains,
                             num_threads, self._residual_cutoff, self._residual_variation_weight,
                             self._residual_filter_order, self._chattering_ratio_weight, self._estimator_bandwidth,
-                            self._estimator, self._boundary_layer_range)
+                            self._estimator, self._boundary_layer_range, self._boundary_layer_hold)
 
 
 class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
@@ -281,7 +295,9 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
 
     With ``boundary_layer_range`` (r), ``Box(-1, 1, (4,), float32)``: the residual, then two
     exponents that set the base controller's boundary layers phi (x, theta) to ``r ** a``
-    times its own, held for the same period. The boundary layer is also the adaptation's dead
+    times its own, held for the same period, or for ``boundary_layer_hold`` decisions (the
+    exponents then act at every ``boundary_layer_hold``-th decision of the episode, from its
+    first, and are ignored in between: a layer held long enough to show what it costs). The boundary layer is also the adaptation's dead
     zone, so it scales both; the observation's sliding variable stays scaled by the base's own
     phi. A sliding-mode law with a wider layer chatters less and tracks less tightly: the agent
     can trade the two episode by episode, and win accuracy back with the residual.
@@ -350,7 +366,8 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     ``chattering_ratio_weight`` (each in [0, 1000], default 0: see Rewards) and
     ``estimator_bandwidth`` (None, the default, or a frequency [Hz] up to the control rate's
     Nyquist) and ``estimator`` (``"alpha-beta"`` or ``"observer"``): see Observation Space;
-    ``boundary_layer_range`` (None, the default, or a number in (1, 10]): see Action Space. Info adds
+    ``boundary_layer_range`` (None, the default, or a number in (1, 10]) and
+    ``boundary_layer_hold`` (1, the default, up to 10000 decisions): see Action Space. Info adds
     ``tau_base`` and ``tau_residual`` (the torque added at the last tick).
 
     ## Version History
@@ -363,10 +380,10 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                  residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
                  estimator_bandwidth: float | None = None, estimator: str = "alpha-beta",
-                 boundary_layer_range: float | None = None, **kwargs: Any):
+                 boundary_layer_range: float | None = None, boundary_layer_hold: int = 1, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
                            residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator,
-                           boundary_layer_range)
+                           boundary_layer_range, boundary_layer_hold)
         super().__init__(scenario, **kwargs)
 
 
@@ -378,9 +395,9 @@ class PipeRobotResidualVectorEnv(_ResidualShell, PipeRobotVectorEnv):
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                  residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
                  estimator_bandwidth: float | None = None, estimator: str = "alpha-beta",
-                 boundary_layer_range: float | None = None, **kwargs: Any):
+                 boundary_layer_range: float | None = None, boundary_layer_hold: int = 1, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
                            residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator,
-                           boundary_layer_range)
+                           boundary_layer_range, boundary_layer_hold)
         super().__init__(num_envs, scenario, **kwargs)
 

@@ -114,7 +114,8 @@ def make_vec_env(config: TrainConfig, num_envs: int) -> PipeRobotSB3VecEnv:
                                           estimator_bandwidth=config.estimator_bandwidth,
                                           estimator=config.estimator,
                                           residual_variation_weight=config.residual_variation_weight,
-                                          boundary_layer_range=config.boundary_layer_range, **kwargs)
+                                          boundary_layer_range=config.boundary_layer_range,
+                                          boundary_layer_hold=config.boundary_layer_hold, **kwargs)
     if config.env == "gains":
         return PipeRobotGainsSB3VecEnv(num_envs, base=BASE_CONTROLLER, gain_range=config.gain_range, **kwargs)
     if config.env == "adversary":
@@ -333,6 +334,7 @@ def _export(model: Any, config: TrainConfig, env: PipeRobotSB3VecEnv, out: Path,
         residual_filter_order=config.residual_filter_order,
         estimator_bandwidth=config.estimator_bandwidth if config.env == "residual" else None,
         estimator=config.estimator, boundary_layer_range=config.boundary_layer_range,
+        boundary_layer_hold=config.boundary_layer_hold,
         chattering_rate=config.env == "residual" and config.chattering_ratio_weight > 0,
         gain_range=config.gain_range if config.env == "gains" else None, history=config.history,
         base_controller=None if base is None else base.name, base_gains=None if base is None else base.gains,

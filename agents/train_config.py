@@ -14,6 +14,7 @@ from agents.registry import all_controllers
 from agents.residual import (
     DEFAULT_RESIDUAL_SCALE,
     Estimator,
+    checked_boundary_layer_hold,
     checked_boundary_layer_range,
     checked_filter_order,
     checked_variation_weight,
@@ -90,6 +91,10 @@ class TrainConfig:
     the base's boundary layer by up to this factor, besides the residual torque. A wider layer
     chatters less and tracks less tightly; with a chattering term in the reward the agent can
     trade the two where it pays."""
+    boundary_layer_hold: int = 1
+    """Decisions each boundary-layer choice holds, in [1, 10000] (with boundary_layer_range): the
+    exponents act at every this-th decision of an episode and are ignored in between, so that
+    exploration holds a layer long enough to show what it costs in accuracy."""
     gain_range: float = DEFAULT_GAIN_RANGE
     """Gain multiplier at |a| = 1, in (1, 100] (gains env only): a multiplier is gain_range ** a."""
     opponent: str = "antsmc_ndo"
@@ -172,7 +177,7 @@ class TrainConfig:
         if self.residual_filter_order != 1 and self.env != "residual":
             raise ValueError(f"residual_filter_order applies to the residual env only, not {self.env}")
         checked_variation_weight(self.chattering_ratio_weight, "chattering_ratio_weight")
-        checked_boundary_layer_range(self.boundary_layer_range)
+        checked_boundary_layer_hold(self.boundary_layer_hold, checked_boundary_layer_range(self.boundary_layer_range))
         for name in ("residual_variation_weight", "chattering_ratio_weight", "estimator_bandwidth",
                      "boundary_layer_range"):
             if getattr(self, name) and self.env != "residual":

@@ -229,10 +229,10 @@ class PipeRobotResidualSB3VecEnv(_ResidualShell, PipeRobotSB3VecEnv):
                  residual_cutoff: float | None = None, residual_variation_weight: float = 0.0,
                  residual_filter_order: int = 1, chattering_ratio_weight: float = 0.0,
                  estimator_bandwidth: float | None = None, estimator: str = "alpha-beta",
-                 boundary_layer_range: float | None = None, **kwargs: Any):
+                 boundary_layer_range: float | None = None, boundary_layer_hold: int = 1, **kwargs: Any):
         self._set_residual(base, residual_scale, gains, residual_cutoff, residual_variation_weight,
                            residual_filter_order, chattering_ratio_weight, estimator_bandwidth, estimator,
-                           boundary_layer_range)
+                           boundary_layer_range, boundary_layer_hold)
         super().__init__(num_envs, scenario, **kwargs)
 
 

@@ -339,6 +339,9 @@ def check_description(d: Any, where: Path | str) -> None:
         fail("boundary_layer_range", f"null, or in (1, {MAX_BOUNDARY_LAYER_RANGE:g}] for a residual agent")
     if d["env"] == "residual" and d["action"]["shape"] != [2 if layers is None else 4]:
         fail("action.shape", "[2] for a residual agent, [4] with a boundary_layer_range")
+    hold = d.get("boundary_layer_hold")  # absent in files written before the option: 1
+    if hold is not None and not (layers is not None and is_int(hold) and hold <= 10_000):
+        fail("boundary_layer_hold", "null, or an integer in [1, 10000] for a residual agent with a boundary_layer_range")
     if d["env"] == "gains" and not (number(gain_range) and 1.0 < gain_range <= 100.0):
         fail("gain_range", "in (1, 100] for a gains agent")
     if d["env"] != "gains" and gain_range is not None:
@@ -351,6 +354,7 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
                   residual_scale: float | None = None, residual_cutoff: float | None = None,
                   residual_filter_order: int = 1, estimator_bandwidth: float | None = None,
                   estimator: str = "alpha-beta", boundary_layer_range: float | None = None,
+                  boundary_layer_hold: int = 1,
                   chattering_rate: bool = False, gain_range: float | None = None,
                   history: int = 1, base_controller: str | None = None, base_gains: Any = None,
                   training: dict[str, Any] | None = None, normalizer: Any = None,
@@ -362,7 +366,8 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
     ``adversary`` an adversary's opponent and budgets (``{opponent, amplitude, rate}``);
     ``estimator``: which state estimator runs at ``estimator_bandwidth`` (``agents.residual.ESTIMATORS``);
     ``boundary_layer_range``: a residual agent's action also scales its base controller's
-    boundary layers (``agents.residual.PipeRobotResidualEnv``); ``chattering_rate``: a residual agent observes its base controller's running chattering rate
+    boundary layers (``agents.residual.PipeRobotResidualEnv``), each choice held for
+    ``boundary_layer_hold`` decisions; ``chattering_rate``: a residual agent observes its base controller's running chattering rate
     (trained with the chattering ratio)."""
     algorithm, layers, activation, output, state = _actor(model)
     folder = Path(folder)
@@ -403,7 +408,7 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
         "estimator_bandwidth": float(estimator_bandwidth) if env == "residual" and estimator_bandwidth is not None
         else None,
         **({"estimator": estimator} if env == "residual" and estimator_bandwidth is not None else {}),
-        **({"boundary_layer_range": float(boundary_layer_range)}
+        **({"boundary_layer_range": float(boundary_layer_range), "boundary_layer_hold": int(boundary_layer_hold)}
            if env == "residual" and boundary_layer_range is not None else {}),
         "gain_range": float(gain_range or 0.0) if env == "gains" else None,
         "base_controller": base,

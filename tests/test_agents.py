@@ -169,12 +169,16 @@ def test_learned_residual_controller_matches_the_residual_env(tmp_path) -> None:
     _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=9)
 
 
-def test_learned_residual_controller_with_boundary_layers_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
+@pytest.mark.parametrize("hold", [1, 3])
+def test_learned_residual_controller_with_boundary_layers_matches_the_env(tmp_path, hold) -> None:  # type: ignore[no-untyped-def]
     path = train(TrainConfig(algo="sac", out=str(tmp_path / "b"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, boundary_layer_range=2.0))
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, boundary_layer_range=2.0,
+                             boundary_layer_hold=hold))
     description = load_policy(path.parent).description
-    assert (description["boundary_layer_range"], description["action"]["shape"]) == (2.0, [4])
-    largest = _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=6, boundary_layer_range=2.0)
+    assert (description["boundary_layer_range"], description["boundary_layer_hold"]) == (2.0, hold)
+    assert description["action"]["shape"] == [4]
+    largest = _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=6, boundary_layer_range=2.0,
+                                      boundary_layer_hold=hold)
     assert largest[2:].min() > 1e-3, "the policy never moved a boundary layer: the replay would not check them"
 
 
@@ -193,6 +197,28 @@ def test_the_boundary_layer_exponents_scale_the_base_controllers_boundary_layers
             info_alone = alone.step(np.zeros(2, np.float32))[4]
             np.testing.assert_array_equal(info["q"], info_alone["q"])
             np.testing.assert_array_equal(info["tau_applied"], info_alone["tau_applied"])
+
+
+def test_a_boundary_layer_choice_holds_for_its_decisions() -> None:
+    # with a hold of 3, the exponents of decisions 1, 2, 4, 5, ... are ignored: the same episode as
+    # an agent that repeats each choice
+    held_env = gym.make("agents:PipeRobotResidual-v0", boundary_layer_range=2.0, boundary_layer_hold=3)
+    repeated = gym.make("agents:PipeRobotResidual-v0", boundary_layer_range=2.0)
+    held_env.reset(seed=1)
+    repeated.reset(seed=1)
+    rng = np.random.default_rng(0)
+    choice = np.zeros(2)
+    for k in range(60):
+        ignored = rng.uniform(-1.0, 1.0, 2)
+        if k % 3 == 0:
+            choice = rng.uniform(-1.0, 1.0, 2)
+        info = held_env.step(np.concatenate([[0.1, 0.0], choice if k % 3 == 0 else ignored]).astype(np.float32))[4]
+        info_repeated = repeated.step(np.concatenate([[0.1, 0.0], choice]).astype(np.float32))[4]
+        np.testing.assert_array_equal(info["q"], info_repeated["q"])
+    with pytest.raises(ValueError, match="boundary_layer_hold needs a boundary_layer_range"):
+        TrainConfig(out="unused", boundary_layer_hold=3)
+    with pytest.raises(ValueError, match=r"boundary_layer_hold must be an integer in \[1, 10000\] \(decisions\), got 0"):
+        gym.make("agents:PipeRobotResidual-v0", boundary_layer_range=2.0, boundary_layer_hold=0)
 
 
 def test_a_bad_boundary_layer_range_is_refused_in_one_line() -> None:
