@@ -354,8 +354,9 @@ def residual_env(plant, cfg, control, res, i, a):  # type: ignore[no-untyped-def
     held for the decision period and added to the base controller's before saturation
     (``base_ticks``). With ``boundary_layer_range``, a[2:4] also set the base controller's
     boundary layers to ``boundary_layer_range ** a`` times its own (a zero exponent: its own),
-    at every ``boundary_layer_hold``-th decision of the episode; the layers hold in between. Effort and smoothness are on the residual: what a boundary layer costs
-    is what it does to the torque, which the chattering ratio measures. The smoothness term
+    at every ``boundary_layer_hold``-th decision of the episode; the layers hold in between.
+    Effort and smoothness are on the residual: what a boundary layer costs is what it does to
+    the torque, which the chattering ratio measures. The smoothness term
     adds ``variation_weight`` times the residual torque's total variation, and
     ``chattering_ratio_weight`` times the chattering ratio: the applied torque's variation over
     the decision's ticks per tick, divided by the base controller's alone in this episode

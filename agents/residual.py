@@ -297,10 +297,11 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     exponents that set the base controller's boundary layers phi (x, theta) to ``r ** a``
     times its own, held for the same period, or for ``boundary_layer_hold`` decisions (the
     exponents then act at every ``boundary_layer_hold``-th decision of the episode, from its
-    first, and are ignored in between: a layer held long enough to show what it costs). The boundary layer is also the adaptation's dead
-    zone, so it scales both; the observation's sliding variable stays scaled by the base's own
-    phi. A sliding-mode law with a wider layer chatters less and tracks less tightly: the agent
-    can trade the two episode by episode, and win accuracy back with the residual.
+    first, and are ignored in between: a layer held long enough to show what it costs). The
+    boundary layer is also the adaptation's dead zone, so it scales both; the observation's
+    sliding variable stays scaled by the base's own phi. A sliding-mode law with a wider
+    layer chatters less and tracks less tightly: the agent can trade the two episode by
+    episode, and win accuracy back with the residual.
 
     ## Observation Space
 

@@ -252,7 +252,7 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
 
     train_env = make_vec_env(config, n_envs)
     if noise_type == "normal":
-        entries = train_env.action_space.shape[0]
+        entries = train_env.core.action_dim
         params["action_noise"] = NormalActionNoise(np.zeros(entries), noise_std * np.ones(entries))
     driven = train_env if config.adversary is None else AdversaryInTheLoop(train_env, config.adversary,
                                                                             adversary_scales(config.adversary))

@@ -341,7 +341,7 @@ def check_description(d: Any, where: Path | str) -> None:
         fail("action.shape", "[2] for a residual agent, [4] with a boundary_layer_range")
     hold = d.get("boundary_layer_hold")  # absent in files written before the option: 1
     if hold is not None and not (layers is not None and is_int(hold) and hold <= 10_000):
-        fail("boundary_layer_hold", "null, or an integer in [1, 10000] for a residual agent with a boundary_layer_range")
+        fail("boundary_layer_hold", "null, or an integer in [1, 10000] with a boundary_layer_range")
     if d["env"] == "gains" and not (number(gain_range) and 1.0 < gain_range <= 100.0):
         fail("gain_range", "in (1, 100] for a gains agent")
     if d["env"] != "gains" and gain_range is not None:
@@ -367,8 +367,8 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
     ``estimator``: which state estimator runs at ``estimator_bandwidth`` (``agents.residual.ESTIMATORS``);
     ``boundary_layer_range``: a residual agent's action also scales its base controller's
     boundary layers (``agents.residual.PipeRobotResidualEnv``), each choice held for
-    ``boundary_layer_hold`` decisions; ``chattering_rate``: a residual agent observes its base controller's running chattering rate
-    (trained with the chattering ratio)."""
+    ``boundary_layer_hold`` decisions; ``chattering_rate``: a residual agent observes its base
+    controller's running chattering rate (trained with the chattering ratio)."""
     algorithm, layers, activation, output, state = _actor(model)
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)

@@ -25,7 +25,6 @@ import dataclasses
 from collections.abc import Callable
 
 import numpy as np
-
 from select_residual import add_validation_seeds, validation_seeds
 
 from baselines import ControllerGains, default_gains

@@ -12,7 +12,6 @@ import argparse
 
 import gymnasium as gym
 import numpy as np
-
 from select_residual import add_validation_seeds, validation_seeds
 
 import agents  # noqa: F401  (registers the envs)

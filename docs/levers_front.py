@@ -15,7 +15,8 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
-KINDS = (("--boundary-layer-range", ">"), ("--base-gains", "<"), ("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
+KINDS = (("--boundary-layer-range", ">"), ("--base-gains", "<"),
+         ("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
          ("--chattering-ratio-weight", "P"), ("--estimator-bandwidth", "h"),
          ("--residual-variation-weight", "v"),
          ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"),

@@ -217,7 +217,7 @@ def test_a_boundary_layer_choice_holds_for_its_decisions() -> None:
         np.testing.assert_array_equal(info["q"], info_repeated["q"])
     with pytest.raises(ValueError, match="boundary_layer_hold needs a boundary_layer_range"):
         TrainConfig(out="unused", boundary_layer_hold=3)
-    with pytest.raises(ValueError, match=r"boundary_layer_hold must be an integer in \[1, 10000\] \(decisions\), got 0"):
+    with pytest.raises(ValueError, match=r"boundary_layer_hold must be an integer in \[1, 10000\] \(decisions\)"):
         gym.make("agents:PipeRobotResidual-v0", boundary_layer_range=2.0, boundary_layer_hold=0)
 
 
