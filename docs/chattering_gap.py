@@ -6,6 +6,7 @@ noisy one; pooled (total over total) it reads differently. The table of docs/lev
 recipes on 200 validation seeds").
 
     python docs/chattering_gap.py [AGENT]   # AGENT: residual_ppo (default) or a run folder
+    python docs/chattering_gap.py --test-seeds 200   # also the first 200 test seeds
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from evaluation.episodes import check_controllers, episode_rows
 BINS = (0.0, 2.5, 3.5, 5.0, np.inf)  # antsmc_ndo's chattering in the episode [1/s]
 RANGES = list(zip(BINS[:-1], BINS[1:], strict=True))
 SETS = {"validation (200)": (VALIDATION_SEED, 200), "test (50)": (TEST_SEED, 50)}
+"""The seed sets compared: first seed and count (``--test-seeds`` adds a larger test set)."""
 
 
 def chattering(controller: str, seeds: list[int]) -> np.ndarray:
@@ -30,7 +32,14 @@ def chattering(controller: str, seeds: list[int]) -> np.ndarray:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("agent", nargs="?", default="residual_ppo", help="a registry name or a run folder")
+    parser.add_argument("--test-seeds", type=int, default=None,
+                        help="also this many test seeds from 10000 (the goal's set is the first 50)")
     args = parser.parse_args()
+    sets = dict(SETS)
+    if args.test_seeds is not None:
+        if args.test_seeds < 1:
+            parser.error(f"--test-seeds must be >= 1, got {args.test_seeds}")
+        sets[f"test ({args.test_seeds})"] = (TEST_SEED, args.test_seeds)
     try:
         check_controllers([args.agent])
     except ValueError as error:
@@ -39,7 +48,7 @@ def main() -> None:
     print("episodes (their share) and mean ratio, by antsmc_ndo's chattering in the episode")
     print("| seeds | mean of ratios | pooled | " + " | ".join(bins) + " |")
     print("|---" * (3 + len(bins)) + "|")
-    for name, (first, count) in SETS.items():
+    for name, (first, count) in sets.items():
         seeds = list(range(first, first + count))
         base, mine = chattering("antsmc_ndo", seeds), chattering(args.agent, seeds)
         ratio = mine / base - 1.0
