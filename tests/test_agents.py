@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -138,6 +139,12 @@ def test_the_same_seed_trains_the_same_weights_and_another_seed_others(algo: str
     assert weights(0, "again") == first
     assert weights(1, "other") != first
 
+def _tiny_sac(tmp_path: Path, **options: Any) -> Path:
+    """A residual SAC agent trained for 200 decisions under ``options`` (TrainConfig fields): its model's path."""
+    return train(TrainConfig(algo="sac", out=str(tmp_path / "run"), total_timesteps=200, eval_freq=0,
+                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, **options))
+
+
 def _replay_matches_the_env(path: Path, env_id: str, seed: int, **env_kwargs: object) -> NDArray[np.float32]:
     """Drive ``env_id`` with the weights-only policy in ``path`` and replay the same agent, as a
     LearnedController, on PipeRobot-v0 every tick: the same true states, bit for bit. Returns the
@@ -164,16 +171,13 @@ def _replay_matches_the_env(path: Path, env_id: str, seed: int, **env_kwargs: ob
 
 
 def test_learned_residual_controller_matches_the_residual_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    path = train(TrainConfig(algo="sac", out=str(tmp_path / "r"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY))
+    path = _tiny_sac(tmp_path)
     _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=9)
 
 
 @pytest.mark.parametrize("hold", [1, 3])
 def test_learned_residual_controller_with_boundary_layers_matches_the_env(tmp_path, hold) -> None:  # type: ignore[no-untyped-def]
-    path = train(TrainConfig(algo="sac", out=str(tmp_path / "b"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, boundary_layer_range=2.0,
-                             boundary_layer_hold=hold))
+    path = _tiny_sac(tmp_path, boundary_layer_range=2.0, boundary_layer_hold=hold)
     description = load_policy(path.parent).description
     assert (description["boundary_layer_range"], description["boundary_layer_hold"]) == (2.0, hold)
     assert description["action"]["shape"] == [4]
@@ -445,9 +449,7 @@ def test_the_chattering_ratio_charges_applied_variation_over_the_base_controller
 
 
 def test_learned_residual_controller_with_the_chattering_ratio_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    path = train(TrainConfig(algo="sac", out=str(tmp_path / "c"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, chattering_ratio_weight=1.0,
-                             estimator_bandwidth=25.0))
+    path = _tiny_sac(tmp_path, chattering_ratio_weight=1.0, estimator_bandwidth=25.0)
     description = load_policy(path.parent).description
     assert description["observation"]["chattering_rate"] is True and description["observation"]["shape"] == [28]
     assert _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=6, chattering_ratio_weight=1.0,
@@ -474,9 +476,7 @@ def test_reward_weights_out_of_range_are_refused_in_one_line(tmp_path) -> None: 
 
 @pytest.mark.parametrize("order", [1, 2])
 def test_learned_residual_controller_with_a_cutoff_matches_the_env(tmp_path, order) -> None:  # type: ignore[no-untyped-def]
-    path = train(TrainConfig(algo="sac", out=str(tmp_path / "r"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, residual_cutoff=15.0,
-                             residual_filter_order=order))
+    path = _tiny_sac(tmp_path, residual_cutoff=15.0, residual_filter_order=order)
     description = load_policy(path.parent).description
     assert (description["residual_cutoff"], description["residual_filter_order"]) == (15.0, order)
     _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=2, residual_cutoff=15.0, residual_filter_order=order)
@@ -521,9 +521,7 @@ def test_the_observer_estimator_at_the_base_controllers_poles_is_its_observer() 
 
 
 def test_learned_residual_controller_with_the_observer_estimator_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    path = train(TrainConfig(algo="sac", out=str(tmp_path / "e"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, estimator_bandwidth=4.0,
-                             estimator="observer", residual_cutoff=10.0))
+    path = _tiny_sac(tmp_path, estimator_bandwidth=4.0, estimator="observer", residual_cutoff=10.0)
     assert load_policy(path.parent).description["estimator"] == "observer"
     assert _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=5, estimator_bandwidth=4.0,
                                    estimator="observer", residual_cutoff=10.0).max() > 0.0
@@ -541,9 +539,7 @@ def test_learned_residual_controller_with_the_observer_estimator_matches_the_env
 
 
 def test_learned_residual_controller_with_a_state_estimator_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    path = train(TrainConfig(algo="sac", out=str(tmp_path / "e"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, estimator_bandwidth=25.0,
-                             residual_cutoff=10.0))
+    path = _tiny_sac(tmp_path, estimator_bandwidth=25.0, residual_cutoff=10.0)
     assert load_policy(path.parent).description["estimator_bandwidth"] == 25.0
     assert _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=5, estimator_bandwidth=25.0,
                                    residual_cutoff=10.0).max() > 0.0
@@ -554,8 +550,7 @@ def test_learned_residual_controller_with_a_state_estimator_matches_the_env(tmp_
 
 
 def test_an_oracle_residual_agent_observes_the_true_state_in_evaluation_too(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    path = train(TrainConfig(algo="sac", out=str(tmp_path / "o"), total_timesteps=200, eval_freq=0,
-                             checkpoint_freq=0, progress_bar=False, hyperparams=TINY, full_state=True))
+    path = _tiny_sac(tmp_path, full_state=True)
     assert load_policy(path.parent).description["observation"]["full_state"] is True
     _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=4, full_state=True)
     traces = run_episodes(LearnedController("oracle", path, "nominal"), "nominal", [0], episode_time=0.05)
