@@ -90,11 +90,12 @@ def test_residual_vector_env_equals_single_envs(rng: np.random.Generator) -> Non
             break
 
 
-def test_residual_env_passes_the_checkers() -> None:
+@pytest.mark.parametrize("options", [{}, {"boundary_layer_range": 2.0, "boundary_layer_hold": 4}])
+def test_residual_env_passes_the_checkers(options) -> None:  # type: ignore[no-untyped-def]
     from gymnasium.utils.env_checker import check_env
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-    env = gym.make("agents:PipeRobotResidual-v0", episode_time=0.5)
+    env = gym.make("agents:PipeRobotResidual-v0", episode_time=0.5, **options)
     check_env(env.unwrapped, skip_render_check=True)
     sb3_check_env(env)
 
