@@ -429,14 +429,15 @@ def _actor(model: Any) -> tuple[str, list[str], str, str, dict[str, Any]]:
     """(algorithm, linear layer names, activation, output, state dict) of the network that gives
     the deterministic action, as SB3 builds it (``sac/policies.py`` Actor: latent_pi, then mu;
     ``td3/policies.py`` Actor: mu, ending in Tanh; ``common/policies.py`` ActorCriticPolicy:
-    mlp_extractor.policy_net, then action_net)."""
+    mlp_extractor.policy_net, then action_net). A PPO policy with gSDE exports as well: its noise
+    is exploration only, and its deterministic action is the same network's."""
     import torch
     from stable_baselines3 import PPO, SAC, TD3
     from stable_baselines3.common.torch_layers import FlattenExtractor
 
     policy = model.policy
-    if getattr(policy, "use_sde", False):
-        raise ValueError("export of a policy with gSDE (use_sde=True) is not supported")
+    if getattr(model, "use_sde", False) and not isinstance(model, PPO):
+        raise ValueError("export of a SAC or TD3 policy with gSDE (use_sde=True) is not supported")
     if isinstance(model, SAC):
         name, output, net = "sac", "tanh", policy.actor
         modules = [("latent_pi", net.latent_pi), ("mu", net.mu)]

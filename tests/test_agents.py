@@ -109,6 +109,20 @@ def test_zero_initialized_policy_is_the_base_controller() -> None:
         np.testing.assert_array_equal(action, 0.0)
 
 
+def test_a_ppo_policy_with_gsde_starts_as_the_base_controller_with_small_exploration() -> None:
+    from stable_baselines3 import PPO
+
+    env = PipeRobotResidualSB3VecEnv(2, "randomized", episode_time=0.2)
+    model = PPO("MlpPolicy", env, seed=0, device="cpu", use_sde=True, n_steps=16, batch_size=16,
+                policy_kwargs={"net_arch": [16]})
+    zero_residual(model)
+    obs = env.reset()
+    np.testing.assert_array_equal(model.predict(obs, deterministic=True)[0], 0.0)
+    model.policy.reset_noise(2)
+    explored = np.array([model.predict(obs, deterministic=False)[0] for _ in range(3)])
+    assert 0.0 < np.abs(explored).max() <= 4 * 0.1  # a few standard deviations of at most 0.1
+
+
 @pytest.mark.parametrize("algo", ["sac", "td3", "ppo"])
 def test_tiny_training_saves_loads_and_resumes(algo: str, tmp_path) -> None:  # type: ignore[no-untyped-def]
     extra = {"n_steps": 32, "batch_size": 32, "n_envs": 2} if algo == "ppo" else TINY

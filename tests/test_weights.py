@@ -52,6 +52,23 @@ def test_weights_only_policy_gives_the_sb3_models_actions(algo: str, env: str, t
     assert np.abs(expected).max() > 0.5  # the batch reaches the squashing or the clipping
 
 
+def test_a_ppo_policy_with_gsde_exports_its_deterministic_actions(tmp_path: Path, rng: np.random.Generator) -> None:
+    from stable_baselines3 import PPO, SAC
+
+    from agents.vec_env import PipeRobotSB3VecEnv
+
+    vec = PipeRobotSB3VecEnv(2, "randomized", episode_time=0.2)
+    model = PPO("MlpPolicy", vec, seed=1, device="cpu", use_sde=True, n_steps=16, batch_size=16,
+                policy_kwargs={"net_arch": [16]})
+    export_policy(model, tmp_path, env="pure", decision_period=10)
+    policy = load_policy(tmp_path)
+    obs = _observations(policy.observation_dim, rng)
+    np.testing.assert_allclose(policy.act(obs), model.predict(obs, deterministic=True)[0], rtol=0, atol=2e-5)
+    sac = SAC("MlpPolicy", vec, seed=1, device="cpu", use_sde=True, learning_starts=10, policy_kwargs={"net_arch": [16]})
+    with pytest.raises(ValueError, match="export of a SAC or TD3 policy with gSDE"):
+        export_policy(sac, tmp_path / "sac", env="pure", decision_period=10)
+
+
 def test_a_policy_trained_on_normalized_observations_normalizes_them_itself(tmp_path: Path,
                                                                             rng: np.random.Generator) -> None:
     from stable_baselines3 import PPO
