@@ -15,6 +15,7 @@ from pathlib import Path
 from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
+X_RANGE, Y_RANGE = (-20.0, 120.0), (-40.0, 20.0)  # chattering and RMSE changes shown [%]
 KINDS = (("--boundary-layer-range", ">"), ("--base-gains", "<"),
          ("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
          ("--chattering-ratio-weight", "P"), ("--estimator-bandwidth", "h"),
@@ -52,7 +53,7 @@ def main() -> None:
     plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(14.5, 5.2), sharey=True)
     for ax, joint, label in zip(axes, ("rmse_x", "rmse_theta"), ("RMSE x", "RMSE θ"), strict=True):
-        ax.fill_between([-20.0, 0.0], -40.0, GOAL, color="tab:green", alpha=0.2, label="the goal")
+        ax.fill_between([X_RANGE[0], 0.0], Y_RANGE[0], GOAL, color="tab:green", alpha=0.2, label="the goal")
         ax.axhline(0.0, color="k", lw=0.8)
         ax.axvline(0.0, color="k", lw=0.8)
         for algo, scale in groups:
@@ -67,8 +68,12 @@ def main() -> None:
         ax.set_xscale("symlog", linthresh=10.0)
         ax.set_xlabel("chattering change against antsmc_ndo [%] (symlog)")
         ax.set_ylabel(f"{label} change against antsmc_ndo [%]")
-        ax.set_ylim(-40, 20)
-        ax.set_xlim(-20, 120)
+        ax.set_ylim(*Y_RANGE)
+        ax.set_xlim(*X_RANGE)
+        beyond = sum(not (X_RANGE[0] <= float(r["chattering"]) * 100 <= X_RANGE[1]
+                          and Y_RANGE[0] <= float(r[joint]) * 100 <= Y_RANGE[1]) for r in rows)
+        if beyond:
+            ax.set_title(f"{beyond} of {len(rows)} runs lie beyond the axes (levers.csv)", fontsize=9)
         ax.grid(alpha=0.3)
     legend_once(axes[0], axes[1], fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.suptitle("Residual levers on validation seeds 20000-20019: accuracy against chattering (lower left is better)")
