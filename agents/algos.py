@@ -181,11 +181,12 @@ def zero_residual(model: BaseAlgorithm) -> None:
             action_net = _submodule(model.policy, "action_net", torch.nn.Linear)
             action_net.weight.zero_()
             action_net.bias.zero_()
-            log_std = model.policy.log_std
+            spread = model.policy.log_std
+            assert isinstance(spread, torch.Tensor)  # SB3's PPO policies hold it as a Parameter
             # with gSDE (a (latent, action) matrix) the noise sums over the latent features, each
-            # within +-1 under Tanh: this bounds its start at INITIAL_RESIDUAL_STD
-            features = log_std.shape[0] if log_std.dim() == 2 else 1
-            log_std.fill_(math.log(INITIAL_RESIDUAL_STD / math.sqrt(features)))
+            # within +-1 under PPO's default Tanh: this bounds its start at INITIAL_RESIDUAL_STD
+            features = spread.shape[0] if spread.dim() == 2 else 1
+            spread.fill_(math.log(INITIAL_RESIDUAL_STD / math.sqrt(features)))
         else:
             raise TypeError(f"no residual initialization for {type(model).__name__}")
 

@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from agents import _kernel
-from agents.residual import BASE_FEATURES
+from agents.residual import BASE_FEATURES, SLIDING_BASES
 from baselines import layout as B
 from baselines.controllers import ClassicalController, make_controller
 from baselines.gains import ControllerGains, gains_from_dict
@@ -33,8 +33,6 @@ DEFAULT_GAIN_RANGE = 3.0
 reaching rates of the rungs differ by a factor of 20, so the default leaves the base
 controller's character in place rather than turning one rung into another."""
 MAX_GAIN_RANGE = 100.0
-SLIDING_BASES = ("smc", "ntsmc", "ntsmc_ndo", "antsmc_ndo")
-"""The base controllers whose gains the agent can scale: those with a sliding surface."""
 GAIN_ACTIONS = ("reaching x", "reaching theta", "boundary layer x", "boundary layer theta",
                 "switching x", "switching theta")
 """The entries of the action, in order: the exponent of each multiplier."""

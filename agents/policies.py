@@ -216,9 +216,13 @@ class LearnedController:
         return (out[0] if single else out), None
 
     @property
-    def held_action(self) -> NDArray[np.float64]:
-        """(N, action entries): the action the policy holds until its next decision, in [-1, 1]."""
-        return self._held.copy()
+    def boundary_layer_multipliers(self) -> NDArray[np.float64]:
+        """(N, 2): the multipliers on the base controller's boundary layers (x, theta) in effect,
+        ones for an agent that does not scale them."""
+        if self._gain_rows is None or self.base is None or self.env_kind != "residual":
+            return np.ones((self.num_envs, 2))
+        phi = slice(B.G_PHI, B.G_PHI + 2)
+        return self._gain_rows[:, phi] / self.base.arrays.gains[phi]
 
     @property
     def residual_torque(self) -> NDArray[np.float64]:

@@ -36,6 +36,9 @@ several times as much, and ten times it tracks no better than a far weaker contr
 BOUNDARY_LAYER_ACTIONS = ("boundary layer x", "boundary layer theta")
 """The action's entries after the residual's with ``boundary_layer_range``: exponents of the
 multipliers on the base controller's boundary layers."""
+SLIDING_BASES = ("smc", "ntsmc", "ntsmc_ndo", "antsmc_ndo")
+"""The base controllers with a sliding surface: those whose gains a gains agent, and whose
+boundary layers a residual agent with ``boundary_layer_range``, can scale."""
 BASE_FEATURES = ("error", "sliding", "d_hat", "k_hat", "tau_base")
 """Observation entries after the plant's, each a pair (axial, arm): the base controller's
 tracking error on its estimates (scaled like the plant's error), sliding variable / phi,
@@ -162,6 +165,9 @@ class ResidualCore(BatchCore):
             self.action_entries = (*PLANT_ACTIONS, *BOUNDARY_LAYER_ACTIONS)
             self.action_meaning = "residual torques and boundary-layer exponents"
         super().__init__(scenario, num_envs, full_state, num_threads)
+        if self.boundary_layer_range is not None and base not in SLIDING_BASES:
+            raise ValueError(f"boundary_layer_range needs a base with a boundary layer ({', '.join(SLIDING_BASES)}), "
+                             f"got {base!r}")
         controller = make_controller(base, scenario, num_envs, gains=gains)
         if not isinstance(controller, ClassicalController):
             raise ValueError(f"base must be a classical controller, got {base!r}")
@@ -226,8 +232,12 @@ class ResidualCore(BatchCore):
 
     def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
         c = self.base.state[rows]
-        return {"tau_residual": np.array(c[..., B.C_EXTRA : B.C_EXTRA + 2]),
-                "tau_base": c[..., B.C_TAU : B.C_TAU + 2] - c[..., B.C_EXTRA : B.C_EXTRA + 2]}
+        fields = {"tau_residual": np.array(c[..., B.C_EXTRA : B.C_EXTRA + 2]),
+                  "tau_base": c[..., B.C_TAU : B.C_TAU + 2] - c[..., B.C_EXTRA : B.C_EXTRA + 2]}
+        if self.boundary_layer_range is not None:
+            phi = slice(B.G_PHI, B.G_PHI + 2)
+            fields["boundary_layer_multipliers"] = self.residual.rows[rows, phi] / self.base.arrays.gains[phi]
+        return fields
 
 
 def base_features(controller: ClassicalController, plant_obs: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -369,7 +379,9 @@ class PipeRobotResidualEnv(_ResidualShell, PipeRobotEnv):
     Nyquist) and ``estimator`` (``"alpha-beta"`` or ``"observer"``): see Observation Space;
     ``boundary_layer_range`` (None, the default, or a number in (1, 10]) and
     ``boundary_layer_hold`` (1, the default, up to 10000 decisions): see Action Space. Info adds
-    ``tau_base`` and ``tau_residual`` (the torque added at the last tick).
+    ``tau_base`` and ``tau_residual`` (the torque added at the last tick), and with
+    ``boundary_layer_range`` ``boundary_layer_multipliers`` (2,), the multipliers on the base's
+    boundary layers in effect.
 
     ## Version History
 

@@ -198,6 +198,8 @@ class TrainConfig:
                              "true state already")
         if not 1 <= self.history <= 64:
             raise ValueError(f"history must be in [1, 64] decisions, got {self.history}")
+        if self.hyperparams.get("use_sde") and self.algo != "ppo":
+            raise ValueError(f"use_sde (gSDE) is for ppo only, whose policy exports weights-only; not {self.algo}")
         if not 1.0 < self.gain_range <= 100.0:
             raise ValueError(f"gain_range must be in (1, 100], got {self.gain_range}")
         if self.adversary is not None and self.env == "adversary":

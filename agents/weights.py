@@ -438,6 +438,8 @@ def _actor(model: Any) -> tuple[str, list[str], str, str, dict[str, Any]]:
     policy = model.policy
     if getattr(model, "use_sde", False) and not isinstance(model, PPO):
         raise ValueError("export of a SAC or TD3 policy with gSDE (use_sde=True) is not supported")
+    if getattr(policy, "squash_output", False) and isinstance(model, PPO):
+        raise ValueError("export of a PPO policy with squash_output=True is not supported (it exports clipped actions)")
     if isinstance(model, SAC):
         name, output, net = "sac", "tanh", policy.actor
         modules = [("latent_pi", net.latent_pi), ("mu", net.mu)]

@@ -95,20 +95,26 @@ def main() -> None:
         changes.append(np.array([[r[k] / b[k] - 1.0 for k in ("rmse_x", "rmse_theta", "chattering")]
                                  for r, b in zip(rows, reference, strict=True)]))
     if args.hindsight:
-        hindsight(np.stack(changes), ["tuned", *args.settings])
+        hindsight(np.stack(changes), ["tuned", *args.settings], np.array([b["chattering"] for b in reference]))
 
 
-def hindsight(changes: np.ndarray, labels: list[str]) -> None:
+def hindsight(changes: np.ndarray, labels: list[str], own_chattering: np.ndarray) -> None:
     """The per-episode choice with hindsight among the settings of ``changes`` (setting, episode,
-    (x, θ, chattering) relative changes): mean changes, and how often each setting is chosen."""
-    print("\n| choice per episode, with hindsight | RMSE x | RMSE θ | chattering | chosen |\n|---|---|---|---|---|")
+    (x, θ, chattering) relative changes): mean changes, how often each setting is chosen, and
+    how often one other than the tuned gains is, by fifths of the episodes ordered by antsmc_ndo's
+    own chattering (``own_chattering``, per episode), quietest first."""
+    print("\n| choice per episode, with hindsight | RMSE x | RMSE θ | chattering | chosen "
+          "| not the tuned gains, by fifth of antsmc_ndo's chattering |\n|---|---|---|---|---|---|")
     episodes = np.arange(changes.shape[1])
+    fifths = np.array_split(np.argsort(own_chattering), 5)
     for lam in HINDSIGHT_WEIGHTS:
         chosen = (changes[:, :, 2] + lam * changes[:, :, 0]).argmin(axis=0)
         mean = changes[chosen, episodes].mean(axis=0)
         counts = ", ".join(f"{label} {n}" for label, n in zip(labels, np.bincount(chosen, minlength=len(labels)),
                                                              strict=True) if n)
-        print(f"| chattering + {lam:g} x RMSE x | {mean[0]:+.1%} | {mean[1]:+.1%} | {mean[2]:+.1%} | {counts} |")
+        other = ", ".join(f"{(chosen[fifth] > 0).mean():.0%}" for fifth in fifths)
+        print(f"| chattering + {lam:g} x RMSE x | {mean[0]:+.1%} | {mean[1]:+.1%} | {mean[2]:+.1%} | {counts} "
+              f"| {other} |")
 
 
 if __name__ == "__main__":

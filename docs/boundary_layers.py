@@ -1,9 +1,9 @@
 """How far a residual agent trained with ``--boundary-layer-range`` moves its base controller's
-boundary layers, on validation seeds: the multiplier it holds on each joint's phi, over every
+boundary layers, on validation seeds: the multiplier in effect on each joint's phi, over every
 tick of each episode (its mean, and the 10th and 90th percentiles over the ticks), and over all
 the episodes together.
 
-    python docs/boundary_layers.py runs/residual_ppo_blr/seed_1 --seeds 10
+    python docs/boundary_layers.py docs/sweeps/residual_ppo_blr5_crw0.02/seed_1 --seeds 10
 """
 
 from __future__ import annotations
@@ -14,12 +14,11 @@ import gymnasium as gym
 import numpy as np
 from select_residual import add_validation_seeds, validation_seeds
 
-import agents  # noqa: F401  (registers the envs)
 from agents.policies import LearnedController
 
 
 def multipliers(run: str, seed: int) -> np.ndarray:
-    """(ticks, 2): the boundary-layer multipliers the agent in ``run`` holds at each tick of the
+    """(ticks, 2): the boundary-layer multipliers in effect at each tick of the
     validation episode ``seed``, driving PipeRobot-v0 as the benchmark does."""
     controller = LearnedController("agent", run, "randomized")
     if not controller.boundary_layer_range:
@@ -30,7 +29,7 @@ def multipliers(run: str, seed: int) -> np.ndarray:
     done = False
     while not done:
         action, _ = controller.predict(obs)
-        held.append(controller.boundary_layer_range ** controller.held_action[0, 2:])
+        held.append(controller.boundary_layer_multipliers[0])
         obs, _, terminated, truncated, _ = env.step(action)
         done = terminated or truncated
     return np.array(held)

@@ -16,7 +16,7 @@ from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
 X_RANGE, Y_RANGE = (-20.0, 120.0), (-40.0, 20.0)  # chattering and RMSE changes shown [%]
-KINDS = (("--boundary-layer-range", ">"), ("--base-gains", "<"),
+KINDS = (("use_sde=True", "H"), ("--boundary-layer-range", ">"), ("--base-gains", "<"),
          ("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
          ("--chattering-ratio-weight", "P"), ("--estimator-bandwidth", "h"),
          ("--residual-variation-weight", "v"),
@@ -37,7 +37,8 @@ def kind(lever: str) -> tuple[str, str]:
                     "--estimator observer": "low-pass + observer twin estimator (with ratio or CAPS)",
                     "--estimator-bandwidth": "low-pass + alpha-beta estimator",
                     "--base-gains": "twin recipe on other base gains (--base-gains)",
-                    "--boundary-layer-range": "twin recipe, the agent also scales the boundary layers"}.get(prefix,
+                    "--boundary-layer-range": "twin recipe, the agent also scales the boundary layers",
+                    "use_sde=True": "twin recipe with gSDE exploration"}.get(prefix,
                                                                                                           prefix)
             return name, marker
     return "other (TV, budget, period, episodes)", "X"

@@ -180,6 +180,8 @@ def _replay_matches_the_env(path: Path, env_id: str, seed: int, **env_kwargs: ob
             a, _ = controller.predict(obs_plain, episode_start=np.array([k == 0 and tick == 0]))
             obs_plain, _, _, _, info_plain = plain.step(a)
         np.testing.assert_array_equal(info["q"], info_plain["q"])
+        if "boundary_layer_multipliers" in info:
+            np.testing.assert_array_equal(info["boundary_layer_multipliers"], controller.boundary_layer_multipliers[0])
         if term or trunc:
             break
     return largest
@@ -244,6 +246,8 @@ def test_a_bad_boundary_layer_range_is_refused_in_one_line() -> None:
     for bad in (1.0, 20.0, True):
         with pytest.raises(ValueError, match=r"boundary_layer_range must be None or a number in \(1, 10\]"):
             gym.make("agents:PipeRobotResidual-v0", boundary_layer_range=bad)
+    with pytest.raises(ValueError, match="boundary_layer_range needs a base with a boundary layer"):
+        gym.make("agents:PipeRobotResidual-v0", base="pid", boundary_layer_range=2.0)
     with pytest.raises(ValueError, match="boundary_layer_range applies to the residual env only, not gains"):
         TrainConfig(env="gains", out="unused", boundary_layer_range=2.0)
     env = gym.make("agents:PipeRobotResidual-v0", boundary_layer_range=2.0)

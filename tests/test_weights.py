@@ -14,6 +14,7 @@ import pytest
 import yaml
 
 from agents.registry import PRETRAINED_DESCRIPTIONS, PRETRAINED_DIR, make_controller
+from agents.train_config import TrainConfig
 from agents.weights import DESCRIPTION_FILE, WEIGHTS_FILE, export_policy, load_policy, write_safetensors
 from baselines import ControllerGains, default_gains, load_gains
 
@@ -64,9 +65,16 @@ def test_a_ppo_policy_with_gsde_exports_its_deterministic_actions(tmp_path: Path
     policy = load_policy(tmp_path)
     obs = _observations(policy.observation_dim, rng)
     np.testing.assert_allclose(policy.act(obs), model.predict(obs, deterministic=True)[0], rtol=0, atol=2e-5)
-    sac = SAC("MlpPolicy", vec, seed=1, device="cpu", use_sde=True, learning_starts=10, policy_kwargs={"net_arch": [16]})
+    sac = SAC("MlpPolicy", vec, seed=1, device="cpu", use_sde=True, learning_starts=10,
+              policy_kwargs={"net_arch": [16]})
     with pytest.raises(ValueError, match="export of a SAC or TD3 policy with gSDE"):
         export_policy(sac, tmp_path / "sac", env="pure", decision_period=10)
+    squashed = PPO("MlpPolicy", vec, seed=1, device="cpu", use_sde=True, n_steps=16, batch_size=16,
+                   policy_kwargs={"net_arch": [16], "squash_output": True})
+    with pytest.raises(ValueError, match="export of a PPO policy with squash_output=True is not supported"):
+        export_policy(squashed, tmp_path / "squashed", env="pure", decision_period=10)
+    with pytest.raises(ValueError, match="use_sde \\(gSDE\\) is for ppo only"):
+        TrainConfig(algo="sac", out="unused", hyperparams={"use_sde": True})
 
 
 def test_a_policy_trained_on_normalized_observations_normalizes_them_itself(tmp_path: Path,
