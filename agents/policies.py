@@ -32,7 +32,14 @@ from agents._kernel import (
     own_chatter_ticks,
     scaled_gain_rows,
 )
-from agents.residual import BASE_FEATURES, base_features, estimator_setup, low_pass_tick, residual_keep
+from agents.residual import (
+    BASE_FEATURES,
+    base_features,
+    boundary_layer_multipliers,
+    estimator_setup,
+    low_pass_tick,
+    residual_keep,
+)
 from agents.weights import load_policy
 from baselines import layout as B
 from baselines.controllers import ClassicalController, make_controller
@@ -221,8 +228,7 @@ class LearnedController:
         ones for an agent that does not scale them."""
         if self._gain_rows is None or self.base is None or self.env_kind != "residual":
             return np.ones((self.num_envs, 2))
-        phi = slice(B.G_PHI, B.G_PHI + 2)
-        return self._gain_rows[:, phi] / self.base.arrays.gains[phi]
+        return boundary_layer_multipliers(self._gain_rows, self.base.arrays.gains)
 
     @property
     def residual_torque(self) -> NDArray[np.float64]:

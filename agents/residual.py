@@ -33,6 +33,8 @@ poor policy cannot take the robot far from what the base controller does."""
 MAX_BOUNDARY_LAYER_RANGE = 10.0
 """The largest ``boundary_layer_range``: a tenth of the tuned boundary layer already chatters
 several times as much, and ten times it tracks no better than a far weaker controller."""
+MAX_BOUNDARY_LAYER_HOLD = 10_000
+"""The longest ``boundary_layer_hold`` [decisions]: longer than any episode at 200 Hz decisions."""
 BOUNDARY_LAYER_ACTIONS = ("boundary layer x", "boundary layer theta")
 """The action's entries after the residual's with ``boundary_layer_range``: exponents of the
 multipliers on the base controller's boundary layers."""
@@ -124,8 +126,9 @@ def checked_variation_weight(weight: float, name: str = "residual_variation_weig
 def checked_boundary_layer_hold(hold: int, boundary_layer_range: float | None) -> int:
     """``boundary_layer_hold`` (decisions each boundary-layer choice holds), refused in one line
     unless it is an integer in [1, 10000], and 1 without a ``boundary_layer_range``."""
-    if isinstance(hold, bool) or not isinstance(hold, int) or not 1 <= hold <= 10_000:
-        raise ValueError(f"boundary_layer_hold must be an integer in [1, 10000] (decisions), got {hold!r}")
+    if isinstance(hold, bool) or not isinstance(hold, int) or not 1 <= hold <= MAX_BOUNDARY_LAYER_HOLD:
+        raise ValueError(f"boundary_layer_hold must be an integer in [1, {MAX_BOUNDARY_LAYER_HOLD}] (decisions), "
+                         f"got {hold!r}")
     if hold != 1 and boundary_layer_range is None:
         raise ValueError("boundary_layer_hold needs a boundary_layer_range (the layers it holds)")
     return hold
@@ -235,9 +238,16 @@ class ResidualCore(BatchCore):
         fields = {"tau_residual": np.array(c[..., B.C_EXTRA : B.C_EXTRA + 2]),
                   "tau_base": c[..., B.C_TAU : B.C_TAU + 2] - c[..., B.C_EXTRA : B.C_EXTRA + 2]}
         if self.boundary_layer_range is not None:
-            phi = slice(B.G_PHI, B.G_PHI + 2)
-            fields["boundary_layer_multipliers"] = self.residual.rows[rows, phi] / self.base.arrays.gains[phi]
+            fields["boundary_layer_multipliers"] = boundary_layer_multipliers(self.residual.rows[rows],
+                                                                              self.base.arrays.gains)
         return fields
+
+
+def boundary_layer_multipliers(rows: NDArray[np.float64], base_gains: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The multipliers (..., 2) on the boundary layers (x, theta) that gain rows ``rows`` (..., G_SIZE)
+    apply to the base controller's gain row ``base_gains``."""
+    phi = slice(B.G_PHI, B.G_PHI + 2)
+    return rows[..., phi] / base_gains[phi]
 
 
 def base_features(controller: ClassicalController, plant_obs: NDArray[np.float64]) -> NDArray[np.float64]:

@@ -34,7 +34,7 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
-from agents.residual import ESTIMATORS, MAX_BOUNDARY_LAYER_RANGE
+from agents.residual import ESTIMATORS, MAX_BOUNDARY_LAYER_HOLD, MAX_BOUNDARY_LAYER_RANGE
 
 FORMAT = "pipe-robot-policy/1"
 WEIGHTS_FILE = "policy.safetensors"
@@ -340,8 +340,9 @@ def check_description(d: Any, where: Path | str) -> None:
     if d["env"] == "residual" and d["action"]["shape"] != [2 if layers is None else 4]:
         fail("action.shape", "[2] for a residual agent, [4] with a boundary_layer_range")
     hold = d.get("boundary_layer_hold")  # absent in files written before the option: 1
-    if hold is not None and not (layers is not None and is_int(hold) and hold <= 10_000):
-        fail("boundary_layer_hold", "null, or an integer in [1, 10000] with a boundary_layer_range")
+    if hold is not None and not (layers is not None and is_int(hold) and hold <= MAX_BOUNDARY_LAYER_HOLD):
+        fail("boundary_layer_hold",
+             f"null, or an integer in [1, {MAX_BOUNDARY_LAYER_HOLD}] with a boundary_layer_range")
     if d["env"] == "gains" and not (number(gain_range) and 1.0 < gain_range <= 100.0):
         fail("gain_range", "in (1, 100] for a gains agent")
     if d["env"] != "gains" and gain_range is not None:
