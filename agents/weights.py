@@ -10,6 +10,11 @@ A shipped agent is two files in one folder:
   residual scale, and for a residual agent its base controller's name and full gain set) plus
   the SHA-256 of the weights file.
 
+An ensemble (:func:`combine_policies`, ``pipe-robot ensemble``) is the same pair: its
+description is its members' (who share everything but their numbers) plus ``ensemble: K``, and
+its weights file holds each member's tensors under ``member_K.``; its action is the mean of the
+members' deterministic actions.
+
 Both are read with NumPy and ``yaml.safe_load``, so loading a policy never runs code and needs
 neither torch nor stable-baselines3; a malformed or tampered file is refused with a one-line
 ``ValueError``. SB3's ``model.zip`` is different: loading it unpickles its ``data`` entry, so a
@@ -25,7 +30,7 @@ import hashlib
 import json
 import math
 import struct
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -55,6 +60,8 @@ clips it to the bounds (SB3's PPO, whose deterministic action is the Gaussian's 
 _MAX_HEADER = 1 << 20
 MAX_WEIGHTS_BYTES = 1 << 28
 """Larger weights files are refused before they are read (a 64 x 64 actor takes 24 kB)."""
+MAX_ENSEMBLE = 64
+"""The most members an ensemble may average."""
 
 
 # --- the safetensors format, float32 only ---------------------------------------------------
@@ -125,15 +132,24 @@ def _entry(entry: Any) -> tuple[tuple[int, ...] | None, tuple[int, int] | None]:
 # --- the policy ------------------------------------------------------------------------------
 
 @dataclass(frozen=True)
-class WeightsPolicy:
-    """A deterministic MLP policy rebuilt from its description and weights, in NumPy."""
+class Network:
+    """One actor network's numbers."""
 
-    description: dict[str, Any]
-    """The validated ``policy.yaml``."""
     weights: tuple[tuple[NDArray[np.float64], NDArray[np.float64]], ...]
     """(weight (out, in), bias (out,)) per linear layer, in order."""
     observation_stats: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
-    """(mean, variance) of the observations the policy was trained on, when it normalizes them."""
+    """(mean, variance) of the observations the network was trained on, when it normalizes them."""
+
+
+@dataclass(frozen=True)
+class WeightsPolicy:
+    """A deterministic MLP policy, or an ensemble of them, rebuilt from its description and
+    weights, in NumPy."""
+
+    description: dict[str, Any]
+    """The validated ``policy.yaml``."""
+    networks: tuple[Network, ...]
+    """One network, or an ensemble's members in order."""
 
     @property
     def env(self) -> str:
@@ -150,19 +166,26 @@ class WeightsPolicy:
 
     def act(self, observations: NDArray[Any]) -> NDArray[np.float32]:
         """Deterministic actions (N, action_dim) for observations (N, observation_dim): what SB3's
-        ``predict(obs, deterministic=True)`` returns for the network these weights came from."""
+        ``predict(obs, deterministic=True)`` returns for the network these weights came from, or
+        the mean of the members' actions for an ensemble."""
         x = np.asarray(observations, dtype=np.float32).astype(np.float64)  # SB3 feeds float32
         if x.ndim != 2 or x.shape[1] != self.observation_dim:
             raise ValueError(f"observations must have shape (N, {self.observation_dim}), got {x.shape}")
-        if self.observation_stats is not None:  # as SB3's VecNormalize, which hands the policy float32
+        actions = [self._network_act(network, x) for network in self.networks]
+        if len(actions) == 1:
+            return actions[0]
+        return np.mean(np.stack(actions).astype(np.float64), axis=0).astype(np.float32)
+
+    def _network_act(self, network: Network, x: NDArray[np.float64]) -> NDArray[np.float32]:
+        if network.observation_stats is not None:  # as SB3's VecNormalize, which hands the policy float32
             norm = self.description["observation"]["normalization"]
-            mean, var = self.observation_stats
+            mean, var = network.observation_stats
             x = np.clip((x - mean) / np.sqrt(var + norm["epsilon"]), -norm["clip"], norm["clip"])
             x = x.astype(np.float32).astype(np.float64)
         relu = self.description["network"]["activation"] == "relu"
-        for k, (w, b) in enumerate(self.weights):
+        for k, (w, b) in enumerate(network.weights):
             x = x @ w.T + b
-            if k < len(self.weights) - 1:
+            if k < len(network.weights) - 1:
                 x = np.maximum(x, 0.0) if relu else np.tanh(x)
         low, high = (np.array(self.description["action"][key]) for key in ("low", "high"))
         if self.description["network"]["output"] == "tanh":
@@ -201,32 +224,46 @@ def load_policy(path: str | Path) -> WeightsPolicy:
         raise ValueError(f"{weights_path}: SHA-256 {digest[:12]}... differs from the one in {desc_path.name} "
                          f"(damaged or altered)")
     tensors = read_safetensors(weights_path)
+    size = description.get("ensemble")
+    prefixes = [""] if size is None else [member_prefix(k) for k in range(size)]
+    return WeightsPolicy(description, tuple(_network(description, tensors, prefix, weights_path)
+                                            for prefix in prefixes))
+
+
+def member_prefix(k: int) -> str:
+    """The prefix of an ensemble's member ``k``'s tensor names in its weights file."""
+    return f"member_{k}."
+
+
+def _network(description: dict[str, Any], tensors: dict[str, NDArray[np.float32]], prefix: str,
+             weights_path: Path) -> Network:
+    """The network whose tensors are named ``prefix`` + the description's names, each checked."""
     net = description["network"]
     sizes = [description["observation"]["shape"][0], *net["net_arch"], description["action"]["shape"][0]]
     layers = []
     for k, name in enumerate(net["layers"]):
         pair = []
         for part, shape in (("weight", (sizes[k + 1], sizes[k])), ("bias", (sizes[k + 1],))):
-            array = tensors.get(f"{name}.{part}")
+            array = tensors.get(f"{prefix}{name}.{part}")
             if array is None or array.shape != shape:
                 found = "missing" if array is None else f"of shape {array.shape}"
-                raise ValueError(f"{weights_path}: tensor {name}.{part} must have shape {shape}, {found}")
+                raise ValueError(f"{weights_path}: tensor {prefix}{name}.{part} must have shape {shape}, {found}")
             if not np.isfinite(array).all():
-                raise ValueError(f"{weights_path}: tensor {name}.{part} has non-finite values")
+                raise ValueError(f"{weights_path}: tensor {prefix}{name}.{part} has non-finite values")
             pair.append(array.astype(np.float64))
         layers.append((pair[0], pair[1]))
     stats = None
     if description["observation"]["normalization"] != "none":
         size = (description["observation"]["shape"][0],)
         for name in NORMALIZATION_TENSORS:
-            array = tensors.get(name)
+            array = tensors.get(prefix + name)
             if array is None or array.shape != size or not np.isfinite(array).all():
-                raise ValueError(f"{weights_path}: tensor {name} must be {size[0]} finite numbers")
-        mean, var = (tensors[name].astype(np.float64) for name in NORMALIZATION_TENSORS)
+                raise ValueError(f"{weights_path}: tensor {prefix}{name} must be {size[0]} finite numbers")
+        mean, var = (tensors[prefix + name].astype(np.float64) for name in NORMALIZATION_TENSORS)
         if (var < 0).any():
-            raise ValueError(f"{weights_path}: tensor {NORMALIZATION_TENSORS[1]} must be >= 0")
+            raise ValueError(f"{weights_path}: tensor {prefix}{NORMALIZATION_TENSORS[1]} must be >= 0")
         stats = (mean, var)
-    return WeightsPolicy(description, tuple(layers), stats)
+    return Network(tuple(layers), stats)
 
 
 def check_description(d: Any, where: Path | str) -> None:
@@ -347,6 +384,9 @@ def check_description(d: Any, where: Path | str) -> None:
         fail("gain_range", "in (1, 100] for a gains agent")
     if d["env"] != "gains" and gain_range is not None:
         fail("gain_range", f"null for a {d['env']} agent")
+    size = d.get("ensemble")  # absent for a single network
+    if size is not None and not (is_int(size, 2) and size <= MAX_ENSEMBLE):
+        fail("ensemble", f"absent, or the number of members, an integer in [2, {MAX_ENSEMBLE}]")
 
 
 # --- export from stable-baselines3 ----------------------------------------------------------
@@ -420,6 +460,59 @@ def export_policy(model: Any, folder: str | Path, *, env: str, decision_period: 
     path = folder / DESCRIPTION_FILE
     path.write_text(yaml.safe_dump(description, sort_keys=False, width=120, default_flow_style=None))
     return path
+
+
+# --- ensembles ------------------------------------------------------------------------------
+
+PER_MEMBER = ("weights", "training")
+"""The description's fields an ensemble's members may differ in."""
+
+
+def combine_policies(folders: Sequence[str | Path], out: str | Path, *, overwrite: bool = False) -> Path:
+    """Write the ensemble of the weights-only policies in ``folders`` (run or agent folders, or
+    their ``policy.yaml``) to the folder ``out``, whose action is the mean of the members'
+    deterministic actions; return its description's path. The members must be trained for the
+    same agent: their descriptions may differ only in ``PER_MEMBER`` (same env, network shape,
+    observation, decision period and base controller with its gains). The ensemble's
+    ``training`` lists the members', in order, each with its weights' SHA-256."""
+    if not 2 <= len(folders) <= MAX_ENSEMBLE:
+        raise ValueError(f"an ensemble needs 2 to {MAX_ENSEMBLE} members, got {len(folders)}")
+    out = Path(out)
+    target = out / DESCRIPTION_FILE
+    paths = [description_path(folder) for folder in folders]
+    if any(path.resolve() == target.resolve() for path in paths):
+        raise ValueError(f"{out}: the ensemble's folder must not be one of its members'")
+    if target.exists() and not overwrite:
+        raise ValueError(f"{target} exists (--overwrite, or overwrite=True, replaces it)")
+    members = [load_policy(path) for path in paths]
+    first = members[0].description
+    seen: dict[str, Path] = {}
+    for path, member in zip(paths, members, strict=True):
+        d = member.description
+        if d.get("ensemble") is not None:
+            raise ValueError(f"{path}: an ensemble is not a member (give its members' folders)")
+        for key in sorted(set(first) | set(d)):
+            if key not in PER_MEMBER and d.get(key) != first.get(key):
+                raise ValueError(f"{path}: {key} differs from {paths[0]}'s (an ensemble's members differ only in "
+                                 f"{' and '.join(PER_MEMBER)})")
+        digest = d["weights"]["sha256"]
+        if digest in seen:
+            raise ValueError(f"{path}: the same weights as {seen[digest]} (each member once)")
+        seen[digest] = path
+    tensors = {member_prefix(k) + name: array
+               for k, (path, member) in enumerate(zip(paths, members, strict=True))
+               for name, array in read_safetensors(path.with_name(member.description["weights"]["file"])).items()}
+    out.mkdir(parents=True, exist_ok=True)
+    write_safetensors(out / WEIGHTS_FILE, tensors)
+    description = {key: value for key, value in first.items() if key not in PER_MEMBER}
+    written = hashlib.sha256((out / WEIGHTS_FILE).read_bytes()).hexdigest()
+    description["weights"] = {"file": WEIGHTS_FILE, "sha256": written}
+    description["ensemble"] = len(members)
+    description["training"] = {"members": [{"weights_sha256": m.description["weights"]["sha256"],
+                                            **m.description["training"]} for m in members]}
+    check_description(description, target)
+    target.write_text(yaml.safe_dump(description, sort_keys=False, width=120, default_flow_style=None))
+    return target
 
 
 def _floats(array: NDArray[Any]) -> list[float]:

@@ -23,6 +23,10 @@ regenerates from a checkout:
     python docs/learned.py 'residual_sac=docs/sweeps/residual_sac/seed_*' \\
         'residual_ppo=docs/sweeps/residual_ppo/seed_*' ... [--seeds 50] [--curves docs/figures/learning_curves.csv]
 
+A family may be ensembles (``pipe-robot ensemble``: each run the mean of several training runs'
+actions); the page names each by its members' training seeds, and finds the members, for their
+wall times, among the runs kept in docs/sweeps by their weights' hash.
+
 A family given as the shipped agent's own folder (``gains_sac=agents/pretrained/gains_sac``) is
 that one run, and the page says so.
 """
@@ -72,8 +76,49 @@ def fmt(value: float, metric: str) -> str:
     return f"{value * UNITS[metric]:.3g}"
 
 
+SWEEPS = Path(__file__).with_name("sweeps")
+
+
+def description(folder: Path) -> dict:
+    return dict(yaml.safe_load((folder / DESCRIPTION_FILE).read_text()))
+
+
 def weights_hash(folder: Path) -> str:
-    return str(yaml.safe_load((folder / DESCRIPTION_FILE).read_text())["weights"]["sha256"])
+    return str(description(folder)["weights"]["sha256"])
+
+
+def member_records(folder: Path) -> list[dict]:
+    """An ensemble's members' training records, in order (empty for a single run)."""
+    d = description(folder)
+    return list(d["training"]["members"]) if d.get("ensemble") else []
+
+
+def member_runs(folder: Path) -> list[Path]:
+    """An ensemble's members among the runs kept in docs/sweeps, by their weights' hash (empty for
+    a single run)."""
+    kept = {weights_hash(path.parent): path.parent for path in SWEEPS.glob(f"*/seed_*/{DESCRIPTION_FILE}")}
+    runs = [kept.get(record["weights_sha256"]) for record in member_records(folder)]
+    missing = [k for k, run in enumerate(runs) if run is None]
+    if missing:
+        raise ValueError(f"{folder}: members {missing} are not among the runs kept in {SWEEPS}")
+    return [run for run in runs if run is not None]
+
+
+def training_seeds(folder: Path) -> str:
+    """A run's training seed, or an ensemble's members' (a span when consecutive)."""
+    records = member_records(folder)
+    if not records:
+        return str(run_config(folder).seed)
+    seeds = [int(record["seed"]) for record in records]
+    if seeds == list(range(seeds[0], seeds[0] + len(seeds))):
+        return f"{seeds[0]}-{seeds[-1]}"
+    return ", ".join(map(str, seeds))
+
+
+def recorded_run(folder: Path) -> Path:
+    """The run folder whose config.yaml records how ``folder`` was trained: itself, or an
+    ensemble's first member."""
+    return (member_runs(folder) or [folder])[0]
 
 
 def is_shipped(family: str) -> bool:
@@ -107,7 +152,7 @@ def family_tables(families: dict[str, list[Path]], matrices: dict[str, dict[str,
         for k, folder in enumerate(folders):
             row = " | ".join(fmt(matrix[m][k].mean(), m) for m in METRICS)
             mark = ("median" + (f": shipped as `{name}`" if is_shipped(name) else "")) if k == median else ""
-            per_seed.append(f"| {name} | {run_config(folder).seed} | {row} | {matrix['failed'][k].mean():.0%} "
+            per_seed.append(f"| {name} | {training_seeds(folder)} | {row} | {matrix['failed'][k].mean():.0%} "
                             f"| {mark} | {folder} |")
     return summary + ["", "### Each training seed (means over the test episodes)", "", *per_seed], medians
 
@@ -119,10 +164,10 @@ def shipped_check(medians: dict[str, Path]) -> list[str]:
         if not is_shipped(name):
             lines.append(f"- {name}: not shipped (a recipe compared beside the shipped ones).")
         elif folder.resolve() == (PRETRAINED_DIR / name).resolve():
-            lines.append(f"- `{name}`: the shipped run alone (training seed {run_config(folder).seed}); no sweep "
+            lines.append(f"- `{name}`: the shipped run alone (training seed {training_seeds(folder)}); no sweep "
                          "of it was evaluated here, so it has no spread over training seeds.")
         elif weights_hash(PRETRAINED_DIR / name) == weights_hash(folder):
-            lines.append(f"- `{name}` is the median run, training seed {run_config(folder).seed} (same weights hash).")
+            lines.append(f"- `{name}` is the median run, training seed {training_seeds(folder)} (same weights hash).")
         else:
             lines.append(f"- **`{name}` is not the median run** (its weights differ from {folder}'s).")
     return lines
@@ -188,18 +233,25 @@ def training_lines(families: dict[str, list[Path]]) -> list[str]:
     """Per family: the first seed's command as recorded (not resumed), budget, wall times."""
     lines = []
     for name, folders in families.items():
-        record = yaml.safe_load((folders[0] / "config.yaml").read_text())
+        record = yaml.safe_load((recorded_run(folders[0]) / "config.yaml").read_text())
         command = record.get("command", "(command not recorded)").replace(" --resume", "")
-        walls = ", ".join(f"{run_wall_seconds(f) / 60:.0f}" for f in folders)
-        lines += [f"- **{name}**: `{command}` (seed K: `--seed K --out .../seed_K`; `--seeds 0-4` runs them all), "
-                  f"{record['total_timesteps']:,} decisions per seed; wall time per seed [min]: {walls}."]
+        walls = ", ".join(f"{sum(map(run_wall_seconds, member_runs(f) or [f])) / 60:.0f}" for f in folders)
+        size = len(member_records(folders[0]))
+        if size:
+            lines += [f"- **{name}**: each run the mean of {size} runs' actions (`pipe-robot ensemble`), each "
+                      f"trained with `{command}` (seed K: `--seed K --out .../seed_K`), "
+                      f"{record['total_timesteps']:,} decisions per member; wall time per ensemble, the sum of "
+                      f"its members' [min]: {walls}."]
+        else:
+            lines += [f"- **{name}**: `{command}` (seed K: `--seed K --out .../seed_K`; `--seeds 0-4` runs them "
+                      f"all), {record['total_timesteps']:,} decisions per seed; wall time per seed [min]: {walls}."]
     return lines
 
 
 def base_gains_note(families: dict[str, list[Path]]) -> str:
     """Which families trained on other base gains over the tuned ones (``--base-gains``), which
     they ship with."""
-    files = {name: run_config(folders[0]).base_gains for name, folders in families.items()}
+    files = {name: run_config(recorded_run(folders[0])).base_gains for name, folders in families.items()}
     named = [f"{name} with `{path}` over them, the base it ships with" for name, path in files.items()
              if path is not None]
     return f" ({'; '.join(named)})" if named else ""

@@ -36,6 +36,10 @@ EXAMPLES = {
                "  pipe-robot evaluate --scenario results/falsify/antsmc_ndo/worst.yaml --controllers antsmc_ndo "
                "--seeds 0-0 --out results/replay  # the worst case again\n"
                "  pipe-robot falsify pid,antsmc_ndo,residual_sac --budget 300 --out results/falsify  # OUT/NAME each",
+    "ensemble": "examples:\n  pipe-robot ensemble runs/residual_ppo/seed_0 runs/residual_ppo/seed_1 "
+                "runs/residual_ppo/seed_2 --out runs/residual_ppo/ensemble\n"
+                "  pipe-robot evaluate --scenario randomized --controllers antsmc_ndo,runs/residual_ppo/ensemble "
+                "--out results/ensemble",
     "scenarios": "example:\n  pipe-robot scenarios",
     "controllers": "example:\n  pipe-robot controllers",
 }
@@ -151,6 +155,11 @@ def _parser() -> argparse.ArgumentParser:
     fal.add_argument("--backend", choices=("local", "ray"), default="local", help="local processes (default) or ray")
     fal.add_argument("--address", default=None, help="ray cluster address (default: start a local one)")
     fal.add_argument("--workers", type=int, default=None, help="local worker processes (default: the cores)")
+    ens = add("ensemble", "average trained policies of one recipe into one agent (weights only): its action is the "
+              "mean of theirs")
+    ens.add_argument("runs", nargs="+", help="run or agent folders holding a policy.yaml, 2 or more, trained alike")
+    ens.add_argument("--out", required=True, help="folder for the ensemble's policy.yaml and policy.safetensors")
+    ens.add_argument("--overwrite", action="store_true", help="replace an ensemble already in --out")
     add("scenarios", "list the scenario presets")
     add("controllers", "list the controller registry")
     train = add("train", "train an RL agent (stable-baselines3)")
@@ -329,8 +338,17 @@ def _train(args: argparse.Namespace) -> int:
     return 0
 
 
+def _ensemble(args: argparse.Namespace) -> int:
+    from agents.weights import combine_policies
+
+    path = combine_policies(args.runs, args.out, overwrite=args.overwrite)
+    print(f"saved {path}: the mean of {len(args.runs)} policies")
+    return 0
+
+
 COMMANDS = {"benchmark": _benchmark, "evaluate": _evaluate, "tune": _tune, "falsify": _falsify, "plot": _plot,
-            "render": _render, "scenarios": _scenarios, "controllers": _controllers, "train": _train}
+            "render": _render, "scenarios": _scenarios, "controllers": _controllers, "train": _train,
+            "ensemble": _ensemble}
 RESUMABLE = ("benchmark", "evaluate", "tune", "train", "falsify")
 
 if __name__ == "__main__":

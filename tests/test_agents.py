@@ -31,7 +31,7 @@ from agents.train import (
     training_scenario,
 )
 from agents.vec_env import PipeRobotResidualSB3VecEnv
-from agents.weights import DESCRIPTION_FILE, WEIGHTS_FILE, load_policy
+from agents.weights import DESCRIPTION_FILE, WEIGHTS_FILE, combine_policies, load_policy
 from baselines import default_gains
 from baselines import make_controller as make_classical
 from evaluation.episodes import episode_rows
@@ -555,6 +555,14 @@ def test_learned_residual_controller_with_the_observer_estimator_matches_the_env
     config.write_text(config.read_text().replace("normalize: false", "normalize: true"))
     with pytest.raises(ValueError, match="a normalized run needs its step's statistics"):
         export_run(path.parent)
+
+
+def test_an_ensemble_of_residual_agents_replays_the_env_driven_by_its_mean_action(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    options = {"estimator_bandwidth": 25.0, "estimator": "observer", "residual_cutoff": 10.0}
+    members = [_tiny_sac(tmp_path / f"seed_{seed}", seed=seed, **options).parent for seed in (0, 1)]
+    path = combine_policies(members, tmp_path / "ensemble")
+    largest = _replay_matches_the_env(path, "PipeRobotResidual-v0", seed=5, **options)
+    assert largest.max() > 0.0
 
 
 def test_learned_residual_controller_with_a_state_estimator_matches_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import pickle
+import re
 import shutil
 import subprocess
 import sys
@@ -15,10 +16,18 @@ import yaml
 
 from agents.registry import PRETRAINED_DESCRIPTIONS, PRETRAINED_DIR, make_controller
 from agents.train_config import TrainConfig
-from agents.weights import DESCRIPTION_FILE, WEIGHTS_FILE, export_policy, load_policy, write_safetensors
+from agents.weights import (
+    DESCRIPTION_FILE,
+    WEIGHTS_FILE,
+    combine_policies,
+    export_policy,
+    load_policy,
+    write_safetensors,
+)
 from baselines import ControllerGains, default_gains, load_gains
 
 ROOT = Path(__file__).resolve().parents[1]
+SWEEPS = ROOT / "docs" / "sweeps"
 
 
 def _observations(dim: int, rng: np.random.Generator) -> np.ndarray:
@@ -158,8 +167,9 @@ def _tamper(folder: Path, case: str) -> str:
         return "latent_pi.0.weight must have shape (64, 23)"
     if case == "nan, rehashed":
         policy = load_policy(folder)
-        tensors = {f"{n}.{part}": arr for n, (w, b) in zip(policy.description["network"]["layers"], policy.weights,
-                                                           strict=True) for part, arr in (("weight", w), ("bias", b))}
+        tensors = {f"{n}.{part}": arr for n, (w, b) in zip(policy.description["network"]["layers"],
+                                                           policy.networks[0].weights, strict=True)
+                   for part, arr in (("weight", w), ("bias", b))}
         tensors["mu.bias"] = np.array([np.nan, 0.0])
         write_safetensors(weights, tensors)
         _rehash(folder)
@@ -254,3 +264,82 @@ def test_pipe_robot_controllers_names_each_family(capsys) -> None:  # type: igno
     for name in PRETRAINED_DESCRIPTIONS:
         shipped = yaml.safe_load((PRETRAINED_DIR / name / DESCRIPTION_FILE).read_text())["env"]
         assert rows[name] == shipped
+
+
+def test_an_ensemble_acts_as_the_mean_of_its_members(tmp_path: Path, rng: np.random.Generator) -> None:
+    from agents.policies import LearnedController
+
+    folders = [SWEEPS / "residual_ppo" / f"seed_{k}" for k in range(3)]
+    path = combine_policies(folders, tmp_path / "ensemble")
+    ensemble, members = load_policy(path), [load_policy(folder) for folder in folders]
+    obs = _observations(ensemble.observation_dim, rng)
+    actions = np.stack([member.act(obs) for member in members])
+    np.testing.assert_array_equal(ensemble.act(obs), actions.astype(np.float64).mean(axis=0).astype(np.float32))
+    assert min(np.abs(ensemble.act(obs) - a).max() for a in actions) > 1e-2  # no one member's action
+    d = ensemble.description
+    assert d["ensemble"] == 3
+    assert [(m["seed"], m["weights_sha256"]) for m in d["training"]["members"]] == \
+        [(m.description["training"]["seed"], m.description["weights"]["sha256"]) for m in members]
+    shared = {k: v for k, v in members[0].description.items() if k not in ("weights", "training")}
+    assert {k: v for k, v in d.items() if k not in ("weights", "training", "ensemble")} == shared
+    controller = LearnedController("ensemble", path, "randomized")  # as the registry and the harness load it
+    torque, _ = controller.predict(np.zeros(13, np.float32), episode_start=np.array([True]))
+    assert np.isfinite(torque).all()
+
+
+@pytest.mark.parametrize(("case", "fragment"), [
+    ("one member", "an ensemble needs 2 to 64 members, got 1"),
+    ("twice the same", "the same weights as"),
+    ("another base", "base_controller differs from"),
+    ("another family", "differs from"),
+    ("an ensemble as a member", "an ensemble is not a member"),
+    ("into a member's folder", "must not be one of its members'"),
+    ("over an ensemble", "exists (--overwrite, or overwrite=True, replaces it)"),
+])
+def test_an_ensemble_of_unlike_members_is_refused_in_one_line(case: str, fragment: str, tmp_path: Path) -> None:
+    ppo = [SWEEPS / "residual_ppo" / f"seed_{k}" for k in range(2)]
+    out = tmp_path / "out"
+    members = {"one member": ppo[:1], "twice the same": [ppo[0], ppo[0]],
+               "another base": [ppo[0], SWEEPS / "residual_ppo_phi1.25" / "seed_0"],
+               "another family": [ppo[0], SWEEPS / "pure_ppo" / "seed_0"],
+               "an ensemble as a member": [combine_policies(ppo, tmp_path / "first"), ppo[0]]}.get(case, ppo)
+    if case == "into a member's folder":
+        copies = [tmp_path / "a", tmp_path / "b"]
+        for folder, copy in zip(ppo, copies, strict=True):
+            shutil.copytree(folder, copy)
+        members, out = copies, copies[1]
+    if case == "over an ensemble":
+        combine_policies(ppo, out)
+    before = sorted(p.name for p in out.iterdir()) if out.is_dir() else []
+    with pytest.raises(ValueError) as err:
+        combine_policies(members, out)
+    assert fragment in str(err.value) and "\n" not in str(err.value)
+    assert (sorted(p.name for p in out.iterdir()) if out.is_dir() else []) == before  # nothing written
+    if case == "over an ensemble":
+        assert load_policy(combine_policies(ppo[::-1], out, overwrite=True)).description["training"]["members"][0][
+            "seed"] == 1
+
+
+@pytest.mark.parametrize(("size", "fragment"), [(1, "ensemble must be absent, or the number of members"),
+                                                (True, "ensemble must be absent"),
+                                                (3, "tensor member_2.mlp_extractor.policy_net.0.weight must have")])
+def test_an_ensemble_whose_size_does_not_match_its_weights_is_refused(size: object, fragment: str,
+                                                                      tmp_path: Path) -> None:
+    path = combine_policies([SWEEPS / "residual_ppo" / f"seed_{k}" for k in range(2)], tmp_path)
+    d = yaml.safe_load(path.read_text())
+    d["ensemble"] = size
+    path.write_text(yaml.safe_dump(d, sort_keys=False))
+    with pytest.raises(ValueError, match=re.escape(fragment)):
+        load_policy(path)
+
+
+def test_pipe_robot_ensemble_writes_the_agent_or_says_why_not(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from evaluation.cli import main
+
+    runs = [str(SWEEPS / "residual_ppo" / f"seed_{k}") for k in range(2)]
+    assert main(["ensemble", *runs, "--out", str(tmp_path / "e")]) == 0
+    assert "the mean of 2 policies" in capsys.readouterr().out
+    assert load_policy(tmp_path / "e").description["ensemble"] == 2
+    assert main(["ensemble", runs[0], "--out", str(tmp_path / "f")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "pipe-robot ensemble: error: an ensemble needs 2 to 64 members" in err
