@@ -8,13 +8,16 @@ PipeRobot-v0. A run's wall time at a checkpoint is read off its ``evaluations.cs
 in families, ``NAME=GLOB`` (as docs/learned.py takes them), one line per training seed; the
 tuned antsmc_ndo is the reference line, and its row in the CSV beside the figure has family
 ``antsmc_ndo``.
+``--ensembles NAME=K`` takes family NAME's runs K at a time, in the order of their training
+seeds, as ensembles (``pipe-robot ensemble``): one line per ensemble, each point the mean of its
+members' checkpoints at that step, its wall time the sum of theirs.
 ``--points`` keeps that many checkpoints per run, evenly spread, the last one always.
 ``--update`` evaluates only the families given and keeps the other families' rows of the CSV
 already there, so one retrained family needs no other family's checkpoints.
 Checkpoints unpickle: give only run folders you trust.
 
-    python docs/learning_curves.py NAME=GLOB [NAME=GLOB ...] [--points 12] [--workers 2] [--update] \\
-        [--out docs/figures/learning_curves.png]
+    python docs/learning_curves.py NAME=GLOB [NAME=GLOB ...] [--ensembles NAME=K] [--points 12] \\
+        [--workers 2] [--update] [--out docs/figures/learning_curves.png]
 """
 
 from __future__ import annotations
@@ -29,6 +32,7 @@ import numpy as np
 
 from agents.checkpoints import checkpoint_step
 from agents.train import export_checkpoint, run_config
+from agents.weights import combine_policies
 from evaluation.episodes import episode_rows
 from evaluation.metrics import normalized_rmse
 from evaluation.plots import legend_once, pyplot, save_figure
@@ -76,22 +80,49 @@ def spread(items: list, count: int) -> list:
     return [items[int(round(k))] for k in np.linspace(len(items) - 1, 0, count)][::-1]
 
 
-def curve(job: tuple[str, Path, int]) -> dict:
-    """A run's family, seed and points (step, wall seconds, normalized RMSE, failure rate) at
-    ``points_per_run`` of its checkpoints; ``job`` is (family, folder, points_per_run)."""
-    family, folder, points_per_run = job
-    config = run_config(folder)
-    checkpoints = spread(sorted((folder / "checkpoints").glob("model_*_steps.zip"), key=checkpoint_step),
-                         points_per_run)
-    steps = [checkpoint_step(c) for c in checkpoints]
+def curve(job: tuple[str, tuple[Path, ...], int]) -> dict:
+    """A run's (or an ensemble's) family, seed and points (step, wall seconds, normalized RMSE,
+    failure rate) at ``points_per_run`` of its checkpoints; ``job`` is (family, the run folder or
+    the ensemble's members, points_per_run)."""
+    family, folders, points_per_run = job
+    checkpoints = [spread(sorted((folder / "checkpoints").glob("model_*_steps.zip"), key=checkpoint_step),
+                          points_per_run) for folder in folders]
+    steps = [checkpoint_step(c) for c in checkpoints[0]]
+    if any([checkpoint_step(c) for c in member] != steps for member in checkpoints):
+        raise ValueError(f"{', '.join(map(str, folders))}: the members' checkpoints are at different steps")
+    seeds = [run_config(folder).seed for folder in folders]
+    label = str(seeds[0]) if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]}"
+    name = str(folders[0]) if len(folders) == 1 else f"{folders[0].parent}/seeds_{label}"
     points = []
     with tempfile.TemporaryDirectory() as tmp:
-        for k, checkpoint in enumerate(checkpoints):
-            export_checkpoint(checkpoint, Path(tmp) / str(k))
-            points.append(score(episode_rows(str(Path(tmp) / str(k)), "randomized", VALIDATION)[0]))
-            print(f"{folder}: step {steps[k]}: nRMSE {points[-1][0]:.3g}, failures {points[-1][1]:.0%}")
-    return {"family": family, "seed": config.seed, "folder": str(folder), "steps": steps,
-            "wall": wall_at(folder, steps), "nrmse": [p[0] for p in points], "failed": [p[1] for p in points]}
+        for k, group in enumerate(zip(*checkpoints, strict=True)):
+            exported = [export_checkpoint(c, Path(tmp) / f"{k}_{m}").parent for m, c in enumerate(group)]
+            policy = exported[0] if len(exported) == 1 else combine_policies(exported, Path(tmp) / str(k)).parent
+            points.append(score(episode_rows(str(policy), "randomized", VALIDATION)[0]))
+            print(f"{name}: step {steps[k]}: nRMSE {points[-1][0]:.3g}, failures {points[-1][1]:.0%}")
+    wall = np.sum([wall_at(folder, steps) for folder in folders], axis=0)
+    return {"family": family, "seed": label, "folder": name, "steps": steps, "wall": [float(w) for w in wall],
+            "nrmse": [p[0] for p in points], "failed": [p[1] for p in points]}
+
+
+def groups(parser: argparse.ArgumentParser, families: dict[str, list[Path]], entries: list[str]
+           ) -> list[tuple[str, tuple[Path, ...]]]:
+    """Each family's runs, one at a time or, for ``NAME=K`` of ``--ensembles``, K at a time in the
+    order of their training seeds; a bad entry is a usage error."""
+    sizes: dict[str, int] = {}
+    for entry in entries:
+        name, _, count = entry.partition("=")
+        if name not in families or not count.isdigit() or int(count) < 2:
+            parser.error(f"--ensembles {entry!r} must be NAME=K with NAME a family given and K >= 2")
+        sizes[name] = int(count)
+    jobs = []
+    for name, folders in families.items():
+        size = sizes.get(name, 1)
+        ordered = sorted(folders, key=lambda folder: run_config(folder).seed)
+        if len(ordered) % size:
+            parser.error(f"--ensembles {name}={size}: {len(ordered)} runs do not make ensembles of {size}")
+        jobs += [(name, tuple(ordered[k:k + size])) for k in range(0, len(ordered), size)]
+    return jobs
 
 
 def read_curves(table: Path) -> tuple[list[dict], float, float]:
@@ -103,7 +134,7 @@ def read_curves(table: Path) -> tuple[list[dict], float, float]:
     for r in rows:
         if r["family"] == "antsmc_ndo":
             continue
-        c = curves.setdefault(r["folder"], {"family": r["family"], "seed": int(r["seed"]), "folder": r["folder"],
+        c = curves.setdefault(r["folder"], {"family": r["family"], "seed": r["seed"], "folder": r["folder"],
                                             "steps": [], "wall": [], "nrmse": [], "failed": []})
         for key, column, kind in (("steps", "step", int), ("wall", "wall_seconds", float),
                                   ("nrmse", "nrmse", float), ("failed", "failed", float)):
@@ -119,7 +150,8 @@ def plot(curves: list[dict], reference: float, out: Path) -> None:
         color = colors[c["family"]]
         for col, x in enumerate((np.array(c["steps"]) / 1e6, np.array(c["wall"]) / 60.0)):
             axes[0, col].plot(x, c["nrmse"], color=color, alpha=0.7,
-                              label=f"{c['family']} (one line per training seed)")
+                              label=f"{c['family']} (one line per "
+                                    f"{'ensemble' if '-' in str(c['seed']) else 'training seed'})")
             axes[1, col].plot(x, np.array(c["failed"]) * 100.0, color=color, alpha=0.7)
     for col in range(2):
         axes[0, col].axhline(reference, color="k", ls="--", lw=1, label="antsmc_ndo (tuned)")
@@ -138,6 +170,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("families", nargs="+", metavar="NAME=GLOB",
                         help="a family and its run folders (trusted: their checkpoints unpickle)")
+    parser.add_argument("--ensembles", action="append", default=[], metavar="NAME=K",
+                        help="evaluate family NAME's runs as ensembles of K, in the order of their seeds (repeatable)")
     parser.add_argument("--points", type=int, default=12, help="checkpoints evaluated per run (at least 1)")
     parser.add_argument("--workers", type=int, default=1, help="runs evaluated side by side, in processes")
     parser.add_argument("--out", type=Path, default=Path("docs/figures/learning_curves.png"))
@@ -151,11 +185,11 @@ def main() -> None:
     if args.update and not table.is_file():
         parser.error(f"--update: no file {table} to keep rows from")
     previous = read_curves(table)[0] if args.update else []
-    jobs = [(name, folder, args.points) for name, folders in families.items() for folder in folders]
-    done = {c["folder"]: c for c in parallel_map(curve, jobs, "local", args.workers, None)}
-    curves = [c for c in previous if c["family"] not in families] + [done[str(folder)] for _, folder, _ in jobs]
+    jobs = [(name, folders, args.points) for name, folders in groups(parser, families, args.ensembles)]
+    done = parallel_map(curve, jobs, "local", args.workers, None)
+    curves = [c for c in previous if c["family"] not in families] + list(done)
     order = list(dict.fromkeys([c["family"] for c in previous] + list(families)))  # an updated family keeps its colour
-    curves.sort(key=lambda c: order.index(c["family"]))
+    curves.sort(key=lambda c: (order.index(c["family"]), int(str(c["seed"]).split("-")[0])))
     reference, reference_failed = score(episode_rows("antsmc_ndo", "randomized", VALIDATION)[0])
     plot(curves, reference, args.out)
     with table.open("w", newline="") as f:
