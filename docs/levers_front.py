@@ -16,12 +16,15 @@ from evaluation.plots import legend_once, pyplot, save_figure
 
 GOAL = -20.0  # [%]
 X_RANGE, Y_RANGE = (-20.0, 120.0), (-40.0, 20.0)  # chattering and RMSE changes shown [%]
-KINDS = (("use_sde=True", "H"), ("--boundary-layer-range", ">"), ("--base-gains", "<"),
+KINDS = (("ensemble of", "$E$"), ("use_sde=True", "H"), ("--boundary-layer-range", ">"), ("--base-gains", "<"),
          ("--full-state", "*"), ("--estimator observer", "p"), ("(first denominator)", "d"),
          ("--chattering-ratio-weight", "P"), ("--estimator-bandwidth", "h"),
          ("--residual-variation-weight", "v"),
          ("--residual-cutoff", "s"), ("CAPS", "^"), ("--smoothness-weight", "D"),
          ("--reward-scale", "D"), ("defaults", "o"))
+
+
+ENSEMBLE = KINDS[0][1]
 
 
 def kind(lever: str) -> tuple[str, str]:
@@ -38,7 +41,8 @@ def kind(lever: str) -> tuple[str, str]:
                     "--estimator-bandwidth": "low-pass + alpha-beta estimator",
                     "--base-gains": "twin recipe on other base gains (--base-gains)",
                     "--boundary-layer-range": "twin recipe, the agent also scales the boundary layers",
-                    "use_sde=True": "twin recipe with gSDE exploration"}.get(prefix,
+                    "use_sde=True": "twin recipe with gSDE exploration",
+                    "ensemble of": "a recipe's five runs as one ensemble (pipe-robot ensemble)"}.get(prefix,
                                                                                                           prefix)
             return name, marker
     return "other (TV, budget, period, episodes)", "X"
@@ -65,7 +69,8 @@ def main() -> None:
         for r in rows:
             color = f"C{groups.index((r['algo'], float(r['residual_scale'])))}"
             ax.scatter(float(r["chattering"]) * 100, float(r[joint]) * 100, color=color,
-                       marker=kind(r["lever"])[1], s=40, alpha=0.85, edgecolor="k", linewidth=0.4)
+                       marker=kind(r["lever"])[1], s=90 if kind(r["lever"])[1] == ENSEMBLE else 40, alpha=0.85,
+                       edgecolor="k", linewidth=0.4)
         ax.set_xscale("symlog", linthresh=10.0)
         ax.set_xlabel("chattering change against antsmc_ndo [%] (symlog)")
         ax.set_ylabel(f"{label} change against antsmc_ndo [%]")
