@@ -32,6 +32,7 @@ import math
 import struct
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -171,26 +172,38 @@ class WeightsPolicy:
         x = np.asarray(observations, dtype=np.float32).astype(np.float64)  # SB3 feeds float32
         if x.ndim != 2 or x.shape[1] != self.observation_dim:
             raise ValueError(f"observations must have shape (N, {self.observation_dim}), got {x.shape}")
-        actions = [self._network_act(network, x) for network in self.networks]
-        if len(actions) == 1:
-            return actions[0]
-        return np.mean(np.stack(actions).astype(np.float64), axis=0).astype(np.float32)
-
-    def _network_act(self, network: Network, x: NDArray[np.float64]) -> NDArray[np.float32]:
-        if network.observation_stats is not None:  # as SB3's VecNormalize, which hands the policy float32
+        # the members side by side, (K, N, ...): one array operation per layer, whatever K
+        weights, stats = self._stacked
+        x = np.broadcast_to(x, (len(self.networks), *x.shape))
+        if stats is not None:  # as SB3's VecNormalize, which hands the policy float32
             norm = self.description["observation"]["normalization"]
-            mean, var = network.observation_stats
+            mean, var = stats
             x = np.clip((x - mean) / np.sqrt(var + norm["epsilon"]), -norm["clip"], norm["clip"])
             x = x.astype(np.float32).astype(np.float64)
         relu = self.description["network"]["activation"] == "relu"
-        for k, (w, b) in enumerate(network.weights):
-            x = x @ w.T + b
-            if k < len(network.weights) - 1:
+        for k, (w, b) in enumerate(weights):
+            x = x @ w + b
+            if k < len(weights) - 1:
                 x = np.maximum(x, 0.0) if relu else np.tanh(x)
         low, high = (np.array(self.description["action"][key]) for key in ("low", "high"))
         if self.description["network"]["output"] == "tanh":
             x = low + 0.5 * (np.tanh(x) + 1.0) * (high - low)
-        return np.clip(x, low, high).astype(np.float32)
+        actions = np.clip(x, low, high).astype(np.float32)
+        return actions[0] if len(actions) == 1 else actions.astype(np.float64).mean(axis=0).astype(np.float32)
+
+    @cached_property
+    def _stacked(self) -> tuple[list[tuple[NDArray[np.float64], NDArray[np.float64]]],
+                                tuple[NDArray[np.float64], NDArray[np.float64]] | None]:
+        """Per layer (weights (K, in, out), biases (K, 1, out)) of the K networks, and their
+        observation statistics (mean, variance), each (K, 1, observation_dim), when they normalize."""
+        layers = [(np.stack([n.weights[k][0].T for n in self.networks]),
+                   np.stack([n.weights[k][1][None, :] for n in self.networks]))
+                  for k in range(len(self.networks[0].weights))]
+        if self.networks[0].observation_stats is None:
+            return layers, None
+        mean, var = (np.stack([n.observation_stats[j][None, :] for n in self.networks])  # type: ignore[index]
+                     for j in (0, 1))
+        return layers, (mean, var)
 
 
 def description_path(path: str | Path) -> Path:
