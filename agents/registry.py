@@ -2,7 +2,8 @@
 
 Shipped agents live in ``agents/pretrained/NAME/``, weights only (``policy.safetensors`` and
 its description ``policy.yaml``, see ``agents.weights``; ``config.yaml`` is the run it came
-from); they load from there, never from a network, and loading them runs no code. ``make_controller`` builds a
+from, for an ensemble its first member's, the others differing only in their seed); they load
+from there, never from a network, and loading them runs no code. ``make_controller`` builds a
 classical or a learned controller by name, so the evaluation can name both.
 """
 
@@ -19,10 +20,10 @@ from baselines.controllers import ControllerSpec
 from baselines.controllers import make_controller as make_classical
 
 PRETRAINED_DIR = Path(__file__).with_name("pretrained")
-PRETRAINED_DESCRIPTIONS = {  # each the median of five training seeds (docs/learned.md)
+PRETRAINED_DESCRIPTIONS = {  # each the median of five training seeds, or of five ensembles (docs/learned.md)
     "residual_ppo": "PPO residual torque (up to tau_max, decided at 200 Hz, through a 10 Hz low-pass) on top of "
-                    "antsmc_ndo (tuned gains, boundary layer x1.1), observing a 25 Hz twin of its observers, CAPS "
-                    "spatial smoothness, 256 native envs, randomized preset.",
+                    "antsmc_ndo (tuned gains, boundary layer x1.25), observing a 25 Hz twin of its observers, CAPS "
+                    "spatial smoothness, 256 native envs, randomized preset; the mean of five training runs' actions.",
     "residual_sac": "SAC residual torque with CAPS smoothness terms, on top of antsmc_ndo (tuned gains), "
                     "randomized preset.",
     "gains_sac": "SAC gain scheduling: multipliers on antsmc_ndo's gains online, trained on the randomized preset.",

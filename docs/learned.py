@@ -21,7 +21,7 @@ The shipped sweeps are kept weights only in docs/sweeps (``docs/keep_runs.py``),
 regenerates from a checkout:
 
     python docs/learned.py 'residual_sac=docs/sweeps/residual_sac/seed_*' \\
-        'residual_ppo=docs/sweeps/residual_ppo/seed_*' ... [--seeds 50] [--curves docs/figures/learning_curves.csv]
+        'residual_ppo=docs/sweeps/residual_ppo_ensemble/ensemble_*' ... [--seeds 50] [--curves docs/figures/learning_curves.csv]
 
 A family may be ensembles (``pipe-robot ensemble``: each run the mean of several training runs'
 actions); the page names each by its members' training seeds, and finds the members, for their

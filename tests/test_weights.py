@@ -269,7 +269,7 @@ def test_pipe_robot_controllers_names_each_family(capsys) -> None:  # type: igno
 def test_an_ensemble_acts_as_the_mean_of_its_members(tmp_path: Path, rng: np.random.Generator) -> None:
     from agents.policies import LearnedController
 
-    folders = [SWEEPS / "residual_ppo" / f"seed_{k}" for k in range(3)]
+    folders = [SWEEPS / "residual_ppo_phi1.1" / f"seed_{k}" for k in range(3)]
     path = combine_policies(folders, tmp_path / "ensemble")
     ensemble, members = load_policy(path), [load_policy(folder) for folder in folders]
     obs = _observations(ensemble.observation_dim, rng)
@@ -297,7 +297,7 @@ def test_an_ensemble_acts_as_the_mean_of_its_members(tmp_path: Path, rng: np.ran
     ("over an ensemble", "exists (--overwrite, or overwrite=True, replaces it)"),
 ])
 def test_an_ensemble_of_unlike_members_is_refused_in_one_line(case: str, fragment: str, tmp_path: Path) -> None:
-    ppo = [SWEEPS / "residual_ppo" / f"seed_{k}" for k in range(2)]
+    ppo = [SWEEPS / "residual_ppo_phi1.1" / f"seed_{k}" for k in range(2)]
     out = tmp_path / "out"
     members = {"one member": ppo[:1], "twice the same": [ppo[0], ppo[0]],
                "another base": [ppo[0], SWEEPS / "residual_ppo_phi1.25" / "seed_0"],
@@ -325,7 +325,7 @@ def test_an_ensemble_of_unlike_members_is_refused_in_one_line(case: str, fragmen
                                                 (3, "tensor member_2.mlp_extractor.policy_net.0.weight must have")])
 def test_an_ensemble_whose_size_does_not_match_its_weights_is_refused(size: object, fragment: str,
                                                                       tmp_path: Path) -> None:
-    path = combine_policies([SWEEPS / "residual_ppo" / f"seed_{k}" for k in range(2)], tmp_path)
+    path = combine_policies([SWEEPS / "residual_ppo_phi1.1" / f"seed_{k}" for k in range(2)], tmp_path)
     d = yaml.safe_load(path.read_text())
     d["ensemble"] = size
     path.write_text(yaml.safe_dump(d, sort_keys=False))
@@ -336,7 +336,7 @@ def test_an_ensemble_whose_size_does_not_match_its_weights_is_refused(size: obje
 def test_pipe_robot_ensemble_writes_the_agent_or_says_why_not(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     from evaluation.cli import main
 
-    runs = [str(SWEEPS / "residual_ppo" / f"seed_{k}") for k in range(2)]
+    runs = [str(SWEEPS / "residual_ppo_phi1.1" / f"seed_{k}") for k in range(2)]
     assert main(["ensemble", *runs, "--out", str(tmp_path / "e")]) == 0
     assert "the mean of 2 policies" in capsys.readouterr().out
     assert load_policy(tmp_path / "e").description["ensemble"] == 2

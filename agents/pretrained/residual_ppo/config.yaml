@@ -2,8 +2,8 @@ config:
   algo: ppo
   env: residual
   scenario: randomized
-  out: runs/residual_ppo/seed_0
-  seed: 0
+  out: runs/phi1.25/seed_5
+  seed: 5
   total_timesteps: null
   residual_scale: 1.0
   residual_cutoff: 10.0
@@ -12,7 +12,9 @@ config:
   chattering_ratio_weight: 0.0
   estimator_bandwidth: 25.0
   estimator: observer
-  base_gains: docs/levers/base_phi_x1.1.yaml
+  base_gains: docs/levers/base_phi_x1.25.yaml
+  boundary_layer_range: null
+  boundary_layer_hold: 1
   gain_range: 3.0
   opponent: antsmc_ndo
   amplitude:
@@ -59,13 +61,13 @@ hyperparams:
   policy: MlpPolicy
   action_noise: null
 total_timesteps: 6000000
-command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/residual_ppo/seed_0
-  --seed 0 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight
+command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_5
+  --seed 5 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight
   0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth 25.0 --estimator observer
-  --base-gains docs/levers/base_phi_x1.1.yaml --gain-range 3.0 --opponent
-  antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
-  0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight
+  --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range
+  3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period
+  5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight
   0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05
   --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000
   --no-progress --device cpu
-wall_seconds: 349.2
+wall_seconds: 502.8
