@@ -79,10 +79,10 @@ def main() -> None:
             ax.scatter([size] * len(rows), [r[key] for r in rows], color="tab:blue", alpha=0.5, s=18)
         ax.plot(list(results), [np.mean([r[key] for r in rows]) for rows in results.values()], color="tab:blue",
                 marker="o", label="mean over the ensembles of a size")
-        ax.axhline(0.0, color="k", lw=0.8)
-        if key != "chattering":
-            ax.axhline(-20.0, color="tab:green", ls="--", lw=1, label="the goal (-20%)")
+        goal = 0.0 if key == "chattering" else -20.0
+        ax.axhline(goal, color="tab:green", ls="--", lw=1, label=f"the goal ({goal:+.0f}% or lower)")
         ax.set_xscale("log")
+        ax.minorticks_off()
         ax.set_xticks(list(results), [str(s) for s in results])
         ax.set_xlabel("members per ensemble (1: single runs)")
         ax.set_ylabel(f"{label} against antsmc_ndo [%]")

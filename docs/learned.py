@@ -21,7 +21,8 @@ The shipped sweeps are kept weights only in docs/sweeps (``docs/keep_runs.py``),
 regenerates from a checkout:
 
     python docs/learned.py 'residual_sac=docs/sweeps/residual_sac/seed_*' \\
-        'residual_ppo=docs/sweeps/residual_ppo_ensemble/ensemble_*' ... [--seeds 50] [--curves docs/figures/learning_curves.csv]
+        'residual_ppo=docs/sweeps/residual_ppo_ensemble/ensemble_*' ... [--seeds 50] \\
+        [--curves docs/figures/learning_curves.csv]
 
 A family may be ensembles (``pipe-robot ensemble``: each run the mean of several training runs'
 actions); the page names each by its members' training seeds, and finds the members, for their
@@ -115,6 +116,11 @@ def training_seeds(folder: Path) -> str:
     return ", ".join(map(str, seeds))
 
 
+def seeds_label(folder: Path) -> str:
+    """"seed K" for a run, "seeds K-L" for an ensemble."""
+    return f"seed{'s' if member_records(folder) else ''} {training_seeds(folder)}"
+
+
 def recorded_run(folder: Path) -> Path:
     """The run folder whose config.yaml records how ``folder`` was trained: itself, or an
     ensemble's first member."""
@@ -164,10 +170,10 @@ def shipped_check(medians: dict[str, Path]) -> list[str]:
         if not is_shipped(name):
             lines.append(f"- {name}: not shipped (a recipe compared beside the shipped ones).")
         elif folder.resolve() == (PRETRAINED_DIR / name).resolve():
-            lines.append(f"- `{name}`: the shipped run alone (training seed {training_seeds(folder)}); no sweep "
+            lines.append(f"- `{name}`: the shipped run alone (training {seeds_label(folder)}); no sweep "
                          "of it was evaluated here, so it has no spread over training seeds.")
         elif weights_hash(PRETRAINED_DIR / name) == weights_hash(folder):
-            lines.append(f"- `{name}` is the median run, training seed {training_seeds(folder)} (same weights hash).")
+            lines.append(f"- `{name}` is the median run, training {seeds_label(folder)} (same weights hash).")
         else:
             lines.append(f"- **`{name}` is not the median run** (its weights differ from {folder}'s).")
     return lines

@@ -10,7 +10,7 @@ tuned antsmc_ndo is the reference line, and its row in the CSV beside the figure
 ``antsmc_ndo``.
 ``--ensembles NAME=K`` takes family NAME's runs K at a time, in the order of their training
 seeds, as ensembles (``pipe-robot ensemble``): one line per ensemble, each point the mean of its
-members' checkpoints at that step, its wall time the sum of theirs.
+members' checkpoints at that step, its decisions and wall time the sum of theirs.
 ``--points`` keeps that many checkpoints per run, evenly spread, the last one always.
 ``--update`` evaluates only the families given and keeps the other families' rows of the CSV
 already there, so one retrained family needs no other family's checkpoints.
@@ -101,7 +101,8 @@ def curve(job: tuple[str, tuple[Path, ...], int]) -> dict:
             points.append(score(episode_rows(str(policy), "randomized", VALIDATION)[0]))
             print(f"{name}: step {steps[k]}: nRMSE {points[-1][0]:.3g}, failures {points[-1][1]:.0%}")
     wall = np.sum([wall_at(folder, steps) for folder in folders], axis=0)
-    return {"family": family, "seed": label, "folder": name, "steps": steps, "wall": [float(w) for w in wall],
+    return {"family": family, "seed": label, "folder": name, "steps": [len(folders) * step for step in steps],
+            "wall": [float(w) for w in wall],
             "nrmse": [p[0] for p in points], "failed": [p[1] for p in points]}
 
 
