@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.29745739168336754
-    high: 0.29745739168336754
+    low: 0.2721147087561034
+    high: 0.2721147087561034
     kind: relative
   m_arm:
-    low: 0.29568533721771856
-    high: 0.29568533721771856
+    low: 0.23520808061097792
+    high: 0.23520808061097792
     kind: relative
   inertia_arm:
-    low: 0.012258313109966279
-    high: 0.012258313109966279
+    low: 0.22127479426975855
+    high: 0.22127479426975855
     kind: relative
   l_com:
-    low: 0.2999496366254633
-    high: 0.2999496366254633
+    low: 0.2612551499263443
+    high: 0.2612551499263443
     kind: relative
   inclination:
-    low: 0.8181529915710102
-    high: 0.8181529915710102
+    low: -1.4429591723078212
+    high: -1.4429591723078212
     kind: absolute
   inclination_error:
-    low: 0.03128141876109735
-    high: 0.03128141876109735
+    low: -0.03418639725874904
+    high: -0.03418639725874904
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.08326470230679384
-    high: 0.08326470230679384
+    low: 0.2718806652996592
+    high: 0.2718806652996592
     kind: relative
 disturbances:
   constant_x:
-    low: -9.144219271360605
-    high: -9.144219271360605
+    low: 13.484963822879553
+    high: 13.484963822879553
     kind: absolute
   constant_theta:
-    low: -0.26253202053194186
-    high: -0.26253202053194186
+    low: -0.40570271232884203
+    high: -0.40570271232884203
     kind: absolute
   step_x:
-    low: -14.31917667407844
-    high: -14.31917667407844
+    low: -18.293351726517
+    high: -18.293351726517
     kind: absolute
   step_theta:
-    low: 0.4928536872416083
-    high: 0.4928536872416083
+    low: -0.4997149545170539
+    high: -0.4997149545170539
     kind: absolute
   step_time:
-    low: 7.632331878772359
-    high: 7.632331878772359
+    low: 7.950814780718455
+    high: 7.950814780718455
     kind: absolute
   sine_x:
-    low: 7.518936855320816
-    high: 7.518936855320816
+    low: 6.154096420174653
+    high: 6.154096420174653
     kind: absolute
   sine_theta:
-    low: 0.2823016857502427
-    high: 0.2823016857502427
+    low: 0.09973627317697528
+    high: 0.09973627317697528
     kind: absolute
   sine_frequency:
-    low: 0.701520278052255
-    high: 0.701520278052255
+    low: 1.7762742900415964
+    high: 1.7762742900415964
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 57.03564214570698
-    high: 57.03564214570698
+    low: 50.078522757636215
+    high: 50.078522757636215
     kind: absolute
   impact_theta:
-    low: 1.0749874577950256
-    high: 1.0749874577950256
+    low: 0.6171594535426618
+    high: 0.6171594535426618
     kind: absolute
   impact_duration:
-    low: 0.053647700163249074
-    high: 0.053647700163249074
+    low: 0.07962218350849994
+    high: 0.07962218350849994
     kind: absolute
   cable_base:
-    low: 4.612802257546102
-    high: 4.612802257546102
+    low: 4.350460140467575
+    high: 4.350460140467575
     kind: absolute
   cable_gain:
-    low: 6.681858982034833
-    high: 6.681858982034833
+    low: 11.514050160002853
+    high: 11.514050160002853
     kind: absolute
   seam_force:
-    low: 8.023964536771183
-    high: 8.023964536771183
+    low: 19.893177597027673
+    high: 19.893177597027673
     kind: absolute
   seam_spacing:
-    low: 0.29833663464029575
-    high: 0.29833663464029575
+    low: 0.20812091865594134
+    high: 0.20812091865594134
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 8.615711811120747e-05
-    high: 8.615711811120747e-05
+    low: 4.9016139446398615e-05
+    high: 4.9016139446398615e-05
     kind: absolute
   noise_theta:
-    low: 0.0006832816317798075
-    high: 0.0006832816317798075
+    low: 6.997590434110177e-06
+    high: 6.997590434110177e-06
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.004982021547320121
-    high: 0.004982021547320121
+    low: 0.004902435935471642
+    high: 0.004902435935471642
     kind: absolute
 reference:
-  kind: sinusoid
+  kind: multisine
   amplitude_x:
-    low: 0.1635412639538382
-    high: 0.1635412639538382
+    low: 0.18575656558729503
+    high: 0.18575656558729503
     kind: absolute
   amplitude_theta:
-    low: 0.4555233132833302
-    high: 0.4555233132833302
+    low: 0.10339825058911474
+    high: 0.10339825058911474
     kind: absolute
   frequency_x:
-    low: 0.38585543168998115
-    high: 0.38585543168998115
+    low: 0.39948587290839366
+    high: 0.39948587290839366
     kind: absolute
   frequency_theta:
-    low: 0.7899351232762368
-    high: 0.7899351232762368
+    low: 0.7987397024705796
+    high: 0.7987397024705796
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.736125524734279
-    high: 1.736125524734279
+    low: 2.108407798569149
+    high: 2.108407798569149
     kind: absolute
   scan_step:
-    low: 0.08233057680420604
-    high: 0.08233057680420604
+    low: 0.020346473267900633
+    high: 0.020346473267900633
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 3.651967420097244e-05
-  high: 3.651967420097244e-05
+  low: 0.0034241207546409852
+  high: 0.0034241207546409852
   kind: absolute
 initial_error_theta:
-  low: 0.004335245247228656
-  high: 0.004335245247228656
+  low: -0.013990848761880503
+  high: -0.013990848761880503
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
