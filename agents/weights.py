@@ -239,8 +239,32 @@ def load_policy(path: str | Path) -> WeightsPolicy:
     tensors = read_safetensors(weights_path)
     size = description.get("ensemble")
     prefixes = [""] if size is None else [member_prefix(k) for k in range(size)]
-    return WeightsPolicy(description, tuple(_network(description, tensors, prefix, weights_path)
-                                            for prefix in prefixes))
+    policy = WeightsPolicy(description, tuple(_network(description, tensors, prefix, weights_path)
+                                              for prefix in prefixes))
+    left = sorted(set(tensors) - {name for network in policy_tensors(policy) for name in network})
+    if size is not None and left:
+        raise ValueError(f"{weights_path}: tensor {left[0]} belongs to none of the ensemble's {size} members "
+                         f"({len(left)} such)")
+    return policy
+
+
+def policy_tensors(policy: WeightsPolicy) -> list[dict[str, NDArray[np.float32]]]:
+    """Each network's tensors (float32, as a weights file holds them) under its own names, without
+    an ensemble's member prefix."""
+    description = policy.description
+    out = []
+    for network in policy.networks:
+        tensors = {f"{name}.{part}": array.astype(np.float32)
+                   for name, (w, b) in zip(description["network"]["layers"], network.weights, strict=True)
+                   for part, array in (("weight", w), ("bias", b))}
+        if network.observation_stats is not None:
+            tensors.update(zip(NORMALIZATION_TENSORS, (a.astype(np.float32) for a in network.observation_stats),
+                               strict=True))
+        out.append(tensors)
+    prefixes = [""] if len(out) == 1 and description.get("ensemble") is None else \
+        [member_prefix(k) for k in range(len(out))]
+    return [{prefix + name: array for name, array in tensors.items()} for prefix, tensors in zip(prefixes, out,
+                                                                                                 strict=True)]
 
 
 def member_prefix(k: int) -> str:
@@ -495,7 +519,9 @@ def combine_policies(folders: Sequence[str | Path], out: str | Path, *, overwrit
     paths = [description_path(folder) for folder in folders]
     if any(path.resolve() == target.resolve() for path in paths):
         raise ValueError(f"{out}: the ensemble's folder must not be one of its members'")
-    if target.exists() and not overwrite:
+    if any((out / name).exists() for name in ("config.yaml", "model.zip")):
+        raise ValueError(f"{out}: a training run's folder; write the ensemble to a folder of its own")
+    if any((out / name).exists() for name in (DESCRIPTION_FILE, WEIGHTS_FILE)) and not overwrite:
         raise ValueError(f"{target} exists (--overwrite, or overwrite=True, replaces it)")
     members = [load_policy(path) for path in paths]
     first = members[0].description
@@ -508,13 +534,15 @@ def combine_policies(folders: Sequence[str | Path], out: str | Path, *, overwrit
             if key not in PER_MEMBER and d.get(key) != first.get(key):
                 raise ValueError(f"{path}: {key} differs from {paths[0]}'s (an ensemble's members differ only in "
                                  f"{' and '.join(PER_MEMBER)})")
+        if not isinstance(d.get("training", {}), dict):
+            raise ValueError(f"{path}: training must be a mapping (the run's record)")
         digest = d["weights"]["sha256"]
         if digest in seen:
             raise ValueError(f"{path}: the same weights as {seen[digest]} (each member once)")
         seen[digest] = path
-    tensors = {member_prefix(k) + name: array
-               for k, (path, member) in enumerate(zip(paths, members, strict=True))
-               for name, array in read_safetensors(path.with_name(member.description["weights"]["file"])).items()}
+    # from the networks loaded, whose weights were checked against their hashes
+    tensors = {member_prefix(k) + name: array for k, member in enumerate(members)
+               for name, array in policy_tensors(member)[0].items()}
     out.mkdir(parents=True, exist_ok=True)
     write_safetensors(out / WEIGHTS_FILE, tensors)
     description = {key: value for key, value in first.items() if key not in PER_MEMBER}
@@ -522,7 +550,7 @@ def combine_policies(folders: Sequence[str | Path], out: str | Path, *, overwrit
     description["weights"] = {"file": WEIGHTS_FILE, "sha256": written}
     description["ensemble"] = len(members)
     description["training"] = {"members": [{"weights_sha256": m.description["weights"]["sha256"],
-                                            **m.description["training"]} for m in members]}
+                                            **m.description.get("training", {})} for m in members]}
     check_description(description, target)
     target.write_text(yaml.safe_dump(description, sort_keys=False, width=120, default_flow_style=None))
     return target

@@ -1,7 +1,7 @@
 """Speed of the shipped agents as controllers (``LearnedController.predict``, every 1 ms tick),
 one env and batched, beside the tuned antsmc_ndo they build on, measured in one run. An
 ensemble is also timed with its first member alone (the same controller, the policy cut to one
-network), so the ratio is the cost of averaging its members.
+network): the two rows give the cost of averaging its members.
 
     python benchmarks/bench_agents.py [--quick]
 """

@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import csv
 import glob
+import re
 import tempfile
 from pathlib import Path
 
@@ -91,7 +92,9 @@ def curve(job: tuple[str, tuple[Path, ...], int]) -> dict:
     if any([checkpoint_step(c) for c in member] != steps for member in checkpoints):
         raise ValueError(f"{', '.join(map(str, folders))}: the members' checkpoints are at different steps")
     seeds = [run_config(folder).seed for folder in folders]
-    label = str(seeds[0]) if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]}"
+    consecutive = seeds == list(range(seeds[0], seeds[0] + len(seeds)))
+    label = "+".join(map(str, seeds)) if not consecutive else \
+        str(seeds[0]) if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]}"
     name = str(folders[0]) if len(folders) == 1 else f"{folders[0].parent}/seeds_{label}"
     points = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -152,7 +155,7 @@ def plot(curves: list[dict], reference: float, out: Path) -> None:
         for col, x in enumerate((np.array(c["steps"]) / 1e6, np.array(c["wall"]) / 60.0)):
             axes[0, col].plot(x, c["nrmse"], color=color, alpha=0.7,
                               label=f"{c['family']} (one line per "
-                                    f"{'ensemble' if '-' in str(c['seed']) else 'training seed'})")
+                                    f"{'training seed' if str(c['seed']).isdigit() else 'ensemble'})")
             axes[1, col].plot(x, np.array(c["failed"]) * 100.0, color=color, alpha=0.7)
     for col in range(2):
         axes[0, col].axhline(reference, color="k", ls="--", lw=1, label="antsmc_ndo (tuned)")
@@ -190,7 +193,7 @@ def main() -> None:
     done = parallel_map(curve, jobs, "local", args.workers, None)
     curves = [c for c in previous if c["family"] not in families] + list(done)
     order = list(dict.fromkeys([c["family"] for c in previous] + list(families)))  # an updated family keeps its colour
-    curves.sort(key=lambda c: (order.index(c["family"]), int(str(c["seed"]).split("-")[0])))
+    curves.sort(key=lambda c: (order.index(c["family"]), int(re.split(r"\D", str(c["seed"]))[0])))
     reference, reference_failed = score(episode_rows("antsmc_ndo", "randomized", VALIDATION)[0])
     plot(curves, reference, args.out)
     with table.open("w", newline="") as f:

@@ -557,7 +557,7 @@ def test_learned_residual_controller_with_the_observer_estimator_matches_the_env
         export_run(path.parent)
 
 
-def test_an_ensemble_of_residual_agents_replays_the_env_driven_by_its_mean_action(tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_a_learned_controller_of_an_ensemble_replays_the_env(tmp_path) -> None:  # type: ignore[no-untyped-def]
     options = {"estimator_bandwidth": 25.0, "estimator": "observer", "residual_cutoff": 10.0}
     members = [_tiny_sac(tmp_path / f"seed_{seed}", seed=seed, **options).parent for seed in (0, 1)]
     path = combine_policies(members, tmp_path / "ensemble")

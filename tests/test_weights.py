@@ -295,6 +295,7 @@ def test_an_ensemble_acts_as_the_mean_of_its_members(tmp_path: Path, rng: np.ran
     ("an ensemble as a member", "an ensemble is not a member"),
     ("into a member's folder", "must not be one of its members'"),
     ("over an ensemble", "exists (--overwrite, or overwrite=True, replaces it)"),
+    ("into a run's folder", "a training run's folder; write the ensemble to a folder of its own"),
 ])
 def test_an_ensemble_of_unlike_members_is_refused_in_one_line(case: str, fragment: str, tmp_path: Path) -> None:
     ppo = [SWEEPS / "residual_ppo_phi1.1" / f"seed_{k}" for k in range(2)]
@@ -310,6 +311,9 @@ def test_an_ensemble_of_unlike_members_is_refused_in_one_line(case: str, fragmen
         members, out = copies, copies[1]
     if case == "over an ensemble":
         combine_policies(ppo, out)
+    if case == "into a run's folder":
+        out = tmp_path / "run"
+        shutil.copytree(SWEEPS / "residual_ppo_phi1.1" / "seed_2", out)
     before = sorted(p.name for p in out.iterdir()) if out.is_dir() else []
     with pytest.raises(ValueError) as err:
         combine_policies(members, out)
@@ -322,10 +326,12 @@ def test_an_ensemble_of_unlike_members_is_refused_in_one_line(case: str, fragmen
 
 @pytest.mark.parametrize(("size", "fragment"), [(1, "ensemble must be absent, or the number of members"),
                                                 (True, "ensemble must be absent"),
-                                                (3, "tensor member_2.mlp_extractor.policy_net.0.weight must have")])
+                                                (4, "tensor member_3.mlp_extractor.policy_net.0.weight must have"),
+                                                (2, "tensor member_2.action_net.bias belongs to none of the "
+                                                    "ensemble's 2 members")])
 def test_an_ensemble_whose_size_does_not_match_its_weights_is_refused(size: object, fragment: str,
                                                                       tmp_path: Path) -> None:
-    path = combine_policies([SWEEPS / "residual_ppo_phi1.1" / f"seed_{k}" for k in range(2)], tmp_path)
+    path = combine_policies([SWEEPS / "residual_ppo_phi1.1" / f"seed_{k}" for k in range(3)], tmp_path)
     d = yaml.safe_load(path.read_text())
     d["ensemble"] = size
     path.write_text(yaml.safe_dump(d, sort_keys=False))
