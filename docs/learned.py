@@ -36,11 +36,12 @@ from __future__ import annotations
 
 import argparse
 import csv
+import functools
 from pathlib import Path
 
 import numpy as np
 import yaml
-from learning_curves import families_from
+from learning_curves import families_from, seed_span
 
 from agents.registry import PRETRAINED_DIR
 from agents.train import run_config
@@ -94,11 +95,17 @@ def member_records(folder: Path) -> list[dict]:
     return list(d["training"]["members"]) if d.get("ensemble") else []
 
 
+@functools.cache
+def kept_runs() -> dict[str, Path]:
+    """The runs kept in docs/sweeps, by their weights' hash."""
+    return {weights_hash(path.parent): path.parent for path in SWEEPS.glob(f"*/seed_*/{DESCRIPTION_FILE}")}
+
+
 def member_runs(folder: Path) -> list[Path]:
     """An ensemble's members among the runs kept in docs/sweeps, by their weights' hash (empty for
     a single run)."""
-    kept = {weights_hash(path.parent): path.parent for path in SWEEPS.glob(f"*/seed_*/{DESCRIPTION_FILE}")}
-    runs = [kept.get(record["weights_sha256"]) for record in member_records(folder)]
+    records = member_records(folder)
+    runs = [kept_runs().get(record["weights_sha256"]) for record in records] if records else []
     missing = [k for k, run in enumerate(runs) if run is None]
     if missing:
         raise ValueError(f"{folder}: members {missing} are not among the runs kept in {SWEEPS}")
@@ -110,10 +117,7 @@ def training_seeds(folder: Path) -> str:
     records = member_records(folder)
     if not records:
         return str(run_config(folder).seed)
-    seeds = [int(record["seed"]) for record in records]
-    if seeds == list(range(seeds[0], seeds[0] + len(seeds))):
-        return f"{seeds[0]}-{seeds[-1]}"
-    return ", ".join(map(str, seeds))
+    return seed_span([int(record["seed"]) for record in records])
 
 
 def seeds_label(folder: Path) -> str:

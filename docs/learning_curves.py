@@ -74,6 +74,15 @@ def wall_at(folder: Path, steps: list[int]) -> list[float]:
     return [float(v) for v in np.interp(steps, (0, *xs), (0.0, *ys))]
 
 
+def seed_span(seeds: list[int]) -> str:
+    """Training seeds as a label: "K" for one, "K-L" when consecutive, else "K+L+..."."""
+    if len(seeds) == 1:
+        return str(seeds[0])
+    if seeds == list(range(seeds[0], seeds[0] + len(seeds))):
+        return f"{seeds[0]}-{seeds[-1]}"
+    return "+".join(map(str, seeds))
+
+
 def spread(items: list, count: int) -> list:
     """``count`` of ``items`` evenly spread over them, the last one always among them."""
     if len(items) <= count:
@@ -92,9 +101,7 @@ def curve(job: tuple[str, tuple[Path, ...], int]) -> dict:
     if any([checkpoint_step(c) for c in member] != steps for member in checkpoints):
         raise ValueError(f"{', '.join(map(str, folders))}: the members' checkpoints are at different steps")
     seeds = [run_config(folder).seed for folder in folders]
-    consecutive = seeds == list(range(seeds[0], seeds[0] + len(seeds)))
-    label = "+".join(map(str, seeds)) if not consecutive else \
-        str(seeds[0]) if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]}"
+    label = seed_span(seeds)
     name = str(folders[0]) if len(folders) == 1 else f"{folders[0].parent}/seeds_{label}"
     points = []
     with tempfile.TemporaryDirectory() as tmp:
