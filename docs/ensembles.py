@@ -19,13 +19,12 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from select_residual import add_validation_seeds, validation_seeds
+from select_residual import add_validation_seeds, relative_changes, validation_seeds
 
 from agents.train import run_config
 from agents.weights import combine_policies
 from evaluation.episodes import episode_rows
 from evaluation.plots import pyplot, save_figure
-from evaluation.stats import paired
 
 METRICS = (("rmse_x", "RMSE x"), ("rmse_theta", "RMSE θ"), ("chattering", "chattering"))
 
@@ -33,8 +32,7 @@ METRICS = (("rmse_x", "RMSE x"), ("rmse_theta", "RMSE θ"), ("chattering", "chat
 def changes(folder: Path, seeds: list[int], base: list[dict]) -> dict[str, float]:
     """The run's (or ensemble's) mean relative change against antsmc_ndo [%], and its failures."""
     rows = episode_rows(str(folder), "randomized", seeds)[0]
-    out = {key: 100.0 * paired([r[key] for r in rows], [r[key] for r in base])["relative_mean"]
-           for key, _ in METRICS}
+    out = {key: 100.0 * change for key, change in relative_changes(rows, base).items()}
     out["failed"] = float(sum(r["failed"] for r in rows))
     return out
 

@@ -43,6 +43,13 @@ def chattering_spread(mine: np.ndarray, base: np.ndarray) -> str:
             f"{np.corrcoef(base, mine - base)[0, 1]:+.2f}")
 
 
+def relative_changes(rows: list[dict], base: list[dict]) -> dict[str, float]:
+    """Mean relative change of RMSE x, RMSE theta and chattering of episode ``rows`` against
+    antsmc_ndo's ``base`` on the same seeds."""
+    return {k: paired([r[k] for r in rows], [r[k] for r in base])["relative_mean"]
+            for k in ("rmse_x", "rmse_theta", "chattering")}
+
+
 def add_validation_seeds(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seeds", type=int, default=20, help="validation episodes, seeds 20000.. (default 20)")
 
@@ -63,8 +70,7 @@ def main(folders: list[str], validation: list[int]) -> None:
     rows = []
     for folder in folders:
         mine = metrics(folder)
-        change = {k: paired([r[k] for r in mine], [r[k] for r in base])["relative_mean"]
-                  for k in ("rmse_x", "rmse_theta", "chattering")}
+        change = relative_changes(mine, base)
         rows.append((folder, change, sum(r["failed"] for r in mine)))
         print(f"{folder}: rmse_x {change['rmse_x']:+.1%}, rmse_theta {change['rmse_theta']:+.1%}, "
               f"chattering {change['chattering']:+.1%}, failures {rows[-1][2]}")

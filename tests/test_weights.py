@@ -22,6 +22,7 @@ from agents.weights import (
     combine_policies,
     export_policy,
     load_policy,
+    policy_tensors,
     write_safetensors,
 )
 from baselines import ControllerGains, default_gains, load_gains
@@ -166,10 +167,7 @@ def _tamper(folder: Path, case: str) -> str:
         _rehash(folder)
         return "latent_pi.0.weight must have shape (64, 23)"
     if case == "nan, rehashed":
-        policy = load_policy(folder)
-        tensors = {f"{n}.{part}": arr for n, (w, b) in zip(policy.description["network"]["layers"],
-                                                           policy.networks[0].weights, strict=True)
-                   for part, arr in (("weight", w), ("bias", b))}
+        tensors = policy_tensors(load_policy(folder))[0]
         tensors["mu.bias"] = np.array([np.nan, 0.0])
         write_safetensors(weights, tensors)
         _rehash(folder)
