@@ -42,12 +42,19 @@ from evaluation.runner import parallel_map
 VALIDATION = list(range(20_000, 20_020))
 
 
+def numbered_order(folder: Path) -> tuple[str, int, str]:
+    """Sort key that puts seed_2 before seed_10: the name's trailing number as a number."""
+    stem = folder.name.rstrip("0123456789")
+    number = folder.name[len(stem):]
+    return str(folder.parent / stem), int(number) if number else -1, folder.name
+
+
 def families_from(parser: argparse.ArgumentParser, entries: list[str]) -> dict[str, list[Path]]:
-    """``NAME=GLOB`` entries as {family: its run folders, sorted}; a bad entry is a usage error."""
+    """``NAME=GLOB`` entries as {family: its run folders, in numbered order}; a bad entry is a usage error."""
     families: dict[str, list[Path]] = {}
     for entry in entries:
         name, sep, pattern = entry.partition("=")
-        folders = sorted(Path(p) for p in glob.glob(pattern))
+        folders = sorted((Path(p) for p in glob.glob(pattern)), key=numbered_order)
         if not sep or not name or not folders:
             parser.error(f"{entry!r} must be NAME=GLOB naming at least one run folder")
         families[name] = folders
