@@ -1,13 +1,16 @@
 """Training longer against averaging runs: where each puts a recipe on validation seeds.
 
-Each run folder of ``GLOB`` (one recipe, one folder per training seed) holds its final policy and,
-in ``at_<N>m/`` subfolders, weights-only exports of its checkpoints at N million decisions
-(``agents.train.export_checkpoint``). Every such point of every run is scored against antsmc_ndo
-on the validation seeds 20_000.. (200 unless ``--seeds`` says otherwise; the test seeds are never
-read), as docs/select_residual.py scores a run. At each length that every run reached, the runs'
-points also make one ensemble (``pipe-robot ensemble``), whose training is the sum of its
-members'. Prints the table, writes it as CSV and draws both joints' RMSE against chattering, so
-a single run trained K times longer sits beside an ensemble of K runs of the same total budget.
+Each run folder of ``GLOB`` (one recipe, one folder per training seed) holds its final policy
+and, in ``at_<N>m/`` subfolders, weights-only exports of its checkpoints at N million decisions
+(``python docs/keep_runs.py NAME=GLOB --at 6 12 ...`` writes them). Every such point of every
+run is scored against antsmc_ndo on the validation seeds 20_000.. (200 unless ``--seeds`` says
+otherwise; the test seeds are never read), as docs/select_residual.py scores a run. At each
+length that every run reached, the runs' points also make one ensemble (``pipe-robot
+ensemble``), whose training is the sum of its members'. Prints the table, writes it as CSV and
+draws both joints' RMSE against chattering, so that a single run trained K times longer sits
+beside an ensemble of K runs of the same total budget. A point's decisions are the length its
+folder names (an export) or the run's ``--timesteps`` (its final policy); PPO stops each at the
+end of a rollout, within 1% of it.
 
     python docs/budget_front.py 'docs/sweeps/residual_ppo_phi1.25_long/seed_*' [--seeds 200]
 """
@@ -16,63 +19,75 @@ from __future__ import annotations
 
 import argparse
 import csv
-import glob
+import re
 import tempfile
 from pathlib import Path
 
-import yaml
-from ensembles import changes
+from ensembles import GOAL, changes, runs_by_seed
+from keep_runs import EXPORT_TOLERANCE, recorded_decisions
 from learning_curves import seed_span
 from select_residual import add_validation_seeds, validation_seeds
 
 from agents.train import run_config
 from agents.weights import DESCRIPTION_FILE, combine_policies
 from evaluation.episodes import episode_rows
-from evaluation.plots import pyplot, save_figure
+from evaluation.plots import legend_once, pyplot, save_figure
 
 FIGURES = Path(__file__).parent / "figures"
-FIELDS = ("kind", "seeds", "members", "decisions_per_member", "decisions", "rmse_x", "rmse_theta", "chattering",
-          "failed")
+FIELDS = ("kind", "training_seeds", "members", "decisions_per_member", "decisions", "rmse_x", "rmse_theta",
+          "chattering", "failed")
+EXPORT = re.compile(r"at_(\d+)m")
 
 
-def trained_decisions(policy_folder: Path) -> int:
-    """Decisions a weights-only policy was trained for, from its training record, to the million."""
-    training = yaml.safe_load((policy_folder / DESCRIPTION_FILE).read_text())["training"]
-    return int(round(training["total_timesteps"] / 1e6)) * 1_000_000
-
-
-def points(run: Path) -> dict[int, Path]:
-    """{decisions: policy folder} of a run: its checkpoints' exports and its final policy."""
-    found = {trained_decisions(folder): folder for folder in run.glob("at_*m") if (folder / DESCRIPTION_FILE).is_file()}
-    found[trained_decisions(run)] = run
+def points(parser: argparse.ArgumentParser, run: Path) -> dict[int, Path]:
+    """{decisions: policy folder} of a run: its ``at_<N>m/`` exports and its final policy."""
+    final = recorded_decisions(run)
+    if final is None:
+        parser.error(f"{run}: its policy.yaml records no total_timesteps (a single run's export is needed)")
+    found = {int(final): run}
+    for folder in run.glob("at_*m"):
+        match = EXPORT.fullmatch(folder.name)
+        recorded = recorded_decisions(folder) if (folder / DESCRIPTION_FILE).is_file() else None
+        if match is None or recorded is None:
+            parser.error(f"{folder}: an export folder must be at_<N>m (N whole millions) with a policy.yaml "
+                         "recording its total_timesteps")
+        decisions = int(match.group(1)) * 1_000_000
+        if abs(recorded - decisions) > EXPORT_TOLERANCE * decisions:
+            parser.error(f"{folder}: its policy records {recorded} decisions, not within 1% of {decisions}")
+        if decisions in found:
+            parser.error(f"{folder}: {run} holds {millions(decisions)} twice (an export at its final length)")
+        found[decisions] = folder
     return dict(sorted(found.items()))
+
+
+def millions(decisions: int) -> str:
+    return f"{decisions / 1e6:g}M"
 
 
 def plot(rows: list[dict], seeds: list[int], out: Path) -> Path:
     plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), sharex=True)
-    singles = sorted({row["seeds"] for row in rows if row["kind"] == "run"}, key=int)
+    singles = sorted({row["training_seeds"] for row in rows if row["kind"] == "run"}, key=int)
+    ensemble = [r for r in rows if r["kind"] == "ensemble"]
     for ax, key, label in zip(axes, ("rmse_x", "rmse_theta"), ("RMSE x", "RMSE θ"), strict=True):
         for seed in singles:
-            line = [r for r in rows if r["kind"] == "run" and r["seeds"] == seed]
+            line = [r for r in rows if r["kind"] == "run" and r["training_seeds"] == seed]
             ax.plot([r["chattering"] for r in line], [r[key] for r in line], color="0.6", marker="o", ms=4, lw=1,
                     label="one run, trained longer")
             for end in (line[0], line[-1]):
-                ax.annotate(f"{end['decisions'] // 1_000_000}M", (end["chattering"], end[key]),
+                ax.annotate(f"seed {seed}, {millions(end['decisions'])}", (end["chattering"], end[key]),
                             fontsize=7, color="0.35", xytext=(3, 3), textcoords="offset points")
-        ensemble = [r for r in rows if r["kind"] == "ensemble"]
         ax.plot([r["chattering"] for r in ensemble], [r[key] for r in ensemble], color="tab:blue", marker="s", lw=2,
                 label=f"ensemble of the {len(singles)} runs")
         for r in ensemble:
-            ax.annotate(f"{r['members']}x{r['decisions_per_member'] // 1_000_000}M", (r["chattering"], r[key]),
+            ax.annotate(f"{r['members']} x {millions(r['decisions_per_member'])}", (r["chattering"], r[key]),
                         fontsize=7, color="tab:blue", xytext=(3, -9), textcoords="offset points")
-        ax.axhline(-20.0, color="tab:green", ls="--", lw=1)
-        ax.axvline(0.0, color="tab:green", ls="--", lw=1, label="the goal (below and left of both lines)")
+        ax.axhline(GOAL[key], color="tab:green", ls="--", lw=1)
+        ax.axvline(GOAL["chattering"], color="tab:green", ls="--", lw=1,
+                   label="the goal (below and left of both lines)")
         ax.set_xlabel("chattering against antsmc_ndo [%]")
         ax.set_ylabel(f"{label} against antsmc_ndo [%]")
-        handles, labels = ax.get_legend_handles_labels()
-        unique = dict(zip(labels, handles, strict=True))
-        ax.legend(unique.values(), unique.keys(), fontsize=8)
+        legend_once(ax, ax, fontsize=8)
     fig.suptitle(f"Training longer against averaging runs: decisions per run marked, validation seeds "
                  f"{seeds[0]}-{seeds[-1]} (randomized preset)")
     return save_figure(fig, out)
@@ -86,22 +101,21 @@ def main() -> None:
     parser.set_defaults(seeds=200)
     args = parser.parse_args()
     seeds = validation_seeds(parser, args.seeds)
-    runs = sorted((Path(p) for p in glob.glob(args.runs)), key=lambda folder: run_config(folder).seed)
-    if len(runs) < 2:
-        parser.error(f"{args.runs!r} must name at least two run folders")
-    base = episode_rows("antsmc_ndo", "randomized", seeds)[0]
-    by_run = {run_config(run).seed: points(run) for run in runs}
+    by_run = {run_config(run).seed: points(parser, run) for run in runs_by_seed(parser, args.runs)}
     shared = sorted(set.intersection(*(set(p) for p in by_run.values())))
+    if not shared:
+        parser.error(f"{args.runs!r}: no length that every run reached, so no ensemble to compare")
+    base = episode_rows("antsmc_ndo", "randomized", seeds)[0]
     rows: list[dict] = []
 
     def score(kind: str, label: str, folders: list[Path], decisions: int, policy: Path) -> None:
-        rows.append({"kind": kind, "seeds": label, "members": len(folders), "decisions_per_member": decisions,
-                     "decisions": decisions * len(folders), **changes(policy, seeds, base)})
-        r = rows[-1]
-        print(f"| {kind} | {label} | {decisions / 1e6:.0f}M x {len(folders)} | {r['rmse_x']:+.1f} | "
-              f"{r['rmse_theta']:+.1f} | {r['chattering']:+.1f} | {r['failed']:.0f} |", flush=True)
+        row = {"kind": kind, "training_seeds": label, "members": len(folders), "decisions_per_member": decisions,
+               "decisions": decisions * len(folders), **changes(policy, seeds, base)}
+        print(f"| {kind} | {label} | {millions(decisions)} x {len(folders)} | {row['rmse_x']:+.1f} | "
+              f"{row['rmse_theta']:+.1f} | {row['chattering']:+.1f} | {row['failed']:.0f} |", flush=True)
+        rows.append(row)
 
-    print(f"{len(runs)} runs, {len(seeds)} validation episodes; ensembles at {[d // 1_000_000 for d in shared]}M")
+    print(f"{len(by_run)} runs, {len(seeds)} validation episodes; ensembles at {', '.join(map(millions, shared))}")
     print("| kind | training seeds | decisions | RMSE x [%] | RMSE θ [%] | chattering [%] | failed |")
     print("|---|---|---|---|---|---|---|")
     for seed, found in by_run.items():

@@ -25,8 +25,26 @@ from agents.train import run_config
 from agents.weights import combine_policies
 from evaluation.episodes import episode_rows
 from evaluation.plots import pyplot, save_figure
+from evaluation.sweep import is_finished
 
 METRICS = (("rmse_x", "RMSE x"), ("rmse_theta", "RMSE θ"), ("chattering", "chattering"))
+GOAL = {"rmse_x": -20.0, "rmse_theta": -20.0, "chattering": 0.0}
+"""The residual agent's goal against antsmc_ndo [%]: each change at most this."""
+
+
+def runs_by_seed(parser: argparse.ArgumentParser, pattern: str) -> list[Path]:
+    """The finished run folders of ``pattern`` in the order of their training seeds; fewer than
+    two, an unfinished run or two runs of one seed are usage errors."""
+    runs = [Path(p) for p in glob.glob(pattern)]
+    if len(runs) < 2:
+        parser.error(f"{pattern!r} must name at least two run folders")
+    for run in runs:
+        if not (run / "config.yaml").is_file() or not is_finished(run):
+            parser.error(f"{run}: not a finished run of pipe-robot train (config.yaml and the weights-only policy)")
+    seeds = {run: run_config(run).seed for run in runs}
+    if len(set(seeds.values())) < len(runs):
+        parser.error(f"{pattern!r} holds two runs of one training seed; give one recipe's runs")
+    return sorted(runs, key=seeds.__getitem__)
 
 
 def changes(folder: Path, seeds: list[int], base: list[dict]) -> dict[str, float]:
@@ -46,9 +64,7 @@ def main() -> None:
     parser.set_defaults(seeds=200)
     args = parser.parse_args()
     seeds = validation_seeds(parser, args.seeds)
-    runs = sorted((Path(p) for p in glob.glob(args.runs)), key=lambda folder: run_config(folder).seed)
-    if len(runs) < 2:
-        parser.error(f"{args.runs!r} must name at least two run folders")
+    runs = runs_by_seed(parser, args.runs)
     if any(size < 1 or size > len(runs) for size in args.sizes):
         parser.error(f"--sizes must each be in [1, {len(runs)}] (the runs given), got {args.sizes}")
     base = episode_rows("antsmc_ndo", "randomized", seeds)[0]
@@ -77,7 +93,7 @@ def main() -> None:
             ax.scatter([size] * len(rows), [r[key] for r in rows], color="tab:blue", alpha=0.5, s=18)
         ax.plot(list(results), [np.mean([r[key] for r in rows]) for rows in results.values()], color="tab:blue",
                 marker="o", label="mean over the ensembles of a size")
-        goal = 0.0 if key == "chattering" else -20.0
+        goal = GOAL[key]
         ax.axhline(goal, color="tab:green", ls="--", lw=1, label=f"the goal ({goal:+.0f}% or lower)")
         ax.set_xscale("log")
         ax.minorticks_off()

@@ -43,10 +43,12 @@ VALIDATION = list(range(20_000, 20_020))
 
 
 def numbered_order(folder: Path) -> tuple[str, int, str]:
-    """Sort key that puts seed_2 before seed_10: the name's trailing number as a number."""
-    stem = folder.name.rstrip("0123456789")
-    number = folder.name[len(stem):]
-    return str(folder.parent / stem), int(number) if number else -1, folder.name
+    """Sort key that puts seed_2 before seed_10: a number after the name's last underscore counts
+    as a number (phi1.25 and phi1.5 keep their plain order)."""
+    stem, underscore, number = folder.name.rpartition("_")
+    if not underscore or not number.isdigit():
+        return str(folder), -1, folder.name
+    return str(folder.parent / stem), int(number), folder.name
 
 
 def families_from(parser: argparse.ArgumentParser, entries: list[str]) -> dict[str, list[Path]]:
