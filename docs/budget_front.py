@@ -28,7 +28,6 @@ from keep_runs import EXPORT_TOLERANCE, recorded_decisions
 from learning_curves import seed_span
 from select_residual import add_validation_seeds, validation_seeds
 
-from agents.train import run_config
 from agents.weights import DESCRIPTION_FILE, combine_policies
 from evaluation.episodes import episode_rows
 from evaluation.plots import legend_once, pyplot, save_figure
@@ -101,7 +100,7 @@ def main() -> None:
     parser.set_defaults(seeds=200)
     args = parser.parse_args()
     seeds = validation_seeds(parser, args.seeds)
-    by_run = {run_config(run).seed: points(parser, run) for run in runs_by_seed(parser, args.runs)}
+    by_run = {seed: points(parser, run) for seed, run in runs_by_seed(parser, args.runs).items()}
     shared = sorted(set.intersection(*(set(p) for p in by_run.values())))
     if not shared:
         parser.error(f"{args.runs!r}: no length that every run reached, so no ensemble to compare")

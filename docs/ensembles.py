@@ -32,8 +32,8 @@ GOAL = {"rmse_x": -20.0, "rmse_theta": -20.0, "chattering": 0.0}
 """The residual agent's goal against antsmc_ndo [%]: each change at most this."""
 
 
-def runs_by_seed(parser: argparse.ArgumentParser, pattern: str) -> list[Path]:
-    """The finished run folders of ``pattern`` in the order of their training seeds; fewer than
+def runs_by_seed(parser: argparse.ArgumentParser, pattern: str) -> dict[int, Path]:
+    """{training seed: run folder} of the finished runs of ``pattern``, in seed order; fewer than
     two, an unfinished run or two runs of one seed are usage errors."""
     runs = [Path(p) for p in glob.glob(pattern)]
     if len(runs) < 2:
@@ -44,7 +44,7 @@ def runs_by_seed(parser: argparse.ArgumentParser, pattern: str) -> list[Path]:
     seeds = {run: run_config(run).seed for run in runs}
     if len(set(seeds.values())) < len(runs):
         parser.error(f"{pattern!r} holds two runs of one training seed; give one recipe's runs")
-    return sorted(runs, key=seeds.__getitem__)
+    return {seeds[run]: run for run in sorted(runs, key=seeds.__getitem__)}
 
 
 def changes(folder: Path, seeds: list[int], base: list[dict]) -> dict[str, float]:
@@ -64,12 +64,13 @@ def main() -> None:
     parser.set_defaults(seeds=200)
     args = parser.parse_args()
     seeds = validation_seeds(parser, args.seeds)
-    runs = runs_by_seed(parser, args.runs)
+    by_seed = runs_by_seed(parser, args.runs)
+    runs = list(by_seed.values())
     if any(size < 1 or size > len(runs) for size in args.sizes):
         parser.error(f"--sizes must each be in [1, {len(runs)}] (the runs given), got {args.sizes}")
     base = episode_rows("antsmc_ndo", "randomized", seeds)[0]
     results: dict[int, list[dict[str, float]]] = {}
-    print(f"{len(runs)} runs, seeds {[run_config(r).seed for r in runs]}, {len(seeds)} validation episodes")
+    print(f"{len(runs)} runs, seeds {list(by_seed)}, {len(seeds)} validation episodes")
     print("| members | ensembles | " + " | ".join(f"{label} [%]" for _, label in METRICS) + " | failed |")
     print("|---|---|" + "---|" * (len(METRICS) + 1))
     with tempfile.TemporaryDirectory() as tmp:

@@ -19,12 +19,11 @@ import argparse
 import shutil
 from pathlib import Path
 
-import yaml
+from learned import description
 from learning_curves import families_from
 
 from agents.checkpoints import checkpoint_step
 from agents.train import export_checkpoint, run_config
-from agents.weights import DESCRIPTION_FILE
 from evaluation.sweep import is_finished
 
 KEPT = ("config.yaml", "evaluations.csv", "policy.yaml", "policy.safetensors")
@@ -34,7 +33,7 @@ EXPORT_TOLERANCE = 0.01
 
 def recorded_decisions(policy_folder: Path) -> int | None:
     """Decisions in a weights-only policy's training record (None if it records none)."""
-    training = yaml.safe_load((policy_folder / DESCRIPTION_FILE).read_text()).get("training") or {}
+    training = description(policy_folder).get("training") or {}
     return training.get("total_timesteps")
 
 
