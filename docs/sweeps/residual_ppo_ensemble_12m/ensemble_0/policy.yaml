@@ -59,12 +59,18 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
-weights: {file: policy.safetensors, sha256: b9b9c5a5813189bc600b223cea98c9d768d37d61a317034cd88d3380df60690f}
+weights: {file: policy.safetensors, sha256: af4186a305f2a81c0948b1ef6aad0ab0323d43e3686a6386a8babd66221a4dcc}
 ensemble: 5
 training:
   members:
-  - weights_sha256: d35be356cbad0699ece3491a9c9fd4f843e39b0b7ca5424c9f7e18778d0e0e2b
-    checkpoint: model_12000000_steps.zip
+  - weights_sha256: 7c80be32ddcec4c14d35edc3d3204f934fa2493a13d7061f577918f7513fb274
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_0 --seed 0 --timesteps
+      12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
+      0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
+      --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+      500000 --no-progress --device cpu
     total_timesteps: 12000000
     scenario: randomized
     seed: 0
@@ -76,8 +82,14 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: 96ccec5b2a86149af27f83f24f7fe0806b5cef7787dbdb43f7b9fdc51336ecf2
-    checkpoint: model_12000000_steps.zip
+  - weights_sha256: 5fc826b0ab86a0f1330fad4de5b5856d96a3eff789c2c12817cf7a093e5ca6e4
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_1 --seed 1 --timesteps
+      12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
+      0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
+      --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+      500000 --no-progress --device cpu
     total_timesteps: 12000000
     scenario: randomized
     seed: 1
@@ -89,8 +101,14 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: 3834c17c2bd3c5cebf389a7615c02dc8205b900d84eec865911fe54d7291701d
-    checkpoint: model_12000000_steps.zip
+  - weights_sha256: 5f4f1ebf2baa915df68b9d5a96c6c2c037402b7c4dc05b7f53ab069418ad9335
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_2 --seed 2 --timesteps
+      12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
+      0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
+      --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+      500000 --no-progress --device cpu
     total_timesteps: 12000000
     scenario: randomized
     seed: 2
@@ -102,8 +120,14 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: 8e50c5ac2bf7a3004e81fd093ed3967330403c08da3694f6dfb787d7f798d208
-    checkpoint: model_12000000_steps.zip
+  - weights_sha256: 81842941bc767a9abd2ad87a1016e16e124d35778434e5b94828725e227defa5
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_3 --seed 3 --timesteps
+      12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
+      0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
+      --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+      500000 --no-progress --device cpu
     total_timesteps: 12000000
     scenario: randomized
     seed: 3
@@ -115,8 +139,14 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: 4cde24eded1a2490ec6abfcd09e78d3c066aec496b6aaa3a2f162166c595485e
-    checkpoint: model_12000000_steps.zip
+  - weights_sha256: f8d444f83314a269aa7eb189e8aab14c0a42b024fac0350e1b3ea00eb2dfd496
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_4 --seed 4 --timesteps
+      12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
+      0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
+      --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+      500000 --no-progress --device cpu
     total_timesteps: 12000000
     scenario: randomized
     seed: 4
