@@ -2,9 +2,9 @@ config:
   algo: ppo
   env: residual
   scenario: randomized
-  out: runs/phi1.25/seed_5
-  seed: 5
-  total_timesteps: null
+  out: runs/phi1.25_12m/seed_15
+  seed: 15
+  total_timesteps: 12000000
   residual_scale: 1.0
   residual_cutoff: 10.0
   residual_filter_order: 1
@@ -60,14 +60,14 @@ hyperparams:
   n_envs: 256
   policy: MlpPolicy
   action_noise: null
-total_timesteps: 6000000
-command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_5
-  --seed 5 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight
-  0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth 25.0 --estimator observer
-  --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range
-  3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period
-  5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight
-  0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05
-  --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000
-  --no-progress --device cpu
-wall_seconds: 502.8
+total_timesteps: 12000000
+command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_15
+  --seed 15 --timesteps 12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order
+  1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
+  25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+  1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0
+  --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
+  0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight
+  0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes
+  5 --checkpoint-freq 500000 --no-progress --device cpu
+wall_seconds: 411.6

@@ -59,20 +59,21 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
-weights: {file: policy.safetensors, sha256: 7eb1edda49148b29cd3482da05933be6ea9c9a33118703cf85a41aeb92dc85fa}
+weights: {file: policy.safetensors, sha256: 538005f5e1252f80740ed49b33015233586ab0259be0bf6abde46e6825569509}
 ensemble: 5
 training:
   members:
-  - weights_sha256: 47f39c296b8418cc6b3c611a2bb781d7efe8178bebf6c26b09cf8da3a19ee14b
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_5 --seed 5 --residual-scale
-      1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
-      8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
-      0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
-    total_timesteps: 6000000
+  - weights_sha256: 4540079d36bfba135c5d4f30f9d71de18c4ccb7a2221b9e0d3773d3e452bdd83
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_15 --seed 15 --timesteps
+      12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
+      0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
+      --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+      500000 --no-progress --device cpu
+    total_timesteps: 12000000
     scenario: randomized
-    seed: 5
+    seed: 15
     reward_scale: [0.0007, 0.005]
     smoothness_weight: 8.0
     quadratic_weight: 0.0
@@ -81,16 +82,17 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: 7f62bc31f2d6ab77aaa5ea9c8d5a82d77a7e5b18bd2191476776da954661f5c7
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_6 --seed 6 --residual-scale
-      1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
-      8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
-      0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
-    total_timesteps: 6000000
+  - weights_sha256: a2464047b83858795519f13951933c48f254890411e47415cb8515db30cbfd49
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_16 --seed 16 --timesteps
+      12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
+      0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
+      --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+      500000 --no-progress --device cpu
+    total_timesteps: 12000000
     scenario: randomized
-    seed: 6
+    seed: 16
     reward_scale: [0.0007, 0.005]
     smoothness_weight: 8.0
     quadratic_weight: 0.0
@@ -99,16 +101,17 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: fd967b0b9bccf6ccabc3242d4a06e6a5f2257b67840e53ac53481706c05d5039
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_7 --seed 7 --residual-scale
-      1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
-      8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
-      0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
-    total_timesteps: 6000000
+  - weights_sha256: 06faaf27fd9b46a3fe15902ecddf2d1610ad597ec02c728a261f3ef4344437aa
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_17 --seed 17 --timesteps
+      12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
+      0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
+      --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+      500000 --no-progress --device cpu
+    total_timesteps: 12000000
     scenario: randomized
-    seed: 7
+    seed: 17
     reward_scale: [0.0007, 0.005]
     smoothness_weight: 8.0
     quadratic_weight: 0.0
@@ -117,16 +120,17 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: e3d453691eda98d5bc11b01a9f8fab35a65d3fb461fbb6069502474565616bbf
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_8 --seed 8 --residual-scale
-      1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
-      8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
-      0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
-    total_timesteps: 6000000
+  - weights_sha256: 8f83f8dfa03a058f0516f54fe690506fc9447b5ecede11968618f802982acecb
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_18 --seed 18 --timesteps
+      12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
+      0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
+      --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+      500000 --no-progress --device cpu
+    total_timesteps: 12000000
     scenario: randomized
-    seed: 8
+    seed: 18
     reward_scale: [0.0007, 0.005]
     smoothness_weight: 8.0
     quadratic_weight: 0.0
@@ -135,16 +139,17 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: 3ac51a3d6e23ee184c7d672a35218ef835c1daa0e83c085c1fb4ce2b9a8a9f61
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_9 --seed 9 --residual-scale
-      1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
-      8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
-      0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
-    total_timesteps: 6000000
+  - weights_sha256: ae4e01c57e0e73dd54d7ece348b9e30bfc149bfc66b496254799a3e267d27ad7
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_19 --seed 19 --timesteps
+      12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
+      0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
+      --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
+      500000 --no-progress --device cpu
+    total_timesteps: 12000000
     scenario: randomized
-    seed: 9
+    seed: 19
     reward_scale: [0.0007, 0.005]
     smoothness_weight: 8.0
     quadratic_weight: 0.0
