@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2721147087561034
-    high: 0.2721147087561034
+    low: 0.26761398289440347
+    high: 0.26761398289440347
     kind: relative
   m_arm:
-    low: 0.23520808061097792
-    high: 0.23520808061097792
+    low: 0.054647735685358745
+    high: 0.054647735685358745
     kind: relative
   inertia_arm:
-    low: 0.22127479426975855
-    high: 0.22127479426975855
+    low: 0.08018985569115183
+    high: 0.08018985569115183
     kind: relative
   l_com:
-    low: 0.2612551499263443
-    high: 0.2612551499263443
+    low: -0.20476402527007853
+    high: -0.20476402527007853
     kind: relative
   inclination:
-    low: -1.4429591723078212
-    high: -1.4429591723078212
+    low: -1.3498626894608459
+    high: -1.3498626894608459
     kind: absolute
   inclination_error:
-    low: -0.03418639725874904
-    high: -0.03418639725874904
+    low: 0.032269302878933794
+    high: 0.032269302878933794
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.2718806652996592
-    high: 0.2718806652996592
+    low: 0.07610067023792588
+    high: 0.07610067023792588
     kind: relative
 disturbances:
   constant_x:
-    low: 13.484963822879553
-    high: 13.484963822879553
+    low: 14.683816380048917
+    high: 14.683816380048917
     kind: absolute
   constant_theta:
-    low: -0.40570271232884203
-    high: -0.40570271232884203
+    low: -0.35826682632695195
+    high: -0.35826682632695195
     kind: absolute
   step_x:
-    low: -18.293351726517
-    high: -18.293351726517
+    low: 18.827818712628414
+    high: 18.827818712628414
     kind: absolute
   step_theta:
-    low: -0.4997149545170539
-    high: -0.4997149545170539
+    low: 0.2823900775728764
+    high: 0.2823900775728764
     kind: absolute
   step_time:
-    low: 7.950814780718455
-    high: 7.950814780718455
+    low: 7.327644692085448
+    high: 7.327644692085448
     kind: absolute
   sine_x:
-    low: 6.154096420174653
-    high: 6.154096420174653
+    low: 9.969820334466357
+    high: 9.969820334466357
     kind: absolute
   sine_theta:
-    low: 0.09973627317697528
-    high: 0.09973627317697528
+    low: 0.2502725719055912
+    high: 0.2502725719055912
     kind: absolute
   sine_frequency:
-    low: 1.7762742900415964
-    high: 1.7762742900415964
+    low: 0.501598889804705
+    high: 0.501598889804705
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 50.078522757636215
-    high: 50.078522757636215
+    low: 57.710349747795775
+    high: 57.710349747795775
     kind: absolute
   impact_theta:
-    low: 0.6171594535426618
-    high: 0.6171594535426618
+    low: 0.7664851652156379
+    high: 0.7664851652156379
     kind: absolute
   impact_duration:
-    low: 0.07962218350849994
-    high: 0.07962218350849994
+    low: 0.034529061446980994
+    high: 0.034529061446980994
     kind: absolute
   cable_base:
-    low: 4.350460140467575
-    high: 4.350460140467575
+    low: 2.601713818219107
+    high: 2.601713818219107
     kind: absolute
   cable_gain:
-    low: 11.514050160002853
-    high: 11.514050160002853
+    low: 9.612260456085721
+    high: 9.612260456085721
     kind: absolute
   seam_force:
-    low: 19.893177597027673
-    high: 19.893177597027673
+    low: 18.813367226578425
+    high: 18.813367226578425
     kind: absolute
   seam_spacing:
-    low: 0.20812091865594134
-    high: 0.20812091865594134
+    low: 0.3402951555087429
+    high: 0.3402951555087429
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 4.9016139446398615e-05
-    high: 4.9016139446398615e-05
+    low: 8.557573490339048e-05
+    high: 8.557573490339048e-05
     kind: absolute
   noise_theta:
-    low: 6.997590434110177e-06
-    high: 6.997590434110177e-06
+    low: 0.0005142959127549624
+    high: 0.0005142959127549624
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.004902435935471642
-    high: 0.004902435935471642
+    low: 0.0009843033888196951
+    high: 0.0009843033888196951
     kind: absolute
 reference:
-  kind: multisine
+  kind: sinusoid
   amplitude_x:
-    low: 0.18575656558729503
-    high: 0.18575656558729503
+    low: 0.06058586881926933
+    high: 0.06058586881926933
     kind: absolute
   amplitude_theta:
-    low: 0.10339825058911474
-    high: 0.10339825058911474
+    low: 0.44354205298199467
+    high: 0.44354205298199467
     kind: absolute
   frequency_x:
-    low: 0.39948587290839366
-    high: 0.39948587290839366
+    low: 0.24307254798660652
+    high: 0.24307254798660652
     kind: absolute
   frequency_theta:
-    low: 0.7987397024705796
-    high: 0.7987397024705796
+    low: 0.5865890624252054
+    high: 0.5865890624252054
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.108407798569149
-    high: 2.108407798569149
+    low: 2.245452242146084
+    high: 2.245452242146084
     kind: absolute
   scan_step:
-    low: 0.020346473267900633
-    high: 0.020346473267900633
+    low: 0.023776029099977676
+    high: 0.023776029099977676
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 0.0034241207546409852
-  high: 0.0034241207546409852
+  low: 0.0027131406793189147
+  high: 0.0027131406793189147
   kind: absolute
 initial_error_theta:
-  low: -0.013990848761880503
-  high: -0.013990848761880503
+  low: -0.034906997333020884
+  high: -0.034906997333020884
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
