@@ -29,7 +29,7 @@ def per_episode_changes(controller: str, seeds: list[int]) -> np.ndarray:
     base = episode_rows("antsmc_ndo", "randomized", seeds)[0]
     if any(r["failed"] for r in mine):
         raise SystemExit(f"{controller} failed episodes of the pool: the goal is not met on any sample holding them")
-    return np.array([[100.0 * (r[k] / b[k] - 1.0) for k in GOAL] for r, b in zip(mine, base)])
+    return np.array([[100.0 * (r[k] / b[k] - 1.0) for k in GOAL] for r, b in zip(mine, base, strict=True)])
 
 
 def report(name: str, changes: np.ndarray, sample: int, draws: int, rng: np.random.Generator) -> str:
