@@ -2,7 +2,7 @@ config:
   algo: ppo
   env: residual
   scenario: randomized
-  out: /work/runs/hp_wide/seed_14
+  out: runs/hp_wide/seed_14
   seed: 14
   total_timesteps: 12000000
   residual_scale: 1.0
@@ -62,7 +62,7 @@ hyperparams:
   policy: MlpPolicy
   action_noise: null
 total_timesteps: 12000000
-command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_14
+command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_14
   --seed 14 --timesteps 12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order
   1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
   25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold

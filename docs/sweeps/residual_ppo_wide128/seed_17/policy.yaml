@@ -61,7 +61,7 @@ base_controller:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
 training:
-  command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_17 --seed 17 --timesteps
+  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_17 --seed 17 --timesteps
     12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
     0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
     1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007

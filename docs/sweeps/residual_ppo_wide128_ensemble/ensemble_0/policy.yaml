@@ -64,7 +64,7 @@ ensemble: 5
 training:
   members:
   - weights_sha256: f88be65a78d279607d2ef29521b60a1f16c298ffd3693a2055c8e2d17b6d4c1a
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_0 --seed 0 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_0 --seed 0 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -83,7 +83,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: bde9a8d91ba3b105e0bd1674f728ea2a1a0da394ff002e75ac111a864c2ff92c
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_1 --seed 1 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_1 --seed 1 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -102,7 +102,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: c8a9d8873555cac085872616055ac76bc8a967bddbfdaebabd7a744fb76e761c
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_2 --seed 2 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_2 --seed 2 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -121,7 +121,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: 87a8243a27916242e1204221d5082782d2a71e526069229de757d3a6c7b52f2a
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_3 --seed 3 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_3 --seed 3 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -140,7 +140,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: 23969c9b8cff19e002e49e4f41d4c988cbc6cb27193d033c4426548797a72411
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_4 --seed 4 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_4 --seed 4 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale

@@ -64,7 +64,7 @@ ensemble: 5
 training:
   members:
   - weights_sha256: 4d64784f7d3a71c2d836698f1d09ba8da3460e44d5001dfdf1ff78bd23a39579
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_5 --seed 5 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_5 --seed 5 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -83,7 +83,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: cff6a9737e96d76caa2cab387cfb48131acbdb7183bd60a20594588d530f0de3
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_6 --seed 6 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_6 --seed 6 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -102,7 +102,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: 77ccc639f19a5e8542e5f58554fff644061e15a7d0a05149b116a5a9329a935d
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_7 --seed 7 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_7 --seed 7 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -121,7 +121,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: 4ee919801cf21af68a05d579876114fc5e562c6735f2795770285daf781727cd
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_8 --seed 8 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_8 --seed 8 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -140,7 +140,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: e6233448e6cea8e0fd2a0957bb8e9d966e6499d88088e8d8992101bb6d823318
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_9 --seed 9 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_9 --seed 9 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale

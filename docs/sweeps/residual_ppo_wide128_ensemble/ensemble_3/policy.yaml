@@ -64,7 +64,7 @@ ensemble: 5
 training:
   members:
   - weights_sha256: 2b3101578ec301f7c4ea7fdb90f0bd6a97bfb2e942c73a25440191639f775f6a
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_15 --seed 15 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_15 --seed 15 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -83,7 +83,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: d3e6e4b5c5037a0d0054171ec31a68667317ab6a365177e9ab01598011f96719
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_16 --seed 16 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_16 --seed 16 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -102,7 +102,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: 2b91d23cbb696b2a880bf5039c7eb540ef6c223c40691938acb43726e60221e8
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_17 --seed 17 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_17 --seed 17 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -121,7 +121,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: 975fa75fbbc1472c0d7d9db6f7cb274dee7092920d6cdbe62907627a2ed98830
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_18 --seed 18 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_18 --seed 18 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
@@ -140,7 +140,7 @@ training:
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
   - weights_sha256: 08b87f9f0223576d3c8f7632c581c5ec5fcd7fb1ff6c7cfc098b10d8eecf58c8
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out /work/runs/hp_wide/seed_19 --seed 19 --timesteps
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_19 --seed 19 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
