@@ -23,7 +23,8 @@ PRETRAINED_DIR = Path(__file__).with_name("pretrained")
 PRETRAINED_DESCRIPTIONS = {  # each the median of five training seeds, or of five ensembles (docs/learned.md)
     "residual_ppo": "PPO residual torque (up to tau_max, decided at 200 Hz, through a 10 Hz low-pass) on top of "
                     "antsmc_ndo (tuned gains, boundary layer x1.25), observing a 25 Hz twin of its observers, CAPS "
-                    "spatial smoothness, 256 native envs, randomized preset; the mean of five training runs' actions.",
+                    "spatial smoothness, a 128x128 network, 256 native envs, randomized preset; the mean of five "
+                    "training runs' actions.",
     "residual_sac": "SAC residual torque with CAPS smoothness terms, on top of antsmc_ndo (tuned gains), "
                     "randomized preset.",
     "gains_sac": "SAC gain scheduling: multipliers on antsmc_ndo's gains online, trained on the randomized preset.",

@@ -2,8 +2,8 @@ config:
   algo: ppo
   env: residual
   scenario: randomized
-  out: runs/phi1.25_12m/seed_15
-  seed: 15
+  out: runs/hp_wide/seed_10
+  seed: 10
   total_timesteps: 12000000
   residual_scale: 1.0
   residual_cutoff: 10.0
@@ -43,7 +43,8 @@ config:
   resume: false
   progress_bar: false
   device: cpu
-  hyperparams: {}
+  hyperparams:
+    policy_kwargs: dict(net_arch=[128, 128])
 hyperparams:
   n_steps: 64
   batch_size: 4096
@@ -55,19 +56,20 @@ hyperparams:
   ent_coef: 0.0
   policy_kwargs:
     net_arch:
-    - 64
-    - 64
+    - 128
+    - 128
   n_envs: 256
   policy: MlpPolicy
   action_noise: null
 total_timesteps: 12000000
-command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_15
-  --seed 15 --timesteps 12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order
+command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_10
+  --seed 10 --timesteps 12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order
   1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
   25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
   1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0
   --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
   0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight
   0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes
-  5 --checkpoint-freq 500000 --no-progress --device cpu
-wall_seconds: 411.6
+  5 --checkpoint-freq 500000 --no-progress --device cpu --hyperparams 'policy_kwargs='"'"'dict(net_arch=[128,
+  128])'"'"''
+wall_seconds: 697.3

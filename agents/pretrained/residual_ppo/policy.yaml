@@ -3,7 +3,7 @@ algorithm: ppo
 env: residual
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
-  net_arch: [64, 64]
+  net_arch: [128, 128]
   activation: tanh
   output: clip
 observation:
@@ -59,21 +59,21 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
-weights: {file: policy.safetensors, sha256: 538005f5e1252f80740ed49b33015233586ab0259be0bf6abde46e6825569509}
+weights: {file: policy.safetensors, sha256: 4f6e461b0cef10e22032ce7fff0b9cb3a7dd3c872b6817b9c0d83435c0a068e7}
 ensemble: 5
 training:
   members:
-  - weights_sha256: 4540079d36bfba135c5d4f30f9d71de18c4ccb7a2221b9e0d3773d3e452bdd83
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_15 --seed 15 --timesteps
+  - weights_sha256: dc721f9536cb8d1c06c109c1b6d906319c63b7bdd7d6f52321ef16874bd5dfd7
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_10 --seed 10 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
       0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
       --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
-      500000 --no-progress --device cpu
+      500000 --no-progress --device cpu --hyperparams 'policy_kwargs='"'"'dict(net_arch=[128, 128])'"'"''
     total_timesteps: 12000000
     scenario: randomized
-    seed: 15
+    seed: 10
     reward_scale: [0.0007, 0.005]
     smoothness_weight: 8.0
     quadratic_weight: 0.0
@@ -82,17 +82,17 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: a2464047b83858795519f13951933c48f254890411e47415cb8515db30cbfd49
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_16 --seed 16 --timesteps
+  - weights_sha256: 0a39a284da96ce809a40e8d0739a7b2dc3c944a443f89c9268b354feb8fbeb9e
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_11 --seed 11 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
       0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
       --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
-      500000 --no-progress --device cpu
+      500000 --no-progress --device cpu --hyperparams 'policy_kwargs='"'"'dict(net_arch=[128, 128])'"'"''
     total_timesteps: 12000000
     scenario: randomized
-    seed: 16
+    seed: 11
     reward_scale: [0.0007, 0.005]
     smoothness_weight: 8.0
     quadratic_weight: 0.0
@@ -101,17 +101,17 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: 06faaf27fd9b46a3fe15902ecddf2d1610ad597ec02c728a261f3ef4344437aa
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_17 --seed 17 --timesteps
+  - weights_sha256: 5082a8122e86d6d6b6b4bae372b6da64cd08630ec6f5aa93bef8b87071bc19ca
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_12 --seed 12 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
       0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
       --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
-      500000 --no-progress --device cpu
+      500000 --no-progress --device cpu --hyperparams 'policy_kwargs='"'"'dict(net_arch=[128, 128])'"'"''
     total_timesteps: 12000000
     scenario: randomized
-    seed: 17
+    seed: 12
     reward_scale: [0.0007, 0.005]
     smoothness_weight: 8.0
     quadratic_weight: 0.0
@@ -120,17 +120,17 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: 8f83f8dfa03a058f0516f54fe690506fc9447b5ecede11968618f802982acecb
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_18 --seed 18 --timesteps
+  - weights_sha256: 30b829b5194bfbc054969d950fb7e430e2c44b365c8277a2736310cf09086d72
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_13 --seed 13 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
       0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
       --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
-      500000 --no-progress --device cpu
+      500000 --no-progress --device cpu --hyperparams 'policy_kwargs='"'"'dict(net_arch=[128, 128])'"'"''
     total_timesteps: 12000000
     scenario: randomized
-    seed: 18
+    seed: 13
     reward_scale: [0.0007, 0.005]
     smoothness_weight: 8.0
     quadratic_weight: 0.0
@@ -139,17 +139,17 @@ training:
     chattering_ratio_weight: 0.0
     caps_temporal_weight: 0.0
     caps_spatial_weight: 0.05
-  - weights_sha256: ae4e01c57e0e73dd54d7ece348b9e30bfc149bfc66b496254799a3e267d27ad7
-    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25_12m/seed_19 --seed 19 --timesteps
+  - weights_sha256: 3db1efd343a8f806b950ec7838fefe87b030de68757b7c46401ae58e16c4cfd5
+    command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_14 --seed 14 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
       0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
       0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
       --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
-      500000 --no-progress --device cpu
+      500000 --no-progress --device cpu --hyperparams 'policy_kwargs='"'"'dict(net_arch=[128, 128])'"'"''
     total_timesteps: 12000000
     scenario: randomized
-    seed: 19
+    seed: 14
     reward_scale: [0.0007, 0.005]
     smoothness_weight: 8.0
     quadratic_weight: 0.0
