@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.26761398289440347
-    high: 0.26761398289440347
+    low: 0.2890597859417155
+    high: 0.2890597859417155
     kind: relative
   m_arm:
-    low: 0.054647735685358745
-    high: 0.054647735685358745
+    low: 0.27067383163794073
+    high: 0.27067383163794073
     kind: relative
   inertia_arm:
-    low: 0.08018985569115183
-    high: 0.08018985569115183
+    low: -0.13408073951492358
+    high: -0.13408073951492358
     kind: relative
   l_com:
-    low: -0.20476402527007853
-    high: -0.20476402527007853
+    low: 0.1899206489131291
+    high: 0.1899206489131291
     kind: relative
   inclination:
-    low: -1.3498626894608459
-    high: -1.3498626894608459
+    low: -1.418848595158224
+    high: -1.418848595158224
     kind: absolute
   inclination_error:
-    low: 0.032269302878933794
-    high: 0.032269302878933794
+    low: -0.0003363089894362903
+    high: -0.0003363089894362903
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.07610067023792588
-    high: 0.07610067023792588
+    low: 0.1252950873055627
+    high: 0.1252950873055627
     kind: relative
 disturbances:
   constant_x:
-    low: 14.683816380048917
-    high: 14.683816380048917
+    low: 8.967846860928887
+    high: 8.967846860928887
     kind: absolute
   constant_theta:
-    low: -0.35826682632695195
-    high: -0.35826682632695195
+    low: 0.37115897576484014
+    high: 0.37115897576484014
     kind: absolute
   step_x:
-    low: 18.827818712628414
-    high: 18.827818712628414
+    low: 15.216450429301979
+    high: 15.216450429301979
     kind: absolute
   step_theta:
-    low: 0.2823900775728764
-    high: 0.2823900775728764
+    low: -0.40878056419756836
+    high: -0.40878056419756836
     kind: absolute
   step_time:
-    low: 7.327644692085448
-    high: 7.327644692085448
+    low: 7.999965295523927
+    high: 7.999965295523927
     kind: absolute
   sine_x:
-    low: 9.969820334466357
-    high: 9.969820334466357
+    low: 8.609673116024203
+    high: 8.609673116024203
     kind: absolute
   sine_theta:
-    low: 0.2502725719055912
-    high: 0.2502725719055912
+    low: 0.06631473417343227
+    high: 0.06631473417343227
     kind: absolute
   sine_frequency:
-    low: 0.501598889804705
-    high: 0.501598889804705
+    low: 2.9956099017840656
+    high: 2.9956099017840656
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 57.710349747795775
-    high: 57.710349747795775
+    low: 59.92888391288274
+    high: 59.92888391288274
     kind: absolute
   impact_theta:
-    low: 0.7664851652156379
-    high: 0.7664851652156379
+    low: 1.8493756912569685
+    high: 1.8493756912569685
     kind: absolute
   impact_duration:
-    low: 0.034529061446980994
-    high: 0.034529061446980994
+    low: 0.07247474914592046
+    high: 0.07247474914592046
     kind: absolute
   cable_base:
-    low: 2.601713818219107
-    high: 2.601713818219107
+    low: 1.4369304589261485
+    high: 1.4369304589261485
     kind: absolute
   cable_gain:
-    low: 9.612260456085721
-    high: 9.612260456085721
+    low: 8.143193950943122
+    high: 8.143193950943122
     kind: absolute
   seam_force:
-    low: 18.813367226578425
-    high: 18.813367226578425
+    low: 7.898288435272956
+    high: 7.898288435272956
     kind: absolute
   seam_spacing:
-    low: 0.3402951555087429
-    high: 0.3402951555087429
+    low: 0.37570362614158037
+    high: 0.37570362614158037
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 8.557573490339048e-05
-    high: 8.557573490339048e-05
+    low: 3.98608318197025e-05
+    high: 3.98608318197025e-05
     kind: absolute
   noise_theta:
-    low: 0.0005142959127549624
-    high: 0.0005142959127549624
+    low: 0.00010410414797726806
+    high: 0.00010410414797726806
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0009843033888196951
-    high: 0.0009843033888196951
+    low: 0.004150348491907719
+    high: 0.004150348491907719
     kind: absolute
 reference:
-  kind: sinusoid
+  kind: multisine
   amplitude_x:
-    low: 0.06058586881926933
-    high: 0.06058586881926933
+    low: 0.1957844561129125
+    high: 0.1957844561129125
     kind: absolute
   amplitude_theta:
-    low: 0.44354205298199467
-    high: 0.44354205298199467
+    low: 0.33806272562265005
+    high: 0.33806272562265005
     kind: absolute
   frequency_x:
-    low: 0.24307254798660652
-    high: 0.24307254798660652
+    low: 0.39982750712789306
+    high: 0.39982750712789306
     kind: absolute
   frequency_theta:
-    low: 0.5865890624252054
-    high: 0.5865890624252054
+    low: 0.702455956306409
+    high: 0.702455956306409
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.245452242146084
-    high: 2.245452242146084
+    low: 2.999427091132941
+    high: 2.999427091132941
     kind: absolute
   scan_step:
-    low: 0.023776029099977676
-    high: 0.023776029099977676
+    low: 0.046136154232261306
+    high: 0.046136154232261306
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 0.0027131406793189147
-  high: 0.0027131406793189147
+  low: -0.0010466320362002516
+  high: -0.0010466320362002516
   kind: absolute
 initial_error_theta:
-  low: -0.034906997333020884
-  high: -0.034906997333020884
+  low: -0.04995077088749484
+  high: -0.04995077088749484
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
