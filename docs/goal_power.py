@@ -8,7 +8,9 @@ prints for each pool the mean changes, how often a sample meets each half of the
 whole of it, and the standard error of a sample's mean. Nothing here chooses anything: the test
 seeds it reads are the ones docs/learned_test200.md already reports.
 
-    python docs/goal_power.py [residual_ppo] [--pool 200] [--sample 50] [--draws 20000]
+    python docs/goal_power.py [residual_ppo ...] [--pool 200] [--sample 50] [--draws 20000]
+
+Several controllers (shipped agents or run folders) share one scoring of antsmc_ndo per pool.
 """
 
 from __future__ import annotations
@@ -23,10 +25,10 @@ from select_residual import VALIDATION_SEED
 from evaluation.episodes import episode_rows
 
 
-def per_episode_changes(controller: str, seeds: list[int]) -> np.ndarray:
-    """(episodes, 3) relative changes [%] of RMSE x, RMSE theta and chattering against antsmc_ndo."""
+def per_episode_changes(controller: str, seeds: list[int], base: list[dict]) -> np.ndarray:
+    """(episodes, 3) relative changes [%] of RMSE x, RMSE theta and chattering against antsmc_ndo's
+    episode rows ``base`` on the same seeds."""
     mine = episode_rows(controller, "randomized", seeds)[0]
-    base = episode_rows("antsmc_ndo", "randomized", seeds)[0]
     if any(r["failed"] for r in mine):
         raise SystemExit(f"{controller} failed episodes of the pool: the goal is not met on any sample holding them")
     return np.array([[100.0 * (r[k] / b[k] - 1.0) for k in GOAL] for r, b in zip(mine, base, strict=True)])
@@ -42,7 +44,8 @@ def report(name: str, changes: np.ndarray, sample: int, draws: int, rng: np.rand
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("controller", nargs="?", default="residual_ppo", help="a shipped agent or a run folder")
+    parser.add_argument("controllers", nargs="*", default=["residual_ppo"], metavar="controller",
+                        help="shipped agents or run folders (default residual_ppo)")
     parser.add_argument("--pool", type=int, default=200, help="validation and test seeds each (default 200)")
     parser.add_argument("--sample", type=int, default=50, help="episodes a sample holds (default 50)")
     parser.add_argument("--draws", type=int, default=20_000, help="resampled samples (default 20000)")
@@ -50,12 +53,16 @@ def main() -> None:
     for field in ("pool", "sample", "draws"):
         if getattr(args, field) < 2:
             parser.error(f"--{field} must be >= 2, got {getattr(args, field)}")
-    rng = np.random.default_rng(0)
-    validation = per_episode_changes(args.controller, list(range(VALIDATION_SEED, VALIDATION_SEED + args.pool)))
-    test = per_episode_changes(args.controller, list(range(TEST_SEED, TEST_SEED + args.pool)))
-    print(f"{args.controller}, samples of {args.sample} episodes, {args.draws} draws:")
-    for name, changes in (("validation", validation), ("test", test), ("both", np.vstack([validation, test]))):
-        print("  " + report(name, changes, args.sample, args.draws, rng))
+    pools = {"validation": list(range(VALIDATION_SEED, VALIDATION_SEED + args.pool)),
+             "test": list(range(TEST_SEED, TEST_SEED + args.pool))}
+    bases = {name: episode_rows("antsmc_ndo", "randomized", seeds)[0] for name, seeds in pools.items()}
+    for controller in args.controllers:
+        rng = np.random.default_rng(0)
+        changes = {name: per_episode_changes(controller, seeds, bases[name]) for name, seeds in pools.items()}
+        changes["both"] = np.vstack([changes["validation"], changes["test"]])
+        print(f"{controller}, samples of {args.sample} episodes, {args.draws} draws:")
+        for name, pool in changes.items():
+            print("  " + report(name, pool, args.sample, args.draws, rng))
 
 
 if __name__ == "__main__":
