@@ -20,6 +20,7 @@ from agents.residual import (
     checked_variation_weight,
 )
 from baselines import load_gains
+from pipe_robot_env.protocol import AGENT_VALIDATION_SEED
 
 ENV_IDS = {"residual": "PipeRobotResidual-v0", "gains": "PipeRobotGains-v0", "pure": "PipeRobot-v0",
            "adversary": "PipeRobotAdversary-v0"}
@@ -32,9 +33,9 @@ BASE_CONTROLLER = "antsmc_ndo"
 """The base controller of the residual and gains envs in training (their default)."""
 CAPS_ALGOS = ("sac", "ppo")
 """The algorithms that take the CAPS smoothness terms (agents.algos.SmoothSAC, SmoothPPO)."""
-EVAL_SEED = 20_000
+EVAL_SEED = AGENT_VALIDATION_SEED
 """Held-out seeds of the evaluations during training (training uses seed + i, i < n_envs,
-then continues each env's stream; the final comparison uses 10_000 + k)."""
+then continues each env's stream; the final comparison uses the test seeds)."""
 
 
 @dataclass(frozen=True)

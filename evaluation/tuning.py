@@ -31,6 +31,7 @@ from evaluation.episodes import episode_rows
 from evaluation.plots import pyplot, save_figure
 from evaluation.results import write_text_atomic
 from pipe_robot_env.presets import resolve_scenario
+from pipe_robot_env.protocol import TUNING_HOLDOUT_SEEDS, TUNING_SEEDS
 from pipe_robot_env.scenario import Scenario
 
 CHATTER_WEIGHT = 0.1
@@ -40,13 +41,10 @@ DECADES = 1.0
 """Each gain spans [start / 10^DECADES, start * 10^DECADES]."""
 GAMMA_RANGE = (0.3, 0.95)
 """The terminal exponent, in (0, 1): searched uniformly in this range."""
-VALIDATION_SEEDS = tuple(range(30_000, 30_020))
-"""The default validation seeds: disjoint from the benchmark's (0..), the ladder's (1000..), the
-agents' test (10_000..) and validation (20_000..) seeds."""
-HOLDOUT_SEEDS = tuple(range(31_000, 31_020))
+VALIDATION_SEEDS = TUNING_SEEDS
+HOLDOUT_SEEDS = TUNING_HOLDOUT_SEEDS
 STARTUP_TRIALS = 20
 """Random trials (after the start) before TPE models the objective."""
-"""Seeds the tuned gains are checked on afterwards, never seen by the search."""
 RUNG_GAINS: dict[str, tuple[str, ...]] = {
     "pid": ("observer.eps", "pid.kp", "pid.ki", "pid.kd"),
     "ctc": ("observer.eps", "ctc.kp", "ctc.kd"),
