@@ -9,6 +9,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import NoReturn
 
+from pipe_robot_env.protocol import TUNING_HOLDOUT_SEEDS, TUNING_SEEDS, TUNING_TRIALS
+
 EXAMPLES = {
     "benchmark": "examples:\n  pipe-robot benchmark                 # the standard suite, every controller, 20 seeds\n"
                  "  pipe-robot benchmark --quick --out results/smoke",
@@ -26,7 +28,9 @@ EXAMPLES = {
              "  pipe-robot train --out runs/residual_sac --resume\n"
              "  pipe-robot train --out runs/residual_sac_seeds --seeds 0-4  # OUT/seed_0 ... OUT/seed_4, resumable",
     "tune": "examples:\n"
-            "  pipe-robot tune pid --scenario randomized --seeds 30000-30019 --trials 100 --out results/tune/pid\n"
+            "  pipe-robot tune pid --scenario randomized --seeds 30000-30019 --trials 300 --out results/tune/pid\n"
+            "  pipe-robot tune pid --method cma --seeds 32000-32019 --holdout-seeds 33000-33049 --out results/check/pid"
+            "  # the second search\n"
             "  pipe-robot tune antsmc_ndo --pareto --out results/tune/antsmc_ndo-pareto\n"
             "  pipe-robot tune smc --out results/tune/smc --storage postgresql://user@host/db  # workers share it\n"
             "  pipe-robot evaluate --suite standard --controllers pid --gains pid=results/tune/pid/gains.yaml "
@@ -125,13 +129,17 @@ def _parser() -> argparse.ArgumentParser:
     render.add_argument("--fps", type=int, default=20)
     render.add_argument("--out", default="rollout.gif")
     tune = add("tune", "tune a classical rung's gains on validation seeds (Optuna; the same budget for every rung)")
-    tune.add_argument("name", help="the rung: pid, ctc, smc, ntsmc, ntsmc_ndo or antsmc_ndo")
+    tune.add_argument("name", help="the rung (pipe-robot controllers lists the classical ones)")
     tune.add_argument("--scenario", default="randomized", help="preset name or YAML file (default: randomized)")
-    tune.add_argument("--seeds", default="30000-30019", help="validation seeds (default 30000-30019)")
-    tune.add_argument("--holdout-seeds", default="31000-31019",
-                      help="seeds the result is checked on afterwards (default 31000-31019)")
-    tune.add_argument("--trials", type=int, default=100,
-                      help="the budget: trials, each one batch of the seeds (default 100)")
+    seeds, holdout = (f"{block[0]}-{block[-1]}" for block in (TUNING_SEEDS, TUNING_HOLDOUT_SEEDS))
+    tune.add_argument("--seeds", default=seeds, help=f"validation seeds (default {seeds})")
+    tune.add_argument("--holdout-seeds", default=holdout,
+                      help=f"seeds the result is checked on afterwards (default {holdout})")
+    tune.add_argument("--trials", type=int, default=TUNING_TRIALS,
+                      help=f"the budget: trials, each one batch of the seeds (default {TUNING_TRIALS})")
+    tune.add_argument("--method", choices=("tpe", "cma"), default="tpe",
+                      help="tpe (the tuning, default) or cma: CMA-ES in the same ranges, the second search that checks "
+                           "the first converged (compare it with the shipped gains: summary.json's vs_shipped)")
     tune.add_argument("--pareto", action="store_true", help="two objectives (RMSE, chattering), multi-objective TPE")
     tune.add_argument("--sampler-seed", type=int, default=0, help="seed of the sampler (default 0)")
     tune.add_argument("--storage", default=None, help="Optuna storage URL (default: SQLite in --out)")
@@ -264,11 +272,12 @@ def _tune(args: argparse.Namespace) -> int:
 
     summary = tune(args.name, args.scenario, Path(args.out), trials=args.trials, seeds=tuple(parse_seeds(args.seeds)),
                    holdout=tuple(parse_seeds(args.holdout_seeds)), pareto=args.pareto, sampler_seed=args.sampler_seed,
-                   storage=args.storage, progress=not args.no_progress)
-    val, held = summary["validation"], summary["holdout"]
+                   storage=args.storage, progress=not args.no_progress, method=args.method)
+    val, held, shipped = summary["validation"], summary["holdout"], summary["shipped_holdout"]
     print(f"{args.name}: best of {summary['trials']} trials: objective {val['objective']:.4g} on the validation "
-          f"seeds, {held['objective']:.4g} on the held-out seeds (start: {summary['start_validation']['objective']:.4g}"
-          f", {summary['start_holdout']['objective']:.4g}); wrote {Path(args.out) / 'gains.yaml'}")
+          f"seeds, {held['objective']:.4g} on the held-out seeds (the shipped gains: {shipped['objective']:.4g}, "
+          f"{100 * summary['vs_shipped']:+.1f}%); the last third of the trials improved the best by "
+          f"{100 * summary['last_third_improvement']:.2g}%; wrote {Path(args.out) / 'gains.yaml'}")
     return 0
 
 

@@ -1,13 +1,18 @@
 """Equal-budget tuning of a rung's gains with Optuna: ``pipe-robot tune``.
 
-Every rung gets the same rules: each gain it reads is searched log-uniformly over a decade each
-way of its principled start (the design-rule defaults of ``baselines.gains``), the terminal
+Every rung gets the same rules: each gain it reads is searched log-uniformly over ``DECADES``
+each way of its principled start (the design-rule defaults of ``baselines.gains``), the terminal
 exponent uniformly in ``GAMMA_RANGE``, the observer's eps no lower than two control periods. The
-start itself is the first trial. One trial is one batched run of the validation seeds through
-the evaluation path (``episode_rows``). The objective is the mean normalized RMSE over the
-seeds (failed episodes scored at the envelope, so a failure costs about 225 completed
-episodes' worth) plus ``CHATTER_WEIGHT`` times the mean chattering. ``pareto`` studies keep the
-two apart (multi-objective TPE): normalized RMSE against chattering.
+start itself is the first trial. A range must not decide the result: when the best trial sits
+within ``EDGE_FRACTION`` of a range's edge that is not a hard limit, that side is widened by
+``WIDEN_DECADES`` and the search goes on in a new stage of the study, which holds every trial
+so far (their values stay valid: the old range lies inside the new one). One trial is one
+batched run of the validation seeds through the evaluation path (``episode_rows``). The
+objective is the mean normalized RMSE over the seeds (failed episodes scored at the envelope,
+so a failure costs about 225 completed episodes' worth) plus ``CHATTER_WEIGHT`` times the mean
+chattering. ``pareto`` studies keep the two apart (multi-objective TPE): normalized RMSE
+against chattering. ``method="cma"`` runs CMA-ES in the same ranges instead: the second search
+that checks the first converged.
 
 The study lives in Optuna's storage (SQLite in the output folder unless a database URL is
 given): an interrupted study resumes, and several workers, or machines, can share one. With one
@@ -16,7 +21,9 @@ worker, a seeded study is reproducible.
 
 from __future__ import annotations
 
+import dataclasses
 import json
+import math
 import time
 import warnings
 from dataclasses import dataclass
@@ -25,20 +32,28 @@ from typing import Any, Literal
 
 import numpy as np
 import yaml
+from numpy.typing import NDArray
 
 from baselines import CONTROLLERS, ControllerGains, gains_from_dict
 from evaluation.episodes import episode_rows
 from evaluation.plots import pyplot, save_figure
 from evaluation.results import write_text_atomic
 from pipe_robot_env.presets import resolve_scenario
-from pipe_robot_env.protocol import TUNING_HOLDOUT_SEEDS, TUNING_SEEDS
+from pipe_robot_env.protocol import TUNING_HOLDOUT_SEEDS, TUNING_SEEDS, TUNING_TRIALS
 from pipe_robot_env.scenario import Scenario
 
 CHATTER_WEIGHT = 0.1
 """[s] on the mean chattering [1/s] in the objective: 10 /s of chattering cost as much as one
 unit of normalized RMSE (1 mm and 5 mrad)."""
-DECADES = 1.0
-"""Each gain spans [start / 10^DECADES, start * 10^DECADES]."""
+DECADES = 2.0
+"""Each gain starts spanning [start / 10^DECADES, start * 10^DECADES]."""
+EDGE_FRACTION = 0.05
+"""A best value within this fraction of its range's span (in log space) of an edge binds there."""
+WIDEN_DECADES = 1.0
+"""How far a binding side is widened, each time."""
+MAX_WIDENINGS = 3
+"""Widenings per side at most: a gain that wants to leave every range (to zero, say) is reported
+as binding instead of chased forever."""
 GAMMA_RANGE = (0.3, 0.95)
 """The terminal exponent, in (0, 1): searched uniformly in this range."""
 VALIDATION_SEEDS = TUNING_SEEDS
@@ -67,6 +82,25 @@ class Dimension:
     high: float
     log: bool
     start: float
+    hard_low: bool = False
+    """The low edge is a limit of the law (a sampling bound, the exponent's interval), never widened."""
+    hard_high: bool = False
+
+    def position(self, value: float) -> float:
+        """Where ``value`` lies in the range: 0 at the low edge, 1 at the high one (log scale if log)."""
+        scale = math.log if self.log else float
+        return (scale(value) - scale(self.low)) / (scale(self.high) - scale(self.low))
+
+    def value_at(self, where: float) -> float:
+        """The value at ``where`` in [0, 1] of the range (the inverse of ``position``)."""
+        if self.log:
+            return float(self.low * (self.high / self.low) ** where)
+        return float(self.low + (self.high - self.low) * where)
+
+    def edge(self, value: float) -> str | None:
+        """``"low"`` or ``"high"`` when ``value`` binds at that edge, else None."""
+        where = self.position(value)
+        return "low" if where < EDGE_FRACTION else "high" if where > 1.0 - EDGE_FRACTION else None
 
 
 def search_space(rung: str, scenario: Scenario) -> list[Dimension]:
@@ -81,15 +115,39 @@ def search_space(rung: str, scenario: Scenario) -> list[Dimension]:
         for j, start in (enumerate(value) if isinstance(value, (list, tuple)) else [(None, value)]):
             name = path if j is None else f"{path}.{j}"
             if path == "sliding.gamma":
-                dims.append(Dimension(name, GAMMA_RANGE[0], GAMMA_RANGE[1], False, float(start)))
+                dims.append(Dimension(name, GAMMA_RANGE[0], GAMMA_RANGE[1], False, float(start), True, True))
                 continue
-            low, high = start / 10**DECADES, start * 10**DECADES
-            if path == "observer.eps":  # the explicit Euler observer needs eps >= 2 control periods
-                low = max(low, 2.0 * scenario.control_dt)
-            elif path == "ndo.gain":  # and L < 0.5 / control period
-                high = min(high, 0.45 / scenario.control_dt)
-            dims.append(Dimension(name, float(low), float(high), True, float(start)))
+            dims.append(_clamped(Dimension(name, start / 10**DECADES, start * 10**DECADES, True, float(start)),
+                                 scenario))
     return dims
+
+
+def _clamped(dim: Dimension, scenario: Scenario) -> Dimension:
+    """``dim`` within the law's hard limits, which then mark that side as hard."""
+    low, high, hard_low, hard_high = float(dim.low), float(dim.high), False, False
+    if dim.name == "observer.eps" and low <= 2.0 * scenario.control_dt:  # explicit Euler: eps >= 2 periods
+        low, hard_low = 2.0 * scenario.control_dt, True
+    elif dim.name == "ndo.gain" and high >= 0.45 / scenario.control_dt:  # and L < 0.5 / control period
+        high, hard_high = 0.45 / scenario.control_dt, True
+    return Dimension(dim.name, low, high, dim.log, dim.start, hard_low, hard_high)
+
+
+def widened(dims: list[Dimension], best: dict[str, float], scenario: Scenario) -> list[Dimension]:
+    """The ranges with every side where ``best`` binds (and that may still move) widened by
+    ``WIDEN_DECADES``; the same list when nothing binds."""
+    factor = 10**WIDEN_DECADES
+    widest = 10 ** (DECADES + MAX_WIDENINGS * WIDEN_DECADES) / 1.001  # span from the start, rounding aside
+    out = []
+    for d in dims:
+        edge = d.edge(best[d.name]) if d.log else None
+        low, high = d.low, d.high
+        if edge == "low" and not d.hard_low and d.start / low < widest:
+            low = low / factor
+        elif edge == "high" and not d.hard_high and high / d.start < widest:
+            high = high * factor
+        out.append(d if (low, high) == (d.low, d.high) else _clamped(Dimension(d.name, low, high, d.log, d.start),
+                                                                    scenario))
+    return out
 
 
 def gains_of(params: dict[str, float], rung: str) -> dict[str, Any]:
@@ -112,67 +170,212 @@ def score(rows: list[dict[str, Any]]) -> dict[str, float]:
             "failures": int(sum(r["failed"] for r in rows))}
 
 
-def evaluate_gains(rung: str, gains: dict[str, Any], scenario: Scenario, seeds: tuple[int, ...]) -> dict[str, float]:
-    rows, _ = episode_rows(rung, scenario, list(seeds), gains=gains_from_dict(gains, ControllerGains()))
+def evaluate_gains(rung: str, gains: dict[str, Any] | None, scenario: Scenario,
+                   seeds: tuple[int, ...]) -> dict[str, float]:
+    """The objectives of ``gains`` (over the design-rule defaults; None: the rung's shipped gains)."""
+    chosen = None if gains is None else gains_from_dict(gains, ControllerGains())
+    rows, _ = episode_rows(rung, scenario, list(seeds), gains=chosen)
     return score(rows)
 
 
-def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = 100,
+METHODS = ("tpe", "cma")
+"""``tpe``: Optuna's multivariate TPE, the tuning itself. ``cma``: CMA-ES (the ``cma`` library) in
+the same ranges, normalized to the unit cube in log space: the second search that checks the
+first converged."""
+CMA_SIGMA = 0.2
+"""CMA-ES's initial step in the unit cube (a fifth of every range)."""
+
+
+def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = TUNING_TRIALS,
          seeds: tuple[int, ...] = VALIDATION_SEEDS, holdout: tuple[int, ...] = HOLDOUT_SEEDS, pareto: bool = False,
-         sampler_seed: int = 0,
-         storage: str | None = None, progress: bool = True) -> dict[str, Any]:
+         sampler_seed: int = 0, storage: str | None = None, progress: bool = True,
+         method: str = "tpe") -> dict[str, Any]:
     """Run (or resume) the study of ``rung`` into ``out``; returns its summary (also ``summary.json``).
 
     Writes ``gains.yaml`` (the best trial; for a Pareto study the front's point of least
     single objective), ``trials.csv`` (every trial), ``progress.png`` and, for a Pareto study,
-    ``front.csv``."""
+    ``front.csv``. The summary compares the best trial with the rung's shipped gains on the
+    held-out seeds (``vs_shipped``)."""
     import optuna
 
     if rung not in CONTROLLERS or rung not in RUNG_GAINS:
         raise ValueError(f"unknown rung {rung!r}; tune one of: {', '.join(RUNG_GAINS)}")
     if trials < 1:
         raise ValueError(f"--trials must be >= 1, got {trials}")
+    if method not in METHODS:
+        raise ValueError(f"--method must be one of {', '.join(METHODS)}, got {method!r}")
+    if pareto and method != "tpe":
+        raise ValueError("--pareto studies use --method tpe")
     overlap = set(seeds) & set(holdout)
     if overlap:
         raise ValueError(f"the validation and held-out seeds overlap ({len(overlap)} seeds, e.g. {min(overlap)})")
     sc = resolve_scenario(scenario)
-    dims = search_space(rung, sc)
     out.mkdir(parents=True, exist_ok=True)
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     url = storage or f"sqlite:///{(out / 'study.db').resolve()}"
     with warnings.catch_warnings():  # the heartbeat (stale trials of a killed worker fail) is "experimental"
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
         rdb = optuna.storages.RDBStorage(url, heartbeat_interval=60, grace_period=180)
-    name = f"{rung}-{'pareto' if pareto else 'single'}"
-    # TPE for both: at a budget of a few generations it finds more of the front than NSGA-II
-    sampler = optuna.samplers.TPESampler(seed=sampler_seed, multivariate=True, n_startup_trials=STARTUP_TRIALS)
-    directions: list[Literal["minimize", "maximize"]] = ["minimize", "minimize"] if pareto else ["minimize"]
+    recorded = {"scenario": sc.name, "seeds": list(seeds), "chatter_weight": CHATTER_WEIGHT, "decades": DECADES,
+                "method": method}
+
+    def evaluate(params: dict[str, float]) -> dict[str, float]:
+        return evaluate_gains(rung, gains_of(params, rung), sc, seeds)
+
+    started = time.perf_counter()
+    base = f"{rung}-{'cma' if method == 'cma' else 'pareto' if pareto else 'single'}"
+    if method == "cma":
+        study, dims = _cma_search(rdb, base, search_space(rung, sc), trials, evaluate, recorded, url, sampler_seed)
+    else:
+        study, dims = _tpe_search(rdb, base, search_space(rung, sc), sc, trials, evaluate, recorded, url, pareto,
+                                  sampler_seed, progress)
+    wall = time.perf_counter() - started
+    return _write_outputs(study, rung, sc, dims, out, seeds, holdout, pareto, trials, wall, _stage_starts(rdb, base))
+
+
+def _stage_name(base: str, stage: int) -> str:
+    return base if stage == 0 else f"{base}-wider{stage}"
+
+
+def _latest_stage(rdb: Any, base: str) -> int:
+    import optuna
+
+    names = set(optuna.study.get_all_study_names(storage=rdb))
+    stage = 0
+    while _stage_name(base, stage + 1) in names:
+        stage += 1
+    return stage
+
+
+def _open_stage(rdb: Any, name: str, directions: list[Any], sampler: Any, recorded: dict[str, Any],
+                url: str) -> Any:
+    import optuna
+
     study = optuna.create_study(study_name=name, storage=rdb, sampler=sampler, load_if_exists=True,
                                 directions=directions)
-    recorded = {"scenario": sc.name, "seeds": list(seeds), "chatter_weight": CHATTER_WEIGHT, "decades": DECADES}
     stored = study.user_attrs.get("setup")
     if stored is not None and stored != recorded:
         raise ValueError(f"{url}: study {name!r} was run with other settings ({stored}); "
                          "use another --out or --storage")
     study.set_user_attr("setup", recorded)
-    if not study.trials:
-        study.enqueue_trial({d.name: d.start for d in dims})
+    return study
 
-    def objective(trial: Any) -> Any:
-        params = {d.name: trial.suggest_float(d.name, d.low, d.high, log=d.log) for d in dims}
-        s = evaluate_gains(rung, gains_of(params, rung), sc, seeds)
-        for key, value in s.items():
-            trial.set_user_attr(key, value)
-        return (s["nrmse"], s["chattering"]) if pareto else s["objective"]
+
+def _ranges_attr(dims: list[Dimension]) -> list[list[Any]]:
+    return [list(dataclasses.astuple(d)) for d in dims]
+
+
+def _distributions(dims: list[Dimension]) -> dict[str, Any]:
+    import optuna
+
+    return {d.name: optuna.distributions.FloatDistribution(d.low, d.high, log=d.log) for d in dims}
+
+
+def _tpe_search(rdb: Any, base: str, initial: list[Dimension], sc: Scenario, trials: int, evaluate: Any,
+                recorded: dict[str, Any], url: str, pareto: bool, sampler_seed: int,
+                progress: bool) -> tuple[Any, list[Dimension]]:
+    """The TPE study in stages: each stage's ranges are the last one's, widened where its best
+    trial bound; a new stage starts with every finished trial of the last. Workers of one study
+    follow the latest stage."""
+    import optuna
 
     complete = optuna.trial.TrialState.COMPLETE
-    started = time.perf_counter()
-    done = len(study.get_trials(states=(complete,)))
-    if done < trials:  # MaxTrialsCallback shares the budget between the workers of one study
-        callback = optuna.study.MaxTrialsCallback(trials, states=(complete,))
-        study.optimize(objective, callbacks=[callback], show_progress_bar=progress)
-    wall = time.perf_counter() - started
-    return _write_outputs(study, rung, sc, dims, out, seeds, holdout, pareto, trials, wall)
+    directions: list[Literal["minimize", "maximize"]] = ["minimize", "minimize"] if pareto else ["minimize"]
+    stage = _latest_stage(rdb, base)
+    while True:
+        # TPE for both: at a budget of a few generations it finds more of the front than NSGA-II; a
+        # sampler serves one study, so each stage has its own, seeded from the stage
+        sampler = optuna.samplers.TPESampler(seed=sampler_seed + stage, multivariate=True,
+                                             n_startup_trials=STARTUP_TRIALS)
+        study = _open_stage(rdb, _stage_name(base, stage), list(directions), sampler, recorded, url)
+        if stage == 0 and "ranges" not in study.user_attrs:
+            study.set_user_attr("ranges", _ranges_attr(initial))
+            study.set_user_attr("first_trial", 0)
+            study.enqueue_trial({d.name: d.start for d in initial})
+        dims = [Dimension(*row) for row in study.user_attrs["ranges"]]
+        moved: list[list[Dimension]] = []
+
+        def objective(trial: Any, dims: list[Dimension] = dims) -> Any:
+            params = {d.name: trial.suggest_float(d.name, d.low, d.high, log=d.log) for d in dims}
+            s = evaluate(params)
+            for key, value in s.items():
+                trial.set_user_attr(key, value)
+            return (s["nrmse"], s["chattering"]) if pareto else s["objective"]
+
+        def follow(study: Any, trial: Any, dims: list[Dimension] = dims, stage: int = stage,
+                   moved: list[list[Dimension]] = moved) -> None:
+            finished = study.get_trials(deepcopy=False, states=(complete,))
+            if len(finished) >= trials:
+                return
+            if _latest_stage(rdb, base) > stage:  # another worker widened the ranges
+                study.stop()
+                return
+            if len(finished) <= STARTUP_TRIALS:
+                return
+            wider = widened(dims, min(finished, key=lambda t: t.user_attrs["objective"]).params, sc)
+            if wider != dims:
+                moved.append(wider)
+                study.stop()
+
+        if len(study.get_trials(deepcopy=False, states=(complete,))) < trials:
+            # MaxTrialsCallback shares the budget between the workers of one study
+            study.optimize(objective, callbacks=[optuna.study.MaxTrialsCallback(trials, states=(complete,)), follow],
+                           show_progress_bar=progress)
+        if moved:
+            _next_stage(rdb, base, stage, study, moved[0], list(directions), recorded, url)
+        elif _latest_stage(rdb, base) == stage:
+            return study, dims
+        stage += 1
+
+
+def _next_stage(rdb: Any, base: str, stage: int, study: Any, dims: list[Dimension], directions: list[Any],
+                recorded: dict[str, Any], url: str) -> None:
+    """Open stage ``stage + 1`` with the ranges ``dims`` and a copy of every finished trial,
+    unless another worker opened it first (its ranges then stand)."""
+    import optuna
+
+    nxt = _open_stage(rdb, _stage_name(base, stage + 1), directions, None, recorded, url)
+    if "ranges" in nxt.user_attrs:
+        return
+    nxt.set_user_attr("ranges", _ranges_attr(dims))
+    finished = sorted(study.get_trials(states=(optuna.trial.TrialState.COMPLETE,)), key=lambda t: t.number)
+    nxt.set_user_attr("first_trial", len(finished))
+    dists = _distributions(dims)
+    nxt.add_trials([optuna.trial.create_trial(params=t.params, distributions=dists, values=t.values,
+                                              user_attrs=t.user_attrs) for t in finished])
+
+
+def _cma_search(rdb: Any, name: str, dims: list[Dimension], trials: int, evaluate: Any, recorded: dict[str, Any],
+                url: str, sampler_seed: int) -> tuple[Any, list[Dimension]]:
+    """CMA-ES over the ranges mapped to the unit cube, each evaluation stored as a trial of the
+    study. A resumed search replays the stored evaluations into a CMA-ES of the same seed, which
+    then asks the same points: it ends where an uninterrupted one does. One worker per search."""
+    import cma
+    import optuna
+
+    study = _open_stage(rdb, name, ["minimize"], optuna.samplers.RandomSampler(seed=sampler_seed), recorded, url)
+    stored = sorted(study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,)),
+                    key=lambda t: t.number)
+    dists = _distributions(dims)
+    es = cma.CMAEvolutionStrategy([d.position(d.start) for d in dims], CMA_SIGMA,
+                                  {"bounds": [0.0, 1.0], "seed": sampler_seed + 1, "verbose": -9})
+    n = 0
+    while n < trials:
+        points = es.ask()
+        values = []
+        for x in points[: trials - n]:
+            params = {d.name: d.value_at(float(xi)) for d, xi in zip(dims, x, strict=True)}
+            if n < len(stored):
+                values.append(float(stored[n].values[0]))
+            else:
+                s = evaluate(params)
+                study.add_trial(optuna.trial.create_trial(params=params, distributions=dists, value=s["objective"],
+                                                          user_attrs=s))
+                values.append(s["objective"])
+            n += 1
+        if len(values) == len(points):
+            es.tell(points, values)
+    return study, dims
 
 
 def pareto_front(trials: list[Any]) -> list[Any]:
@@ -184,7 +387,8 @@ def pareto_front(trials: list[Any]) -> list[Any]:
 
 
 def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], out: Path, seeds: tuple[int, ...],
-                   holdout: tuple[int, ...], pareto: bool, trials: int, wall: float) -> dict[str, Any]:
+                   holdout: tuple[int, ...], pareto: bool, trials: int, wall: float,
+                   widened_at: list[int]) -> dict[str, Any]:
     import optuna
 
     # the budget: a study that holds more trials (another run's) is read up to its first ``trials``
@@ -199,17 +403,28 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
               f"{best.user_attrs['chattering']:.4g})\n")
     write_text_atomic(out / "gains.yaml", header + yaml.safe_dump(gains, sort_keys=True))
     _write_trials(finished, dims, out / "trials.csv")
+    objective = np.array([t.user_attrs["objective"] for t in finished])
+    start_trial = next((t for t in finished if t.params == {d.name: d.start for d in dims}), None)
+    shipped = evaluate_gains(rung, None, sc, holdout) if holdout else None
+    tuned = evaluate_gains(rung, gains, sc, holdout) if holdout else None
     summary: dict[str, Any] = {
         "rung": rung, "scenario": sc.name, "pareto": pareto, "trials": len(finished), "budget": trials,
-        "validation_seeds": [seeds[0], seeds[-1]], "holdout_seeds": [holdout[0], holdout[-1]],
+        "method": study.user_attrs["setup"]["method"],
+        "validation_seeds": [seeds[0], seeds[-1]], "holdout_seeds": [holdout[0], holdout[-1]] if holdout else None,
         "chatter_weight": CHATTER_WEIGHT, "wall_seconds_this_run": wall,
         "trial_seconds": float(sum(t.duration.total_seconds() for t in finished if t.duration is not None)),
         "ranges": {d.name: [d.low, d.high, "log" if d.log else "linear"] for d in dims},
+        "widened_at": widened_at,
+        "binding": binding(dims, best.params),
+        "last_third_improvement": last_third_improvement(objective),
         "start": start, "best": gains, "best_trial": best.number,
         "validation": {k: best.user_attrs[k] for k in ("objective", "nrmse", "chattering", "failures")},
-        "start_validation": {k: finished[0].user_attrs[k] for k in ("objective", "nrmse", "chattering", "failures")},
-        "holdout": evaluate_gains(rung, gains, sc, holdout) if holdout else None,
+        "start_validation": None if start_trial is None else {
+            k: start_trial.user_attrs[k] for k in ("objective", "nrmse", "chattering", "failures")},
+        "holdout": tuned,
         "start_holdout": evaluate_gains(rung, start, sc, holdout) if holdout else None,
+        "shipped_holdout": shipped,
+        "vs_shipped": None if shipped is None or tuned is None else tuned["objective"] / shipped["objective"] - 1.0,
     }
     if pareto:
         summary["front"] = [{"trial": t.number, "nrmse": t.user_attrs["nrmse"],
@@ -219,8 +434,35 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
             for t in front]
         write_text_atomic(out / "front.csv", "\n".join(lines) + "\n")
     write_text_atomic(out / "summary.json", json.dumps(summary, indent=1))
-    plot_progress(finished, pareto, rung, out / "progress.png")
+    plot_progress(finished, pareto, rung, out / "progress.png", widened_at)
     return summary
+
+
+def last_third_improvement(objective: NDArray[np.float64]) -> float:
+    """How much the last third of the trials improved the best objective, as a fraction of the
+    best after the first two thirds (0 when they found nothing better)."""
+    best = np.minimum.accumulate(objective)
+    before = best[max(int(np.ceil(2 * len(best) / 3)) - 1, 0)]
+    return float((before - best[-1]) / before)
+
+
+def _stage_starts(rdb: Any, base: str) -> list[int]:
+    """The trial numbers where the search's ranges were widened (one per later stage)."""
+    import optuna
+
+    return [int(optuna.load_study(study_name=_stage_name(base, stage), storage=rdb).user_attrs["first_trial"])
+            for stage in range(1, _latest_stage(rdb, base) + 1)]
+
+
+def binding(dims: list[Dimension], params: dict[str, float]) -> dict[str, str]:
+    """The dimensions where ``params`` sit at an edge: ``low``/``high``, marked where that edge
+    is a hard limit of the law (which no widening moves)."""
+    out = {}
+    for d in dims:
+        edge = d.edge(params[d.name])
+        if edge is not None:
+            out[d.name] = edge + (" (hard limit)" if (d.hard_low if edge == "low" else d.hard_high) else "")
+    return out
 
 
 def _write_trials(finished: list[Any], dims: list[Dimension], path: Path) -> None:
@@ -232,7 +474,7 @@ def _write_trials(finished: list[Any], dims: list[Dimension], path: Path) -> Non
     write_text_atomic(path, "\n".join(lines) + "\n")
 
 
-def plot_progress(finished: list[Any], pareto: bool, rung: str, path: Path) -> None:
+def plot_progress(finished: list[Any], pareto: bool, rung: str, path: Path, widened_at: list[int]) -> None:
     plt = pyplot()
     number = np.array([t.number for t in finished])
     if pareto:
@@ -248,8 +490,12 @@ def plot_progress(finished: list[Any], pareto: bool, rung: str, path: Path) -> N
         objective = np.array([t.user_attrs["objective"] for t in finished])
         ax.plot(number, objective, ".", color="0.6", ms=4, label="trial")
         ax.plot(number, np.minimum.accumulate(objective), "C0", lw=1.5, label="best so far")
-        ax.axhline(objective[0], color="C3", ls="--", lw=0.8, label="start (design rules)")
-        ax.set(xlabel="trial", ylabel="objective (log)", yscale="log", title=f"{rung}: tuning progress")
+        ax.axhline(objective[0], color="C3", ls="--", lw=0.8, label="first trial")
+        for k, at in enumerate(widened_at):
+            ax.axvline(at, color="C2", ls=":", lw=1, label="ranges widened" if k == 0 else None)
+        gain = last_third_improvement(objective)
+        ax.set(xlabel="trial", ylabel="objective (log)", yscale="log",
+               title=f"{rung}: tuning progress (the last third improved the best by {100 * gain:.2g}%)")
         ax.legend(fontsize=8)
     ax.grid(alpha=0.3, which="both")
     save_figure(fig, path, dpi=90)

@@ -23,3 +23,5 @@ CROSS_CHECK_SEARCH_SEEDS = tuple(range(32_000, 32_020))
 """The second search's own seeds (a different method, checking that the tuning converged)."""
 CROSS_CHECK_SEEDS = tuple(range(33_000, 33_050))
 """The seeds the second search's gains and the shipped gains are compared on: seen by neither search."""
+TUNING_TRIALS = 300
+"""The tuning budget of every rung: trials, each one batch of the tuning seeds."""

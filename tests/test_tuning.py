@@ -11,28 +11,80 @@ import pytest
 from baselines import ControllerGains, make_controller
 from evaluation.cli import main
 from evaluation.results import read_results
-from evaluation.tuning import GAMMA_RANGE, RUNG_GAINS, plot_fronts, search_space, tune
+from evaluation.tuning import (
+    DECADES,
+    GAMMA_RANGE,
+    MAX_WIDENINGS,
+    RUNG_GAINS,
+    Dimension,
+    binding,
+    last_third_improvement,
+    plot_fronts,
+    search_space,
+    tune,
+    widened,
+)
 from pipe_robot_env.presets import get_preset
 
 TINY = get_preset("randomized").replace(episode_time=0.3)
 
 
 @pytest.mark.parametrize("rung", list(RUNG_GAINS))
-def test_every_gain_spans_a_decade_each_way_of_its_design_rule_start(rung: str) -> None:
+def test_every_gain_starts_spanning_two_decades_each_way_of_its_design_rule_start(rung: str) -> None:
     defaults = ControllerGains().to_dict()
+    span = 10**DECADES
+    assert span == 100.0
     for dim in search_space(rung, TINY):
         group, key, *joint = dim.name.split(".")
         value = defaults[group][key]
         assert dim.start == (value[int(joint[0])] if joint else value)
         assert dim.low <= dim.start <= dim.high
         if key == "gamma":
-            assert (dim.low, dim.high, dim.log) == (*GAMMA_RANGE, False)
+            assert (dim.low, dim.high, dim.log, dim.hard_low, dim.hard_high) == (*GAMMA_RANGE, False, True, True)
         elif key == "eps":
-            assert dim.low == pytest.approx(max(dim.start / 10, 2 * TINY.control_dt)) and dim.high == dim.start * 10
+            assert dim.low == pytest.approx(max(dim.start / span, 2 * TINY.control_dt)) and dim.high == dim.start * span
+            assert dim.hard_low and not dim.hard_high
         elif key == "gain":
-            assert dim.low == dim.start / 10 and dim.high == pytest.approx(min(dim.start * 10, 0.45 / TINY.control_dt))
+            assert dim.low == dim.start / span
+            assert dim.high == pytest.approx(min(dim.start * span, 0.45 / TINY.control_dt)) and dim.hard_high
         else:
-            assert dim.log and math.isclose(dim.high / dim.low, 100.0)
+            assert dim.log and math.isclose(dim.high / dim.low, span**2) and not (dim.hard_low or dim.hard_high)
+
+
+def test_a_binding_side_widens_by_a_decade_unless_it_is_a_hard_limit() -> None:
+    dims = {d.name: d for d in search_space("ntsmc_ndo", TINY)}
+    inside = {name: d.start for name, d in dims.items()}
+    assert widened(list(dims.values()), inside, TINY) == list(dims.values())
+    assert binding(list(dims.values()), inside) == {}
+    at_edges = dict(inside, **{"sliding.k1.0": dims["sliding.k1.0"].low * 1.01,
+                               "sliding.phi.1": dims["sliding.phi.1"].high * 0.99,
+                               "observer.eps": dims["observer.eps"].low, "ndo.gain": dims["ndo.gain"].high,
+                               "sliding.gamma": GAMMA_RANGE[1]})
+    wider = {d.name: d for d in widened(list(dims.values()), at_edges, TINY)}
+    assert wider["sliding.k1.0"].low == pytest.approx(dims["sliding.k1.0"].low / 10)
+    assert wider["sliding.k1.0"].high == dims["sliding.k1.0"].high
+    assert wider["sliding.phi.1"].high == pytest.approx(dims["sliding.phi.1"].high * 10)
+    for hard in ("observer.eps", "ndo.gain", "sliding.gamma"):  # the law's limits never move
+        assert wider[hard] == dims[hard]
+    assert sum(wider[n] != dims[n] for n in dims) == 2
+    assert binding(list(dims.values()), at_edges) == {
+        "sliding.k1.0": "low", "sliding.phi.1": "high", "observer.eps": "low (hard limit)",
+        "ndo.gain": "high (hard limit)", "sliding.gamma": "high (hard limit)"}
+
+
+def test_widening_stops_after_its_limit_and_the_side_is_reported_as_binding() -> None:
+    dims = [Dimension("pid.kp.0", 10.0, 1000.0, True, 100.0)]
+    for _ in range(MAX_WIDENINGS + 2):
+        dims = widened(dims, {"pid.kp.0": dims[0].high}, TINY)
+    assert dims[0].high == pytest.approx(100.0 * 10 ** (DECADES + MAX_WIDENINGS))
+    assert binding(dims, {"pid.kp.0": dims[0].high}) == {"pid.kp.0": "high"}
+
+
+def test_the_last_third_improvement_is_read_off_the_best_so_far() -> None:
+    # the best of the first 4 trials, then of all 6
+    assert last_third_improvement(np.array([4.0, 3.0, 2.0, 1.5, 1.9, 1.0])) == pytest.approx((1.5 - 1.0) / 1.5)
+    assert last_third_improvement(np.array([4.0, 1.0, 2.0, 3.0, 5.0, 6.0])) == 0.0
+    assert last_third_improvement(np.array([2.0])) == 0.0
 
 
 def test_the_rungs_share_the_rules_and_differ_only_in_what_they_read() -> None:
@@ -111,3 +163,41 @@ def test_evaluate_takes_gains_files_per_rung(tmp_path, capsys) -> None:  # type:
         assert main([*common, "--out", str(tmp_path / "bad"), "--gains", bad]) == 2
         err = capsys.readouterr().err.strip()
         assert message in err and len(err.splitlines()) == 1
+
+
+def _toward_large_kp(rung, gains, scenario, seeds):  # type: ignore[no-untyped-def]
+    """A stand-in objective whose optimum (axial kp = 1e6) lies past the initial range's top."""
+    kp = (gains or {}).get("pid", {}).get("kp", [1.0])[0]
+    value = abs(math.log10(kp) - 6.0) + 0.01
+    return {"nrmse": value, "chattering": 0.0, "objective": value, "failures": 0}
+
+
+def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_large_kp)
+    common = {"seeds": (0,), "holdout": (1,), "progress": False}
+    summary = tune("pid", TINY, tmp_path / "a", trials=60, **common)
+    assert summary["trials"] == 60 and len(_trials(tmp_path / "a")) == 61
+    assert summary["widened_at"] and all(21 <= at < 60 for at in summary["widened_at"])  # after the random start
+    low, high, _ = summary["ranges"]["pid.kp.0"]
+    decades = round(math.log10(high / (1682.0 * 100)))  # other sides may bind too: the objective ignores them
+    assert 1 <= decades <= len(summary["widened_at"]) and high == pytest.approx(1682.0 * 100 * 10**decades)
+    assert summary["best"]["pid"]["kp"][0] > 1682.0 * 100  # found past the initial range
+    assert [int(r.split(",")[0]) for r in _trials(tmp_path / "a")[1:]] == list(range(60))
+    # a second run of the same study only reads it; a fresh one of the same seed is the same
+    again = tune("pid", TINY, tmp_path / "a", trials=60, **common)
+    assert again["best"] == summary["best"] and again["widened_at"] == summary["widened_at"]
+    tune("pid", TINY, tmp_path / "b", trials=60, **common)
+    assert _trials(tmp_path / "b") == _trials(tmp_path / "a")
+
+
+def test_a_cma_search_resumed_ends_where_an_uninterrupted_one_does(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_large_kp)
+    common = {"seeds": (0,), "holdout": (1,), "progress": False, "method": "cma"}
+    whole = tune("pid", TINY, tmp_path / "whole", trials=25, **common)
+    tune("pid", TINY, tmp_path / "cut", trials=11, **common)  # stopped mid-generation
+    resumed = tune("pid", TINY, tmp_path / "cut", trials=25, **common)
+    assert _trials(tmp_path / "cut") == _trials(tmp_path / "whole") and resumed["best"] == whole["best"]
+    assert whole["validation"]["objective"] < whole["start_holdout"]["objective"]  # it searched
+    assert whole["method"] == "cma" and whole["start_validation"] is None
+    with pytest.raises(ValueError, match="--pareto studies use --method tpe"):
+        tune("pid", TINY, tmp_path / "p", trials=2, pareto=True, **common)
