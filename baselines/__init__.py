@@ -1,7 +1,7 @@
 """Classical controllers and observers on the nominal model of ``pipe_robot_env``.
 
 ``make_controller(name, scenario, num_envs)`` builds a rung of the ladder
-(``CONTROLLERS``: pid, ctc, smc, ntsmc, ntsmc_ndo, antsmc_ndo); each implements
+(``CONTROLLERS``: pid, ctc, lqr, smc, ntsmc, ntsmc_ndo, antsmc_ndo); each implements
 stable-baselines3's ``predict`` so classical and learned policies share one evaluation loop.
 """
 

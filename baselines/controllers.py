@@ -4,6 +4,9 @@ Each rung adds one layer of the paper's design (docs/model.md section 7):
 
     pid -> ctc -> smc -> ntsmc -> ntsmc_ndo -> antsmc_ndo
 
+beside the model-based rival the field expects, ``lqr`` (optimal linear feedback with integral
+action through the same nominal model as ``ctc``).
+
 All of them estimate the velocity with the high-gain observer (velocities are not measured)
 and act on N envs at once, keeping their state (observer states, integrators, adaptive gains)
 per env. Build one with :func:`make_controller`.
@@ -21,7 +24,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from baselines import layout as B
-from baselines.gains import ControllerGains, default_gains, gains_from_dict, load_gains
+from baselines.gains import ControllerGains, default_gains, gains_from_dict, load_gains, lqr_feedback
 from baselines.kernel import Control, control_batch, control_batch_parallel, control_batch_rows
 from pipe_robot_env import OBS
 from pipe_robot_env.core import resolve_threads
@@ -104,6 +107,8 @@ class ClassicalController:
         g[B.G_K_INIT : B.G_K_INIT + 2] = ad.k_init
         if self.kind == B.PID:
             g[B.G_KP : B.G_KP + 2], g[B.G_KI : B.G_KI + 2], g[B.G_KD : B.G_KD + 2] = gn.pid.kp, gn.pid.ki, gn.pid.kd
+        elif self.kind == B.LQR:
+            g[B.G_KI : B.G_KI + 2], g[B.G_KP : B.G_KP + 2], g[B.G_KD : B.G_KD + 2] = lqr_feedback(gn.lqr)
         else:
             g[B.G_KP : B.G_KP + 2], g[B.G_KD : B.G_KD + 2] = gn.ctc.kp, gn.ctc.kd
         robot = sc.nominal.robot
@@ -213,6 +218,8 @@ def _rung(name: str, kind: int, description: str) -> tuple[str, ControllerSpec]:
 CONTROLLERS: dict[str, ControllerSpec] = dict([
     _rung("pid", B.PID, "Joint PID with anti-windup; velocity from the high-gain observer; no model."),
     _rung("ctc", B.CTC, "Computed torque on the nominal model (same linear poles as the SMC rungs)."),
+    _rung("lqr", B.LQR, "LQR with integral action on the feedback-linearized error dynamics; gravity and "
+          "friction fed forward through the nominal model."),
     _rung("smc", B.SMC, "Sliding mode: linear surface, fixed switching gain, boundary layer."),
     _rung("ntsmc", B.NTSMC, "Non-singular terminal sliding mode (singularity-free surface), fixed gain."),
     _rung("ntsmc_ndo", B.NTSMC_NDO, "NTSMC plus the nonlinear disturbance observer's compensation."),

@@ -171,6 +171,61 @@ class CtcGains:
         _positive_pair("ctc.kd", self.kd)
 
 
+def lqr_weights_from_poles(surface: Pair, reaching: Pair, integrator: Pair) -> LqrGains:
+    """The state weights (R = 1) whose LQR on (int e, e, ed) places the closed-loop poles at
+    -surface, -reaching and -integrator: with p(s) = s^3 + a2 s^2 + a1 s + a0, the return
+    difference identity gives p(s) p(-s) = -s^6 + q_vel s^4 - q_pos s^2 + q_int."""
+    weights = []
+    for a, b, c in zip(surface, reaching, integrator, strict=True):
+        a2, a1, a0 = a + b + c, a * b + a * c + b * c, a * b * c
+        weights.append((a0**2, a1**2 - 2 * a0 * a2, a2**2 - 2 * a1))
+    (i0, p0, v0), (i1, p1, v1) = weights
+    return LqrGains(q_int=(i0, i1), q_pos=(p0, p1), q_vel=(v0, v1))
+
+
+@dataclass(frozen=True)
+class LqrGains:
+    """LQR on the feedback-linearized error dynamics of each joint, the triple integrator of
+    (int e, e, ed) driven by the acceleration v - qdd_d: v = qdd_d - K (int e, e, ed) through
+    the nominal model (gravity and friction fed forward, as CTC), the integrator frozen while
+    the joint saturates. K comes from SciPy's Riccati solver; only Q / R matters, so the
+    tuning holds R = 1 and searches Q."""
+
+    q_int: Pair = (25600.0, 90000.0)
+    """Weight on the integral of the error [1/(m^2 s^2) or 1/(rad^2 s^2) per (m/s^2)^2], > 0.
+    The defaults place the PID's design poles (``lqr_weights_from_poles``)."""
+    q_pos: Pair = (7056.0, 23800.0)
+    """Weight on the error, > 0."""
+    q_vel: Pair = (168.0, 329.0)
+    """Weight on the error's rate, > 0."""
+    r: Pair = (1.0, 1.0)
+    """Weight on the acceleration command, > 0."""
+
+    def __post_init__(self) -> None:
+        for name in ("q_int", "q_pos", "q_vel", "r"):
+            _positive_pair(f"lqr.{name}", getattr(self, name))
+
+
+def lqr_feedback(gains: LqrGains) -> tuple[Pair, Pair, Pair]:
+    """The LQR feedback (on int e, on e, on ed) per joint, from SciPy's continuous Riccati solver."""
+    try:
+        from scipy.linalg import solve_continuous_are
+    except ImportError:
+        raise ValueError('the lqr rung needs SciPy: pip install scipy (the [eval] extra brings it)') from None
+    import numpy as np
+
+    a = np.diag([1.0, 1.0], k=1)
+    b = np.array([[0.0], [0.0], [1.0]])
+    rows = []
+    for j in range(2):
+        q = np.diag([gains.q_int[j], gains.q_pos[j], gains.q_vel[j]])
+        r = np.array([[gains.r[j]]])
+        p = solve_continuous_are(a, b, q, r)
+        rows.append((b.T @ p / gains.r[j]).ravel())
+    return (float(rows[0][0]), float(rows[1][0])), (float(rows[0][1]), float(rows[1][1])), \
+        (float(rows[0][2]), float(rows[1][2]))
+
+
 @dataclass(frozen=True)
 class ControllerGains:
     """All gains; each controller reads the groups it uses."""
@@ -181,6 +236,7 @@ class ControllerGains:
     adaptive: AdaptiveGains = field(default_factory=AdaptiveGains)
     pid: PidGains = field(default_factory=PidGains)
     ctc: CtcGains = field(default_factory=CtcGains)
+    lqr: LqrGains = field(default_factory=LqrGains)
 
     def to_dict(self) -> dict[str, Any]:
         return to_dict(self)  # type: ignore[no-any-return]

@@ -128,6 +128,9 @@ def control_env(kind, g, c, o, extra_x, extra_th):  # type: ignore[no-untyped-de
         if kind == B.CTC:
             v0 = o[L.OBS_REF_ACC] - g[B.G_KD] * ed0 - g[B.G_KP] * e0
             v1 = o[L.OBS_REF_ACC + 1] - g[B.G_KD + 1] * ed1 - g[B.G_KP + 1] * e1
+        elif kind == B.LQR:
+            v0 = o[L.OBS_REF_ACC] - g[B.G_KD] * ed0 - g[B.G_KP] * e0 - g[B.G_KI] * c[B.C_INT]
+            v1 = o[L.OBS_REF_ACC + 1] - g[B.G_KD + 1] * ed1 - g[B.G_KP + 1] * e1 - g[B.G_KI + 1] * c[B.C_INT + 1]
         else:
             s0, a0 = _surface(g, 0, e0, ed0, o[L.OBS_REF_ACC], terminal)
             s1, a1 = _surface(g, 1, e1, ed1, o[L.OBS_REF_ACC + 1], terminal)
@@ -153,7 +156,7 @@ def control_env(kind, g, c, o, extra_x, extra_th):  # type: ignore[no-untyped-de
         saturated = abs(tau) > limit
         c[B.C_TAU_S + j] = min(max(tau, -limit), limit)
         # anti-windup: neither the integrator nor the adaptive gain grows while saturated
-        if kind == B.PID and not saturated:
+        if (kind == B.PID or kind == B.LQR) and not saturated:
             c[B.C_INT + j] += dt * (e0 if j == 0 else e1)
         if kind == B.ANTSMC_NDO and not saturated and abs(c[B.C_S + j]) > g[B.G_PHI + j]:
             c[B.C_KH + j] = min(max(c[B.C_KH + j] + dt * g[B.G_ETA] * abs(c[B.C_S + j]), g[B.G_K_MIN]), g[B.G_K_MAX])

@@ -3,14 +3,15 @@
 Pairs take two consecutive columns: ``COL + 0`` (axial) and ``COL + 1`` (arm).
 """
 
-# controller kinds: each rung adds one layer of the paper's design (docs/model.md section 7)
-PID, CTC, SMC, NTSMC, NTSMC_NDO, ANTSMC_NDO = 0, 1, 2, 3, 4, 5
+# controller kinds: each rung adds one layer of the paper's design (docs/model.md section 7);
+# LQR is the model-based rival: optimal linear feedback through the same nominal model as CTC
+PID, CTC, SMC, NTSMC, NTSMC_NDO, ANTSMC_NDO, LQR = 0, 1, 2, 3, 4, 5, 6
 
 # G: gains and nominal model, one row shared by the batch
 G_A1, G_A2, G_EPS, G_NDO = 0, 1, 2, 3
 G_K1, G_K2, G_GAMMA, G_MU, G_REACH, G_PHI, G_SWITCH = 4, 6, 8, 9, 10, 12, 14
 G_ETA, G_K_MIN, G_K_MAX, G_K_INIT = 16, 17, 18, 19
-G_KP, G_KI, G_KD = 21, 23, 25  # PID gains, or CTC's kp, kd
+G_KP, G_KI, G_KD = 21, 23, 25  # PID gains, CTC's kp, kd, or LQR's feedback on (e, int e, ed)
 G_M_BODY, G_M_ARM, G_INERTIA, G_L_COM, G_GRAVITY = 27, 28, 29, 30, 31
 G_COULOMB, G_VISCOUS, G_V_EPS, G_TAU_MAX, G_DT = 32, 34, 36, 37, 39
 # multiplier on the switching gain (k_hat for antsmc_ndo) in the control law only, not in the

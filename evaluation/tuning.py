@@ -63,6 +63,7 @@ STARTUP_TRIALS = 20
 RUNG_GAINS: dict[str, tuple[str, ...]] = {
     "pid": ("observer.eps", "pid.kp", "pid.ki", "pid.kd"),
     "ctc": ("observer.eps", "ctc.kp", "ctc.kd"),
+    "lqr": ("observer.eps", "lqr.q_int", "lqr.q_pos", "lqr.q_vel"),
     "smc": ("observer.eps", "sliding.k1", "sliding.reaching", "sliding.phi", "sliding.switching"),
     "ntsmc": ("observer.eps", "sliding.k1", "sliding.k2", "sliding.gamma", "sliding.mu", "sliding.reaching",
               "sliding.phi", "sliding.switching"),

@@ -147,16 +147,18 @@ def test_adaptive_gain_grows_only_outside_the_layer_and_unsaturated() -> None:
 
 
 # RMSE bounds after the first second (measured on 2 seeds). nominal: pid 11 mm / 151 mrad,
-# ctc 0.14 / 0.64, smc 0.053 / 0.24, ntsmc 0.020 / 0.082, ntsmc_ndo 0.018 / 0.080, antsmc_ndo 0.021 / 0.11;
-# paper (wrong masses and friction, a wrench): pid 15 / 254, ctc 8.6 / 77, smc 2.3 / 17, ntsmc 0.56 / 7.8,
+# ctc 0.14 / 0.64, lqr 0.56 / 1.0, smc 0.053 / 0.24, ntsmc 0.020 / 0.082, ntsmc_ndo 0.018 / 0.080,
+# antsmc_ndo 0.021 / 0.11; paper (wrong masses and friction, a wrench): pid 15 / 254, ctc 8.6 / 77,
+# lqr 5.1 / 66 (its integral removes part of ctc's offset: its bound lies below ctc's error), smc 2.3 / 17,
+# ntsmc 0.56 / 7.8,
 # ntsmc_ndo 0.077 / 0.64, antsmc_ndo 0.087 / 0.98. On paper each bound lies below the rung beneath's
 # error, so a rung that lost its layer fails it: without the NDO's compensation (its estimate still
 # feeding the state observer) ntsmc_ndo gives 0.17 / 0.93 and antsmc_ndo 0.18 / 1.2.
 TRACKING_BOUNDS = {
-    "nominal": {"pid": (0.02, 0.25), "ctc": (3e-4, 1.5e-3), "smc": (1e-4, 5e-4), "ntsmc": (4e-5, 2e-4),
-                "ntsmc_ndo": (4e-5, 2e-4), "antsmc_ndo": (5e-5, 3e-4)},
-    "paper": {"pid": (0.03, 0.5), "ctc": (0.012, 0.15), "smc": (4e-3, 0.03), "ntsmc": (1e-3, 0.012),
-              "ntsmc_ndo": (1.2e-4, 1.5e-3), "antsmc_ndo": (1.3e-4, 1.5e-3)},
+    "nominal": {"pid": (0.02, 0.25), "ctc": (3e-4, 1.5e-3), "lqr": (1e-3, 2e-3), "smc": (1e-4, 5e-4),
+                "ntsmc": (4e-5, 2e-4), "ntsmc_ndo": (4e-5, 2e-4), "antsmc_ndo": (5e-5, 3e-4)},
+    "paper": {"pid": (0.03, 0.5), "ctc": (0.012, 0.15), "lqr": (0.008, 0.075), "smc": (4e-3, 0.03),
+              "ntsmc": (1e-3, 0.012), "ntsmc_ndo": (1.2e-4, 1.5e-3), "antsmc_ndo": (1.3e-4, 1.5e-3)},
 }
 
 
@@ -228,7 +230,7 @@ def test_non_finite_measurement_raises_or_holds() -> None:
     (lambda: make_controller("ntsmc", "nominal", gains={"observer": {"eps": 0.001}}),
      r"observer.eps must be >= 2 control periods"),
     (lambda: make_controller("antsmc_ndo", "nominal", gains={"ndo": {"gain": 600.0}}), "ndo.gain must be <"),
-    (lambda: make_controller("lqr", "nominal"), "unknown controller 'lqr'; valid: pid, ctc, smc"),
+    (lambda: make_controller("lqg", "nominal"), "unknown controller 'lqg'; valid: pid, ctc, lqr, smc"),
     (lambda: gains_from_dict({"sliding": {"phii": 1}}), r"sliding: unknown field\(s\) \['phii'\]"),
 ])
 def test_invalid_gains_are_refused_by_name(make, message: str) -> None:  # type: ignore[no-untyped-def]

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from baselines import make_controller
-from baselines.gains import gains_from_dict
+from baselines.gains import gains_from_dict, lqr_feedback
 from baselines.kernel import beta
 from baselines.observers import DisturbanceObserver, HighGainObserver
 from pipe_robot_env import OBS
@@ -56,6 +56,9 @@ def first_tick_torque(name: str, gains, y: np.ndarray = Y, ref_vel: np.ndarray =
         return -(np.array(gains.pid.kp) * e + np.array(gains.pid.kd) * ed)
     if name == "ctc":
         v = REF_ACC - np.array(gains.ctc.kd) * ed - np.array(gains.ctc.kp) * e
+    elif name == "lqr":  # the integral of the error is still zero
+        _, kp, kd = (np.array(k) for k in lqr_feedback(gains.lqr))
+        v = REF_ACC - kd * ed - kp * e
     else:
         sl = gains.sliding
         k1 = np.array(sl.k1)
@@ -75,7 +78,7 @@ def first_tick_torque(name: str, gains, y: np.ndarray = Y, ref_vel: np.ndarray =
 
 
 @pytest.mark.parametrize("case", [{"y": Y, "ref_vel": REF_VEL}, NEAR, ABOVE], ids=["far", "in_the_layer", "above"])
-@pytest.mark.parametrize("name", ["pid", "ctc", "smc", "ntsmc", "ntsmc_ndo", "antsmc_ndo"])
+@pytest.mark.parametrize("name", ["pid", "ctc", "lqr", "smc", "ntsmc", "ntsmc_ndo", "antsmc_ndo"])
 def test_first_tick_torque_is_the_control_law(name: str, case: dict) -> None:
     controller = make_controller(name, "nominal")
     tau = first_tick_torque(name, controller.gains, **case)

@@ -89,7 +89,7 @@ def test_the_last_third_improvement_is_read_off_the_best_so_far() -> None:
 
 def test_the_rungs_share_the_rules_and_differ_only_in_what_they_read() -> None:
     pairs = {name: len(search_space(name, TINY)) for name in RUNG_GAINS}
-    assert pairs == {"pid": 7, "ctc": 5, "smc": 9, "ntsmc": 13, "ntsmc_ndo": 14, "antsmc_ndo": 13}
+    assert pairs == {"pid": 7, "ctc": 5, "lqr": 7, "smc": 9, "ntsmc": 13, "ntsmc_ndo": 14, "antsmc_ndo": 13}
 
 
 def _trials(path) -> list[str]:  # type: ignore[no-untyped-def]
