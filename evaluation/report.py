@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -10,7 +11,7 @@ import numpy as np
 
 from evaluation.metrics import ERROR_SCALE, MEASURED
 from evaluation.results import group, read_results, write_atomic
-from evaluation.stats import paired, summarize
+from evaluation.stats import CVAR_LEVEL, cvar, paired, summarize
 from evaluation.suites import ERROR_BOUND, STRESS_AXES
 
 METRICS = ("nrmse", "rmse_x", "rmse_theta", "max_err_x", "max_err_theta", "iae_x", "iae_theta", "itae_x", "itae_theta",
@@ -20,7 +21,8 @@ COLUMNS = (("rmse_x", 1e3, "RMSE x [mm]"), ("rmse_theta", 1e3, "RMSE θ [mrad]")
            ("max_err_theta", 1e3, "max θ [mrad]"), ("settling_x", 1.0, "settle x [s]"), ("energy", 1.0, "energy [s]"),
            ("chattering", 1.0, "chatter [1/s]"), ("saturation", 100.0, "sat. [%]"))
 COMPARED = ("rmse_x", "rmse_theta", "chattering")
-
+CVAR_METRIC = f"nrmse_cvar{round(100 * CVAR_LEVEL)}"
+"""summary.csv's row of the worst tail: CVaR of the normalized RMSE over the episodes."""
 
 
 def _values(rows: list[dict[str, Any]], key: str) -> list[float]:
@@ -41,6 +43,8 @@ def write_summary(rows: list[dict[str, Any]], path: Path) -> None:
                     s = summarize(_values(items, key))
                     writer.writerow([scenario, controller, len(items), fails, key, s["n"], s["mean"], s["std"],
                                      s["median"], s["ci_low"], s["ci_high"]])
+                writer.writerow([scenario, controller, len(items), fails, CVAR_METRIC, len(items),
+                                 cvar(_values(items, "nrmse")), "", "", "", ""])
                 # compute time: one measurement per job, its spread over the timed ticks
                 first = items[0]
                 if all(k in first for k in MEASURED):
@@ -80,22 +84,76 @@ def robustness_margins(rows: list[dict[str, Any]]) -> dict[str, dict[str, float 
     return margins
 
 
+@dataclass(frozen=True)
+class Standing:
+    """One controller on one scenario, as the verdicts weigh it."""
+
+    nrmse: float
+    """Mean normalized RMSE over the episodes (failures scored at the envelope)."""
+    tail: float
+    """CVaR of the normalized RMSE: the mean of the worst ``CVAR_LEVEL`` of the episodes."""
+    chattering: float
+    failures: int
+    episodes: int
+
+
+def standings(rows: list[dict[str, Any]]) -> dict[str, dict[str, Standing]]:
+    """Scenario -> controller -> its standing, in the order the rows name them."""
+    out: dict[str, dict[str, Standing]] = {}
+    for (scenario, controller), items in group(rows).items():
+        nrmse = _values(items, "nrmse")
+        out.setdefault(scenario, {})[controller] = Standing(
+            float(np.mean(nrmse)), cvar(nrmse), float(np.nanmean(_values(items, "chattering"))),
+            sum(bool(r["failed"]) for r in items), len(items))
+    return out
+
+
+def winner(per: dict[str, Standing], key: str) -> str | None:
+    """The controller of least ``key`` among those that fail no episode; None when every one fails some."""
+    clean = {c: getattr(s, key) for c, s in per.items() if s.failures == 0}
+    return min(clean, key=clean.__getitem__) if clean else None
+
+
+def verdicts(rows: list[dict[str, Any]]) -> list[str]:
+    """One line per scenario: who tracks best on average and in the worst tail, among the
+    controllers that fail no episode; a scenario where every controller fails some episodes
+    crowns no one."""
+    tail = f"CVaR{round(100 * CVAR_LEVEL)}"
+    lines = ["## Verdicts", "",
+             f"Among the controllers that fail no episode: the lowest mean normalized RMSE, and the lowest {tail} "
+             f"(the mean of the worst {CVAR_LEVEL:.0%} of the episodes: the worst case a user should expect).", ""]
+    for scenario, per in standings(rows).items():
+        best, safest = winner(per, "nrmse"), winner(per, "tail")
+        if best is None or safest is None:
+            fewest = min(per, key=lambda c: per[c].failures)
+            lines.append(f"- **{scenario}**: every controller fails some episodes (fewest: {fewest}, "
+                         f"{per[fewest].failures}/{per[fewest].episodes}): no winner.")
+            continue
+        failing = [c for c, s in per.items() if s.failures]
+        text = f"- **{scenario}**: best on average {best} (nRMSE {per[best].nrmse:.3g})"
+        text += (f", also in the worst tail ({tail} {per[best].tail:.3g})" if safest == best else
+                 f"; in the worst tail {safest} ({tail} {per[safest].tail:.3g}, against {per[best].tail:.3g})")
+        lines.append(text + (f"; {', '.join(failing)} fail{'s' if len(failing) == 1 else ''} episodes."
+                             if failing else "."))
+    return lines + [""]
+
+
 def overview(rows: list[dict[str, Any]]) -> list[str]:
-    """Scenario x controller: the headline RMSE (x / θ) and the failures, the best per scenario
-    (the lowest mean normalized RMSE, failures scored at the envelope) in bold."""
+    """Scenario x controller: the headline RMSE (x / θ) and the failures, then the worst tail
+    and the chattering; the best per scenario among the controllers that fail no episode in bold."""
     groups = group(rows)
-    scenarios = list(dict.fromkeys(r["scenario"] for r in rows))
+    per_scenario = standings(rows)
     controllers = list(dict.fromkeys(r["controller"] for r in rows))
+    tail = f"CVaR{round(100 * CVAR_LEVEL)}"
     lines = ["## Overview", "",
              "Mean RMSE x [mm] / θ [mrad] over the seeds, with the failed episodes (✗ failed/episodes). A failed "
              "episode scores the envelope bound (250 mm / 1000 mrad) from its failure to the end, so it can never "
              "look better than a completed one. **Bold**: the lowest mean normalized RMSE of the scenario "
-             f"(RMSE / ({ERROR_SCALE[0] * 1e3:g} mm, {ERROR_SCALE[1] * 1e3:g} mrad), averaged over the joints).", "",
+             f"(RMSE / ({ERROR_SCALE[0] * 1e3:g} mm, {ERROR_SCALE[1] * 1e3:g} mrad), averaged over the joints) among "
+             "the controllers that fail no episode (none where every one fails some).", "",
              "| scenario | " + " | ".join(controllers) + " |", "|---|" + "---|" * len(controllers)]
-    for scenario in scenarios:
-        scores = {c: float(np.mean(_values(groups[scenario, c], "nrmse"))) for c in controllers
-                  if (scenario, c) in groups}
-        best = min(scores, key=scores.__getitem__) if scores else None
+    for scenario, per in per_scenario.items():
+        best = winner(per, "nrmse")
         cells = []
         for c in controllers:
             items = groups.get((scenario, c))
@@ -104,9 +162,17 @@ def overview(rows: list[dict[str, Any]]) -> list[str]:
                 continue
             text = (f"{_fmt(1e3 * np.mean(_values(items, 'rmse_x')))} / "
                     f"{_fmt(1e3 * np.mean(_values(items, 'rmse_theta')))}")
-            fails = sum(r["failed"] for r in items)
             text = f"**{text}**" if c == best else text
-            cells.append(text + (f" ✗ {fails}/{len(items)}" if fails else ""))
+            cells.append(text + (f" ✗ {per[c].failures}/{per[c].episodes}" if per[c].failures else ""))
+        lines.append(f"| {scenario} | {' | '.join(cells)} |")
+    lines += ["", f"The worst tail and the smoothness: {tail} of the normalized RMSE (the mean of the worst "
+              f"{CVAR_LEVEL:.0%} of the episodes) / mean chattering [1/s]. **Bold**: the lowest {tail} among the "
+              "controllers that fail no episode.", "",
+              "| scenario | " + " | ".join(controllers) + " |", "|---|" + "---|" * len(controllers)]
+    for scenario, per in per_scenario.items():
+        safest = winner(per, "tail")
+        cells = [f"{'**' if c == safest else ''}{_fmt(per[c].tail)}{'**' if c == safest else ''} / "
+                 f"{_fmt(per[c].chattering)}" if c in per else "" for c in controllers]
         lines.append(f"| {scenario} | {' | '.join(cells)} |")
     return lines + [""]
 
@@ -133,7 +199,7 @@ def write_report(rows: list[dict[str, Any]], path: Path, reference: str, title: 
     scenarios = list(dict.fromkeys(r["scenario"] for r in rows))
     controllers = list(dict.fromkeys(r["controller"] for r in rows))
     seeds = sorted({r["seed"] for r in rows})
-    lines = [f"# {title}", "",
+    lines = [f"# {title}", "", *verdicts(rows),
              f"{len(rows)} episodes: {len(scenarios)} scenarios x {len(controllers)} controllers x {len(seeds)} seeds "
              f"({seeds[0]}..{seeds[-1]}). Every controller acts every 1 ms tick on the true plant; metrics on the "
              "true state over the whole horizon of each episode; a failed episode is scored from its failure on as "

@@ -42,6 +42,29 @@ def summarize(values: Sequence[float]) -> dict[str, float]:
             "median": float(np.median(x)), "ci_low": lo, "ci_high": hi}
 
 
+CVAR_LEVEL = 0.1
+"""The tail that CVaR averages: the worst tenth of the episodes."""
+
+
+def cvar(values: Sequence[float], level: float = CVAR_LEVEL) -> float:
+    """Conditional value at risk of a loss (higher is worse): the mean of its worst ``level``
+    fraction of the episodes. Where ``level`` x n is not a whole number of episodes, the one on the
+    boundary counts by the fraction of it inside the tail (Rockafellar and Uryasev's definition);
+    below one episode's worth, it is the worst episode."""
+    if not 0.0 < level <= 1.0:
+        raise ValueError(f"level must be in (0, 1], got {level}")
+    x = np.sort(np.asarray(values, dtype=float))[::-1]
+    x = x[np.isfinite(x)]
+    if x.size == 0:
+        return float("nan")
+    tail = level * x.size
+    whole = min(int(np.floor(tail)), x.size)
+    if whole == 0:
+        return float(x[0])
+    part = tail - whole
+    return float((x[:whole].sum() + (part * x[whole] if whole < x.size else 0.0)) / tail)
+
+
 def paired(ours: Sequence[float], reference: Sequence[float]) -> dict[str, float]:
     """Paired comparison on the same seeds (lower is better): win rate of ``ours``, and the
     relative change ours / reference - 1 (median and 95% bootstrap interval of its mean)."""

@@ -263,3 +263,26 @@ def test_legend_once_lists_each_label_once() -> None:
     legend_once(left, right)
     assert [t.get_text() for t in right.get_legend().get_texts()] == ["family A", "family B"]
     plt.close(fig)
+
+
+def _row(scenario: str, controller: str, seed: int, nrmse: float, failed: bool = False) -> dict:
+    return {"scenario": scenario, "controller": controller, "seed": seed, "nrmse": nrmse, "failed": failed,
+            "rmse_x": nrmse * 1e-3, "rmse_theta": nrmse * 5e-3, "chattering": 2.0}
+
+
+def test_verdicts_crown_no_controller_that_fails_and_no_one_where_all_fail() -> None:
+    from evaluation.report import overview, verdicts
+
+    rows = [_row("easy", "a", s, 1.0 + 0.1 * s) for s in range(10)]
+    rows += [_row("easy", "b", s, 0.9 if s < 9 else 3.0) for s in range(10)]  # better mean, worse tail
+    rows += [_row("easy", "c", s, 0.1, failed=s == 0) for s in range(10)]  # best mean, but fails once
+    rows += [_row("hard", c, s, 5.0, failed=s == 0) for c in "abc" for s in range(10)]
+    lines = verdicts(rows)
+    easy = next(line for line in lines if line.startswith("- **easy**"))
+    assert "best on average b (nRMSE 1.11)" in easy and "in the worst tail a (CVaR10 1.9, against 3)" in easy
+    assert "c fails episodes" in easy
+    hard = next(line for line in lines if line.startswith("- **hard**"))
+    assert "every controller fails some episodes" in hard and "no winner" in hard
+    table = "\n".join(overview(rows))
+    assert "| hard | 5 / 25 ✗ 1/10 | 5 / 25 ✗ 1/10 | 5 / 25 ✗ 1/10 |" in table  # nothing bold
+    assert "**1.11 / 5.55**" in table and "**1.9** / 2" in table  # b's mean, a's tail

@@ -129,3 +129,18 @@ def test_paired_comparison_of_the_same_seeds() -> None:
     assert (single["relative_ci_low"], single["relative_ci_high"]) == (-0.75, -0.75)
     none = paired([np.nan], [1.0])
     assert none["n"] == 0 and math.isnan(none["win_rate"]) and math.isnan(none["relative_ci_high"])
+
+
+def test_cvar_is_the_mean_of_the_worst_tenth_counting_a_split_episode_by_its_share() -> None:
+    from evaluation.stats import cvar
+
+    assert cvar(range(1, 21)) == pytest.approx((20 + 19) / 2)  # 2 of 20 episodes
+    assert cvar(list(range(1, 16))) == pytest.approx((15 + 0.5 * 14) / 1.5)  # 1.5 of 15
+    assert cvar([3.0, 1.0, 2.0]) == 3.0  # under one episode's worth: the worst
+    assert cvar([1.0, float("nan"), 5.0, 2.0], level=0.5) == pytest.approx((5.0 + 0.5 * 2.0) / 1.5)  # of 3 finite
+    assert cvar(range(10), level=1.0) == pytest.approx(4.5)  # the whole sample: its mean
+    assert math.isnan(cvar([]))
+    x = np.random.default_rng(0).lognormal(size=1000)
+    assert cvar(x) == pytest.approx(np.sort(x)[-100:].mean()) and cvar(x) > np.quantile(x, 0.9)
+    with pytest.raises(ValueError, match=r"level must be in \(0, 1\]"):
+        cvar(x, level=0.0)
