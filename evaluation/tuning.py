@@ -406,7 +406,7 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
     _write_trials(finished, dims, out / "trials.csv")
     objective = np.array([t.user_attrs["objective"] for t in finished])
     start_trial = next((t for t in finished if t.params == {d.name: d.start for d in dims}), None)
-    shipped = evaluate_gains(rung, None, sc, holdout) if holdout else None
+    shipped = _shipped_holdout(study, rung, sc, holdout)
     tuned = evaluate_gains(rung, gains, sc, holdout) if holdout else None
     summary: dict[str, Any] = {
         "rung": rung, "scenario": sc.name, "pareto": pareto, "trials": len(finished), "budget": trials,
@@ -437,6 +437,20 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
     write_text_atomic(out / "summary.json", json.dumps(summary, indent=1))
     plot_progress(finished, pareto, rung, out / "progress.png", widened_at)
     return summary
+
+
+def _shipped_holdout(study: Any, rung: str, sc: Scenario, holdout: tuple[int, ...]) -> dict[str, float] | None:
+    """The rung's shipped gains on the held-out seeds, as shipped when the study first reported:
+    the study keeps them, so a report written again after the tuned gains are installed still
+    compares with what came before."""
+    if not holdout:
+        return None
+    kept = study.user_attrs.get("shipped_holdout")
+    if kept is not None and kept["seeds"] == list(holdout):
+        return kept["score"]  # type: ignore[no-any-return]
+    score = evaluate_gains(rung, None, sc, holdout)
+    study.set_user_attr("shipped_holdout", {"seeds": list(holdout), "score": score})
+    return score
 
 
 def last_third_improvement(objective: NDArray[np.float64]) -> float:
