@@ -41,6 +41,8 @@ multipliers on the base controller's boundary layers."""
 SLIDING_BASES = ("smc", "ntsmc", "ntsmc_ndo", "antsmc_ndo")
 """The base controllers with a sliding surface: those whose gains a gains agent, and whose
 boundary layers a residual agent with ``boundary_layer_range``, can scale."""
+ESTIMATE_VELOCITY_SCALES = (_kernel.ESTIMATE_VELOCITY_SCALE_X, _kernel.ESTIMATE_VELOCITY_SCALE_THETA)
+"""What the observation divides the estimated velocity errors by (with ``estimator``) [m/s, rad/s]."""
 BASE_FEATURES = ("error", "sliding", "d_hat", "k_hat", "tau_base")
 """Observation entries after the plant's, each a pair (axial, arm): the base controller's
 tracking error on its estimates (scaled like the plant's error), sliding variable / phi,

@@ -207,7 +207,7 @@ def load_gains(path: str | Path, base: ControllerGains | None = None) -> Control
 
 
 TUNED_DIR = Path(__file__).with_name("tuned")
-"""The shipped tuned gains, one YAML file per rung (written by ``python docs/tuning.py --install``)."""
+"""The shipped tuned gains, one YAML file per rung (written by ``python -m experiments.tuning --install``)."""
 
 
 @cache

@@ -28,7 +28,7 @@ from agents.weights import (
 from baselines import ControllerGains, default_gains, load_gains
 
 ROOT = Path(__file__).resolve().parents[1]
-SWEEPS = ROOT / "docs" / "sweeps"
+SWEEPS = ROOT / "experiments" / "runs"
 
 
 def _observations(dim: int, rng: np.random.Generator) -> np.ndarray:

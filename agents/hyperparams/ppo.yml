@@ -1,7 +1,7 @@
 # PPO on 256 native envs, 6M decisions; the shipped residual_ppo adds --normalize --residual-scale 1.0
 # --residual-cutoff 10 --reward-scale 0.0007 0.005 --decision-period 5 --smoothness-weight 8
 # --residual-variation-weight 0.5 --estimator observer --estimator-bandwidth 25 --caps-spatial-weight 0.05
-# --caps-spatial-std 0.05 --base-gains docs/levers/base_phi_x1.25.yaml and --timesteps 12000000 over the
+# --caps-spatial-std 0.05 --base-gains experiments/levers/base_phi_x1.25.yaml and --timesteps 12000000 over the
 # 6M default below, and averages five such runs (the README gives its commands)
 PipeRobotResidual-v0:
   n_timesteps: 6000000

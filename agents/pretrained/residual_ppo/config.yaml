@@ -12,7 +12,7 @@ config:
   chattering_ratio_weight: 0.0
   estimator_bandwidth: 25.0
   estimator: observer
-  base_gains: docs/levers/base_phi_x1.25.yaml
+  base_gains: experiments/levers/base_phi_x1.25.yaml
   boundary_layer_range: null
   boundary_layer_hold: 1
   gain_range: 3.0
@@ -65,7 +65,7 @@ total_timesteps: 12000000
 command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_10
   --seed 10 --timesteps 12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order
   1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-  25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+  25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold
   1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0
   --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
   0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight

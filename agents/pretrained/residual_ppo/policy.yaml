@@ -66,7 +66,7 @@ training:
   - weights_sha256: dc721f9536cb8d1c06c109c1b6d906319c63b7bdd7d6f52321ef16874bd5dfd7
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_10 --seed 10 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
-      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
       0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
       --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
@@ -85,7 +85,7 @@ training:
   - weights_sha256: 0a39a284da96ce809a40e8d0739a7b2dc3c944a443f89c9268b354feb8fbeb9e
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_11 --seed 11 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
-      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
       0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
       --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
@@ -104,7 +104,7 @@ training:
   - weights_sha256: 5082a8122e86d6d6b6b4bae372b6da64cd08630ec6f5aa93bef8b87071bc19ca
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_12 --seed 12 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
-      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
       0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
       --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
@@ -123,7 +123,7 @@ training:
   - weights_sha256: 30b829b5194bfbc054969d950fb7e430e2c44b365c8277a2736310cf09086d72
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_13 --seed 13 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
-      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
       0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
       --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
@@ -142,7 +142,7 @@ training:
   - weights_sha256: 3db1efd343a8f806b950ec7838fefe87b030de68757b7c46401ae58e16c4cfd5
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_14 --seed 14 --timesteps
       12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
-      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains docs/levers/base_phi_x1.25.yaml --boundary-layer-hold
+      0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold
       1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale
       0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0
       --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq
