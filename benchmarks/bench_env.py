@@ -1,6 +1,7 @@
 """Speed of PipeRobot-v0 against Gymnasium's Pendulum-v1 and SyncVectorEnv, in one process.
 
-Targets (ratios measured in this one process, so a loaded machine moves both sides):
+Targets (ratios measured in this one process, the reference and ours taking turns over several
+rounds, the median ratio reported: whatever slows the computer slows both sides):
 - a ``PipeRobot-v0`` step at its default decision period (10 control ticks) costs at most 2x a
   Pendulum-v1 step, and a ``PipeRobotResidual-v0`` step at most 3x;
 - the native vector env (N = 1024, one tick per step) runs at least 1.6x faster on two threads
@@ -11,7 +12,9 @@ The last table puts the kernel against the machine: floating-point operations pe
 (counted by hand from ``pipe_robot_env.kernel``), substeps per second on one thread, and the
 fraction of one core's peak that makes.
 
-    python benchmarks/bench_env.py [--quick] [--num-envs N]
+    python benchmarks/bench_env.py [--quick] [--num-envs N] [--write]
+
+``--write`` also puts the tables into docs/speed.md.
 """
 
 from __future__ import annotations
@@ -23,7 +26,7 @@ from pathlib import Path
 import gymnasium as gym
 import numba
 import numpy as np
-from timing import per_call
+from timing import SPEED_PAGE, interleaved, median_ratio, median_time, per_call, write_section
 
 import agents  # noqa: F401  (registers PipeRobotResidual-v0)
 
@@ -80,6 +83,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="fewer repeats (a smoke run)")
     parser.add_argument("--num-envs", type=int, default=1024)
+    parser.add_argument("--write", action="store_true", help=f"also write the tables into {SPEED_PAGE.name}")
     args = parser.parse_args()
     repeats, calls = (2, 300) if args.quick else (7, 4000)
     n = args.num_envs
@@ -92,8 +96,10 @@ def main() -> None:
         "default": single_stepper(gym.make("PipeRobot-v0", scenario="randomized"), zero),
         "residual": single_stepper(gym.make("PipeRobotResidual-v0", scenario="randomized"), zero),
     }
-    t_pendulum = per_call(pendulum, calls, repeats)
-    t = {name: per_call(step, calls, repeats) for name, step in steppers.items()}
+    rounds = interleaved({"pendulum": pendulum, **steppers}, dict.fromkeys(["pendulum", *steppers], calls), repeats)
+    t_pendulum = median_time(rounds, "pendulum")
+    t = {name: median_time(rounds, name) for name in steppers}
+    ratio = {name: median_ratio(rounds, name, "pendulum") for name in steppers}
 
     vector_calls = max(calls // 200, 5)
     t_one = per_call(native("PipeRobot-v0", n, 1), vector_calls, repeats)
@@ -106,36 +112,46 @@ def main() -> None:
     # the kernel's own pace: long decisions amortize the step's Python and its per-decision work
     t_ticks = per_call(native("PipeRobot-v0", n, 1, 10), vector_calls, repeats)
 
-    print("| measurement (randomized preset: LuGre + all disturbances) | time per call | figure |")
-    print("|---|---|---|")
-    print(f"| Pendulum-v1 step (gym.make) | {t_pendulum * 1e6:.1f} us | 1.00x |")
-    print(f"| PipeRobot-v0 step, 1 control tick (10 substeps) | {t['tick'] * 1e6:.1f} us | "
-          f"{t['tick'] / t_pendulum:.2f}x Pendulum |")
-    print(f"| PipeRobot-v0 step, default decision period (10 ticks) | {t['default'] * 1e6:.1f} us | "
-          f"{t['default'] / t_pendulum:.2f}x Pendulum (target <= 2x) |")
-    print(f"| PipeRobotResidual-v0 step, default decision period | {t['residual'] * 1e6:.1f} us | "
-          f"{t['residual'] / t_pendulum:.2f}x Pendulum (target <= 3x) |")
-    print(f"| native vector env, N={n}, 1 tick, 1 thread | {t_one * 1e3:.2f} ms | {n / t_one:.3g} env-ticks/s |")
-    print(f"| native vector env, N={n}, 1 tick, {threads} threads | {t_all * 1e3:.2f} ms | {n / t_all:.3g} "
-          f"env-ticks/s (target >= 1.2e6); {t_one / t_all:.2f}x one thread (target >= 1.6x on 2) |")
-    print(f"| residual native vector env, N={n}, 10 ticks, 1 / {threads} threads | {t_res_one * 1e3:.1f} / "
-          f"{t_res_all * 1e3:.1f} ms | {10 * n / t_res_all:.3g} env-ticks/s; {t_res_one / t_res_all:.2f}x |")
-    print(f"| SyncVectorEnv, N={n}, 1 tick | {t_sync * 1e3:.1f} ms | {n / t_sync:.3g} env-ticks/s; "
-          f"native is {t_sync / t_all:.1f}x (target >= 20x) |")
+    lines: list[str] = []
+    lines.append("| measurement (randomized preset: LuGre + all disturbances) | time per call | figure |")
+    lines.append("|---|---|---|")
+    lines.append(f"| Pendulum-v1 step (gym.make) | {t_pendulum * 1e6:.1f} us | 1.00x (the reference) |")
+    lines.append(f"| PipeRobot-v0 step, 1 control tick (10 substeps) | {t['tick'] * 1e6:.1f} us | "
+               f"{ratio['tick']:.2f}x Pendulum |")
+    lines.append(f"| PipeRobot-v0 step, default decision period (10 ticks) | {t['default'] * 1e6:.1f} us | "
+               f"{ratio['default']:.2f}x Pendulum (target <= 2x) |")
+    lines.append(f"| PipeRobotResidual-v0 step, default decision period | {t['residual'] * 1e6:.1f} us | "
+               f"{ratio['residual']:.2f}x Pendulum (target <= 3x) |")
+    lines.append(f"| native vector env, N={n}, 1 tick, 1 thread | {t_one * 1e3:.2f} ms | {n / t_one:.3g} env-ticks/s |")
+    lines.append(f"| native vector env, N={n}, 1 tick, {threads} threads | {t_all * 1e3:.2f} ms | {n / t_all:.3g} "
+               f"env-ticks/s (target >= 1.2e6); {t_one / t_all:.2f}x one thread (target >= 1.6x on 2) |")
+    lines.append(f"| residual native vector env, N={n}, 10 ticks, 1 / {threads} threads | {t_res_one * 1e3:.1f} / "
+               f"{t_res_all * 1e3:.1f} ms | {10 * n / t_res_all:.3g} env-ticks/s; {t_res_one / t_res_all:.2f}x |")
+    lines.append(f"| SyncVectorEnv, N={n}, 1 tick | {t_sync * 1e3:.1f} ms | {n / t_sync:.3g} env-ticks/s; "
+               f"native is {t_sync / t_all:.1f}x (target >= 20x) |")
 
     substeps = gym.make("PipeRobot-v0", scenario="randomized").unwrapped.scenario.substeps
     per_substep = t_ticks / (n * 10 * substeps)
     rate = FLOPS_PER_SUBSTEP / per_substep
-    print()
-    print("| the kernel against one core (N envs x 10 ticks per call, 1 thread) | figure |")
-    print("|---|---|")
-    print(f"| substeps per control tick | {substeps} |")
-    print(f"| flops per substep (hand count, LuGre) / libm calls | {FLOPS_PER_SUBSTEP} / {LIBM_CALLS_PER_SUBSTEP} |")
-    print(f"| time per substep, incl. the tick's reference, disturbances and reward | {per_substep * 1e9:.0f} ns |")
-    print(f"| flop rate | {rate / 1e9:.2f} GFLOP/s |")
+    lines.append("")
+    lines.append("| the kernel against one core (N envs x 10 ticks per call, 1 thread) | figure |")
+    lines.append("|---|---|")
+    lines.append(f"| substeps per control tick | {substeps} |")
+    lines.append("| flops per substep (hand count, LuGre) / libm calls | "
+                 f"{FLOPS_PER_SUBSTEP} / {LIBM_CALLS_PER_SUBSTEP} |")
+    lines.append("| time per substep, incl. the tick's reference, disturbances and reward | "
+                 f"{per_substep * 1e9:.0f} ns |")
+    lines.append(f"| flop rate | {rate / 1e9:.2f} GFLOP/s |")
     peak = core_peak()
     if peak is not None:
-        print(f"| fraction of one core's peak ({peak[1]}) | {rate / peak[0]:.1%} |")
+        lines.append(f"| fraction of one core's peak ({peak[1]}) | {rate / peak[0]:.1%} |")
+
+    print("\n".join(lines))
+    print(f"(single-env times: the median of {repeats} interleaved rounds of {calls} steps each; "
+          "figures: the median of the rounds' ratios)")
+    if args.write:
+        write_section(SPEED_PAGE, "bench_env", lines)
+        print(f"wrote the tables into {SPEED_PAGE}")
 
 
 if __name__ == "__main__":

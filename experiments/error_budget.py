@@ -11,6 +11,8 @@ untouched), every controller every 1 ms tick on PipeRobot-v0, 10 s episodes:
 - where each agent's gain lies: its squared error and torque variation up to a cut, antsmc_ndo's
   after it (an estimate: the states differ at the cut), against antsmc_ndo's whole episode.
 
+Run as
+
     python -m experiments.error_budget [--controllers antsmc_ndo,residual_ppo,residual_sac] [--seeds 20]
 """
 

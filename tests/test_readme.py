@@ -1,4 +1,7 @@
-"""README.md's code runs as pasted: python blocks run, YAML blocks load, pipe-robot lines parse."""
+"""The code of README.md and of every docs page runs as pasted: python blocks run, YAML blocks
+load as scenarios, and shell blocks are checked without running them (too long for CI): each
+``pipe-robot`` line parses with the CLI's own parser, and each ``python -m experiments.NAME``
+names a module of the experiments package."""
 
 from __future__ import annotations
 
@@ -17,44 +20,72 @@ from evaluation.cli import COMMANDS, _parser
 from pipe_robot_env.presets import scenario_from_dict
 
 ROOT = Path(__file__).resolve().parents[1]
-README = (ROOT / "README.md").read_text()
-BLOCKS = re.findall(r"^```(\w+)\n(.*?)^```", README, flags=re.DOTALL | re.MULTILINE)
-PYTHON = [code for lang, code in BLOCKS if lang == "python"]
+PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
+"""The README and every page of the docs site."""
+TEXTS = {page.relative_to(ROOT).as_posix(): page.read_text() for page in PAGES}
+BLOCKS = [(name, lang, code) for name, text in TEXTS.items()
+          for lang, code in re.findall(r"^```(\w+)\n(.*?)^```", text, flags=re.DOTALL | re.MULTILINE)]
+PYTHON = [(name, code) for name, lang, code in BLOCKS if lang == "python"]
+FENCE = re.compile(r"^```(\w*)$", flags=re.MULTILINE)
 
 
-def test_the_readme_has_the_blocks_this_file_checks() -> None:
-    assert len(PYTHON) >= 2 and any(lang == "yaml" for lang, _ in BLOCKS)
+def test_the_pages_have_the_blocks_this_file_checks() -> None:
+    assert len(PYTHON) >= 3 and any(lang == "yaml" for _, lang, _ in BLOCKS)
+    assert any(name == "README.md" for name, _ in PYTHON)
 
 
-@pytest.mark.parametrize("index", range(len(PYTHON)))
+def test_every_code_block_names_a_language_this_file_checks() -> None:
+    """An unlabelled block, or one in another language, would be checked by nothing here."""
+    for name, text in TEXTS.items():
+        opening = FENCE.findall(text)[::2]
+        assert all(lang in ("python", "yaml", "bash") for lang in opening), (name, opening)
+
+
+@pytest.mark.parametrize("index", range(len(PYTHON)), ids=[f"{n}-{k}" for k, (n, _) in enumerate(PYTHON)])
 def test_python_block_runs_as_pasted(index: int, tmp_path: Path) -> None:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    done = subprocess.run([sys.executable, "-c", PYTHON[index]], cwd=tmp_path, env=env, capture_output=True,
+    name, code = PYTHON[index]
+    done = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True,
                           text=True, timeout=300)
-    assert done.returncode == 0, f"README python block {index + 1} failed:\n{PYTHON[index]}\n{done.stderr[-3000:]}"
+    assert done.returncode == 0, f"{name}: python block failed:\n{code}\n{done.stderr[-3000:]}"
 
 
 def test_yaml_blocks_are_valid_scenarios() -> None:
-    for lang, code in BLOCKS:
+    for _, lang, code in BLOCKS:
         if lang == "yaml":
             scenario_from_dict(yaml.safe_load(code))
 
 
-def _command_lines() -> list[list[str]]:
+def _shell_lines(program: list[str]) -> list[list[str]]:
+    """The words after ``program`` of every shell line that runs it, over all pages."""
     lines = []
-    for lang, code in BLOCKS:
+    for _, lang, code in BLOCKS:
         if lang != "bash":
             continue
         for line in code.replace("\\\n", " ").splitlines():  # a trailing backslash continues the line, as in bash
             for part in line.split("&&"):
                 words = shlex.split(part, comments=True)
-                if words[:1] == ["pipe-robot"]:
-                    lines.append(words[1:])
+                if words[:len(program)] == program:
+                    lines.append(words[len(program):])
     return lines
 
 
+def _command_lines() -> list[list[str]]:
+    return _shell_lines(["pipe-robot"])
+
+
+def test_every_experiments_command_names_a_module_of_the_package() -> None:
+    import importlib.util
+
+    lines = _shell_lines(["python", "-m"])
+    modules = [words[0] for words in lines if words and words[0].startswith("experiments.")]
+    assert len(modules) >= 3
+    for module in modules:
+        assert importlib.util.find_spec(module) is not None, f"no module {module}"
+
+
 def test_every_pipe_robot_command_in_the_readme_exists_and_its_options_parse() -> None:
-    mentioned = set(re.findall(r"`?pipe-robot ([a-z][a-z-]*)", README))
+    mentioned = {m for text in TEXTS.values() for m in re.findall(r"`?pipe-robot ([a-z][a-z-]*)", text)}
     assert mentioned and mentioned <= set(COMMANDS), sorted(mentioned - set(COMMANDS))
     lines = _command_lines()
     assert len(lines) >= 5
