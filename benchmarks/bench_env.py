@@ -8,7 +8,7 @@ rounds, the median ratio reported: whatever slows the computer slows both sides)
   than on one, reaches 1.2e6 env-ticks/s, and is at least 20x ``SyncVectorEnv`` of the same id.
 All on the ``randomized`` preset: LuGre friction and every disturbance on.
 
-The last table puts the kernel against the machine: floating-point operations per RK4 substep
+The last table puts the kernel against the processor it runs on: floating-point operations per RK4 substep
 (counted by hand from ``pipe_robot_env.kernel``), substeps per second on one thread, and the
 fraction of one core's peak that makes.
 

@@ -2,7 +2,7 @@
 
 Too slow for CI: a mutant of a Numba kernel costs a recompilation (5-15 s) plus its tests. Run it
 from the repository root, in a venv that has the project's dev dependencies and cosmic-ray
-(``pip install cosmic-ray``), at low priority on a shared machine::
+(``pip install cosmic-ray``), at low priority, beside other work::
 
     nice -n 15 python benchmarks/mutation.py stats reference     # some targets
     nice -n 15 python benchmarks/mutation.py --all               # every target (hours)
