@@ -19,11 +19,9 @@ import ast
 import copy
 import csv
 import dataclasses
-import signal
-import threading
+import inspect
 import time
-from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -47,6 +45,7 @@ from agents.checkpoints import (
 )
 from agents.flags import command_line, flag_for
 from agents.residual import estimator_discount, residual_keep
+from agents.signals import sigterm_interrupts
 from agents.train_config import BASE_CONTROLLER, CAPS_ALGOS, ENV_IDS, EVAL_SEED, STARTS_AS_BASE, TrainConfig
 from agents.vec_env import (
     AdversaryInTheLoop,
@@ -57,7 +56,7 @@ from agents.vec_env import (
 )
 from agents.weights import export_policy
 from baselines import default_gains, load_gains
-from pipe_robot_env.config import to_dict
+from pipe_robot_env.config import read_yaml, to_dict
 from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.scenario import Scenario
 
@@ -177,27 +176,6 @@ class TrainingInterrupted(KeyboardInterrupt):
     says where."""
 
 
-@contextmanager
-def sigterm_interrupts() -> Iterator[None]:
-    """Within the block, SIGTERM (``kill``, a batch scheduler's stop, a sweep stopping its
-    workers) raises KeyboardInterrupt as Ctrl-C does, so training saves its final checkpoint;
-    a second SIGTERM, while that is saved, is ignored. Outside the main thread, where signals
-    cannot be handled, nothing changes."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-
-    def interrupt(signum: int, frame: Any) -> None:
-        signal.signal(signal.SIGTERM, signal.SIG_IGN)
-        raise KeyboardInterrupt
-
-    previous = signal.signal(signal.SIGTERM, interrupt)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, previous)
-
-
 def check_run_folder(config: TrainConfig) -> Path | None:
     """Refuse, before anything is written, a run the folder cannot hold; return the checkpoint to
     resume from (None for a fresh run). Refused: another algorithm or env than the folder's
@@ -208,10 +186,11 @@ def check_run_folder(config: TrainConfig) -> Path | None:
     recorded = out / "config.yaml"
     if recorded.is_file():
         try:
-            run = yaml.safe_load(recorded.read_text())["config"]
+            run = read_yaml(recorded)["config"]
             previous = {key: run[key] for key in ("algo", "env")}
-        except (yaml.YAMLError, TypeError, KeyError) as err:
-            raise ValueError(f"{recorded}: not the config of a run ({type(err).__name__}: {err})") from None
+        except (ValueError, TypeError, KeyError) as err:
+            raise ValueError(f"{recorded}: not the config of a run ({type(err).__name__}: {err}); restore it or "
+                             f"choose {other_out}") from None
         if previous != {"algo": config.algo, "env": config.env}:
             raise ValueError(f"{out} holds a {previous['algo']} run on the {previous['env']} env ({recorded.name}), "
                              f"not {config.algo} on {config.env}: choose {other_out}")
@@ -223,6 +202,17 @@ def check_run_folder(config: TrainConfig) -> Path | None:
         raise ValueError(f"{out} holds checkpoints of an earlier run (newest: {latest.name}): add {resume} to "
                          f"continue it, or delete {out / 'checkpoints'} (or choose {other_out}) to start over")
     return latest
+
+
+def check_hyperparams(cls: type, config: TrainConfig, params: dict[str, Any]) -> None:
+    """Refuse, naming the flag, an override that is not a hyperparameter of the algorithm (nor
+    one this module reads itself)."""
+    own = {"n_timesteps", "n_envs", "policy", "noise_type", "noise_std"}
+    accepted = set(inspect.signature(cls.__init__).parameters) - {"self", "env", "kwargs"}
+    unknown = sorted(set(config.hyperparams) - accepted - own)
+    if unknown:
+        raise ValueError(f"{flag_for(TrainConfig, 'hyperparams')}: {', '.join(map(repr, unknown))} is not a "
+                         f"hyperparameter of {config.algo}; valid: {', '.join(sorted(accepted | own))}")
 
 
 def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Callable[[str], None] = print) -> Path:
@@ -239,6 +229,8 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     residual_keep(config.residual_cutoff, scenario.control_dt)  # and so do frequencies beyond its Nyquist
     estimator_discount(config.estimator_bandwidth, scenario.control_dt)
     params = load_hyperparams(config.algo, config.env, config.hyperparams)
+    cls = ALGOS[config.algo, config.env in STARTS_AS_BASE]  # a zero action is the base controller: start there
+    check_hyperparams(cls, config, params)
     total = int(config.total_timesteps or params.pop("n_timesteps"))
     params.pop("n_timesteps", None)
     n_envs = int(params.pop("n_envs", 1))
@@ -246,9 +238,6 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     noise_type, noise_std = params.pop("noise_type", None), params.pop("noise_std", 0.1)
     saved = {**params, "n_envs": n_envs, "policy": policy,
              "action_noise": f"{noise_type}({noise_std})" if noise_type else None}
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "config.yaml").write_text(yaml.safe_dump(
-        {"config": to_dict(config), "hyperparams": saved, "total_timesteps": total}, sort_keys=False))
 
     train_env = make_vec_env(config, n_envs)
     if noise_type == "normal":
@@ -266,11 +255,15 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
                 log(f"no normalization statistics saved with the checkpoint ({stats.name}): they start afresh")
             env = VecNormalize(env, gamma=float(params.get("gamma", 0.99)))
     env.seed(config.seed)
-    cls = ALGOS[config.algo, config.env in STARTS_AS_BASE]  # a zero action is the base controller: start there
     checkpoints = out / "checkpoints"
     wall_offset = None
     if latest is not None:
-        model = cls.load(latest, env=env, device=config.device, tensorboard_log=str(out / "tb"))
+        try:
+            model = cls.load(latest, env=env, device=config.device, tensorboard_log=str(out / "tb"))
+        except (ValueError, KeyError, TypeError, AssertionError) as err:
+            raise ValueError(f"{latest}: cannot be resumed as a {config.algo} run on the {config.env} env "
+                             f"({type(err).__name__}: {' '.join(str(err).split())}); was {out / 'config.yaml'} "
+                             f"edited? Choose another {flag_for(TrainConfig, 'out')} to start over") from None
         log(f"resuming from {latest} at step {model.num_timesteps}")
         buffer = replay_buffer_path(latest)
         if hasattr(model, "load_replay_buffer"):
@@ -286,8 +279,16 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
         caps: dict[str, Any] = ({"caps_temporal": config.caps_temporal_weight,
                                  "caps_spatial": config.caps_spatial_weight,
                                  "caps_sigma": config.caps_spatial_std} if config.algo in CAPS_ALGOS else {})
-        model = cls(policy, env, seed=config.seed, device=config.device, tensorboard_log=str(out / "tb"), verbose=0,
-                    **params, **caps)
+        try:
+            model = cls(policy, env, seed=config.seed, device=config.device, tensorboard_log=str(out / "tb"),
+                        verbose=0, **params, **caps)
+        except (ValueError, TypeError, AssertionError) as err:  # a value the algorithm refuses
+            raise ValueError(f"{flag_for(TrainConfig, 'hyperparams')}: {config.algo} refuses its hyperparameters "
+                             f"({type(err).__name__}: {' '.join(str(err).split())})") from None
+    # only now, every check passed, is the run folder written: a refused run leaves it as it was
+    out.mkdir(parents=True, exist_ok=True)
+    record = {"config": to_dict(config), "hyperparams": saved, "total_timesteps": total}
+    write_whole(out / "config.yaml", lambda f: f.write(yaml.safe_dump(record, sort_keys=False).encode()))
     steps: list[BaseCallback] = [ZeroResidualStart()] if config.env in STARTS_AS_BASE else []
     if config.eval_freq > 0:
         eval_env = _stacked(VecMonitor(make_vec_env(config, 1)), config)
@@ -313,9 +314,8 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
                                           f"{flag_for(TrainConfig, 'resume')} to continue") from None
     path = out / "model.zip"
     write_whole(path, model.save)
-    record = yaml.safe_load((out / "config.yaml").read_text())
     record.update(command=command_line(TRAIN_COMMAND, config), wall_seconds=round(time.perf_counter() - started, 1))
-    (out / "config.yaml").write_text(yaml.safe_dump(record, sort_keys=False))
+    write_whole(out / "config.yaml", lambda f: f.write(yaml.safe_dump(record, sort_keys=False).encode()))
     _export(model, config, train_env, out, model.get_vec_normalize_env(),
             {"command": record["command"], "total_timesteps": total})
     if (out / "evaluations.csv").exists():

@@ -29,6 +29,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import os
 import struct
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -41,6 +42,7 @@ import yaml
 from numpy.typing import NDArray
 
 from agents.residual import ESTIMATORS, MAX_BOUNDARY_LAYER_HOLD, MAX_BOUNDARY_LAYER_RANGE
+from pipe_robot_env.config import check_writable, read_yaml
 
 FORMAT = "pipe-robot-policy/1"
 WEIGHTS_FILE = "policy.safetensors"
@@ -58,7 +60,11 @@ OUTPUTS = ("tanh", "clip")
 """How the last layer's output becomes an action: ``tanh`` squashes it to [-1, 1] and scales it
 to the action bounds (SB3's SAC and TD3: ``low + (tanh(y) + 1) (high - low) / 2``); ``clip``
 clips it to the bounds (SB3's PPO, whose deterministic action is the Gaussian's mean)."""
-_MAX_HEADER = 1 << 20
+MAX_HEADER_BYTES = 1 << 20
+"""Longest safetensors header read [bytes] (a policy's names a few dozen tensors in 2 kB)."""
+MAX_HEADER_DEPTH = 8
+"""Deepest nesting of the header's JSON (the format nests three levels), checked on its bytes
+before it is parsed: a deeper one would exhaust Python's recursion in ``json.loads``."""
 MAX_WEIGHTS_BYTES = 1 << 28
 """Larger weights files are refused before they are read (a 64 x 64 actor takes 24 kB)."""
 MAX_ENSEMBLE = 64
@@ -89,8 +95,10 @@ def read_safetensors(path: Path) -> dict[str, NDArray[np.float32]]:
     if len(raw) < 8:
         raise ValueError(f"{where} (only {len(raw)} bytes)")
     (size,) = struct.unpack("<Q", raw[:8])
-    if not 2 <= size <= min(len(raw) - 8, _MAX_HEADER):
+    if not 2 <= size <= min(len(raw) - 8, MAX_HEADER_BYTES):
         raise ValueError(f"{where} (header length {size} does not fit the file's {len(raw)} bytes)")
+    if json_depth(raw[8 : 8 + size]) > MAX_HEADER_DEPTH:
+        raise ValueError(f"{where} (the header nests deeper than {MAX_HEADER_DEPTH} levels)")
     try:
         header = json.loads(raw[8 : 8 + size].decode("utf-8"))
     except (UnicodeDecodeError, json.JSONDecodeError) as err:
@@ -114,6 +122,29 @@ def read_safetensors(path: Path) -> dict[str, NDArray[np.float32]]:
     if end != len(data):
         raise ValueError(f"{where} ({len(data) - end} bytes after the last tensor)")
     return tensors
+
+
+def json_depth(text: bytes) -> int:
+    """The deepest nesting of objects and arrays in JSON ``text``, brackets inside strings
+    skipped; read byte by byte, without building anything."""
+    depth = deepest = 0
+    in_string = escaped = False
+    for byte in text:
+        if in_string:
+            if escaped:
+                escaped = False
+            elif byte == 0x5C:  # backslash
+                escaped = True
+            elif byte == 0x22:  # quote
+                in_string = False
+        elif byte == 0x22:
+            in_string = True
+        elif byte in (0x5B, 0x7B):  # [ {
+            depth += 1
+            deepest = max(deepest, depth)
+        elif byte in (0x5D, 0x7D):
+            depth -= 1
+    return deepest
 
 
 def _entry(entry: Any) -> tuple[tuple[int, ...] | None, tuple[int, int] | None]:
@@ -212,19 +243,21 @@ def description_path(path: str | Path) -> Path:
     path = Path(path)
     if path.suffix in (".yaml", ".yml") and path.name != "config.yaml":
         return path
-    return (path if path.is_dir() else path.parent) / DESCRIPTION_FILE
+    return (path.parent if path.is_file() else path) / DESCRIPTION_FILE
 
 
 def load_policy(path: str | Path) -> WeightsPolicy:
     """A policy from its ``policy.yaml`` (see :func:`description_path`) and the weights it names."""
     desc_path = description_path(path)
+    if not desc_path.parent.is_dir():
+        raise ValueError(f"{desc_path.parent}: no such folder (give a run or agent folder holding {DESCRIPTION_FILE})")
     if not desc_path.is_file():
         raise ValueError(f"{desc_path}: no weights-only policy here (convert an SB3 run folder with "
                          f"`python -m agents.train {desc_path.parent}`)")
     try:
-        description = yaml.safe_load(desc_path.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError) as err:
-        raise ValueError(f"{desc_path}: malformed YAML ({' '.join(str(err).split())})") from None
+        description = read_yaml(desc_path)
+    except ValueError as err:
+        raise ValueError(f"{desc_path}: {err}") from None
     check_description(description, desc_path)
     weights_path = desc_path.with_name(description["weights"]["file"])
     if not weights_path.is_file():
@@ -516,6 +549,7 @@ def combine_policies(folders: Sequence[str | Path], out: str | Path, *, overwrit
         raise ValueError(f"an ensemble needs 2 to {MAX_ENSEMBLE} members, got {len(folders)}")
     out = Path(out)
     target = out / DESCRIPTION_FILE
+    check_writable(out, "--out", folder=True)
     paths = [description_path(folder) for folder in folders]
     if any(path.resolve() == target.resolve() for path in paths):
         raise ValueError(f"{out}: the ensemble's folder must not be one of its members'")
@@ -544,16 +578,26 @@ def combine_policies(folders: Sequence[str | Path], out: str | Path, *, overwrit
     tensors = {member_prefix(k) + name: array for k, member in enumerate(members)
                for name, array in policy_tensors(member)[0].items()}
     out.mkdir(parents=True, exist_ok=True)
-    write_safetensors(out / WEIGHTS_FILE, tensors)
-    description = {key: value for key, value in first.items() if key not in PER_MEMBER}
-    written = hashlib.sha256((out / WEIGHTS_FILE).read_bytes()).hexdigest()
-    description["weights"] = {"file": WEIGHTS_FILE, "sha256": written}
-    description["ensemble"] = len(members)
-    description["training"] = {"members": [{"weights_sha256": m.description["weights"]["sha256"],
-                                            **m.description.get("training", {})} for m in members]}
-    check_description(description, target)
-    target.write_text(yaml.safe_dump(description, sort_keys=False, width=120, default_flow_style=None))
+    # both under temporary names, renamed weights first: a stop at any moment leaves no
+    # half-written file, and at worst old weights-only files whose hash check refuses the pair
+    weights_tmp, description_tmp = out / f".{WEIGHTS_FILE}.tmp", out / f".{DESCRIPTION_FILE}.tmp"
+    try:
+        write_safetensors(weights_tmp, tensors)
+        description = {key: value for key, value in first.items() if key not in PER_MEMBER}
+        written = hashlib.sha256(weights_tmp.read_bytes()).hexdigest()
+        description["weights"] = {"file": WEIGHTS_FILE, "sha256": written}
+        description["ensemble"] = len(members)
+        description["training"] = {"members": [{"weights_sha256": m.description["weights"]["sha256"],
+                                                **m.description.get("training", {})} for m in members]}
+        check_description(description, target)
+        description_tmp.write_text(yaml.safe_dump(description, sort_keys=False, width=120, default_flow_style=None))
+        os.replace(weights_tmp, out / WEIGHTS_FILE)
+        os.replace(description_tmp, target)
+    finally:
+        weights_tmp.unlink(missing_ok=True)
+        description_tmp.unlink(missing_ok=True)
     return target
+
 
 
 def _floats(array: NDArray[Any]) -> list[float]:

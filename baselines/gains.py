@@ -17,7 +17,7 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-from pipe_robot_env.config import check_value, from_dict, to_dict
+from pipe_robot_env.config import check_value, from_dict, read_yaml, to_dict
 from pipe_robot_env.params import RobotParams, as_float
 
 Pair = tuple[float, float]
@@ -193,14 +193,14 @@ def gains_from_dict(data: dict[str, Any], base: ControllerGains | None = None) -
 
 def load_gains(path: str | Path, base: ControllerGains | None = None) -> ControllerGains:
     """Gains from a YAML file, e.g. ``sliding: {phi: [0.02, 0.05]}``."""
-    import yaml
-
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"gains file {str(path)!r} does not exist")
-    with path.open() as f:
-        data = yaml.safe_load(f) or {}
     try:
+        data = read_yaml(path) or {}
+        if not isinstance(data, dict):
+            raise ValueError(f"a gains file must be a mapping of groups (sliding: {{phi: [...]}}), "
+                             f"got a {type(data).__name__}")
         return gains_from_dict(data, base)
     except ValueError as err:
         raise ValueError(f"{path}: {err}") from None

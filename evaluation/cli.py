@@ -9,6 +9,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import NoReturn
 
+from agents.signals import sigterm_interrupts
+
 EXAMPLES = {
     "benchmark": "examples:\n  pipe-robot benchmark                 # the standard suite, every controller, 20 seeds\n"
                  "  pipe-robot benchmark --quick --out results/smoke",
@@ -176,20 +178,32 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """Run one command. Bad input of any kind (an argument, a file, an output path) ends in one
+    line naming it and exit status 2; Ctrl-C or SIGTERM in exit status 130 with the finished work
+    kept (see docs/reliability.md)."""
     args = _parser().parse_args(argv)
     missing = missing_extra(args)
     if missing is not None:
         print(f"pipe-robot {args.command}: error: {missing}", file=sys.stderr)
         return 2
     try:
-        return COMMANDS[args.command](args)
-    except (ValueError, FileNotFoundError) as err:
-        print(f"pipe-robot {args.command}: error: {err}", file=sys.stderr)
+        with sigterm_interrupts():
+            return COMMANDS[args.command](args)
+    except ValueError as err:
+        print(f"pipe-robot {args.command}: error: {_one_line(str(err))}", file=sys.stderr)
+        return 2
+    except OSError as err:  # a file that cannot be read or written: its name and the reason
+        where = f"{err.filename}: " if err.filename else ""
+        print(f"pipe-robot {args.command}: error: {where}{err.strerror or err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt as err:  # a message (training's) says what was kept and how to go on
         kept = "; finished work is kept: run the same command again to resume" if args.command in RESUMABLE else ""
         print(f"pipe-robot {args.command}: interrupted{f'; {err}' if str(err) else kept}", file=sys.stderr)
         return 130
+
+
+def _one_line(message: str) -> str:
+    return " ".join(message.split())
 
 
 def _gains_option(items: list[str]) -> dict[str, str]:
@@ -262,9 +276,10 @@ def _tune(args: argparse.Namespace) -> int:
     from evaluation.suites import parse_seeds
     from evaluation.tuning import tune
 
-    summary = tune(args.name, args.scenario, Path(args.out), trials=args.trials, seeds=tuple(parse_seeds(args.seeds)),
-                   holdout=tuple(parse_seeds(args.holdout_seeds)), pareto=args.pareto, sampler_seed=args.sampler_seed,
-                   storage=args.storage, progress=not args.no_progress)
+    seeds, holdout = tuple(parse_seeds(args.seeds)), tuple(parse_seeds(args.holdout_seeds, "--holdout-seeds"))
+    summary = tune(args.name, args.scenario, Path(args.out), trials=args.trials, seeds=seeds, holdout=holdout,
+                   pareto=args.pareto, sampler_seed=args.sampler_seed, storage=args.storage,
+                   progress=not args.no_progress)
     val, held = summary["validation"], summary["holdout"]
     print(f"{args.name}: best of {summary['trials']} trials: objective {val['objective']:.4g} on the validation "
           f"seeds, {held['objective']:.4g} on the held-out seeds (start: {summary['start_validation']['objective']:.4g}"

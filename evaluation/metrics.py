@@ -120,4 +120,14 @@ def settling_time(t: NDArray[np.float64], error: NDArray[np.float64], band: floa
 
 
 def _rms(x: NDArray[np.float64]) -> float:
-    return float(np.sqrt(np.mean(np.square(x)))) if len(x) else float("nan")
+    """The root mean square. The samples of a state that ran away before its episode ended
+    (1e200 and up) overflow ``x**2`` into inf, though their RMS, never above their largest
+    magnitude, is a finite float: then it is taken on the samples scaled by that magnitude."""
+    if not len(x):
+        return float("nan")
+    with np.errstate(over="ignore"):
+        rms = float(np.sqrt(np.mean(np.square(x))))
+    peak = float(np.max(np.abs(x)))
+    if np.isfinite(rms) or not np.isfinite(peak):
+        return rms
+    return peak * float(np.sqrt(np.mean(np.square(x / peak))))

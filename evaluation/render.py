@@ -7,6 +7,7 @@ ffmpeg is needed.
 
 from __future__ import annotations
 
+import importlib.util
 from pathlib import Path
 
 import gymnasium as gym
@@ -16,6 +17,8 @@ from numpy.typing import NDArray
 import pipe_robot_env  # noqa: F401  (registers PipeRobot-v0)
 from agents.registry import make_controller
 from evaluation.plots import pyplot
+from evaluation.results import write_atomic
+from pipe_robot_env.config import check_writable
 from pipe_robot_env.presets import resolve_scenario
 
 
@@ -32,8 +35,13 @@ def render_rollout(controller: str, scenario: str, seed: int, seconds: float, fp
         raise ValueError(f"--seconds must be in (0, 60], got {seconds}")
     if not 1 <= fps <= 60:
         raise ValueError(f"--fps must be in [1, 60], got {fps}")
+    if seed < 0:
+        raise ValueError(f"--seed must be >= 0, got {seed}")
     if out.suffix not in (".gif", ".mp4"):
         raise ValueError(f"--out must end in .gif or .mp4, got {out.name!r}")
+    check_writable(out, "--out")  # before the rollout, not after it
+    if out.suffix == ".mp4" and importlib.util.find_spec("imageio_ffmpeg") is None:
+        raise ValueError('MP4 needs imageio-ffmpeg: pip install "pipe-robot-gym[eval]"; or write a .gif')
     sc = resolve_scenario(scenario).replace(decision_period=1, episode_time=max(seconds, 0.01))
     policy = make_controller(controller, sc)
     env = gym.make("PipeRobot-v0", scenario=sc, render_mode="rgb_array")
@@ -51,16 +59,20 @@ def render_rollout(controller: str, scenario: str, seed: int, seconds: float, fp
             break
     env.close()
     out.parent.mkdir(parents=True, exist_ok=True)
-    if out.suffix == ".gif":
-        from PIL import Image
+    write = _write_gif if out.suffix == ".gif" else _write_mp4
+    write_atomic(out, lambda tmp: write(frames, fps, tmp))
+    return out
 
-        images = [Image.fromarray(f) for f in frames]
-        images[0].save(out, save_all=True, append_images=images[1:], duration=round(1000 / fps), loop=0)
-        return out
-    try:
-        import imageio_ffmpeg
-    except ImportError:
-        raise ValueError('MP4 needs imageio-ffmpeg: pip install "pipe-robot-gym[eval]"; or write a .gif') from None
+
+def _write_gif(frames: list[NDArray[np.uint8]], fps: int, path: Path) -> None:
+    from PIL import Image
+
+    images = [Image.fromarray(f) for f in frames]
+    images[0].save(path, format="GIF", save_all=True, append_images=images[1:], duration=round(1000 / fps), loop=0)
+
+
+def _write_mp4(frames: list[NDArray[np.uint8]], fps: int, path: Path) -> None:
+    import imageio_ffmpeg
     import matplotlib
     from matplotlib import animation
 
@@ -70,9 +82,8 @@ def render_rollout(controller: str, scenario: str, seed: int, seconds: float, fp
     # yuv420p: the pixel format every player decodes
     writer = animation.FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
     with matplotlib.rc_context({"animation.ffmpeg_path": imageio_ffmpeg.get_ffmpeg_exe()}), \
-            writer.saving(fig, str(out), dpi=100):
+            writer.saving(fig, str(path), dpi=100):
         for frame in frames:
             image.set_data(frame)
             writer.grab_frame()
     plt.close(fig)
-    return out

@@ -108,19 +108,34 @@ def suite_scenarios(suite: str | None = None, scenario: str | None = None) -> li
     raise ValueError(f"unknown suite {suite!r}; valid: {', '.join(SUITES)}")
 
 
-def parse_seeds(text: str) -> list[int]:
-    """'20' -> 0..19; '9000-9049' -> 9000..9049; '1,5,9' -> those."""
+MAX_SEEDS = 1_000_000
+"""The most seeds one flag may name (a million episodes is days of work even batched)."""
+
+
+def parse_seeds(text: str, flag: str = "--seeds") -> list[int]:
+    """'20' -> 0..19; '9000-9049' -> 9000..9049; '1,5,9' -> those. ``flag`` names the option in
+    the one-line error."""
+    form = f"{flag} must be a count (20), a range (9000-9049) or a list (1,5,9) of seeds >= 0; got {text!r}"
     try:
         if "-" in text:
             lo, hi = (int(p) for p in text.split("-", 1))
             if hi < lo:
-                raise ValueError
-            return list(range(lo, hi + 1))
-        if "," in text:
-            return [int(p) for p in text.split(",")]
-        n = int(text)
-        if n < 1:
-            raise ValueError
-        return list(range(n))
-    except ValueError:
-        raise ValueError(f"--seeds must be a count (20), a range (9000-9049) or a list (1,5,9); got {text!r}") from None
+                raise ValueError(f"{flag}: the range {text!r} is reversed (its end is below its start); "
+                                 f"write it low-high, {hi}-{lo}")
+            seeds = list(range(lo, hi + 1)) if hi - lo < MAX_SEEDS else []
+        elif "," in text:
+            seeds = [int(p) for p in text.split(",")]
+            if len(set(seeds)) != len(seeds):
+                raise ValueError(f"{flag} names a seed twice: {text!r}")
+        else:
+            n = int(text)
+            if n < 1:
+                raise ValueError(form)
+            seeds = list(range(min(n, MAX_SEEDS + 1)))
+    except ValueError as err:
+        if str(err).startswith(flag):
+            raise
+        raise ValueError(form) from None
+    if not 1 <= len(seeds) <= MAX_SEEDS or min(seeds) < 0:
+        raise ValueError(form if seeds and min(seeds) < 0 else f"{flag}: at most {MAX_SEEDS} seeds, got {text!r}")
+    return seeds

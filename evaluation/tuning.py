@@ -17,8 +17,13 @@ worker, a seeded study is reproducible.
 from __future__ import annotations
 
 import json
+import os
+import shutil
+import socket
 import time
 import warnings
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -30,6 +35,7 @@ from baselines import CONTROLLERS, ControllerGains, gains_from_dict
 from evaluation.episodes import episode_rows
 from evaluation.plots import pyplot, save_figure
 from evaluation.results import write_text_atomic
+from pipe_robot_env.config import check_writable
 from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.protocol import TUNING_HOLDOUT_SEEDS, TUNING_SEEDS
 from pipe_robot_env.scenario import Scenario
@@ -137,28 +143,17 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = 100,
         raise ValueError(f"the validation and held-out seeds overlap ({len(overlap)} seeds, e.g. {min(overlap)})")
     sc = resolve_scenario(scenario)
     dims = search_space(rung, sc)
-    out.mkdir(parents=True, exist_ok=True)
+    check_writable(out, "--out", folder=True)
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    url = storage or f"sqlite:///{(out / 'study.db').resolve()}"
-    with warnings.catch_warnings():  # the heartbeat (stale trials of a killed worker fail) is "experimental"
-        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-        rdb = optuna.storages.RDBStorage(url, heartbeat_interval=60, grace_period=180)
     name = f"{rung}-{'pareto' if pareto else 'single'}"
     # TPE for both: at a budget of a few generations it finds more of the front than NSGA-II
     sampler = optuna.samplers.TPESampler(seed=sampler_seed, multivariate=True, n_startup_trials=STARTUP_TRIALS)
     directions: list[Literal["minimize", "maximize"]] = ["minimize", "minimize"] if pareto else ["minimize"]
-    study = optuna.create_study(study_name=name, storage=rdb, sampler=sampler, load_if_exists=True,
-                                directions=directions)
     recorded = {"scenario": sc.name, "seeds": list(seeds), "chatter_weight": CHATTER_WEIGHT, "decades": DECADES}
-    stored = study.user_attrs.get("setup")
-    if stored is not None and stored != recorded:
-        raise ValueError(f"{url}: study {name!r} was run with other settings ({stored}); "
-                         "use another --out or --storage")
-    study.set_user_attr("setup", recorded)
-    if not study.trials:
-        study.enqueue_trial({d.name: d.start for d in dims})
+    study = open_study(storage, out, name, sampler, directions, recorded, {d.name: d.start for d in dims})
 
     def objective(trial: Any) -> Any:
+        trial.set_user_attr("worker", WORKER)
         params = {d.name: trial.suggest_float(d.name, d.low, d.high, log=d.log) for d in dims}
         s = evaluate_gains(rung, gains_of(params, rung), sc, seeds)
         for key, value in s.items():
@@ -167,12 +162,110 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = 100,
 
     complete = optuna.trial.TrialState.COMPLETE
     started = time.perf_counter()
+    redo_dead_trials(study)
     done = len(study.get_trials(states=(complete,)))
     if done < trials:  # MaxTrialsCallback shares the budget between the workers of one study
         callback = optuna.study.MaxTrialsCallback(trials, states=(complete,))
         study.optimize(objective, callbacks=[callback], show_progress_bar=progress)
     wall = time.perf_counter() - started
     return _write_outputs(study, rung, sc, dims, out, seeds, holdout, pareto, trials, wall)
+
+
+WORKER = f"{socket.gethostname()}:{os.getpid()}"
+"""Who runs a trial (recorded with it): a later worker on the same host redoes the trials of a
+worker that died (``redo_dead_trials``)."""
+HEARTBEAT_SECONDS = 60
+"""A running trial's heartbeat: a trial whose heartbeat stopped for ``3 x`` this (a worker on
+another machine killed) is failed and redone by the next worker to start a trial."""
+
+
+def open_study(storage: str | None, out: Path, name: str, sampler: Any, directions: list[Any],
+               setup: dict[str, Any], start: dict[str, float]) -> Any:
+    """The study ``name`` in ``storage`` (default: SQLite in ``out``), created if new with the
+    design-rule ``start`` as its first trial, and checked to be of this ``setup``. Workers that
+    start together take turns here (a lock on ``out``): one creates the tables and the
+    study, the others load it. A storage that cannot be opened is a one-line ValueError."""
+    import optuna
+
+    url = storage or f"sqlite:///{(out / 'study.db').resolve()}"
+    where = f"--storage {url}" if storage else f"{out / 'study.db'}"
+    made = not out.exists()
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        with _locked(out), warnings.catch_warnings():
+            # the heartbeat (stale trials of a killed worker fail) is "experimental"
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+            rdb = optuna.storages.RDBStorage(
+                url, heartbeat_interval=HEARTBEAT_SECONDS, grace_period=3 * HEARTBEAT_SECONDS,
+                heartbeat_stale_trial_callback=optuna.storages.RetryHeartbeatStaleTrialCallback(max_retry=1))
+            study = optuna.create_study(study_name=name, storage=rdb, sampler=sampler, load_if_exists=True,
+                                        directions=directions)
+            stored = study.user_attrs.get("setup")
+            if stored is not None and stored != setup:
+                raise ValueError(f"{where}: study {name!r} was run with other settings ({stored}); "
+                                 "use another --out or --storage")
+            study.set_user_attr("setup", setup)
+            if not study.trials:
+                study.enqueue_trial(start)
+    except Exception as err:
+        if made:  # a refused storage leaves no folder behind
+            shutil.rmtree(out, ignore_errors=True)
+        if isinstance(err, ImportError):  # a server URL whose driver is not installed
+            raise ValueError(f"{where}: {err} (a driver for its database, e.g. psycopg2 for postgresql)") from None
+        if type(err).__module__.split(".")[0] not in ("sqlalchemy", "optuna", "sqlite3"):
+            raise
+        cause = getattr(err, "orig", None) or err  # the database's own message, without SQLAlchemy's
+        reason = " ".join(str(cause).split("(Background on this error")[0].split())
+        raise ValueError(f"{where}: not a usable Optuna storage ({reason}); give another --storage, or "
+                         "another --out to start a new study") from None
+    return study
+
+
+@contextmanager
+def _locked(folder: Path) -> Iterator[None]:
+    """An exclusive lock on ``folder`` for the block, between processes (on the folder itself:
+    no lock file is left in it)."""
+    import fcntl
+
+    fd = os.open(folder, os.O_RDONLY)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # releases the lock
+
+
+def redo_dead_trials(study: Any) -> list[int]:
+    """Fail the study's running trials whose worker, on this host, is no longer alive (killed,
+    even by ``kill -9``) and queue each one's parameters again, so the budget counts finished
+    trials only and the dead one is redone; return their numbers. Of workers starting together,
+    only the one whose update succeeds queues a trial again."""
+    import optuna
+
+    host = socket.gethostname()
+    redone = []
+    for trial in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
+        worker_host, _, pid = str(trial.user_attrs.get("worker", "")).rpartition(":")
+        if worker_host != host or not pid.isdigit() or _alive(int(pid)):
+            continue
+        try:
+            study.tell(trial.number, state=optuna.trial.TrialState.FAIL)
+        except (ValueError, RuntimeError):  # finished meanwhile: another worker got there first
+            continue
+        study.enqueue_trial(trial.params or trial.system_attrs.get("fixed_params", {}),
+                            user_attrs={"redo_of": trial.number})
+        redone.append(trial.number)
+    return redone
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
 
 
 def pareto_front(trials: list[Any]) -> list[Any]:
@@ -187,8 +280,9 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
                    holdout: tuple[int, ...], pareto: bool, trials: int, wall: float) -> dict[str, Any]:
     import optuna
 
-    # the budget: a study that holds more trials (another run's) is read up to its first ``trials``
-    finished = [t for t in study.get_trials(states=(optuna.trial.TrialState.COMPLETE,)) if t.number < trials]
+    # the budget: the first ``trials`` complete trials (a study may hold more: another run's, or
+    # those that workers sharing it finished at once)
+    finished = sorted(study.get_trials(states=(optuna.trial.TrialState.COMPLETE,)), key=lambda t: t.number)[:trials]
     front = pareto_front(finished) if pareto else []
     best = min(front or finished, key=lambda t: t.user_attrs["objective"])
     gains = gains_of(best.params, rung)
@@ -207,7 +301,8 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
         "ranges": {d.name: [d.low, d.high, "log" if d.log else "linear"] for d in dims},
         "start": start, "best": gains, "best_trial": best.number,
         "validation": {k: best.user_attrs[k] for k in ("objective", "nrmse", "chattering", "failures")},
-        "start_validation": {k: finished[0].user_attrs[k] for k in ("objective", "nrmse", "chattering", "failures")},
+        "start_validation": {k: _start_trial(finished, dims).user_attrs[k]
+                             for k in ("objective", "nrmse", "chattering", "failures")},
         "holdout": evaluate_gains(rung, gains, sc, holdout) if holdout else None,
         "start_holdout": evaluate_gains(rung, start, sc, holdout) if holdout else None,
     }
@@ -221,6 +316,12 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
     write_text_atomic(out / "summary.json", json.dumps(summary, indent=1))
     plot_progress(finished, pareto, rung, out / "progress.png")
     return summary
+
+
+def _start_trial(finished: list[Any], dims: list[Dimension]) -> Any:
+    """The trial of the design-rule start: the first, unless a killed worker's start was redone later."""
+    start = {d.name: d.start for d in dims}
+    return next((t for t in finished if t.params == start), finished[0])
 
 
 def _write_trials(finished: list[Any], dims: list[Dimension], path: Path) -> None:

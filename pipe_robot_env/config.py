@@ -9,10 +9,12 @@ from __future__ import annotations
 import dataclasses
 import math
 import numbers
+import os
 import types
 import typing
 from collections.abc import Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Literal, TypeVar
 
 from numpy.typing import ArrayLike
@@ -200,3 +202,68 @@ def to_dict(obj: Any) -> Any:
     if isinstance(obj, tuple):
         return [to_dict(v) for v in obj]
     return obj
+
+
+MAX_YAML_BYTES = 1_000_000
+"""Largest YAML file read [bytes]: a scenario, gains file, policy description or run config is a
+few kB at most, so a larger one is refused before it is read."""
+MAX_YAML_DEPTH = 32
+"""Deepest nesting of mappings and lists in a YAML file (a scenario nests four levels); checked
+on the parser's event stream, before any object is built."""
+MAX_YAML_ALIASES = 16
+"""Most aliases (``*name``) in a YAML file: each may repeat a whole subtree, so many of them nest
+into exponentially large data (the "billion laughs")."""
+
+
+def read_yaml(path: str | Path, max_bytes: int = MAX_YAML_BYTES) -> Any:
+    """``yaml.safe_load`` of a file, within ``max_bytes``, ``MAX_YAML_DEPTH`` and
+    ``MAX_YAML_ALIASES`` (all checked before anything is built); every problem, a YAML tag that
+    would build an object included, is a one-line ValueError (without the file's name: callers
+    prefix it)."""
+    import yaml
+
+    path = Path(path)
+    try:
+        if path.stat().st_size > max_bytes:
+            raise ValueError(f"larger than {max_bytes} bytes; not a file of this kind")
+        text = path.read_bytes()
+    except OSError as err:
+        raise ValueError(f"cannot read: {err.strerror or err}") from None
+    try:
+        depth = aliases = 0
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                depth += 1
+                if depth > MAX_YAML_DEPTH:
+                    raise ValueError(f"not valid YAML: nested too deeply (more than {MAX_YAML_DEPTH} levels)")
+            elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                depth -= 1
+            elif isinstance(event, yaml.AliasEvent):
+                aliases += 1
+                if aliases > MAX_YAML_ALIASES:
+                    raise ValueError(f"not valid YAML: more than {MAX_YAML_ALIASES} aliases")
+        return yaml.safe_load(text)
+    except yaml.MarkedYAMLError as err:
+        mark = err.problem_mark or err.context_mark
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        raise ValueError(f"not valid YAML: {err.problem or err.context}{where}") from None
+    except yaml.YAMLError as err:
+        raise ValueError(f"not valid YAML: {' '.join(str(err).split())}") from None
+    except RecursionError:
+        raise ValueError("not valid YAML: nested too deeply") from None
+
+
+def check_writable(path: Path, flag: str, folder: bool = False) -> None:
+    """Refuse, before any work, an output ``path`` (a file, or a folder if ``folder``) that cannot
+    be written: a folder in a file's place or a file in a folder's, a file on its path, or a
+    parent without write permission. Nothing is created; ``flag`` names the option in the error."""
+    what = "folder" if folder else "file"
+    if path.exists() and path.is_dir() != folder:
+        raise ValueError(f"{flag} {path}: a {'file' if folder else 'folder'} is in the way; give a {what}'s path")
+    existing = path if folder and path.is_dir() else path.parent  # a file is renamed into its folder
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir():
+        raise ValueError(f"{flag} {path}: {existing} is a file, so the {what} cannot be made under it")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise ValueError(f"{flag} {path}: {existing} is not writable (permission denied)")

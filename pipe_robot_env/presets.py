@@ -14,7 +14,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from pipe_robot_env.config import Range, from_dict, show
+from pipe_robot_env.config import Range, from_dict, read_yaml, show
 from pipe_robot_env.scenario import (
     HALF_PI,
     ActuatorConfig,
@@ -118,10 +118,6 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
     return from_dict(Scenario, data, base=base)
 
 
-MAX_SCENARIO_FILE_BYTES = 1_000_000
-"""Largest scenario file read [bytes] (a real one is a few hundred)."""
-
-
 def load_scenario(path: str | Path) -> Scenario:
     """A scenario from a YAML file (see ``scenario_from_dict``); every error is one line that
     starts with the file's name."""
@@ -129,7 +125,7 @@ def load_scenario(path: str | Path) -> Scenario:
     if not path.is_file():
         raise ValueError(f"scenario file {str(path)!r} does not exist")
     try:
-        data = _read_yaml(path)
+        data = read_yaml(path)
         if data is None:
             data = {}
         if not isinstance(data, Mapping):
@@ -138,28 +134,6 @@ def load_scenario(path: str | Path) -> Scenario:
         return scenario_from_dict(data)
     except ValueError as err:
         raise ValueError(f"{path}: {err}") from None
-
-
-def _read_yaml(path: Path) -> Any:
-    """``yaml.safe_load`` of the file, its errors turned into one-line ValueErrors."""
-    import yaml
-
-    try:
-        if path.stat().st_size > MAX_SCENARIO_FILE_BYTES:
-            raise ValueError(f"larger than {MAX_SCENARIO_FILE_BYTES} bytes; not a scenario file")
-        text = path.read_bytes()
-    except OSError as err:
-        raise ValueError(f"cannot read: {err.strerror or err}") from None
-    try:
-        return yaml.safe_load(text)
-    except yaml.MarkedYAMLError as err:
-        mark = err.problem_mark or err.context_mark
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        raise ValueError(f"not valid YAML: {err.problem or err.context}{where}") from None
-    except yaml.YAMLError as err:
-        raise ValueError(f"not valid YAML: {' '.join(str(err).split())}") from None
-    except RecursionError:
-        raise ValueError("not valid YAML: nested too deeply") from None
 
 
 def resolve_scenario(scenario: Scenario | str | Path | Mapping[str, Any]) -> Scenario:

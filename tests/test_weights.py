@@ -178,7 +178,7 @@ def _tamper(folder: Path, case: str) -> str:
         return "more than the"
     if case == "malformed yaml":
         desc.write_text("format: [unclosed\n")
-        return "malformed YAML"
+        return "not valid YAML"
     if case == "not a mapping":
         desc.write_text("- a\n- list\n")
         return "must be a mapping"
