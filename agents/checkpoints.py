@@ -11,8 +11,10 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 import os
 import pickle
+import zipfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -38,6 +40,23 @@ def latest_checkpoint(folder: Path) -> Path | None:
 def replay_buffer_path(checkpoint: Path) -> Path:
     """Where the replay buffer saved with ``checkpoint`` is."""
     return checkpoint.with_name(f"model_replay_buffer_{checkpoint_step(checkpoint)}_steps.pkl")
+
+
+POLICY_MODULES = {"stable_baselines3.sac.policies": "sac", "stable_baselines3.td3.policies": "td3",
+                  "stable_baselines3.common.policies": "ppo"}
+"""The module of each algorithm's policy class, as SB3 records it in a saved model."""
+
+
+def saved_algorithm(path: Path) -> str | None:
+    """The algorithm (sac, td3, ppo) a saved SB3 model is of, from the JSON its zip holds (its
+    ``data``: read as text, never unpickled); None if it does not say."""
+    try:
+        with zipfile.ZipFile(path) as archive:
+            data = json.loads(archive.read("data"))
+        module = data["policy_class"]["__module__"]
+    except (OSError, KeyError, TypeError, ValueError, zipfile.BadZipFile):
+        return None
+    return POLICY_MODULES.get(module)
 
 
 def write_whole(path: Path, write: Callable[[io.BufferedIOBase], Any]) -> None:

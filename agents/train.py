@@ -41,6 +41,7 @@ from agents.checkpoints import (
     normalizer_path,
     replay_buffer_path,
     save_checkpoint,
+    saved_algorithm,
     write_whole,
 )
 from agents.flags import command_line, flag_for
@@ -208,7 +209,15 @@ def check_hyperparams(cls: type, config: TrainConfig, params: dict[str, Any]) ->
     """Refuse, naming the flag, an override that is not a hyperparameter of the algorithm (nor
     one this module reads itself)."""
     own = {"n_timesteps", "n_envs", "policy", "noise_type", "noise_std"}
-    accepted = set(inspect.signature(cls.__init__).parameters) - {"self", "env", "kwargs"}
+    accepted: set[str] = set()
+    for klass in cls.__mro__:  # a subclass's (*args, **kwargs) hands the rest on to its base's
+        if "__init__" not in vars(klass):
+            continue
+        parameters = inspect.signature(klass.__init__).parameters.values()
+        accepted |= {p.name for p in parameters if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)}
+        if not any(p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD) for p in parameters):
+            break
+    accepted -= {"self", "env"}
     unknown = sorted(set(config.hyperparams) - accepted - own)
     if unknown:
         raise ValueError(f"{flag_for(TrainConfig, 'hyperparams')}: {', '.join(map(repr, unknown))} is not a "
@@ -258,6 +267,11 @@ def train(config: TrainConfig, callbacks: Sequence[BaseCallback] = (), log: Call
     checkpoints = out / "checkpoints"
     wall_offset = None
     if latest is not None:
+        of = saved_algorithm(latest)
+        if of is not None and of != config.algo:
+            raise ValueError(f"{latest}: a {of} checkpoint, which cannot be resumed as a {config.algo} run (was "
+                             f"{out / 'config.yaml'} edited?); give {flag_for(TrainConfig, 'algo')} {of}, or "
+                             f"another {flag_for(TrainConfig, 'out')} to start over")
         try:
             model = cls.load(latest, env=env, device=config.device, tensorboard_log=str(out / "tb"))
         except (ValueError, KeyError, TypeError, AssertionError) as err:

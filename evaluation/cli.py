@@ -183,6 +183,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     kept (see docs/reliability.md)."""
     args = _parser().parse_args(argv)
     missing = missing_extra(args)
+    if missing is None and getattr(args, "workers", None) is not None and args.workers < 1:
+        missing = f"--workers must be >= 1, got {args.workers}"
     if missing is not None:
         print(f"pipe-robot {args.command}: error: {missing}", file=sys.stderr)
         return 2

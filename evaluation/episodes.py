@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from agents.registry import all_controllers, make_controller
-from agents.weights import DESCRIPTION_FILE
+from agents.weights import DESCRIPTION_FILE, load_policy
 from baselines import CONTROLLERS as CLASSICAL
 from baselines import ControllerGains
 from evaluation.metrics import episode_metrics
@@ -22,12 +22,16 @@ GainsLike = ControllerGains | dict[str, Any] | str | None
 
 def check_controllers(names: list[str]) -> None:
     """Refuse, in one line, names that are neither in the controller registry nor a folder
-    holding a weights-only policy (a run's ``policy.yaml``)."""
+    holding a weights-only policy (a run's ``policy.yaml``), and a folder whose policy does not
+    load (its weights missing or damaged): before any work or any file is written."""
     registry = all_controllers()
     unknown = [n for n in names if n not in registry and not (Path(n) / DESCRIPTION_FILE).is_file()]
     if unknown:
         raise ValueError(f"unknown controller(s) {', '.join(unknown)}; valid: {', '.join(registry)}, or a folder "
                          f"holding a weights-only policy ({DESCRIPTION_FILE})")
+    for name in names:
+        if name not in registry:
+            load_policy(name)
 
 
 def episode_rows(controller: str | Any, scenario: Scenario | str, seeds: list[int], *, gains: GainsLike = None,

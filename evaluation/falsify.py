@@ -39,7 +39,10 @@ from typing import Any
 import numpy as np
 import yaml
 
-from evaluation.episodes import GainsLike, episode_rows
+from baselines import CONTROLLERS as CLASSICAL
+from baselines import default_gains, load_gains
+from evaluation.episodes import GainsLike, check_controllers, episode_rows
+from evaluation.results import NUMBER, check_fields, read_jsonl, write_text_atomic
 from pipe_robot_env.config import Range
 from pipe_robot_env.presets import load_scenario, resolve_scenario
 from pipe_robot_env.scenario import REFERENCE_KINDS, Scenario
@@ -124,6 +127,13 @@ def falsify(controller: str, scenario: Scenario | str, budget: int, out: str | P
     (``controller``: a registry name, or a folder holding a weights-only policy, such as a run's)
     (whole generations), beside as many random episodes; write the results under ``out`` and
     return the summary (also in ``out/summary.json``)."""
+    check_controllers([controller])
+    if gains is not None:  # a bad gains file is refused here, before the folder is written
+        if controller not in CLASSICAL:
+            raise ValueError(f"--gains applies to the classical controllers ({', '.join(CLASSICAL)}), not to "
+                             f"{controller!r}")
+        if isinstance(gains, (str, Path)):
+            load_gains(gains, default_gains(controller))
     sc = resolve_scenario(scenario)
     if episode_time is not None:
         sc = sc.replace(episode_time=float(episode_time))
@@ -150,7 +160,7 @@ def falsify(controller: str, scenario: Scenario | str, budget: int, out: str | P
         return [{k: r[k] for k in KEPT_FIELDS} | {"cost": cost(r, T)} for r in rows]
 
     es = _strategy(len(dims), pop, seed)
-    search = _Record(out / "search.jsonl")
+    search = _Record(out / "search.jsonl", "u")
     if search.lines:  # a changed controller (new weights, gains) or plant would resume another search
         first = search.lines[0]
         again = evaluate([seed] * pop, [pin(sc, dims, u) for u in first["u"]])
@@ -173,7 +183,7 @@ def falsify(controller: str, scenario: Scenario | str, budget: int, out: str | P
         search.append({"generation": g, "u": asked.tolist(), "rows": rows,
                        "seconds": time.perf_counter() - tic + search.seconds})
         log(f"{controller}: generation {g + 1}/{generations}, worst cost so far {search.worst_cost:.4g}")
-    random = _Record(out / "random.jsonl")
+    random = _Record(out / "random.jsonl", "seeds")
     tic = time.perf_counter()
     for g in range(len(random.lines), generations):
         seeds = list(range(seed + 1 + g * pop, seed + 1 + (g + 1) * pop))
@@ -236,7 +246,13 @@ def _claim(out: Path, settings: dict[str, Any], overwrite: bool) -> None:
     """Start ``out``, or check that its record is this search's (then it resumes)."""
     path = out / "falsify.json"
     if path.is_file() and not overwrite:
-        before = json.loads(path.read_text())
+        try:
+            before = json.loads(path.read_text())
+        except (ValueError, RecursionError):
+            before = None
+        if not isinstance(before, dict):
+            raise ValueError(f"{path}: not a search's settings (damaged); give another --out, or --overwrite to "
+                             "start again")
         for key, value in settings.items():
             if json.loads(json.dumps(value)) != before.get(key):
                 raise ValueError(f"{out} holds a search with another {key}; give another --out, or --overwrite "
@@ -249,19 +265,32 @@ def _claim(out: Path, settings: dict[str, Any], overwrite: bool) -> None:
     _write_atomic(path, json.dumps(settings, indent=1))
 
 
+ROW_FIELDS = {"cost": NUMBER, "nrmse": NUMBER, "chattering": NUMBER, "failed": (bool,)}
+"""The fields of a recorded episode that the search reads back."""
+
+
+def _check_generation(line: Any, where: str, kind: str) -> None:
+    """Refuse a record's line that is not one whole generation: its number, ``kind`` (``u``, the
+    points asked, or ``seeds``) and one row per episode."""
+    check_fields(line, where, {"generation": (int,), kind: (list,), "rows": (list,), "seconds": NUMBER},
+                 "a generation of the search")
+    if len(line[kind]) != len(line["rows"]) or not line["rows"]:
+        raise ValueError(f"{where}: {len(line[kind])} {kind} for {len(line['rows'])} rows; the record is damaged")
+    for k, row in enumerate(line["rows"]):
+        check_fields(row, f"{where}: rows[{k}]", ROW_FIELDS, "an episode of the search")
+    if kind == "u" and not all(isinstance(u, list) and all(isinstance(v, NUMBER) for v in u) for u in line["u"]):
+        raise ValueError(f"{where}: u must be lists of numbers (the quantiles asked)")
+
+
 class _Record:
     """One JSON line per finished generation. A line cut short by a stop is dropped on reading."""
 
-    def __init__(self, path: Path):
+    def __init__(self, path: Path, kind: str):
         self.path = path
         self.lines: list[dict[str, Any]] = []
         if path.is_file():
-            text = path.read_text()
-            for line in text.splitlines(keepends=True):
-                if not line.endswith("\n"):
-                    break
-                self.lines.append(json.loads(line))
-            path.write_text("".join(json.dumps(x) + "\n" for x in self.lines))
+            self.lines = read_jsonl(path, lambda line, where: _check_generation(line, where, kind), cut_tail=True)
+            write_text_atomic(path, "".join(json.dumps(x) + "\n" for x in self.lines))
 
     def append(self, line: dict[str, Any]) -> None:
         with self.path.open("a") as f:

@@ -6,7 +6,9 @@ those of an error at the bound on every tick (``rmse = envelope``, ``iae = envel
 ``itae = envelope * T^2 / 2``, never settled): no completed episode can score worse, since it
 never left the envelope, so a failure never looks better than a completed episode. Energy and
 saturation count the lost ticks at the limits. ``failed``, ``failure_time`` and
-``termination_reason`` say what happened and when.
+``termination_reason`` say what happened and when. A state that ran away before its episode
+ended (errors of 1e200) leaves every field finite: the RMS are taken without overflow, and the
+observer's figures are None (as ``settling``) when it had no settled, finite stretch to measure.
 
 Units: errors in m and rad; ``energy`` = integral of sum_j (tau_j / tau_max_j)^2 dt [s] (both
 joints on one scale); ``chattering`` = total variation of tau_j / tau_max_j per second of the
@@ -95,8 +97,11 @@ def episode_metrics(traces: Traces) -> list[dict[str, Any]]:
             settled = int(round(NDO_SETTLE / dt))
             d = traces.disturbance[valid, i][settled:]
             d_err = traces.d_hat[valid, i][settled:] - d
-            row["ndo_rmse_x"], row["ndo_rmse_theta"] = _rms(d_err[:, 0]), _rms(d_err[:, 1])
-            row["d_rms_x"], row["d_rms_theta"] = _rms(d[:, 0]), _rms(d[:, 1])
+            if len(d) and np.isfinite(d_err).all():
+                row["ndo_rmse_x"], row["ndo_rmse_theta"] = _rms(d_err[:, 0]), _rms(d_err[:, 1])
+                row["d_rms_x"], row["d_rms_theta"] = _rms(d[:, 0]), _rms(d[:, 1])
+            else:  # failed before the observer settled, or its estimate blew up: nothing to measure
+                row["ndo_rmse_x"] = row["ndo_rmse_theta"] = row["d_rms_x"] = row["d_rms_theta"] = None
         rows.append(row)
     return rows
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+import zipfile
 from collections import defaultdict
 from collections.abc import Callable
 from pathlib import Path
@@ -72,23 +73,78 @@ def part_problem(parts: Path, key: str, controller: str, seeds: tuple[int, ...])
     try:
         with np.load(traces_path) as data:
             data.files  # noqa: B018  (reads the archive's directory: a truncated file fails here)
-    except (OSError, ValueError, EOFError) as err:
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as err:
         return f"{traces_path}: unreadable ({err})"
     return None
 
 
+Check = Callable[[Any, str], None]
+"""Refuses (a one-line ValueError starting with ``where``) a parsed line that is not a record."""
+
+NUMBER = (int, float)
+ROW_FIELDS: dict[str, tuple[type, ...]] = {
+    "seed": (int,), "scenario": (str,), "controller": (str,), "failed": (bool,),
+    "nrmse": NUMBER, "rmse_x": NUMBER, "rmse_theta": NUMBER, "chattering": NUMBER, "energy": NUMBER,
+    "saturation": NUMBER, "max_err_x": NUMBER, "max_err_theta": NUMBER,
+}
+"""The fields every episode row holds, with their JSON types; other numeric fields, when a row
+has them, are numbers or null."""
+
+
+def check_fields(record: Any, where: str, fields: dict[str, tuple[type, ...]], what: str) -> None:
+    """Refuse a record that is not a JSON object holding ``fields`` of their types."""
+    if not isinstance(record, dict):
+        raise ValueError(f"{where}: not a JSON object ({what})")
+    for key, kinds in fields.items():
+        value = record.get(key)
+        if key not in record:
+            raise ValueError(f"{where}: no {key!r} field ({what} has one); the file is damaged or not one of "
+                             "pipe-robot's")
+        if not isinstance(value, kinds) or (isinstance(value, bool) and bool not in kinds):
+            raise ValueError(f"{where}: {key!r} must be {' or '.join(k.__name__ for k in kinds)}, got "
+                             f"{type(value).__name__}")
+
+
+def check_row(row: Any, where: str) -> None:
+    """Refuse what is not an episode's row of ``pipe-robot evaluate``."""
+    check_fields(row, where, ROW_FIELDS, "an episode's row")
+    for key, value in row.items():
+        if key not in ROW_FIELDS and (key.startswith(("rmse", "ndo_", "iae", "itae", "settling", "max_err"))
+                                      or key in ("failure_time", "severity", "duration")):
+            if value is not None and (isinstance(value, bool) or not isinstance(value, NUMBER)):
+                raise ValueError(f"{where}: {key!r} must be a number or null, got {type(value).__name__}")
+
+
+def read_jsonl(path: Path, check: Check | None = None, cut_tail: bool = False) -> list[Any]:
+    """The records of a .jsonl file, each passed to ``check`` with its ``file:line``; a damaged
+    line is a ValueError naming the file and line. ``cut_tail``: a last line without its newline
+    (a write stopped midway) is dropped instead."""
+    try:
+        text = path.read_text()
+    except UnicodeDecodeError:
+        raise ValueError(f"{path}: not a text file of JSON lines") from None
+    lines = text.splitlines(keepends=True)
+    if cut_tail and lines and not lines[-1].endswith("\n"):
+        lines.pop()
+    records = []
+    for number, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            record = json.loads(line)
+        except (json.JSONDecodeError, RecursionError) as err:
+            reason = err.msg if isinstance(err, json.JSONDecodeError) else "nested too deeply"
+            raise ValueError(f"{path}:{number}: not a complete JSON row ({reason})") from None
+        if check is not None:
+            check(record, f"{path}:{number}")
+        records.append(record)
+    return records
+
+
 def read_results(path: Path) -> list[dict[str, Any]]:
-    """The rows of a .jsonl file; a damaged line is a ValueError naming the file and line."""
-    rows = []
-    with path.open() as f:
-        for number, line in enumerate(f, 1):
-            if not line.strip():
-                continue
-            try:
-                rows.append(json.loads(line))
-            except json.JSONDecodeError as err:
-                raise ValueError(f"{path}:{number}: not a complete JSON row ({err.msg})") from None
-    return rows
+    """The episode rows of a .jsonl file; a damaged line, or one without a row's fields, is a
+    ValueError naming the file and line."""
+    return read_jsonl(path, check_row)
 
 
 def group(rows: list[dict[str, Any]]) -> dict[tuple[str, str], list[dict[str, Any]]]:
@@ -103,10 +159,18 @@ def traces_of(out: Path, scenario: str) -> dict[str, dict[str, np.ndarray]]:
     safe = safe_name(scenario)
     found = {}
     for npz in sorted((out / "parts").glob(f"*_{safe}__*.npz")):
-        with np.load(npz) as data:
-            # parts written before the name was kept in them are named after their controller
-            controller = str(data["controller"]) if "controller" in data.files else npz.stem.split("__", 1)[1]
-            found[controller] = {k: data[k] for k in data.files if k != "controller"}
+        try:
+            with np.load(npz) as data:
+                # parts written before the name was kept in them are named after their controller
+                controller = str(data["controller"]) if "controller" in data.files else npz.stem.split("__", 1)[1]
+                found[controller] = {k: data[k] for k in data.files if k != "controller"}
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as err:
+            raise ValueError(f"{npz}: unreadable traces ({' '.join(str(err).split())}); run the evaluation "
+                             "again to redo its job") from None
+        missing = sorted({"time", "q", "q_ref", "tau", "tau_max", "disturbance", "d_hat", "k_hat"}
+                         - set(found[controller]))
+        if missing:
+            raise ValueError(f"{npz}: traces without {', '.join(missing)}; run the evaluation again to redo its job")
     return found
 
 

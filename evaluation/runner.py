@@ -35,7 +35,7 @@ from baselines import default_gains, load_gains
 from evaluation.episodes import check_controllers, episode_rows
 from evaluation.results import part_problem, safe_name, save_part, write_text_atomic
 from evaluation.suites import SuiteScenario
-from pipe_robot_env.config import to_dict
+from pipe_robot_env.config import check_writable, to_dict
 from pipe_robot_env.scenario import Scenario
 
 TRACE_EVERY = 10
@@ -121,11 +121,17 @@ def evaluate(entries: list[SuiteScenario], controllers: list[str], seeds: list[i
     if backend == "ray":
         _import_ray()
     check_controllers(controllers)
+    check_writable(out, "--out", folder=True)
     jobs = make_jobs(entries, controllers, seeds, resolve_gains(gains, controllers))
     wanted = manifest(jobs, seeds, label)
     manifest_path, parts = out / "manifest.json", out / "parts"
     if manifest_path.exists() and not overwrite:
-        if json.loads(manifest_path.read_text()) != wanted:
+        try:
+            held = json.loads(manifest_path.read_text())
+        except (ValueError, RecursionError):
+            raise ValueError(f"{manifest_path}: damaged (not the JSON of a run's arguments); pass --overwrite to "
+                             "start again, or choose another --out") from None
+        if held != wanted:
             raise ValueError(f"{out} holds results of different arguments; pass --overwrite to replace them, "
                              "or choose another --out")
     out.mkdir(parents=True, exist_ok=True)
