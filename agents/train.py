@@ -213,7 +213,7 @@ def check_hyperparams(cls: type, config: TrainConfig, params: dict[str, Any]) ->
     for klass in cls.__mro__:  # a subclass's (*args, **kwargs) hands the rest on to its base's
         if "__init__" not in vars(klass):
             continue
-        parameters = inspect.signature(klass.__init__).parameters.values()
+        parameters = inspect.signature(vars(klass)["__init__"]).parameters.values()
         accepted |= {p.name for p in parameters if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)}
         if not any(p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD) for p in parameters):
             break

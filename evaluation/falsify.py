@@ -290,9 +290,14 @@ class _Record:
         self.lines: list[dict[str, Any]] = []
         if path.is_file():
             self.lines = read_jsonl(path, lambda line, where: _check_generation(line, where, kind), cut_tail=True)
-            write_text_atomic(path, "".join(json.dumps(x) + "\n" for x in self.lines))
+        # a cut line is dropped from the file when the next generation is appended (not before:
+        # a search refused after reading its records leaves them as they were)
+        self._whole = not path.is_file() or path.read_text().endswith("\n") or not path.stat().st_size
 
     def append(self, line: dict[str, Any]) -> None:
+        if not self._whole:
+            write_text_atomic(self.path, "".join(json.dumps(x) + "\n" for x in self.lines))
+            self._whole = True
         with self.path.open("a") as f:
             f.write(json.dumps(line) + "\n")
         self.lines.append(line)

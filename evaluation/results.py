@@ -12,7 +12,7 @@ import os
 import tempfile
 import zipfile
 from collections import defaultdict
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -91,7 +91,7 @@ ROW_FIELDS: dict[str, tuple[type, ...]] = {
 has them, are numbers or null."""
 
 
-def check_fields(record: Any, where: str, fields: dict[str, tuple[type, ...]], what: str) -> None:
+def check_fields(record: Any, where: str, fields: Mapping[str, tuple[type, ...]], what: str) -> None:
     """Refuse a record that is not a JSON object holding ``fields`` of their types."""
     if not isinstance(record, dict):
         raise ValueError(f"{where}: not a JSON object ({what})")
