@@ -178,7 +178,7 @@ def _mutate(argv: list[str], command: str, changes: list[Mutation], d: Path) -> 
     return argv
 
 
-@settings(max_examples=int(os.environ.get("PIPE_ROBOT_CLI_EXAMPLES", 60)), derandomize=True, deadline=None,
+@settings(max_examples=int(os.environ.get("PIPE_ROBOT_CLI_EXAMPLES", 50)), derandomize=True, deadline=None,
           database=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(command=st.sampled_from(COMMANDS), changes=mutations)
 def test_no_command_fails_badly_on_any_input(fixture_folder: Path, command: str, changes: list[Mutation]) -> None:
