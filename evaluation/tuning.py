@@ -21,11 +21,17 @@ worker, a seeded study is reproducible.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
 import math
+import os
+import shutil
+import socket
 import time
 import warnings
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -38,6 +44,7 @@ from baselines import CONTROLLERS, ControllerGains, gains_from_dict
 from evaluation.episodes import episode_rows
 from evaluation.plots import pyplot, save_figure
 from evaluation.results import write_text_atomic
+from pipe_robot_env.config import check_writable
 from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.protocol import TUNING_HOLDOUT_SEEDS, TUNING_SEEDS, TUNING_TRIALS
 from pipe_robot_env.scenario import Scenario
@@ -211,12 +218,14 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = TUNING
     if overlap:
         raise ValueError(f"the validation and held-out seeds overlap ({len(overlap)} seeds, e.g. {min(overlap)})")
     sc = resolve_scenario(scenario)
-    out.mkdir(parents=True, exist_ok=True)
+    check_writable(out, "--out", folder=True)
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     url = storage or f"sqlite:///{(out / 'study.db').resolve()}"
-    with warnings.catch_warnings():  # the heartbeat (stale trials of a killed worker fail) is "experimental"
-        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-        rdb = optuna.storages.RDBStorage(url, heartbeat_interval=60, grace_period=180)
+    where = f"--storage {url}" if storage else f"{out / 'study.db'}"
+    made = not out.exists()
+    out.mkdir(parents=True, exist_ok=True)
+    with _storage_errors(where, out if made else None):
+        rdb = open_storage(url, out)
     recorded = {"scenario": sc.name, "seeds": list(seeds), "chatter_weight": CHATTER_WEIGHT, "decades": DECADES,
                 "method": method}
 
@@ -226,10 +235,11 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = TUNING
     started = time.perf_counter()
     base = f"{rung}-{'cma' if method == 'cma' else 'pareto' if pareto else 'single'}"
     if method == "cma":
-        study, dims = _cma_search(rdb, base, search_space(rung, sc), trials, evaluate, recorded, url, sampler_seed)
+        study, dims = _cma_search(rdb, base, search_space(rung, sc), trials, evaluate, recorded, where, out,
+                                  sampler_seed)
     else:
-        study, dims = _tpe_search(rdb, base, search_space(rung, sc), sc, trials, evaluate, recorded, url, pareto,
-                                  sampler_seed, progress)
+        study, dims = _tpe_search(rdb, base, search_space(rung, sc), sc, trials, evaluate, recorded, where, out,
+                                  pareto, sampler_seed, progress)
     wall = time.perf_counter() - started
     return _write_outputs(study, rung, sc, dims, out, seeds, holdout, pareto, trials, wall, _stage_starts(rdb, base))
 
@@ -249,16 +259,25 @@ def _latest_stage(rdb: Any, base: str) -> int:
 
 
 def _open_stage(rdb: Any, name: str, directions: list[Any], sampler: Any, recorded: dict[str, Any],
-                url: str) -> Any:
+                where: str, out: Path, initial: list[Dimension] | None = None, held: bool = False) -> Any:
+    """The study ``name``, created if new, checked to be of this setup; a first stage
+    (``initial``: its ranges) gets the design-rule start as its first trial. Workers that start
+    together take turns here (a lock on ``out``, unless the caller ``held`` it already): one
+    creates it, the others load it."""
     import optuna
 
-    study = optuna.create_study(study_name=name, storage=rdb, sampler=sampler, load_if_exists=True,
-                                directions=directions)
-    stored = study.user_attrs.get("setup")
-    if stored is not None and stored != recorded:
-        raise ValueError(f"{url}: study {name!r} was run with other settings ({stored}); "
-                         "use another --out or --storage")
-    study.set_user_attr("setup", recorded)
+    with _storage_errors(where, None), (contextlib.nullcontext() if held else _locked(out)):
+        study = optuna.create_study(study_name=name, storage=rdb, sampler=sampler, load_if_exists=True,
+                                    directions=directions)
+        stored = study.user_attrs.get("setup")
+        if stored is not None and stored != recorded:
+            raise ValueError(f"{where}: study {name!r} was run with other settings ({stored}); "
+                             "use another --out or --storage")
+        study.set_user_attr("setup", recorded)
+        if initial is not None and "ranges" not in study.user_attrs:
+            study.enqueue_trial({d.name: d.start for d in initial})
+            study.set_user_attr("first_trial", 0)
+            study.set_user_attr("ranges", _ranges_attr(initial))
     return study
 
 
@@ -273,7 +292,7 @@ def _distributions(dims: list[Dimension]) -> dict[str, Any]:
 
 
 def _tpe_search(rdb: Any, base: str, initial: list[Dimension], sc: Scenario, trials: int, evaluate: Any,
-                recorded: dict[str, Any], url: str, pareto: bool, sampler_seed: int,
+                recorded: dict[str, Any], where: str, out: Path, pareto: bool, sampler_seed: int,
                 progress: bool) -> tuple[Any, list[Dimension]]:
     """The TPE study in stages: each stage's ranges are the last one's, widened where its best
     trial bound; a new stage starts with every finished trial of the last. Workers of one study
@@ -288,15 +307,13 @@ def _tpe_search(rdb: Any, base: str, initial: list[Dimension], sc: Scenario, tri
         # sampler serves one study, so each stage has its own, seeded from the stage
         sampler = optuna.samplers.TPESampler(seed=sampler_seed + stage, multivariate=True,
                                              n_startup_trials=STARTUP_TRIALS)
-        study = _open_stage(rdb, _stage_name(base, stage), list(directions), sampler, recorded, url)
-        if stage == 0 and "ranges" not in study.user_attrs:
-            study.set_user_attr("ranges", _ranges_attr(initial))
-            study.set_user_attr("first_trial", 0)
-            study.enqueue_trial({d.name: d.start for d in initial})
+        study = _open_stage(rdb, _stage_name(base, stage), list(directions), sampler, recorded, where, out,
+                            initial if stage == 0 else None)
         dims = [Dimension(*row) for row in study.user_attrs["ranges"]]
         moved: list[list[Dimension]] = []
 
         def objective(trial: Any, dims: list[Dimension] = dims) -> Any:
+            trial.set_user_attr("worker", WORKER)
             params = {d.name: trial.suggest_float(d.name, d.low, d.high, log=d.log) for d in dims}
             s = evaluate(params)
             for key, value in s.items():
@@ -318,43 +335,46 @@ def _tpe_search(rdb: Any, base: str, initial: list[Dimension], sc: Scenario, tri
                 moved.append(wider)
                 study.stop()
 
+        redo_dead_trials(study)
         if len(study.get_trials(deepcopy=False, states=(complete,))) < trials:
             # MaxTrialsCallback shares the budget between the workers of one study
             study.optimize(objective, callbacks=[optuna.study.MaxTrialsCallback(trials, states=(complete,)), follow],
                            show_progress_bar=progress)
         if moved:
-            _next_stage(rdb, base, stage, study, moved[0], list(directions), recorded, url)
+            _next_stage(rdb, base, stage, study, moved[0], list(directions), recorded, where, out)
         elif _latest_stage(rdb, base) == stage:
             return study, dims
         stage += 1
 
 
 def _next_stage(rdb: Any, base: str, stage: int, study: Any, dims: list[Dimension], directions: list[Any],
-                recorded: dict[str, Any], url: str) -> None:
+                recorded: dict[str, Any], where: str, out: Path) -> None:
     """Open stage ``stage + 1`` with the ranges ``dims`` and a copy of every finished trial,
     unless another worker opened it first (its ranges then stand)."""
     import optuna
 
-    nxt = _open_stage(rdb, _stage_name(base, stage + 1), directions, None, recorded, url)
-    if "ranges" in nxt.user_attrs:
-        return
-    nxt.set_user_attr("ranges", _ranges_attr(dims))
-    finished = sorted(study.get_trials(states=(optuna.trial.TrialState.COMPLETE,)), key=lambda t: t.number)
-    nxt.set_user_attr("first_trial", len(finished))
-    dists = _distributions(dims)
-    nxt.add_trials([optuna.trial.create_trial(params=t.params, distributions=dists, values=t.values,
-                                              user_attrs=t.user_attrs) for t in finished])
+    with _locked(out):
+        nxt = _open_stage(rdb, _stage_name(base, stage + 1), directions, None, recorded, where, out, held=True)
+        if "ranges" in nxt.user_attrs:
+            return
+        finished = sorted(study.get_trials(states=(optuna.trial.TrialState.COMPLETE,)), key=lambda t: t.number)
+        dists = _distributions(dims)
+        nxt.add_trials([optuna.trial.create_trial(params=t.params, distributions=dists, values=t.values,
+                                                  user_attrs=t.user_attrs) for t in finished])
+        nxt.set_user_attr("first_trial", len(finished))
+        nxt.set_user_attr("ranges", _ranges_attr(dims))  # last: a stage with ranges holds its trials
 
 
 def _cma_search(rdb: Any, name: str, dims: list[Dimension], trials: int, evaluate: Any, recorded: dict[str, Any],
-                url: str, sampler_seed: int) -> tuple[Any, list[Dimension]]:
+                where: str, out: Path, sampler_seed: int) -> tuple[Any, list[Dimension]]:
     """CMA-ES over the ranges mapped to the unit cube, each evaluation stored as a trial of the
     study. A resumed search replays the stored evaluations into a CMA-ES of the same seed, which
     then asks the same points: it ends where an uninterrupted one does. One worker per search."""
     import cma
     import optuna
 
-    study = _open_stage(rdb, name, ["minimize"], optuna.samplers.RandomSampler(seed=sampler_seed), recorded, url)
+    study = _open_stage(rdb, name, ["minimize"], optuna.samplers.RandomSampler(seed=sampler_seed), recorded, where,
+                        out)
     stored = sorted(study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,)),
                     key=lambda t: t.number)
     dists = _distributions(dims)
@@ -379,6 +399,94 @@ def _cma_search(rdb: Any, name: str, dims: list[Dimension], trials: int, evaluat
     return study, dims
 
 
+WORKER = f"{socket.gethostname()}:{os.getpid()}"
+"""Who runs a trial (recorded with it): a later worker on the same host redoes the trials of a
+worker that died (``redo_dead_trials``)."""
+HEARTBEAT_SECONDS = 60
+"""A running trial's heartbeat: a trial whose heartbeat stopped for ``3 x`` this (a worker on
+another machine killed) is failed and redone by the next worker to start a trial."""
+
+
+def open_storage(url: str, out: Path) -> Any:
+    """Optuna's storage at ``url``, its tables created if new. Workers that start together take
+    turns here (a lock on ``out``): one creates the tables, the others find them. Running trials
+    beat a heartbeat, so a worker on another machine that died has its trial failed and redone."""
+    import optuna
+
+    with _locked(out), warnings.catch_warnings():
+        # the heartbeat (stale trials of a killed worker fail) is "experimental"
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        return optuna.storages.RDBStorage(
+            url, heartbeat_interval=HEARTBEAT_SECONDS, grace_period=3 * HEARTBEAT_SECONDS,
+            heartbeat_stale_trial_callback=optuna.storages.RetryHeartbeatStaleTrialCallback(max_retry=1))
+
+
+@contextmanager
+def _storage_errors(where: str, made: Path | None) -> Iterator[None]:
+    """A storage that cannot be opened or read becomes a one-line ValueError naming it; ``made``,
+    a folder this run created for it, is removed (a refused storage leaves nothing behind)."""
+    try:
+        yield
+    except Exception as err:
+        if made is not None:
+            shutil.rmtree(made, ignore_errors=True)
+        if isinstance(err, ImportError):  # a server URL whose driver is not installed
+            raise ValueError(f"{where}: {err} (a driver for its database, e.g. psycopg2 for postgresql)") from None
+        if type(err).__module__.split(".")[0] not in ("sqlalchemy", "optuna", "sqlite3"):
+            raise
+        cause = getattr(err, "orig", None) or err  # the database's own message, without SQLAlchemy's
+        reason = " ".join(str(cause).split("(Background on this error")[0].split())
+        raise ValueError(f"{where}: not a usable Optuna storage ({reason}); give another --storage, or "
+                         "another --out to start a new study") from None
+
+
+@contextmanager
+def _locked(folder: Path) -> Iterator[None]:
+    """An exclusive lock on ``folder`` for the block, between processes (on the folder itself:
+    no lock file is left in it)."""
+    import fcntl
+
+    fd = os.open(folder, os.O_RDONLY)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # releases the lock
+
+
+def redo_dead_trials(study: Any) -> list[int]:
+    """Fail the study's running trials whose worker, on this host, is no longer alive (killed,
+    even by ``kill -9``) and queue each one's parameters again, so the budget counts finished
+    trials only and the dead one is redone; return their numbers. Of workers starting together,
+    only the one whose update succeeds queues a trial again."""
+    import optuna
+
+    host = socket.gethostname()
+    redone = []
+    for trial in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
+        worker_host, _, pid = str(trial.user_attrs.get("worker", "")).rpartition(":")
+        if worker_host != host or not pid.isdigit() or _alive(int(pid)):
+            continue
+        try:
+            study.tell(trial.number, state=optuna.trial.TrialState.FAIL)
+        except (ValueError, RuntimeError):  # finished meanwhile: another worker got there first
+            continue
+        study.enqueue_trial(trial.params or trial.system_attrs.get("fixed_params", {}),
+                            user_attrs={"redo_of": trial.number})
+        redone.append(trial.number)
+    return redone
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
+
+
 def pareto_front(trials: list[Any]) -> list[Any]:
     """The trials no other trial dominates on (normalized RMSE, chattering), by RMSE."""
     points = np.array([[t.user_attrs["nrmse"], t.user_attrs["chattering"]] for t in trials])
@@ -392,8 +500,9 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
                    widened_at: list[int]) -> dict[str, Any]:
     import optuna
 
-    # the budget: a study that holds more trials (another run's) is read up to its first ``trials``
-    finished = [t for t in study.get_trials(states=(optuna.trial.TrialState.COMPLETE,)) if t.number < trials]
+    # the budget: the first ``trials`` complete trials (a study may hold more: another run's, or
+    # those that workers sharing it finished at once)
+    finished = sorted(study.get_trials(states=(optuna.trial.TrialState.COMPLETE,)), key=lambda t: t.number)[:trials]
     front = pareto_front(finished) if pareto else []
     best = min(front or finished, key=lambda t: t.user_attrs["objective"])
     gains = gains_of(best.params, rung)

@@ -178,7 +178,7 @@ def _tamper(folder: Path, case: str) -> str:
         return "more than the"
     if case == "malformed yaml":
         desc.write_text("format: [unclosed\n")
-        return "malformed YAML"
+        return "not valid YAML"
     if case == "not a mapping":
         desc.write_text("- a\n- list\n")
         return "must be a mapping"
@@ -227,8 +227,9 @@ def test_shipped_agents_on_antsmc_ndo_were_trained_on_its_tuned_gains(name: str)
     tuned = default_gains("antsmc_ndo")
     assert tuned.to_dict() != ControllerGains().to_dict()
     base_gains = yaml.safe_load((PRETRAINED_DIR / name / "config.yaml").read_text())["config"].get("base_gains")
-    expected = tuned if base_gains is None else load_gains(ROOT / base_gains, tuned)
-    assert recorded["gains"] == expected.to_dict()
+    expected = (tuned if base_gains is None else load_gains(ROOT / base_gains, tuned)).to_dict()
+    # groups added to the gains after the agent was written (other rungs' own) are not in its file
+    assert recorded["gains"] == {group: expected[group] for group in recorded["gains"]}
 
 
 def test_residual_agent_builds_its_base_from_the_recorded_gains(agent_copy: Path) -> None:
@@ -238,9 +239,13 @@ def test_residual_agent_builds_its_base_from_the_recorded_gains(agent_copy: Path
     def keys(d: dict) -> set:
         return {(k, sub) for k, v in d.items() for sub in (v if isinstance(v, dict) else [None])}
 
-    assert keys(recorded["gains"]) == keys(ControllerGains().to_dict())  # every gain written out
+    every = ControllerGains().to_dict()
+    read = {"observer", "ndo", "sliding", "adaptive"}  # what antsmc_ndo reads: each written out whole
+    assert read <= set(recorded["gains"]) <= set(every)
+    assert keys({g: recorded["gains"][g] for g in read}) == keys({g: every[g] for g in read})
     shipped = make_controller("residual_sac", "randomized", 1)
-    assert shipped.base.name == "antsmc_ndo" and shipped.base.gains.to_dict() == recorded["gains"]
+    built = shipped.base.gains.to_dict()
+    assert shipped.base.name == "antsmc_ndo" and {g: built[g] for g in recorded["gains"]} == recorded["gains"]
     # a description whose gains differ from the package defaults gets those gains, not the defaults
     desc = yaml.safe_load((agent_copy / DESCRIPTION_FILE).read_text())
     desc["base_controller"]["gains"]["sliding"]["phi"] = [0.07, 0.2]
@@ -249,7 +254,8 @@ def test_residual_agent_builds_its_base_from_the_recorded_gains(agent_copy: Path
     from agents.policies import LearnedController
 
     controller = LearnedController("copy", agent_copy, "randomized")
-    assert controller.base.gains.to_dict() == desc["base_controller"]["gains"]
+    built = controller.base.gains.to_dict()
+    assert {g: built[g] for g in desc["base_controller"]["gains"]} == desc["base_controller"]["gains"]
     assert controller.base.gains != ControllerGains()
 
 
