@@ -21,7 +21,7 @@ import numpy as np
 from gymnasium.vector import AutoresetMode
 from numpy.typing import NDArray
 
-from pipe_robot_env import TERMINATION_REASONS  # importing the package registers PipeRobot-v0
+from pipe_robot_env import OBS, TERMINATION_REASONS  # importing the package registers PipeRobot-v0
 from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.scenario import Scenario
 
@@ -62,6 +62,16 @@ class Traces:
     """The scenario's tracking envelope [m, rad]: leaving it fails the episode."""
     has_disturbance_observer: bool
     """Whether the policy estimates the lumped disturbance (``d_hat`` is meaningful)."""
+    q_measured: NDArray[np.float64] | None = None
+    """The encoder positions the policy observed after each tick (noise and quantization in)."""
+    qd: NDArray[np.float64] | None = None
+    """The true velocities after each tick."""
+    inclination_told: NDArray[np.float64] | None = None
+    """(N,) the inclination each episode's controller was told [rad]."""
+    params: NDArray[np.float64] | None = None
+    """(N, 6) each episode's true plant, ``pipe_robot_env.PARAMS`` order."""
+    friction_scale: NDArray[np.float64] | None = None
+    """(N,) each episode's drawn factor on the friction levels."""
 
     @property
     def error(self) -> NDArray[np.float64]:
@@ -94,10 +104,10 @@ def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int], episod
                        full_state=bool(getattr(policy, "full_state", False)), autoreset_mode=AutoresetMode.NEXT_STEP,
                        **options)
     # VectorEnv.reset is annotated seed: int | None, but vector envs take a list: one seed per env
-    obs, _ = env.reset(seed=cast(Any, list(seeds)))
+    obs, reset_info = env.reset(seed=cast(Any, list(seeds)))
     ticks = sc.episode_ticks
     shape = (ticks, n, 2)
-    q, q_ref, tau, tau_cmd, dist, d_hat, k_hat = (np.full(shape, np.nan) for _ in range(7))
+    q, q_ref, tau, tau_cmd, dist, d_hat, k_hat, q_measured, qd = (np.full(shape, np.nan) for _ in range(9))
     alive = np.ones(n, dtype=bool)
     failed = np.zeros(n, dtype=bool)
     reasons = [""] * n
@@ -121,8 +131,9 @@ def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int], episod
             sig = policy.signals
         obs, _, terminated, truncated, info = env.step(action)
         rows = slice(None) if alive.all() else np.flatnonzero(alive)
-        for array, key in ((q, "q"), (q_ref, "q_ref"), (tau, "tau_applied"), (dist, "disturbance")):
+        for array, key in ((q, "q"), (q_ref, "q_ref"), (tau, "tau_applied"), (dist, "disturbance"), (qd, "qd")):
             array[k, rows] = info[key][rows]
+        q_measured[k, rows] = obs[rows, OBS["q_measured"] : OBS["q_measured"] + 2]
         if signals:
             tau_cmd[k, rows], d_hat[k, rows], k_hat[k, rows] = sig["tau"][rows], sig["d_hat"][rows], sig["k_hat"][rows]
         else:
@@ -138,4 +149,6 @@ def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int], episod
     times = np.arange(1, ticks + 1, dtype=np.float64) * sc.control_dt
     return Traces(times, q, q_ref, tau, tau_cmd, dist, d_hat, k_hat, failed, reasons, list(seeds), tick_seconds,
                   sc.actuators.tau_max, sc.control_dt, (sc.envelope_x, sc.envelope_theta),
-                  has_disturbance_observer(policy))
+                  has_disturbance_observer(policy), q_measured, qd,
+                  np.array(reset_info["inclination_told"], dtype=np.float64),
+                  np.array(reset_info["params"], dtype=np.float64), np.array(reset_info["friction_scale"], dtype=np.float64))

@@ -8,10 +8,12 @@ from gymnasium.envs.registration import register, registry
 from pipe_robot_env import layout
 from pipe_robot_env.params import RobotParams
 from pipe_robot_env.presets import PRESETS, get_preset, load_scenario, resolve_scenario
+from pipe_robot_env.robot_log import LOG_FORMAT_VERSION, EpisodeLogger, RobotLog, read_log, write_log
 from pipe_robot_env.scenario import REFERENCE_KINDS, Scenario
 
-__all__ = ["OBS", "PARAMS", "PRESETS", "REFERENCE_KINDS", "TERMINATION_REASONS", "RobotParams", "Scenario",
-           "get_preset", "load_scenario", "resolve_scenario"]
+__all__ = ["LOG_FORMAT_VERSION", "OBS", "PARAMS", "PRESETS", "REFERENCE_KINDS", "TERMINATION_REASONS",
+           "EpisodeLogger", "RobotLog", "RobotParams", "Scenario", "get_preset", "load_scenario", "read_log",
+           "resolve_scenario", "write_log"]
 
 OBS = {
     "q_measured": layout.OBS_Q_MEASURED, "ref": layout.OBS_REF, "ref_vel": layout.OBS_REF_VEL,
@@ -25,7 +27,7 @@ TERMINATION_REASONS = layout.TERMINATION_REASONS
 """``TERMINATION_REASONS[info["termination_reason"]]`` names why an episode ended: ``""`` (it did
 not), ``"left_envelope_x"``, ``"left_envelope_theta"`` or ``"diverged"``."""
 # REFERENCE_KINDS[info["reference_kind"]] names the episode's reference: sinusoid, multisine,
-# min_jerk or scan
+# min_jerk, scan or excitation
 __version__ = "0.1.0"
 
 if "PipeRobot-v0" not in registry:
