@@ -40,6 +40,9 @@ EXAMPLES = {
                 "runs/residual_ppo/seed_2 --out runs/residual_ppo/ensemble\n"
                 "  pipe-robot evaluate --scenario randomized --controllers antsmc_ndo,runs/residual_ppo/ensemble "
                 "--out results/ensemble",
+    "record": "examples:\n"
+              "  pipe-robot record antsmc_ndo --scenario paper --seeds 0-5 --out logs/paper --reference excitation\n"
+              "  pipe-robot identify logs/paper/*.npz --out results/paper_plant.yaml  # a scenario of that robot",
     "scenarios": "example:\n  pipe-robot scenarios",
     "controllers": "example:\n  pipe-robot controllers",
 }
@@ -160,6 +163,16 @@ def _parser() -> argparse.ArgumentParser:
     ens.add_argument("runs", nargs="+", help="run or agent folders holding a policy.yaml, 2 or more, trained alike")
     ens.add_argument("--out", required=True, help="folder for the ensemble's policy.yaml and policy.safetensors")
     ens.add_argument("--overwrite", action="store_true", help="replace an ensemble already in --out")
+    rec = add("record", "run a controller's episodes and write each as a robot log (what a real robot records: "
+              "measured positions, applied torques, told inclination; docs/identify.md)")
+    rec.add_argument("controller", help="a registry name or a run folder (its policy.yaml)")
+    rec.add_argument("--scenario", default="paper", help="preset name or YAML file (default: paper)")
+    rec.add_argument("--seeds", default="0-5", help="episode seeds: a range (0-5), a list or a count (default 0-5)")
+    rec.add_argument("--reference", default=None,
+                     help="replace the scenario's reference kind, e.g. excitation (informative for identify)")
+    rec.add_argument("--episode-time", type=float, default=None, help="override the scenario's episode length [s]")
+    rec.add_argument("--gains", default=None, metavar="FILE", help="the classical rung's gains (a YAML file)")
+    rec.add_argument("--out", required=True, help="folder for the logs, OUT/seed_SEED.npz")
     add("scenarios", "list the scenario presets")
     add("controllers", "list the controller registry")
     train = add("train", "train an RL agent (stable-baselines3)")
@@ -300,6 +313,21 @@ def _falsify(args: argparse.Namespace) -> int:
     return 0
 
 
+def _record(args: argparse.Namespace) -> int:
+    from evaluation.episodes import check_controllers
+    from evaluation.record import record
+    from evaluation.suites import parse_seeds
+
+    check_controllers([args.controller])
+    written = record(args.controller, args.scenario, parse_seeds(args.seeds), args.out, reference=args.reference,
+                     episode_time=args.episode_time, gains=args.gains)
+    failed = [w for w in written if w["failed"]]
+    print(f"wrote {len(written)} logs to {args.out}/ ({sum(w['samples'] for w in written)} samples)"
+          + (f"; {len(failed)} episodes failed early ({', '.join(sorted({w['reason'] for w in failed}))}), their "
+             f"logs stop there" if failed else ""))
+    return 0
+
+
 def _scenarios(args: argparse.Namespace) -> int:
     from pipe_robot_env import PRESETS
 
@@ -348,7 +376,7 @@ def _ensemble(args: argparse.Namespace) -> int:
 
 COMMANDS = {"benchmark": _benchmark, "evaluate": _evaluate, "tune": _tune, "falsify": _falsify, "plot": _plot,
             "render": _render, "scenarios": _scenarios, "controllers": _controllers, "train": _train,
-            "ensemble": _ensemble}
+            "ensemble": _ensemble, "record": _record}
 RESUMABLE = ("benchmark", "evaluate", "tune", "train", "falsify")
 
 if __name__ == "__main__":

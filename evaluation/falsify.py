@@ -42,7 +42,7 @@ import yaml
 from evaluation.episodes import GainsLike, episode_rows
 from pipe_robot_env.config import Range
 from pipe_robot_env.presets import load_scenario, resolve_scenario
-from pipe_robot_env.scenario import REFERENCE_KINDS, Scenario
+from pipe_robot_env.scenario import MIXED_REFERENCE_KINDS, Scenario
 
 SIGMA0 = 0.3
 """CMA-ES's initial step, in quantiles (the set is the unit cube)."""
@@ -58,13 +58,13 @@ class Dimension:
 
     path: str
     range: Range | None
-    """None for ``reference.kind`` (a ``mixed`` reference draws one of ``REFERENCE_KINDS``)."""
+    """None for ``reference.kind`` (a ``mixed`` reference draws one of ``MIXED_REFERENCE_KINDS``)."""
 
     def value(self, u: float) -> float | str:
         """The quantity at quantile ``u`` in [0, 1]: the range's own parameter (relative ones stay relative)."""
         u = min(max(float(u), 0.0), 1.0)
         if self.range is None:
-            return REFERENCE_KINDS[min(int(u * len(REFERENCE_KINDS)), len(REFERENCE_KINDS) - 1)]
+            return MIXED_REFERENCE_KINDS[min(int(u * len(MIXED_REFERENCE_KINDS)), len(MIXED_REFERENCE_KINDS) - 1)]
         low, high = self.range.low, self.range.high
         return min(max(low + (high - low) * u, low), high)
 

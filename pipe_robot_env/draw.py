@@ -17,11 +17,14 @@ from numpy.typing import NDArray
 
 from pipe_robot_env import layout as L
 from pipe_robot_env.params import as_float
-from pipe_robot_env.scenario import REFERENCE_KINDS, ReferenceConfig, Scenario
+from pipe_robot_env.scenario import MIXED_REFERENCE_KINDS, ReferenceConfig, Scenario
 
 # multisine: frequency ratios and amplitude shares of the components (shares sum to 1)
 _MULTISINE_RATIOS = (1.0, 2.3, 3.7)
 _MULTISINE_SHARES = (0.6, 0.3, 0.1)
+# excitation: incommensurate ratios over a wider band, more weight on the fast components
+_EXCITATION_RATIOS = (1.0, 2.7, 6.1)
+_EXCITATION_SHARES = (0.5, 0.3, 0.2)
 _MOVE_FRACTION = 0.5  # of a point-to-point segment spent moving (the rest dwells)
 _SCAN_MOVE_FRACTION = 0.3  # of a scan stage spent advancing (the arm sweeps throughout)
 _N_SCALARS = 40  # uniforms drawn per episode for the scalar ranges (some spare)
@@ -159,7 +162,7 @@ def _draw_reference(cfg: ReferenceConfig, episode_time: float, rng: np.random.Ge
     kind: str = cfg.kind  # mixed becomes one of the others
     kind_u = next(u)
     if kind == "mixed":
-        kind = REFERENCE_KINDS[int(kind_u * len(REFERENCE_KINDS))]
+        kind = MIXED_REFERENCE_KINDS[int(kind_u * len(MIXED_REFERENCE_KINDS))]
     ref[:] = 0.0
     segments = ref[:, L.REF_SEGMENTS :].reshape(2, -1, 3)
     segments[:, :, 0] = math.inf  # unused segments never start
@@ -168,7 +171,8 @@ def _draw_reference(cfg: ReferenceConfig, episode_time: float, rng: np.random.Ge
     frequencies = (cfg.frequency_x.at(next(u)), cfg.frequency_theta.at(next(u)))
     period = cfg.segment_time.at(next(u))
     step = cfg.scan_step.at(next(u))
-    phases = 2.0 * math.pi * rng.random((2, L.N_SINES)) if cfg.random_phase else np.zeros((2, L.N_SINES))
+    random_phase = cfg.random_phase or kind == "excitation"
+    phases = 2.0 * math.pi * rng.random((2, L.N_SINES)) if random_phase else np.zeros((2, L.N_SINES))
     n = min(math.ceil(episode_time / period), segments.shape[1])
 
     def sine(joint: int, k: int, amplitude: float, frequency: float) -> None:
@@ -178,9 +182,11 @@ def _draw_reference(cfg: ReferenceConfig, episode_time: float, rng: np.random.Ge
     if kind == "sinusoid":
         for j in range(2):
             sine(j, 0, amplitudes[j], frequencies[j])
-    elif kind == "multisine":
+    elif kind in ("multisine", "excitation"):
+        ratios, shares = ((_MULTISINE_RATIOS, _MULTISINE_SHARES) if kind == "multisine"
+                          else (_EXCITATION_RATIOS, _EXCITATION_SHARES))
         for j in range(2):
-            for k, (ratio, share) in enumerate(zip(_MULTISINE_RATIOS, _MULTISINE_SHARES, strict=True)):
+            for k, (ratio, share) in enumerate(zip(ratios, shares, strict=True)):
                 sine(j, k, share * amplitudes[j], ratio * frequencies[j])
     elif kind == "min_jerk":
         targets = np.multiply(np.array(amplitudes)[:, None], 2.0 * rng.random((2, n)) - 1.0)

@@ -18,8 +18,11 @@ from pipe_robot_env.config import Range, check_range, check_value, show, to_dict
 from pipe_robot_env.layout import FRICTION_MODELS, FrictionModel
 from pipe_robot_env.params import ROBOT_LIMITS, RobotParams, as_float, validate_robot_params
 
-ReferenceKind = Literal["sinusoid", "multisine", "min_jerk", "scan", "mixed"]
-REFERENCE_KINDS = ("sinusoid", "multisine", "min_jerk", "scan")
+ReferenceKind = Literal["sinusoid", "multisine", "min_jerk", "scan", "excitation", "mixed"]
+REFERENCE_KINDS = ("sinusoid", "multisine", "min_jerk", "scan", "excitation")
+"""Every reference kind, in the order of their codes (``info["reference_kind"]``)."""
+MIXED_REFERENCE_KINDS = REFERENCE_KINDS[:4]
+"""The kinds a ``mixed`` reference draws from: tasks; ``excitation`` is for identification."""
 HALF_PI = math.pi / 2
 
 # Limits that keep every config physical and its memory bounded; each field's docstring
@@ -242,7 +245,10 @@ class ReferenceConfig:
 
     kind: ReferenceKind = "sinusoid"
     """sinusoid | multisine | min_jerk (smooth point-to-point) | scan (rust removal: the crawler
-    advances in stages while the arm sweeps) | mixed (one of the four, drawn per episode)."""
+    advances in stages while the arm sweeps) | excitation (for system identification: in each
+    joint a zero-mean multisine of three components at 1, 2.7 and 6.1 times the frequency,
+    always with drawn phases, so both joints move both ways at many speeds and accelerations,
+    within the amplitude) | mixed (one of the first four, drawn per episode)."""
     amplitude_x: Range = Range.fixed(0.2)
     """Axial amplitude [m] (sinusoids, point-to-point targets), in [0, 10]."""
     amplitude_theta: Range = Range.fixed(0.5)

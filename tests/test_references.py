@@ -148,3 +148,26 @@ def test_observed_reference_is_the_generator_at_the_tick_time(kind: str) -> None
             got = [obs[OBS["ref"] + j], obs[OBS["ref_vel"] + j], obs[OBS["ref_acc"] + j]]
             np.testing.assert_array_equal(got, expected)
         obs, *_ = env.step(np.zeros(2, np.float32))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_excitation_moves_both_joints_both_ways_within_the_amplitude(seed: int) -> None:
+    """The identification reference: zero-mean in each joint, both signs of velocity, bounded by
+    the drawn amplitude, with drawn phases even when the scenario's ``random_phase`` is off."""
+    sc = scenario_of("excitation")
+    sc = sc.replace(reference=dataclasses.replace(sc.reference, random_phase=False))
+    core = BatchCore(sc, 1)
+    core.reset_env(0, np.random.default_rng(seed))
+    rows = core.refs[0]
+    times = np.linspace(0.0, 8.0, 4001)
+    for j, amplitude in enumerate((sc.reference.amplitude_x.high, sc.reference.amplitude_theta.high)):
+        pos, vel, _ = np.array([reference(rows[j], t) for t in times]).T
+        assert np.max(np.abs(pos)) <= amplitude + 1e-12
+        assert np.mean(vel > 0) > 0.3 and np.mean(vel < 0) > 0.3
+        assert np.count_nonzero(rows[j, L.REF_SINES + 2 : L.REF_SEGMENTS : 3]) == L.N_SINES  # drawn phases
+
+
+def test_mixed_never_draws_the_excitation() -> None:
+    sc = get_preset("randomized")
+    kinds = {BatchCore(sc, 1).reset_env(0, np.random.default_rng(seed))["reference_kind"] for seed in range(40)}
+    assert kinds == {"sinusoid", "multisine", "min_jerk", "scan"}
