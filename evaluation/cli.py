@@ -43,6 +43,12 @@ EXAMPLES = {
     "record": "examples:\n"
               "  pipe-robot record antsmc_ndo --scenario paper --seeds 0-5 --out logs/paper --reference excitation\n"
               "  pipe-robot identify logs/paper/*.npz --out results/paper_plant.yaml  # a scenario of that robot",
+    "identify": "examples:\n"
+                "  pipe-robot identify logs/paper --out results/paper_plant.yaml --arm-mass 3.25\n"
+                "  pipe-robot identify my_robot/*.npz --out my_robot.yaml --friction coulomb_viscous "
+                "--base randomized\n"
+                "  pipe-robot evaluate --scenario my_robot.yaml --controllers pid,antsmc_ndo --out results/mine\n"
+                "  pipe-robot tune antsmc_ndo --scenario my_robot.yaml --trials 50 --out results/tune/mine",
     "scenarios": "example:\n  pipe-robot scenarios",
     "controllers": "example:\n  pipe-robot controllers",
 }
@@ -55,7 +61,8 @@ _EVAL: Extra = ("eval", ("matplotlib", "tqdm"))
 EXTRAS: dict[str, list[Extra]] = {
     "train": [("rl", ("stable_baselines3", "torch", "tensorboard", "matplotlib", "tqdm", "rich"))],
     "render": [("eval", ("matplotlib",))], "plot": [_EVAL], "evaluate": [_EVAL], "benchmark": [_EVAL],
-    "tune": [("eval", ("optuna", "matplotlib"))], "falsify": [("eval", ("cma", "matplotlib"))]}
+    "tune": [("eval", ("optuna", "matplotlib"))], "falsify": [("eval", ("cma", "matplotlib"))],
+    "identify": [("sysid", ("scipy", "matplotlib"))]}
 
 
 def _installed(module: str) -> bool:
@@ -173,6 +180,20 @@ def _parser() -> argparse.ArgumentParser:
     rec.add_argument("--episode-time", type=float, default=None, help="override the scenario's episode length [s]")
     rec.add_argument("--gains", default=None, metavar="FILE", help="the classical rung's gains (a YAML file)")
     rec.add_argument("--out", required=True, help="folder for the logs, OUT/seed_SEED.npz")
+    ide = add("identify", "fit a robot's logs (rigid body by least squares, friction by SciPy) and write a scenario "
+              "of that robot: nominal the identified values, plant and friction ranges from a bootstrap")
+    ide.add_argument("logs", nargs="+", help="robot logs (.npz, docs/identify.md), or folders of them")
+    ide.add_argument("--out", required=True, help="the scenario YAML; its fit report (.md) and figure (.png) beside it")
+    ide.add_argument("--friction", default=None, choices=("coulomb_viscous", "stribeck", "lugre"),
+                     help="the friction law (default: chosen by the held-out torque error)")
+    ide.add_argument("--arm-mass", type=float, default=None,
+                     help="the arm's weighed mass [kg]: the logs cannot separate it from l_com and the inertia "
+                     "(default: a point-mass arm, the same dynamics)")
+    ide.add_argument("--base", default="nominal",
+                     help="preset or YAML giving the other sections: reference, disturbances, actuators "
+                     "(default nominal)")
+    ide.add_argument("--cutoff", type=float, default=40.0, help="derivative filter's cutoff [Hz] (default 40)")
+    ide.add_argument("--bootstrap", type=int, default=100, help="bootstrap resamples over logs (default 100)")
     add("scenarios", "list the scenario presets")
     add("controllers", "list the controller registry")
     train = add("train", "train an RL agent (stable-baselines3)")
@@ -328,6 +349,18 @@ def _record(args: argparse.Namespace) -> int:
     return 0
 
 
+def _identify(args: argparse.Namespace) -> int:
+    from evaluation.identify import identify
+
+    result = identify(args.logs, args.out, args.friction, arm_mass=args.arm_mass, base=args.base, cutoff=args.cutoff,
+                      bootstrap=args.bootstrap)
+    v = result["values"]
+    print(f"{result['model']} friction; m_body {v['m_body']:.4g} kg, m_arm {v['m_arm']:.4g} kg, inertia_arm "
+          f"{v['inertia_arm']:.4g} kg m^2, l_com {v['l_com']:.4g} m, inclination {v['inclination']:.4g} rad, Coulomb "
+          f"({v['coulomb[0]']:.4g} N, {v['coulomb[1]']:.4g} N m); wrote {result['scenario']} and {result['report']}")
+    return 0
+
+
 def _scenarios(args: argparse.Namespace) -> int:
     from pipe_robot_env import PRESETS
 
@@ -376,7 +409,8 @@ def _ensemble(args: argparse.Namespace) -> int:
 
 COMMANDS = {"benchmark": _benchmark, "evaluate": _evaluate, "tune": _tune, "falsify": _falsify, "plot": _plot,
             "render": _render, "scenarios": _scenarios, "controllers": _controllers, "train": _train,
-            "ensemble": _ensemble, "record": _record}
+            "ensemble": _ensemble, "record": _record,
+            "identify": _identify}
 RESUMABLE = ("benchmark", "evaluate", "tune", "train", "falsify")
 
 if __name__ == "__main__":

@@ -27,7 +27,7 @@ def recording_scenario(scenario: Scenario | str, reference: str | None = None) -
         return sc
     if reference not in (*REFERENCE_KINDS, "mixed"):
         raise ValueError(f"--reference must be one of {', '.join((*REFERENCE_KINDS, 'mixed'))}, got {reference!r}")
-    return sc.replace(reference=dataclasses.replace(sc.reference, kind=reference))
+    return sc.replace(reference=dataclasses.replace(sc.reference, kind=reference))  # type: ignore[arg-type]
 
 
 def record(controller: str | Any, scenario: Scenario | str, seeds: list[int], out: str | Path, *,

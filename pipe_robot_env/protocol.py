@@ -23,3 +23,8 @@ CROSS_CHECK_SEARCH_SEEDS = tuple(range(32_000, 32_020))
 """The second search's own seeds (a different method, checking that the tuning converged)."""
 CROSS_CHECK_SEEDS = tuple(range(33_000, 33_050))
 """The seeds the second search's gains and the shipped gains are compared on: seen by neither search."""
+IDENTIFICATION_PLANT_SEED = 40_000
+"""First seed of the plants the identification's validation draws from ``randomized``
+(experiments/identify_validation.py)."""
+IDENTIFICATION_LOG_SEED = 41_000
+"""First seed of the episodes recorded on those plants."""

@@ -24,3 +24,118 @@ def test_record_writes_what_a_robot_logs(tmp_path):
     assert abs(told_error) <= 2 * np.pi / 180 + 1e-12 and told_error != 0.0  # randomized's +-2 deg
     limits = get_preset("randomized").actuators.tau_max
     assert np.all(np.abs(log.tau_applied) <= np.array(limits) + 1e-9) and np.ptp(log.tau_applied[:, 1]) > 0
+
+
+def test_regressor_is_the_rigid_body_of_dynamics_py():
+    """Y(q, qd, qdd) (m_b + m_a, m_a l_c, J) = M qdd + C qd + G of pipe_robot_env.dynamics, at
+    random states and parameters, to 1e-10 relative."""
+    from evaluation.identify import regressor
+    from pipe_robot_env import dynamics
+    from pipe_robot_env.params import RobotParams
+
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        p = RobotParams(m_body=rng.uniform(1, 50), m_arm=rng.uniform(0.1, 10), inertia_arm=rng.uniform(0, 0.5),
+                        l_com=rng.uniform(0.01, 0.5), gravity=9.81, inclination=rng.uniform(-1.5, 1.5))
+        q, qd, qdd = rng.normal(size=2) * [1, 3], rng.normal(size=2) * 3, rng.normal(size=2) * 10
+        expected = (dynamics.mass_matrix(q, p) @ qdd + dynamics.coriolis_matrix(q, qd, p) @ qd
+                    + dynamics.gravity_vector(q, p))
+        base = np.array([p.m_body + p.m_arm, p.m_arm * p.l_com, p.inertia_arm + p.m_arm * p.l_com**2])
+        got = regressor(q, qd, qdd, float(p.inclination), 9.81) @ base
+        np.testing.assert_allclose(got, expected, rtol=1e-10, atol=1e-10 * np.abs(expected).max())
+
+
+def test_rank_deficient_regressor_is_refused_naming_the_parameter():
+    from evaluation.identify import _check_rank
+
+    a = np.random.default_rng(1).normal(size=(100, 3))
+    names = ["total_mass", "arm_moment", "viscous[0]", "coulomb[1]"]
+    _check_rank(a, names[:3])  # independent columns pass
+    with pytest.raises(ValueError, match="cannot be identified: the regressor is rank-deficient") as err:
+        _check_rank(np.column_stack([a, a[:, 0] - 2 * a[:, 1]]), names)
+    named = str(err.value).split(" ")[0]  # one of the dependent three, never the independent viscous[0]
+    assert named in ("total_mass", "arm_moment", "friction.coulomb[1]"), named
+    with pytest.raises(ValueError, match=r"^pivot_inertia \(nominal.robot.inertia_arm \+ m_arm l_com\^2\) cannot be "
+                                         r"identified: the logs never excite it"):
+        _check_rank(np.column_stack([a[:, :2], np.zeros(100)]), ["total_mass", "arm_moment", "pivot_inertia"])
+
+
+HAND_TRUTH = {"m_body": 10.0, "m_arm": 3.0, "inertia_arm": 0.02, "l_com": 0.15, "inclination": 0.4,
+              "coulomb": (18.0, 0.6), "viscous": (8.0, 0.15)}
+
+
+def _hand_simulation(seconds: float = 8.0, episodes: int = 3) -> list[dict[str, np.ndarray]]:
+    """Logs a user could have: a plant simulated here, not by the env (RK4 on pipe_robot_env.dynamics
+    with Coulomb-viscous friction, computed torque on a multisine), encoders with 1e-5 noise."""
+    from pipe_robot_env import dynamics
+    from pipe_robot_env.params import RobotParams
+
+    h = HAND_TRUTH
+    p = RobotParams(m_body=h["m_body"], m_arm=h["m_arm"], inertia_arm=h["inertia_arm"], l_com=h["l_com"],
+                    inclination=h["inclination"])
+    fc, fv = np.array(h["coulomb"]), np.array(h["viscous"])
+    rng = np.random.default_rng(7)
+    dt, n = 1e-3, int(seconds / 1e-3)
+    amp, omega = np.array([0.1, 0.5]), 2 * np.pi * np.array([[0.3, 0.81, 1.83], [0.5, 1.35, 3.05]])
+    phase = rng.uniform(0, 2 * np.pi, (episodes, 2, 3))
+    share = np.array([0.5, 0.3, 0.2])
+
+    def reference(t):
+        arg = omega[None] * t + phase
+        return ((amp[:, None] * share * np.sin(arg)).sum(-1), (amp[:, None] * share * omega * np.cos(arg)).sum(-1),
+                (-amp[:, None] * share * omega**2 * np.sin(arg)).sum(-1))
+
+    def friction(v):
+        return fc * np.tanh(v / 5e-3) + fv * v
+
+    def rate(q_, qd_, tau_):
+        return qd_, dynamics.forward_dynamics(q_, qd_, tau_ - friction(qd_), p)
+
+    q, qd = reference(0.0)[0], np.zeros((episodes, 2))
+    time, q_m, tau_log = np.arange(1, n + 1) * dt, np.empty((n, episodes, 2)), np.empty((n, episodes, 2))
+    kp, kd = np.array([400.0, 400.0]), np.array([40.0, 40.0])
+    for k in range(n):
+        r, rd, rdd = reference(k * dt)
+        v = rdd - kd * (qd - rd) - kp * (q - r)
+        tau = (np.einsum("...ij,...j->...i", dynamics.mass_matrix(q, p), v)
+               + np.einsum("...ij,...j->...i", dynamics.coriolis_matrix(q, qd, p), qd)
+               + dynamics.gravity_vector(q, p) + friction(qd))
+        for _ in range(4):  # RK4 substeps, torque held over the tick
+            s = dt / 4
+            k1 = rate(q, qd, tau)
+            k2 = rate(q + s / 2 * k1[0], qd + s / 2 * k1[1], tau)
+            k3 = rate(q + s / 2 * k2[0], qd + s / 2 * k2[1], tau)
+            k4 = rate(q + s * k3[0], qd + s * k3[1], tau)
+            q = q + s / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+            qd = qd + s / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+        q_m[k], tau_log[k] = q + rng.normal(0.0, 1e-5, q.shape), tau
+    return [{"t": time, "q_m": q_m[:, e], "tau": tau_log[:, e], "told": np.full(n, h["inclination"])}
+            for e in range(episodes)]
+
+
+def _doc_block(heading: str) -> str:
+    from pathlib import Path
+
+    text = (Path(__file__).parent.parent / "docs" / "identify.md").read_text()
+    section = text[text.index(heading):]
+    return section[section.index("```python\n") + 10 : section.index("\n```", section.index("```python"))]
+
+
+def test_a_hand_written_log_identifies(tmp_path, monkeypatch):
+    """The docs' hand-written log (docs/identify.md, 'Bring your own logs'), filled with a plant
+    simulated outside the env, recovers that plant within the validation's tolerances."""
+    from evaluation.identify import identify
+
+    monkeypatch.chdir(tmp_path)
+    block = _doc_block("## Bring your own logs")
+    for index, log in enumerate(_hand_simulation()):
+        exec(block, {"index": index, **log})  # noqa: S102 - the documented example itself
+    result = identify(["my_robot"], tmp_path / "my_robot.yaml", arm_mass=HAND_TRUTH["m_arm"], bootstrap=20)
+    v, h = result["values"], HAND_TRUTH
+    assert result["model"] == "coulomb_viscous"
+    assert v["m_body"] == pytest.approx(h["m_body"], rel=0.02)
+    for name in ("inertia_arm", "l_com"):
+        assert v[name] == pytest.approx(h[name], rel=0.05), name
+    assert v["inclination"] == pytest.approx(h["inclination"], abs=np.radians(0.5))
+    for j in range(2):
+        assert v[f"coulomb[{j}]"] == pytest.approx(h["coulomb"][j], rel=0.05), j
