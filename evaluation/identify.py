@@ -259,6 +259,8 @@ def _describe(name: str) -> str:
     if name in PARAMETER_FIELDS:
         return f"{name} ({PARAMETER_FIELDS[name]})"
     level, joint = name[:-3], int(name[-2])
+    if level == "static_excess":  # fitted as Fs - Fc >= 0
+        return f"friction.static[{joint}] ({JOINTS[joint]}; its excess over the Coulomb level)"
     return f"friction.{level}[{joint}] ({JOINTS[joint]})"
 
 

@@ -151,4 +151,5 @@ def run_episodes(policy: Any, scenario: Scenario | str, seeds: list[int], episod
                   sc.actuators.tau_max, sc.control_dt, (sc.envelope_x, sc.envelope_theta),
                   has_disturbance_observer(policy), q_measured, qd,
                   np.array(reset_info["inclination_told"], dtype=np.float64),
-                  np.array(reset_info["params"], dtype=np.float64), np.array(reset_info["friction_scale"], dtype=np.float64))
+                  np.array(reset_info["params"], dtype=np.float64),
+                  np.array(reset_info["friction_scale"], dtype=np.float64))

@@ -135,7 +135,8 @@ def _validate(arrays: dict[str, Any], name: str) -> RobotLog:
         if value.shape != expected:
             raise fail(key, f"must have shape {_shape(expected)}, got {_shape(value.shape)}")
         if not np.all(np.isfinite(value)):
-            raise fail(key, f"must be finite; first bad sample {int(np.flatnonzero(~np.isfinite(value))[0]) // columns}")
+            first = int(np.flatnonzero(~np.isfinite(value))[0]) // columns
+            raise fail(key, f"must be finite; first bad sample {first}")
         series[key] = value
     assert n is not None
     if n < MIN_SAMPLES:
@@ -165,7 +166,8 @@ def _validate(arrays: dict[str, Any], name: str) -> RobotLog:
             raise fail(key, f"is not a field of a version-{LOG_FORMAT_VERSION} log (truth keys start with "
                             f"{TRUTH_PREFIX!r})")
     if "truth_params" in truth and truth["truth_params"].shape != (len(PARAMS_FIELDS),):
-        raise fail("truth_params", f"must have shape ({len(PARAMS_FIELDS)},), got {_shape(truth['truth_params'].shape)}")
+        shape = _shape(truth["truth_params"].shape)
+        raise fail("truth_params", f"must have shape ({len(PARAMS_FIELDS)},), got {shape}")
     return RobotLog(series["time"], series["q_measured"], series["tau_applied"], series["inclination_told"],
                     scalars["dt"], scalars["gravity"], str(scenario), int(seed), truth, name)
 

@@ -43,7 +43,8 @@ def test_core_dependencies_are_the_light_four_and_the_extras_cover_the_rest() ->
     assert {"stable-baselines3", "torch", "tensorboard"} <= names(extras["rl"])
     assert {"matplotlib", "optuna", "tqdm", "rich", "imageio-ffmpeg"} <= names(extras["eval"])
     assert names(extras["ray"]) == {"ray"}
-    assert extras["all"] == ["pipe-robot-gym[rl,eval,ray]"]
+    assert names(extras["sysid"]) == {"scipy", "matplotlib"}
+    assert extras["all"] == ["pipe-robot-gym[rl,eval,ray,sysid]"]
     assert "pipe-robot-gym[all]" in extras["dev"]
     assert {"pytest", "pytest-xdist", "hypothesis", "sympy", "ruff", "mypy"} <= names(extras["dev"])
     assert any(r.startswith("torch>=2.3") for r in extras["rl"])
@@ -63,6 +64,7 @@ def test_package_data_ships_weights_only_agents() -> None:
     (["plot", "{tmp}"], "matplotlib", "eval"),
     (["benchmark", "--quick", "--out", "{tmp}/bench"], "tqdm", "eval"),
     (["tune", "pid", "--out", "{tmp}/tune"], "optuna", "eval"),
+    (["identify", "{tmp}", "--out", "{tmp}/plant.yaml"], "scipy", "sysid"),
     (["evaluate", "--scenario", "nominal", "--controllers", "pid", "--seeds", "1", "--out", "{tmp}/ray",
       "--backend", "ray"], "ray", "ray"),
 ])

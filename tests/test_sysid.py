@@ -139,3 +139,94 @@ def test_a_hand_written_log_identifies(tmp_path, monkeypatch):
     assert v["inclination"] == pytest.approx(h["inclination"], abs=np.radians(0.5))
     for j in range(2):
         assert v[f"coulomb[{j}]"] == pytest.approx(h["coulomb"][j], rel=0.05), j
+
+
+HEAVY = """base: nominal
+name: heavy
+plant:
+  m_body: {low: 0.3, high: 0.3, kind: relative}
+  m_arm: {low: 0.3, high: 0.3, kind: relative}
+  inertia_arm: {low: 0.3, high: 0.3, kind: relative}
+"""
+"""The paper's plant (30% heavier than nominal) without its constant wrench: an identification
+run has no external disturbance (the model has none to fit)."""
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory):
+    """Four 6 s excitation logs of ctc on the heavy plant."""
+    out = tmp_path_factory.mktemp("logs")
+    (out.parent / "heavy.yaml").write_text(HEAVY)
+    assert main(["record", "ctc", "--scenario", str(out.parent / "heavy.yaml"), "--seeds", "0-3", "--episode-time",
+                 "6", "--reference", "excitation", "--out", str(out)]) == 0
+    return out
+
+
+def test_identified_scenario_is_taken_by_evaluate_and_tune(recorded, tmp_path, capsys):
+    """record -> identify -> evaluate and tune with --scenario plant.yaml, no step in between; the
+    identified masses are the heavy plant's (nominal x 1.3), within the ranges written."""
+    from pipe_robot_env.presets import load_scenario
+
+    (tmp_path / "short.yaml").write_text("base: nominal\nepisode_time: 0.5\n")
+    plant = tmp_path / "plant.yaml"
+    assert main(["identify", str(recorded), "--out", str(plant), "--arm-mass", "3.25", "--bootstrap", "20",
+                 "--base", str(tmp_path / "short.yaml")]) == 0
+    assert "wrote" in capsys.readouterr().out
+    sc = load_scenario(plant)
+    assert float(sc.nominal.robot.m_body) == pytest.approx(15.6, rel=0.02)
+    assert float(sc.nominal.robot.inertia_arm) == pytest.approx(0.0195, rel=0.05)
+    low, high = sc.plant.m_body.bounds(float(sc.nominal.robot.m_body))
+    assert low < 15.6 * 1.01 and high > 15.6 * 0.99 and high - low > 0  # an uncertainty set, not a point
+    assert (tmp_path / "plant.md").read_text().count("| m_body |") == 1 and (tmp_path / "plant.png").is_file()
+    assert main(["evaluate", "--scenario", str(plant), "--controllers", "antsmc_ndo", "--seeds", "2", "--out",
+                 str(tmp_path / "eval"), "--no-progress", "--workers", "1"]) == 0
+    assert main(["tune", "pid", "--scenario", str(plant), "--trials", "2", "--seeds", "0-1", "--holdout-seeds",
+                 "2-3", "--out", str(tmp_path / "tune"), "--no-progress"]) == 0
+    assert (tmp_path / "tune" / "gains.yaml").is_file()
+
+
+def test_no_motion_in_one_direction_is_refused_naming_the_parameter(recorded, tmp_path, capsys):
+    from pipe_robot_env.robot_log import write_log
+
+    for k, path in enumerate(sorted(recorded.glob("*.npz"))):
+        log = read_log(path)
+        q = log.q_measured.copy()
+        q[:, 1] = np.maximum.accumulate(q[:, 1])  # the arm only ever turns one way
+        write_log(tmp_path / "one_way" / f"{k}.npz", type(log)(**{**log.__dict__, "q_measured": q, "truth": {}}))
+    assert main(["identify", str(tmp_path / "one_way"), "--out", str(tmp_path / "p.yaml")]) == 2
+    error = capsys.readouterr().err.strip()
+    assert error.startswith("pipe-robot identify: error: friction.coulomb[1] (arm joint) cannot be identified: it "
+                            "moves in the negative direction") and "\n" not in error
+    assert not (tmp_path / "p.yaml").exists()
+
+
+def test_stribeck_the_data_do_not_resolve_is_refused(recorded, tmp_path, capsys):
+    assert main(["identify", str(recorded), "--out", str(tmp_path / "p.yaml"), "--friction", "stribeck",
+                 "--bootstrap", "10"]) == 2
+    error = capsys.readouterr().err  # the Stribeck curve's parameters: its velocity or its static level
+    assert error.startswith(("pipe-robot identify: error: friction.stribeck_velocity[",
+                             "pipe-robot identify: error: friction.static[")), error
+    assert not (tmp_path / "p.yaml").exists()
+
+
+def _validation_module():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).parent.parent / "experiments" / "identify_validation.py"
+    spec = importlib.util.spec_from_file_location("identify_validation", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_recovery_on_plants_drawn_from_randomized(tmp_path):
+    """Two of the validation's plants (three 8 s logs each, not its six of 10 s): every rigid-body
+    and Coulomb parameter within the validation's targets."""
+    validation = _validation_module()
+    for index in (0, 1):
+        row = validation.validate_plant(index, logs=3, seconds=8.0, bootstrap=20, folder=tmp_path)
+        for name, tolerance in validation.TOLERANCES.items():
+            assert abs(row[name]["error"]) <= tolerance, (index, name, row[name])
+        assert abs(row["inclination"]["error"]) <= validation.INCLINATION_TOLERANCE, (index, row["inclination"])
