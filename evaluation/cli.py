@@ -41,10 +41,10 @@ EXAMPLES = {
                 "  pipe-robot evaluate --scenario randomized --controllers antsmc_ndo,runs/residual_ppo/ensemble "
                 "--out results/ensemble",
     "record": "examples:\n"
-              "  pipe-robot record antsmc_ndo --scenario paper --seeds 0-5 --out logs/paper --reference excitation\n"
-              "  pipe-robot identify logs/paper/*.npz --out results/paper_plant.yaml  # a scenario of that robot",
+              "  pipe-robot record antsmc_ndo --scenario nominal --seeds 0-5 --out logs/robot --reference excitation\n"
+              "  pipe-robot identify logs/robot --out results/robot_plant.yaml --arm-mass 2.5  # that robot's scenario",
     "identify": "examples:\n"
-                "  pipe-robot identify logs/paper --out results/paper_plant.yaml --arm-mass 3.25\n"
+                "  pipe-robot identify logs/robot --out results/robot_plant.yaml --arm-mass 2.5\n"
                 "  pipe-robot identify my_robot/*.npz --out my_robot.yaml --friction coulomb_viscous "
                 "--base randomized\n"
                 "  pipe-robot evaluate --scenario my_robot.yaml --controllers pid,antsmc_ndo --out results/mine\n"
@@ -173,7 +173,7 @@ def _parser() -> argparse.ArgumentParser:
     rec = add("record", "run a controller's episodes and write each as a robot log (what a real robot records: "
               "measured positions, applied torques, told inclination; docs/identify.md)")
     rec.add_argument("controller", help="a registry name or a run folder (its policy.yaml)")
-    rec.add_argument("--scenario", default="paper", help="preset name or YAML file (default: paper)")
+    rec.add_argument("--scenario", default="nominal", help="preset name or YAML file (default: nominal)")
     rec.add_argument("--seeds", default="0-5", help="episode seeds: a range (0-5), a list or a count (default 0-5)")
     rec.add_argument("--reference", default=None,
                      help="replace the scenario's reference kind, e.g. excitation (informative for identify)")

@@ -28,3 +28,6 @@ IDENTIFICATION_PLANT_SEED = 40_000
 (experiments/identify_validation.py)."""
 IDENTIFICATION_LOG_SEED = 41_000
 """First seed of the episodes recorded on those plants."""
+IDENTIFICATION_HELD_OUT_SEED = 42_000
+"""First seed of the true-plant episodes on which gains tuned on an identified scenario and on
+the true plant are compared (experiments/identify_closed_loop.py)."""
