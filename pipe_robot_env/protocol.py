@@ -25,3 +25,11 @@ CROSS_CHECK_SEEDS = tuple(range(33_000, 33_050))
 """The seeds the second search's gains and the shipped gains are compared on: seen by neither search."""
 TUNING_TRIALS = 300
 """The tuning budget of every rung: trials, each one batch of the tuning seeds."""
+IDENTIFICATION_PLANT_SEED = 40_000
+"""First seed of the plants the identification's validation draws from ``randomized``
+(experiments/identify_validation.py)."""
+IDENTIFICATION_LOG_SEED = 41_000
+"""First seed of the episodes recorded on those plants."""
+IDENTIFICATION_HELD_OUT_SEED = 42_000
+"""First seed of the true-plant episodes on which gains tuned on an identified scenario and on
+the true plant are compared (experiments/identify_closed_loop.py)."""
