@@ -15,7 +15,7 @@ Each is deployed where it belongs, on the true plant with its own nominal model,
 ``--held-out`` episodes from ``IDENTIFICATION_HELD_OUT_SEED`` on. The mean nRMSE of the two is
 reported, with their ratio.
 
-    python experiments/identify_closed_loop.py --plant 0 --trials 16 --out docs/identify_closed_loop.md
+    python -m experiments.identify_closed_loop --plant 0 --trials 16 --out docs/identify_closed_loop.md
 """
 
 from __future__ import annotations

@@ -8,7 +8,7 @@ reference under antsmc_ndo built on the nominal model, identifies them with the 
 (weighed: the dynamics cannot separate it from the centre of mass and the inertia), and writes a
 table of the errors per parameter and of how often the reported ranges hold the true values.
 
-    python experiments/identify_validation.py --plants 20 --out docs/identify_validation.md
+    python -m experiments.identify_validation --plants 20 --out docs/identify_validation.md
 
 Targets: masses within 2%; arm inertia, centre of mass and Coulomb levels within 5%; true
 values inside the ranges in at least 90% of cases.
