@@ -21,7 +21,6 @@ reported, with their ratio.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import sys
 import tempfile
@@ -36,6 +35,7 @@ from evaluation.identify import identify
 from evaluation.record import record
 from evaluation.results import write_text_atomic
 from evaluation.tuning import tune
+from experiments import identify_validation
 from pipe_robot_env.config import Range
 from pipe_robot_env.params import RobotParams
 from pipe_robot_env.presets import get_preset, load_scenario
@@ -48,15 +48,6 @@ from pipe_robot_env.protocol import (
 from pipe_robot_env.scenario import NominalParams, PlantConfig, Scenario
 
 RUNG = "antsmc_ndo"
-
-
-def _validation() -> Any:
-    path = Path(__file__).with_name("identify_validation.py")
-    spec = importlib.util.spec_from_file_location("identify_validation", path)
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def task_on_plant(truth: dict[str, float], recording: Scenario, nominal: NominalParams) -> Scenario:
@@ -85,9 +76,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--held-out", type=int, default=20, help="held-out true-plant episodes (default 20)")
     parser.add_argument("--out", default=None, help="markdown to write (default: print only)")
     args = parser.parse_args(argv)
-    validation = _validation()
     tic = time.perf_counter()
-    recording, truth = validation.plant_scenario(args.plant)
+    recording, truth = identify_validation.plant_scenario(args.plant)
     seeds = tuple(TUNING_SEEDS[: args.tune_seeds])
     holdout = tuple(TUNING_HOLDOUT_SEEDS[: args.tune_seeds])
     held_out = list(range(IDENTIFICATION_HELD_OUT_SEED, IDENTIFICATION_HELD_OUT_SEED + args.held_out))
