@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 
 from agents import _kernel
 from baselines import layout as B
-from baselines.controllers import ClassicalController, make_controller
+from baselines.controllers import ClassicalController, kernel_rungs, make_controller
 from baselines.gains import ControllerGains, gains_from_dict
 from pipe_robot_env.core import PLANT_ACTIONS, BatchCore
 from pipe_robot_env.env import PipeRobotEnv
@@ -155,6 +155,10 @@ class ResidualCore(BatchCore):
                  chattering_ratio_weight: float = 0.0, estimator_bandwidth: float | None = None,
                  estimator: str = "alpha-beta", boundary_layer_range: float | None = None,
                  boundary_layer_hold: int = 1):
+        if base not in kernel_rungs():
+            # the env fuses the base's law with the plant in one Numba kernel: an MPC's CasADi solve cannot be in it
+            raise ValueError(f"base must be one of {', '.join(kernel_rungs())} (a rung of the Numba control kernel), "
+                             f"got {base!r}")
         if not 0.0 < residual_scale <= 1.0:
             raise ValueError(f"residual_scale must be in (0, 1] (a fraction of tau_max), got {residual_scale}")
         keep = residual_keep(residual_cutoff, scenario.control_dt)
@@ -172,8 +176,7 @@ class ResidualCore(BatchCore):
             raise ValueError(f"boundary_layer_range needs a base with a boundary layer ({', '.join(SLIDING_BASES)}), "
                              f"got {base!r}")
         controller = make_controller(base, scenario, num_envs, gains=gains)
-        if not isinstance(controller, ClassicalController):
-            raise ValueError(f"base must be a classical controller, got {base!r}")
+        assert isinstance(controller, ClassicalController)  # every kernel rung is
         discount, observer_gains = estimator_setup(estimator, estimator_bandwidth, scenario.control_dt,
                                                    controller.arrays.gains)
         self.base: ClassicalController = controller

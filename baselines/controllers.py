@@ -40,6 +40,10 @@ class ControllerSpec:
     build: Callable[..., Any]
     family: str = "classical"
     """classical (a rung of the ladder), or a learned family: residual, gains or pure."""
+    kernel: bool = True
+    """Whether a classical rung's law runs in the Numba control kernel (``baselines.kernel``), so
+    that the residual and gains envs can fuse it with the plant as their ``base``; the MPC rungs'
+    solves are CasADi calls, which cannot."""
 
 
 class ClassicalController:
@@ -210,6 +214,18 @@ def _rung(name: str, kind: int, description: str) -> tuple[str, ControllerSpec]:
     return name, ControllerSpec(description, build)
 
 
+def _mpc(name: str, use_ndo: bool, description: str) -> tuple[str, ControllerSpec]:
+    def build(scenario: Scenario | str | Path, num_envs: int = 1, gains: ControllerGains | None = None,
+              on_invalid: InvalidPolicy = "raise", control_period: float | None = None,
+              num_threads: int | None = None) -> Any:
+        from baselines.mpc import MpcController  # CasADi only when an MPC is built (the control extra)
+
+        return MpcController(name, scenario, num_envs, gains, on_invalid, control_period, num_threads,
+                             use_ndo=use_ndo)
+
+    return name, ControllerSpec(description, build, kernel=False)
+
+
 CONTROLLERS: dict[str, ControllerSpec] = dict([
     _rung("pid", B.PID, "Joint PID with anti-windup; velocity from the high-gain observer; no model."),
     _rung("ctc", B.CTC, "Computed torque on the nominal model (same linear poles as the SMC rungs)."),
@@ -218,7 +234,16 @@ CONTROLLERS: dict[str, ControllerSpec] = dict([
     _rung("ntsmc_ndo", B.NTSMC_NDO, "NTSMC plus the nonlinear disturbance observer's compensation."),
     _rung("antsmc_ndo", B.ANTSMC_NDO, "The paper's full design: NTSMC + NDO + adaptive switching gain "
           "(dead zone, frozen while saturated)."),
+    _mpc("mpc", False, "Nonlinear MPC on the nominal model (one SQP iteration per 10 ms solve, CasADi + DAQP), hard "
+         "torque limits, reference previewed by extrapolation; velocity from the high-gain observer."),
+    _mpc("mpc_ndo", True, "The MPC offset-free: the NDO's estimate as a known disturbance over the horizon."),
 ])
+
+
+def kernel_rungs() -> tuple[str, ...]:
+    """The classical rungs whose law runs in the Numba control kernel: the possible bases of
+    the residual env."""
+    return tuple(name for name, spec in CONTROLLERS.items() if spec.kernel)
 
 
 def make_controller(name: str, scenario: Scenario | str | Path = "nominal", num_envs: int = 1,

@@ -171,6 +171,64 @@ class CtcGains:
         _positive_pair("ctc.kd", self.kd)
 
 
+MPC_MAX_HORIZON = 0.5
+"""[s]: the longest MPC horizon; its condensed QP grows with the square of the horizon's steps,
+and beyond half a second the compute per tick leaves the 200 us budget."""
+MPC_MAX_SOLVE_PERIOD = 0.01
+"""[s]: the MPC solves at 100 Hz or faster."""
+
+
+def _tau_max() -> Pair:
+    from pipe_robot_env.scenario import ActuatorConfig
+
+    limits = ActuatorConfig().tau_max
+    return float(limits[0]), float(limits[1])
+
+
+def mpc_weights_from_poles(inertia: Pair, tau_max: Pair, surface: Pair, reaching: Pair) -> tuple[Pair, Pair]:
+    """(position, velocity) weights whose LQR on each joint as a double integrator, torque
+    normalized by ``tau_max`` and weighted 1, puts the closed-loop poles at -surface and
+    -reaching: q_p = (a b)^2 / u^2, q_v = (a^2 + b^2) / u^2 with u = tau_max / inertia."""
+    position, velocity = [], []
+    for m, limit, a, b in zip(inertia, tau_max, surface, reaching, strict=True):
+        gain2 = (limit / m) ** 2
+        position.append((a * b) ** 2 / gain2)
+        velocity.append((a * a + b * b) / gain2)
+    return (position[0], position[1]), (velocity[0], velocity[1])
+
+
+_MPC_POSITION, _MPC_VELOCITY = mpc_weights_from_poles(_nominal_inertia(), _tau_max(), _SURFACE_RATE, _REACHING_RATE)
+
+
+@dataclass(frozen=True)
+class MpcGains:
+    """Nonlinear MPC (``baselines.mpc``): over the horizon, the cost sums dt (e' Q e + w' R w)
+    with e the state's error from the previewed reference and w = (tau - tau_ff) / tau_max
+    the torque's departure from the reference's nominal inverse dynamics, closed by each
+    joint's LQR cost-to-go. The defaults' LQR puts the ladder's linear poles on each joint."""
+
+    horizon: float = 0.2
+    """[s], in [solve_period, 0.5]; rounded to whole solve periods."""
+    solve_period: float = MPC_MAX_SOLVE_PERIOD
+    """[s], in [the control period, 0.01]; rounded to whole control periods. The torque is held
+    between solves (the prediction's steps are this long)."""
+    position: Pair = _MPC_POSITION
+    """Q on the position error [1/m^2, 1/rad^2], > 0."""
+    velocity: Pair = _MPC_VELOCITY
+    """Q on the velocity error [s^2/m^2, s^2/rad^2], >= 0."""
+    torque: Pair = (1.0, 1.0)
+    """R on (tau - tau_ff) / tau_max, > 0."""
+
+    def __post_init__(self) -> None:
+        check_value("mpc.horizon", self.horizon, 0.0, MPC_MAX_HORIZON, low_open=True)
+        check_value("mpc.solve_period", self.solve_period, 0.0, MPC_MAX_SOLVE_PERIOD, low_open=True)
+        if self.horizon < self.solve_period:
+            raise ValueError(f"mpc.horizon must be >= mpc.solve_period ({self.solve_period:g} s), got {self.horizon:g}")
+        _positive_pair("mpc.position", self.position)
+        _positive_pair("mpc.velocity", self.velocity, allow_zero=True)
+        _positive_pair("mpc.torque", self.torque)
+
+
 @dataclass(frozen=True)
 class ControllerGains:
     """All gains; each controller reads the groups it uses."""
@@ -181,6 +239,7 @@ class ControllerGains:
     adaptive: AdaptiveGains = field(default_factory=AdaptiveGains)
     pid: PidGains = field(default_factory=PidGains)
     ctc: CtcGains = field(default_factory=CtcGains)
+    mpc: MpcGains = field(default_factory=MpcGains)
 
     def to_dict(self) -> dict[str, Any]:
         return to_dict(self)  # type: ignore[no-any-return]

@@ -61,11 +61,26 @@ def _installed(module: str) -> bool:
     return importlib.util.find_spec(module) is not None
 
 
+def _named_controllers(args: argparse.Namespace) -> list[str]:
+    """The registry names a command will build (every classical rung for benchmark, or an
+    evaluate without --controllers)."""
+    from baselines import CONTROLLERS
+
+    if args.command == "benchmark" or (args.command == "evaluate" and args.controllers is None):
+        return list(CONTROLLERS)
+    named = getattr(args, "controllers", None) or getattr(args, "controller", None) or getattr(args, "name", None)
+    return [c.strip() for c in named.split(",")] if isinstance(named, str) else []
+
+
 def missing_extra(args: argparse.Namespace) -> str | None:
     """A one-line message naming the extra to install, if the command needs one that is missing."""
+    from baselines import CONTROLLERS
+
     needs = list(EXTRAS.get(args.command, []))
     if getattr(args, "backend", None) == "ray":
         needs.append(("ray", ("ray",)))
+    if any(name in CONTROLLERS and not CONTROLLERS[name].kernel for name in _named_controllers(args)):
+        needs.append(("control", ("casadi",)))  # the mpc rungs
     for extra, modules in needs:
         missing = [m for m in modules if not _installed(m)]
         if missing:

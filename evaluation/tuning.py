@@ -27,6 +27,7 @@ import numpy as np
 import yaml
 
 from baselines import CONTROLLERS, ControllerGains, gains_from_dict
+from baselines.gains import MPC_MAX_HORIZON, MpcGains
 from evaluation.episodes import episode_rows
 from evaluation.plots import pyplot, save_figure
 from evaluation.results import write_text_atomic
@@ -55,6 +56,8 @@ RUNG_GAINS: dict[str, tuple[str, ...]] = {
                   "sliding.reaching", "sliding.phi", "sliding.switching"),
     "antsmc_ndo": ("observer.eps", "ndo.gain", "sliding.k1", "sliding.k2", "sliding.gamma", "sliding.mu",
                    "sliding.reaching", "sliding.phi", "adaptive.eta"),
+    "mpc": ("observer.eps", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
+    "mpc_ndo": ("observer.eps", "ndo.gain", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
 }
 """The gains each rung reads (pairs are tuned per joint); the rest of ``ControllerGains`` it ignores."""
 
@@ -88,6 +91,8 @@ def search_space(rung: str, scenario: Scenario) -> list[Dimension]:
                 low = max(low, 2.0 * scenario.control_dt)
             elif path == "ndo.gain":  # and L < 0.5 / control period
                 high = min(high, 0.45 / scenario.control_dt)
+            elif path == "mpc.horizon":  # at least one solve period, at most the compute budget's
+                low, high = max(low, MpcGains().solve_period), min(high, MPC_MAX_HORIZON)
             dims.append(Dimension(name, float(low), float(high), True, float(start)))
     return dims
 

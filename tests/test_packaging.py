@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-HEAVY = ("torch", "stable_baselines3", "matplotlib", "tensorboard", "tqdm", "rich", "ray", "optuna")
+HEAVY = ("torch", "stable_baselines3", "matplotlib", "tensorboard", "tqdm", "rich", "ray", "optuna", "casadi")
 
 
 def _python(code: str) -> subprocess.CompletedProcess[str]:
@@ -43,7 +43,8 @@ def test_core_dependencies_are_the_light_four_and_the_extras_cover_the_rest() ->
     assert {"stable-baselines3", "torch", "tensorboard"} <= names(extras["rl"])
     assert {"matplotlib", "optuna", "tqdm", "rich", "imageio-ffmpeg"} <= names(extras["eval"])
     assert names(extras["ray"]) == {"ray"}
-    assert extras["all"] == ["pipe-robot-gym[rl,eval,ray]"]
+    assert names(extras["control"]) == {"casadi"}
+    assert extras["all"] == ["pipe-robot-gym[rl,eval,ray,control]"]
     assert "pipe-robot-gym[all]" in extras["dev"]
     assert {"pytest", "pytest-xdist", "hypothesis", "sympy", "ruff", "mypy"} <= names(extras["dev"])
     assert any(r.startswith("torch>=2.3") for r in extras["rl"])
@@ -65,6 +66,9 @@ def test_package_data_ships_weights_only_agents() -> None:
     (["tune", "pid", "--out", "{tmp}/tune"], "optuna", "eval"),
     (["evaluate", "--scenario", "nominal", "--controllers", "pid", "--seeds", "1", "--out", "{tmp}/ray",
       "--backend", "ray"], "ray", "ray"),
+    (["evaluate", "--scenario", "nominal", "--controllers", "pid,mpc", "--seeds", "1", "--out", "{tmp}/mpc"],
+     "casadi", "control"),
+    (["tune", "mpc_ndo", "--out", "{tmp}/tune"], "casadi", "control"),
 ])
 def test_a_command_without_its_extra_fails_with_one_line_naming_it(argv: list[str], hidden: str, extra: str,
                                                                    tmp_path: Path) -> None:
