@@ -45,6 +45,7 @@ from baselines.gains import ControllerGains, default_gains
 from baselines.kernel import observe_batch
 from pipe_robot_env import OBS
 from pipe_robot_env.core import resolve_threads
+from pipe_robot_env.params import as_float
 from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.scenario import Scenario
 
@@ -122,7 +123,7 @@ def build_rti(scenario: Scenario, gains: ControllerGains, control_dt: float, qp_
     weights = np.array([*mg.position, *mg.velocity])
     Q = h * np.diag(weights)
     R = h * np.diag(mg.torque)
-    inertia = (float(np.add(robot.m_body, robot.m_arm)), float(robot.inertia_pivot))
+    inertia = (as_float(robot.total_mass), as_float(robot.inertia_pivot))
     Q_end = Q + joint_cost_to_go(inertia, tau_max, mg.position, mg.velocity, mg.torque)
 
     # the trajectory of the plan from x0 and its sensitivities: x_{k+1} = A_k x_k + B_k u_k

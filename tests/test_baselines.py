@@ -154,15 +154,21 @@ def test_adaptive_gain_grows_only_outside_the_layer_and_unsaturated() -> None:
 # feeding the state observer) ntsmc_ndo gives 0.17 / 0.93 and antsmc_ndo 0.18 / 1.2.
 TRACKING_BOUNDS = {
     "nominal": {"pid": (0.02, 0.25), "ctc": (3e-4, 1.5e-3), "smc": (1e-4, 5e-4), "ntsmc": (4e-5, 2e-4),
-                "ntsmc_ndo": (4e-5, 2e-4), "antsmc_ndo": (5e-5, 3e-4)},
+                "ntsmc_ndo": (4e-5, 2e-4), "antsmc_ndo": (5e-5, 3e-4), "mpc": (3e-4, 1.5e-3),
+                "mpc_ndo": (2e-4, 1.5e-3)},
     "paper": {"pid": (0.03, 0.5), "ctc": (0.012, 0.15), "smc": (4e-3, 0.03), "ntsmc": (1e-3, 0.012),
-              "ntsmc_ndo": (1.2e-4, 1.5e-3), "antsmc_ndo": (1.3e-4, 1.5e-3)},
+              "ntsmc_ndo": (1.2e-4, 1.5e-3), "antsmc_ndo": (1.3e-4, 1.5e-3), "mpc": (0.015, 0.15),
+              "mpc_ndo": (1e-3, 0.012)},
 }
+# mpc, mpc_ndo (the ladder's linear poles, solving at 100 Hz): nominal 1.6e-4 / 8.7e-4 and
+# 9.5e-5 / 9.1e-4; paper 7.6e-3 / 0.073 (no integral action) and 5.0e-4 / 6.1e-3
 
 
 @pytest.mark.parametrize("preset", sorted(TRACKING_BOUNDS))
 @pytest.mark.parametrize("name", list(CONTROLLERS))
 def test_each_controller_tracks_the_reference(name: str, preset: str) -> None:
+    if not CONTROLLERS[name].kernel:
+        pytest.importorskip("casadi")
     seeds = [0, 1]
     controller = make_controller(name, preset, num_envs=len(seeds))
     traces = run_episodes(controller, preset, seeds, episode_time=4.0)
