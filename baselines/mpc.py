@@ -82,12 +82,10 @@ def joint_cost_to_go(inertia: tuple[float, float], tau_max: NDArray[np.float64],
     return P
 
 
-def build_rti(scenario: Scenario, gains: ControllerGains, control_dt: float, qp_solver: str = QP_SOLVER) -> Any:
-    """The RTI step of one env as a ``casadi.Function``
-    ``rti(x0[4], plan[2, N], ref[8], inclination, disturbance[2]) -> (plan[2, N], predicted[4, N])``:
-    ``plan`` the normalized torques tau / tau_max of the N steps (in: the shifted previous
-    solution; out: the new one, within [-1, 1]), ``ref`` the reference's position, velocity,
-    acceleration and jerk (pairs) now."""
+def build_qp_data(scenario: Scenario, gains: ControllerGains, control_dt: float) -> Any:
+    """The condensed QP of one env's RTI step as a ``casadi.Function``
+    ``qp_data(x0[4], plan[2, N], ref[8], inclination, disturbance[2]) -> (H[2N, 2N], g[2N], predicted[4, N])``:
+    minimize 1/2 du' H du + g' du over the change du of the plan (see :func:`build_rti`)."""
     ca = _casadi()
     from pipe_robot_env import symbolic
 
@@ -157,8 +155,18 @@ def build_rti(scenario: Scenario, gains: ControllerGains, control_dt: float, qp_
             if i > j:
                 H[_NU * j : _NU * j + 2, _NU * i : _NU * i + 2] = block.T
         g[_NU * j : _NU * j + 2] = Bs[j].T @ w[j + 1] + R @ (plan[:, j] - feedforward(j * h))
-    qp_data = ca.Function("qp_data", [x0, plan, ref, alpha, d], [H, g, ca.horzcat(*Xs)])
+    return ca.Function("qp_data", [x0, plan, ref, alpha, d], [H, g, ca.horzcat(*Xs)])
 
+
+def build_rti(scenario: Scenario, gains: ControllerGains, control_dt: float, qp_solver: str = QP_SOLVER) -> Any:
+    """The RTI step of one env as a ``casadi.Function``
+    ``rti(x0[4], plan[2, N], ref[8], inclination, disturbance[2]) -> (plan[2, N], predicted[4, N])``:
+    ``plan`` the normalized torques tau / tau_max of the N steps (in: the shifted previous
+    solution; out: the new one, within [-1, 1]), ``ref`` the reference's position, velocity,
+    acceleration and jerk (pairs) now."""
+    ca = _casadi()
+    qp_data = build_qp_data(scenario, gains, control_dt)
+    n = qp_data.size1_out(1) // _NU
     options: dict[str, Any] = {"error_on_fail": False}
     if qp_solver == "qpoases":
         options["printLevel"] = "none"
@@ -230,7 +238,7 @@ class MpcController:
 
     def reset(self, indices: NDArray[np.int64] | list[int] | None = None) -> None:
         """Start new episodes (all envs, or those in ``indices``): observers from the next
-        measurement, the plan from the reference's feedforward."""
+        measurement, the first solve linearized about zero torque."""
         rows = slice(None) if indices is None else np.asarray(indices, dtype=np.int64)
         self._observer[rows] = 0.0
         self._ticks[rows] = 0
@@ -264,7 +272,7 @@ class MpcController:
                 raise ValueError(f"{self.name}: non-finite observation for env {int(np.flatnonzero(~valid)[0])}; "
                                  f"use on_invalid='hold' to hold the last safe torque instead")
             obs = obs.copy()
-            obs[~valid] = 0.0  # observed nothing: the envs below hold their torque and state
+            obs[~valid] = 0.0  # placeholders: these envs hold their torque and state below
         held = ~valid
         q_meas = obs[:, OBS["q_measured"] : OBS["q_measured"] + 2]
         alpha = obs[:, OBS["inclination"]]

@@ -71,6 +71,27 @@ def test_episode_start_resets_that_env_alone() -> None:
     assert running.signals["d_hat"][0].tolist() == [0.0, 0.0] and running.signals["d_hat"][1].any()
 
 
+def test_a_non_finite_measurement_raises_or_holds_that_env() -> None:
+    env = gym.make_vec("PipeRobot-v0", num_envs=2, vectorization_mode="vector_entry_point", scenario="nominal",
+                       decision_period=1)
+    obs, _ = env.reset(seed=[0, 1])
+    strict, holding = make_controller("mpc", "nominal", num_envs=2), make_controller("mpc", "nominal", num_envs=2,
+                                                                                    on_invalid="hold")
+    for _ in range(20):  # the next call solves
+        action, _ = holding.predict(obs)
+        strict.predict(obs)
+        obs, *_ = env.step(action)
+    bad = obs.copy()
+    bad[0, 0] = np.nan
+    with pytest.raises(ValueError, match="mpc: non-finite observation for env 0"):
+        strict.predict(bad)
+    before = holding.signals
+    held, _ = holding.predict(bad)
+    np.testing.assert_array_equal(held[0], (before["tau_s"][0] / np.array([250.0, 12.0])).astype(np.float32))
+    np.testing.assert_array_equal(holding.signals["q_hat"][0], before["q_hat"][0])  # its observer did not move
+    assert not np.array_equal(holding.signals["q_hat"][1], before["q_hat"][1])
+
+
 def test_pipe_robot_evaluate_runs_the_mpc_rungs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "mpc"
     assert main(["evaluate", "--scenario", "nominal", "--controllers", "mpc,mpc_ndo", "--seeds", "2",
