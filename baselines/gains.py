@@ -172,8 +172,9 @@ class CtcGains:
 
 
 MPC_MAX_HORIZON = 0.5
-"""[s]: the longest MPC horizon; its condensed QP grows with the square of the horizon's steps,
-and beyond half a second the compute per tick leaves the 200 us budget."""
+"""[s]: the longest MPC horizon. A solve's cost grows with the horizon's steps (linearly for the
+model's sensitivities, quadratically for condensing): at 0.5 s, 50 steps of 10 ms, it is about
+four times the default 0.2 s's, near the budget of 200 us per control tick (benchmarks/bench_mpc.py)."""
 MPC_MAX_SOLVE_PERIOD = 0.01
 """[s]: the MPC solves at 100 Hz or faster."""
 

@@ -171,7 +171,7 @@ def build_rti(scenario: Scenario, gains: ControllerGains, control_dt: float, qp_
     if qp_solver == "qpoases":
         options["printLevel"] = "none"
     elif qp_solver == "osqp":
-        options["osqp"] = {"verbose": False, "eps_abs": 1e-8, "eps_rel": 1e-8, "polishing": True}
+        options["osqp"] = {"verbose": False, "eps_abs": 1e-8, "eps_rel": 1e-8}
     conic = ca.conic("qp", qp_solver, {"h": ca.Sparsity.dense(_NU * n, _NU * n), "a": ca.Sparsity(0, _NU * n)},
                      options)
     args = [ca.MX.sym("x0", _NX), ca.MX.sym("plan", _NU, n), ca.MX.sym("ref", 8), ca.MX.sym("alpha"),
