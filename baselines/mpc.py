@@ -40,13 +40,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from baselines import layout as B
-from baselines.controllers import ClassicalController
-from baselines.gains import ControllerGains, default_gains
+from baselines.controllers import ClassicalController, InvalidPolicy
+from baselines.gains import ControllerGains
 from baselines.kernel import observe_batch
 from pipe_robot_env import OBS
 from pipe_robot_env.core import resolve_threads
 from pipe_robot_env.params import as_float
-from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.scenario import Scenario
 
 QP_SOLVER = "daqp"
@@ -193,28 +192,18 @@ class MpcController:
     """
 
     def __init__(self, name: str, scenario: Scenario | str | Path, num_envs: int = 1,
-                 gains: ControllerGains | None = None, on_invalid: str = "raise",
+                 gains: ControllerGains | None = None, on_invalid: InvalidPolicy = "raise",
                  control_period: float | None = None, num_threads: int | None = None, *, use_ndo: bool = False,
                  qp_solver: str = QP_SOLVER):
-        if on_invalid not in ("raise", "hold"):
-            raise ValueError(f"on_invalid must be 'raise' or 'hold', got {on_invalid!r}")
-        if num_envs < 1:
-            raise ValueError(f"num_envs must be >= 1, got {num_envs}")
-        self.name = name
-        self.scenario = resolve_scenario(scenario)
-        self.num_envs = num_envs
-        self.gains = gains or default_gains(name)
-        self.on_invalid = on_invalid
-        self.dt = self.scenario.control_dt if control_period is None else float(control_period)
-        if not self.dt > 0:
-            raise ValueError(f"control_period must be > 0, got {control_period}")
+        # the ladder's observers come with a host rung: its gain row, its checks of the arguments
+        # and of the observers' sampling, without its control law
+        host = ClassicalController(name, B.NTSMC_NDO if use_ndo else B.NTSMC, scenario, num_envs, gains, on_invalid,
+                                   control_period)
+        self.name, self.scenario, self.num_envs, self.gains = name, host.scenario, num_envs, host.gains
+        self.on_invalid, self.dt, self.use_ndo = on_invalid, host.dt, use_ndo
         if self.gains.mpc.solve_period < self.dt * (1 - 1e-9):
             raise ValueError(f"mpc.solve_period must be >= the control period ({self.dt:g} s), "
                              f"got {self.gains.mpc.solve_period:g}")
-        self.use_ndo = use_ndo
-        # the ladder's observers: the controller's gain row and sampling checks, without its law
-        host = ClassicalController("observer", B.NTSMC_NDO if use_ndo else B.NTSMC, self.scenario, num_envs,
-                                   self.gains, control_period=self.dt)
         self._observer_gains = host.arrays.gains
         self._observer = np.zeros((num_envs, B.C_SIZE))
         self.tau_max = np.array(self.scenario.actuators.tau_max, dtype=float)
