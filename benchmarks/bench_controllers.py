@@ -1,4 +1,5 @@
-"""Speed of the classical controllers: one env per tick, and batched at N = 1024.
+"""Speed of the classical controllers of the Numba kernel: one env per tick, and batched at N = 1024
+(the MPC rungs' compute per tick is benchmarks/bench_mpc.py's).
 
 Targets: antsmc_ndo costs at most 20 us per control tick for one env, and processes
 at least 1e6 env-ticks per second batched (N = 1024): far inside the 1 ms budget of a 1 kHz loop.
@@ -18,7 +19,8 @@ import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
 from timing import per_call  # noqa: E402
 
-from baselines import CONTROLLERS, make_controller  # noqa: E402
+from baselines import make_controller  # noqa: E402
+from baselines.controllers import kernel_rungs  # noqa: E402
 
 
 def observations(n: int) -> np.ndarray:
@@ -38,7 +40,7 @@ def main() -> None:
     one, batch = observations(1), observations(1024)
     print("| controller | one env, predict() per tick | N=1024, predict() per tick | env-ticks/s at N=1024 |")
     print("|---|---|---|---|")
-    for name in CONTROLLERS:
+    for name in kernel_rungs():
         single = make_controller(name, "randomized")
         batched = make_controller(name, "randomized", num_envs=1024)
         row = one[0]
