@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from baselines import ControllerGains, make_controller
+from baselines.gains import MPC_MAX_HORIZON, MpcGains
 from evaluation.cli import main
 from evaluation.results import read_results
 from evaluation.tuning import GAMMA_RANGE, RUNG_GAINS, plot_fronts, search_space, tune
@@ -31,13 +32,17 @@ def test_every_gain_spans_a_decade_each_way_of_its_design_rule_start(rung: str) 
             assert dim.low == pytest.approx(max(dim.start / 10, 2 * TINY.control_dt)) and dim.high == dim.start * 10
         elif key == "gain":
             assert dim.low == dim.start / 10 and dim.high == pytest.approx(min(dim.start * 10, 0.45 / TINY.control_dt))
+        elif key == "horizon":  # at least a solve period, at most the compute budget's
+            assert (dim.low, dim.high) == (max(dim.start / 10, MpcGains().solve_period), min(dim.start * 10,
+                                                                                             MPC_MAX_HORIZON))
         else:
             assert dim.log and math.isclose(dim.high / dim.low, 100.0)
 
 
 def test_the_rungs_share_the_rules_and_differ_only_in_what_they_read() -> None:
     pairs = {name: len(search_space(name, TINY)) for name in RUNG_GAINS}
-    assert pairs == {"pid": 7, "ctc": 5, "smc": 9, "ntsmc": 13, "ntsmc_ndo": 14, "antsmc_ndo": 13}
+    assert pairs == {"pid": 7, "ctc": 5, "smc": 9, "ntsmc": 13, "ntsmc_ndo": 14, "antsmc_ndo": 13, "mpc": 8,
+                     "mpc_ndo": 9}
 
 
 def _trials(path) -> list[str]:  # type: ignore[no-untyped-def]
