@@ -41,6 +41,7 @@ import yaml
 from numpy.typing import NDArray
 
 from baselines import CONTROLLERS, ControllerGains, gains_from_dict
+from baselines.gains import MPC_MAX_HORIZON, MpcGains
 from evaluation.episodes import episode_rows
 from evaluation.plots import pyplot, save_figure
 from evaluation.results import write_text_atomic
@@ -78,6 +79,8 @@ RUNG_GAINS: dict[str, tuple[str, ...]] = {
                   "sliding.reaching", "sliding.phi", "sliding.switching"),
     "antsmc_ndo": ("observer.eps", "ndo.gain", "sliding.k1", "sliding.k2", "sliding.gamma", "sliding.mu",
                    "sliding.reaching", "sliding.phi", "adaptive.eta"),
+    "mpc": ("observer.eps", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
+    "mpc_ndo": ("observer.eps", "ndo.gain", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
 }
 """The gains each rung reads (pairs are tuned per joint); the rest of ``ControllerGains`` it ignores."""
 
@@ -137,6 +140,11 @@ def _clamped(dim: Dimension, scenario: Scenario) -> Dimension:
         low, hard_low = 2.0 * scenario.control_dt, True
     elif dim.name == "ndo.gain" and high >= 0.45 / scenario.control_dt:  # and L < 0.5 / control period
         high, hard_high = 0.45 / scenario.control_dt, True
+    elif dim.name == "mpc.horizon":  # at least one solve period, at most the compute budget's
+        if low <= MpcGains().solve_period:
+            low, hard_low = MpcGains().solve_period, True
+        if high >= MPC_MAX_HORIZON:
+            high, hard_high = MPC_MAX_HORIZON, True
     return Dimension(dim.name, low, high, dim.log, dim.start, hard_low, hard_high)
 
 

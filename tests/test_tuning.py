@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from baselines import ControllerGains, make_controller
+from baselines.gains import MPC_MAX_HORIZON, MpcGains
 from evaluation.cli import main
 from evaluation.results import read_results
 from evaluation.tuning import (
@@ -47,6 +48,10 @@ def test_every_gain_starts_spanning_two_decades_each_way_of_its_design_rule_star
         elif key == "gain":
             assert dim.low == dim.start / span
             assert dim.high == pytest.approx(min(dim.start * span, 0.45 / TINY.control_dt)) and dim.hard_high
+        elif key == "horizon":  # at least a solve period, at most the compute budget's
+            assert (dim.low, dim.high) == (max(dim.start / span, MpcGains().solve_period),
+                                           min(dim.start * span, MPC_MAX_HORIZON))
+            assert dim.hard_low and dim.hard_high
         else:
             assert dim.log and math.isclose(dim.high / dim.low, span**2) and not (dim.hard_low or dim.hard_high)
 
@@ -89,7 +94,8 @@ def test_the_last_third_improvement_is_read_off_the_best_so_far() -> None:
 
 def test_the_rungs_share_the_rules_and_differ_only_in_what_they_read() -> None:
     pairs = {name: len(search_space(name, TINY)) for name in RUNG_GAINS}
-    assert pairs == {"pid": 7, "ctc": 5, "lqr": 7, "smc": 9, "ntsmc": 13, "ntsmc_ndo": 14, "antsmc_ndo": 13}
+    assert pairs == {"pid": 7, "ctc": 5, "lqr": 7, "smc": 9, "ntsmc": 13, "ntsmc_ndo": 14, "antsmc_ndo": 13,
+                     "mpc": 8, "mpc_ndo": 9}
 
 
 def _trials(path) -> list[str]:  # type: ignore[no-untyped-def]
