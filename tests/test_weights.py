@@ -25,7 +25,7 @@ from agents.weights import (
     policy_tensors,
     write_safetensors,
 )
-from baselines import ControllerGains, default_gains, load_gains
+from baselines import ControllerGains, load_gains
 
 ROOT = Path(__file__).resolve().parents[1]
 SWEEPS = ROOT / "experiments" / "runs"
@@ -219,12 +219,13 @@ def test_tampered_or_malformed_agent_files_give_a_one_line_value_error(agent_cop
 
 
 @pytest.mark.parametrize("name", ["residual_ppo", "residual_sac", "gains_sac"])
-def test_shipped_agents_on_antsmc_ndo_were_trained_on_its_tuned_gains(name: str) -> None:
-    """The tuned gains, with the run's --base-gains file over them where it gave one (a file of
-    the repository, recorded relative to its root)."""
+def test_shipped_agents_on_antsmc_ndo_were_trained_on_its_first_tuning(name: str) -> None:
+    """The gains antsmc_ndo shipped when the agents were trained (its first tuning, kept in a file
+    since the retuning), with the run's --base-gains file over them where it gave one (a file of
+    the repository, recorded relative to its root). The agent's base keeps them."""
     recorded = yaml.safe_load((PRETRAINED_DIR / name / DESCRIPTION_FILE).read_text())["base_controller"]
     assert recorded["name"] == "antsmc_ndo"
-    tuned = default_gains("antsmc_ndo")
+    tuned = load_gains(ROOT / "experiments" / "levers" / "antsmc_ndo_first_tuning.yaml")
     assert tuned.to_dict() != ControllerGains().to_dict()
     base_gains = yaml.safe_load((PRETRAINED_DIR / name / "config.yaml").read_text())["config"].get("base_gains")
     expected = (tuned if base_gains is None else load_gains(ROOT / base_gains, tuned)).to_dict()
