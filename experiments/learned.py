@@ -237,7 +237,7 @@ def curve_table(path: Path) -> list[str]:
 
 
 def run_wall_seconds(folder: Path) -> float:
-    """The run's training wall time over all its sessions: the last row of its evaluations.csv."""
+    """The run's training wall time over all its resumed parts: the last row of its evaluations.csv."""
     with (folder / "evaluations.csv").open() as f:
         rows = list(csv.DictReader(f))
     return float(rows[-1]["wall_seconds"]) if rows else float("nan")

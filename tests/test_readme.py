@@ -117,3 +117,17 @@ def test_the_readmes_training_commands_reproduce_the_shipped_agents_settings() -
             assert mine == value, f"{name}: the README's command gives {key}={mine!r}, the shipped run had {value!r}"
         checked.append(name)
     assert "residual_ppo" in checked and len(checked) >= 3, checked
+
+
+def test_the_readme_reads_in_ten_minutes() -> None:
+    assert len(TEXTS["README.md"].splitlines()) <= 250
+
+
+@pytest.mark.parametrize("index", [k for k, (name, _) in enumerate(PYTHON) if name == "README.md"])
+def test_readme_python_runs_after_the_main_job_install(index: int, tmp_path: Path) -> None:
+    """The main job installs the ``eval`` extra only: no torch, no stable-baselines3, no tensorboard."""
+    blocked = "import sys\nfor name in ('torch', 'stable_baselines3', 'tensorboard'):\n    sys.modules[name] = None\n"
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    done = subprocess.run([sys.executable, "-c", blocked + PYTHON[index][1]], cwd=tmp_path, env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, f"README python block needs more than .[eval]:\n{done.stderr[-3000:]}"
