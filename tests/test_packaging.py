@@ -45,6 +45,9 @@ def test_core_dependencies_are_the_light_four_and_the_extras_cover_the_rest() ->
     assert names(extras["ray"]) == {"ray"}
     assert extras["all"] == ["pipe-robot-gym[rl,eval,ray]"]
     assert "pipe-robot-gym[all]" in extras["dev"]
+    assert "scipy" in names(extras["experiments"])  # the chattering split's filters
+    assert {"mkdocs", "mkdocs-material", "mkdocstrings"} <= names(extras["docs"])
+    assert "pipe-robot-gym[experiments,docs]" in extras["dev"]
     assert {"pytest", "pytest-xdist", "hypothesis", "sympy", "ruff", "mypy"} <= names(extras["dev"])
     assert any(r.startswith("torch>=2.3") for r in extras["rl"])
 
