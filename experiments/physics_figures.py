@@ -1,4 +1,4 @@
-"""Figures of the plant's friction and disturbances for the README: ``docs/friction.png``
+"""Figures of the plant's friction and disturbances for the scenarios page: ``docs/friction.png``
 (LuGre break-away and stick-slip against the static models) and ``docs/disturbances.png``
 (the external wrench and the true lumped disturbance of one ``disturbed`` episode).
 

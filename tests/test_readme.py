@@ -93,7 +93,7 @@ def test_every_pipe_robot_command_in_the_readme_exists_and_its_options_parse() -
         try:
             _parser().parse_args(words)
         except SystemExit:
-            pytest.fail(f"README command does not parse: pipe-robot {' '.join(words)}")
+            pytest.fail(f"a command of the pages does not parse: pipe-robot {' '.join(words)}")
 
 
 def test_the_readmes_training_commands_reproduce_the_shipped_agents_settings() -> None:
@@ -114,7 +114,7 @@ def test_the_readmes_training_commands_reproduce_the_shipped_agents_settings() -
             if key in ("out", "seed", "progress_bar"):  # where and which seed of the sweep
                 continue
             mine = list(readme[key]) if isinstance(readme[key], tuple) else readme[key]
-            assert mine == value, f"{name}: the README's command gives {key}={mine!r}, the shipped run had {value!r}"
+            assert mine == value, f"{name}: the pages' command gives {key}={mine!r}, the shipped run had {value!r}"
         checked.append(name)
     assert "residual_ppo" in checked and len(checked) >= 3, checked
 
