@@ -127,9 +127,10 @@ def test_a_hand_written_log_identifies(tmp_path, monkeypatch):
     from evaluation.identify import identify
 
     monkeypatch.chdir(tmp_path)
-    block = _doc_block("## Bring your own logs")
+    namespace: dict = {}
+    exec(_doc_block("## Bring your own logs"), namespace)  # noqa: S102 - the documented example itself
     for index, log in enumerate(_hand_simulation()):
-        exec(block, {"index": index, **log})  # noqa: S102 - the documented example itself
+        namespace["write_episode"](index, **log)
     result = identify(["my_robot"], tmp_path / "my_robot.yaml", arm_mass=HAND_TRUTH["m_arm"], bootstrap=20)
     v, h = result["values"], HAND_TRUTH
     assert result["model"] == "coulomb_viscous"
