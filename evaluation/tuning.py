@@ -410,6 +410,9 @@ def _cma_search(rdb: Any, name: str, dims: list[Dimension], trials: int, evaluat
 WORKER = f"{socket.gethostname()}:{os.getpid()}"
 """Who runs a trial (recorded with it): a later worker on the same host redoes the trials of a
 worker that died (``redo_dead_trials``)."""
+SQLITE_TIMEOUT = 120.0
+"""[s] a worker waits for a SQLite study locked by another's write: two workers on a loaded
+machine have held it past SQLite's default 5 s and died with 'database is locked'."""
 HEARTBEAT_SECONDS = 60
 """A running trial's heartbeat: a trial whose heartbeat stopped for ``3 x`` this (a worker on
 another machine killed) is failed and redone by the next worker to start a trial."""
@@ -424,8 +427,10 @@ def open_storage(url: str, out: Path) -> Any:
     with _locked(out), warnings.catch_warnings():
         # the heartbeat (stale trials of a killed worker fail) is "experimental"
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        # workers of one SQLite study wait for each other's writes rather than fail at SQLite's 5 s
+        engine = {"connect_args": {"timeout": SQLITE_TIMEOUT}} if url.startswith("sqlite") else None
         return optuna.storages.RDBStorage(
-            url, heartbeat_interval=HEARTBEAT_SECONDS, grace_period=3 * HEARTBEAT_SECONDS,
+            url, engine_kwargs=engine, heartbeat_interval=HEARTBEAT_SECONDS, grace_period=3 * HEARTBEAT_SECONDS,
             heartbeat_stale_trial_callback=optuna.storages.RetryHeartbeatStaleTrialCallback(max_retry=1))
 
 
