@@ -1,10 +1,10 @@
-# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 58 of 100, objective 2.51 (normalized RMSE 2.04 + 0.1 x chattering 4.702)
+# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 242 of 300, objective 1.329 (normalized RMSE 0.8186 + 0.1 x chattering 5.102)
 ctc:
   kd:
-  - 6.626644211556004
-  - 22.986477797912414
+  - 45.00863684405429
+  - 61.53170266641294
   kp:
-  - 756.4869966516438
-  - 1447.9447249951654
+  - 3749.555863646849
+  - 6402.206480192762
 observer:
-  eps: 0.005544511846907298
+  eps: 0.009689957394824238

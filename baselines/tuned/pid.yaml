@@ -1,13 +1,13 @@
-# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 90 of 100, objective 3.053 (normalized RMSE 2.858 + 0.1 x chattering 1.95)
+# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 226 of 300, objective 1.724 (normalized RMSE 0.9901 + 0.1 x chattering 7.335)
 observer:
-  eps: 0.015457345325218273
+  eps: 0.013533956671340578
 pid:
   kd:
-  - 134.30876136696097
-  - 0.6426875201757252
+  - 795.7442319644964
+  - 6.171913263587167
   ki:
-  - 9546.264611038469
-  - 96.10884136681518
+  - 481.1427364978036
+  - 1.892205895937343
   kp:
-  - 15394.245296344703
-  - 76.90540228683994
+  - 166098.7833153778
+  - 730.4145129723291
