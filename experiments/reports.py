@@ -18,8 +18,8 @@ from evaluation.runner import evaluate
 from evaluation.suites import suite_scenarios
 from experiments.protocol import BENCHMARK_SEED, DOCS
 
-STRESS_CONTROLLERS = ("pid", "lqr", "smc", "ntsmc_ndo", "antsmc_ndo", "residual_ppo", "residual_sac", "gains_sac",
-                      "pure_ppo")
+STRESS_CONTROLLERS = ("pid", "lqr", "smc", "ntsmc_ndo", "antsmc_ndo", "mpc_ndo", "residual_ppo", "residual_sac",
+                      "gains_sac", "pure_ppo")
 KEPT = {
     "benchmark": ("boxplot_rmse_x.png", "boxplot_rmse_theta.png", "traces_paper.png", "traces_hard.png"),
     "stress": ("robustness_mismatch.png", "robustness_inclination.png", "robustness_friction.png",
