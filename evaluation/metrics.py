@@ -38,7 +38,7 @@ SETTLING_BAND = (0.002, 0.01)
 ERROR_SCALE = (0.001, 0.005)
 """[m, rad]: one unit of ``nrmse`` per joint, about a good controller's RMSE on the randomized
 preset (the arm's errors run five times the crawler's)."""
-MEASURED = ("compute_us_per_tick", "compute_us_p10", "compute_us_p90")
+MEASURED = ("compute_us_per_tick", "compute_us_p10", "compute_us_p90", "compute_us_mean")
 """The fields that are measurements, not functions of the seed."""
 
 
@@ -111,7 +111,9 @@ def _compute_spread(traces: Traces) -> dict[str, float]:
     if per_env_tick.size == 0:
         return dict.fromkeys(MEASURED, float("nan"))
     p10, median, p90 = np.percentile(per_env_tick, [10, 50, 90])
-    return {"compute_us_per_tick": float(median), "compute_us_p10": float(p10), "compute_us_p90": float(p90)}
+    # the mean counts every tick's share: an MPC that solves one tick in ten has a cheap median tick
+    return {"compute_us_per_tick": float(median), "compute_us_p10": float(p10), "compute_us_p90": float(p90),
+            "compute_us_mean": float(per_env_tick.mean())}
 
 
 def settling_time(t: NDArray[np.float64], error: NDArray[np.float64], band: float) -> float | None:

@@ -49,8 +49,8 @@ def write_summary(rows: list[dict[str, Any]], path: Path) -> None:
                 first = items[0]
                 if all(k in first for k in MEASURED):
                     writer.writerow([scenario, controller, len(items), fails, "compute_us_per_tick", 1,
-                                     "", "", first["compute_us_per_tick"], first["compute_us_p10"],
-                                     first["compute_us_p90"]])
+                                     first["compute_us_mean"], "", first["compute_us_per_tick"],
+                                     first["compute_us_p10"], first["compute_us_p90"]])
 
     write_atomic(path, write)
 
@@ -181,8 +181,8 @@ def _compute_cell(items: list[dict[str, Any]]) -> str:
     first = items[0]
     if not all(k in first for k in MEASURED):
         return "–"
-    return (f"{_fmt(first['compute_us_per_tick'])} [{_fmt(first['compute_us_p10'])}, "
-            f"{_fmt(first['compute_us_p90'])}]")
+    return (f"{_fmt(first['compute_us_mean'])} ({_fmt(first['compute_us_per_tick'])} [{_fmt(first['compute_us_p10'])}, "
+            f"{_fmt(first['compute_us_p90'])}])")
 
 
 def _failure_cell(items: list[dict[str, Any]]) -> str:
@@ -206,8 +206,8 @@ def write_report(rows: list[dict[str, Any]], path: Path, reference: str, title: 
              "if its error sat at the envelope bound and its torques at their limits. Cells: mean [95% bootstrap "
              "interval of the mean]. energy = ∫Σ(τ/τmax)² dt; chatter = total variation of τ/τmax per second "
              "(of the ticks survived); settle = time after which |e_x| stays below 2 mm (– when some episode never "
-             "settles); compute = the controller's wall time per env and tick, after a warm-up: median [10th, "
-             "90th percentile] over the ticks of the batch.", ""]
+             "settles); compute = the controller's wall time per env and tick, after a warm-up: the mean over "
+             "the ticks of the batch (median [10th, 90th percentile]).", ""]
     lines += overview(rows)
     for scenario in scenarios:
         lines += [f"## {scenario}", "",

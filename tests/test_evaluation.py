@@ -192,8 +192,8 @@ def test_figures_label_a_run_folder_by_its_last_two_parts_unless_two_would_share
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["evaluate", "--scenario", "nominal", "--controllers", "pid,lqr", "--out", "x"],
-     "unknown controller(s) lqr; valid: pid, ctc"),
+    (["evaluate", "--scenario", "nominal", "--controllers", "pid,lqg", "--out", "x"],
+     "unknown controller(s) lqg; valid: pid, ctc, lqr"),
     (["evaluate", "--scenario", "moon", "--out", "x"], "unknown scenario preset 'moon'; valid presets: nominal"),
     (["evaluate", "--suite", "huge", "--out", "x"], "unknown suite 'huge'; valid: standard, stress"),
     (["evaluate", "--scenario", "nominal", "--seeds", "ten", "--out", "x"], "--seeds must be a count"),
