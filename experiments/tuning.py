@@ -124,7 +124,8 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
                      f"{h['nrmse']:.3g}) | {v['chattering']:.3g} (held-out {h['chattering']:.3g}) | "
                      f"{v['failures']}, {h['failures']} | {100 * s['last_third_improvement']:.2g}%{converged} | "
                      f"{', '.join(map(str, s['widened_at'])) or '–'} | {edges} | {s['trial_seconds'] / 60:.1f} |")
-    lines += ["", "![The best objective against trials, per rung](figures/tuning_convergence.png)", ""]
+    lines += ["", "Held-out objectives close to the validation ones mean the gains did not overfit the seeds.", "",
+              "![The best objective against trials, per rung](figures/tuning_convergence.png)", ""]
     if checks:
         lines += ["## The second search", "",
                   f"A different method on seeds the tuning never saw: CMA-ES (the `cma` library) in each rung's "
@@ -145,8 +146,7 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
             lines.append(f"| {rung} | {c['shipped_holdout']['objective']:.3g} | {c['holdout']['objective']:.3g} | "
                          f"{100 * change:+.1f}% | {verdict} |")
         lines.append("")
-    lines += ["", "Held-out objectives close to the validation ones mean the gains did not overfit the seeds.", "",
-              "## The tuned gains and their ranges", ""]
+    lines += ["## The tuned gains and their ranges", ""]
     for rung, s in single.items():
         lines += [f"### {rung}", "", "| gain | start | range | tuned |", "|---|---|---|---|"]
         for name, (low, high, kind) in s["ranges"].items():
