@@ -13,7 +13,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from baselines import layout as B
-from baselines.controllers import ClassicalController
+from baselines.classical import ClassicalController
 from baselines.gains import ControllerGains
 from baselines.kernel import observe_batch
 from pipe_robot_env.scenario import Scenario

@@ -23,7 +23,8 @@ def design_rule_gains(monkeypatch: pytest.MonkeyPatch) -> None:
     shipped tuned ones, which a new tuning may move: for tests of the control laws."""
     from baselines import ControllerGains
 
-    monkeypatch.setattr("baselines.controllers.default_gains", lambda rung: ControllerGains())
+    for where in ("baselines.controllers", "baselines.classical"):
+        monkeypatch.setattr(f"{where}.default_gains", lambda rung: ControllerGains())
 
 
 @pytest.fixture

@@ -83,7 +83,7 @@ def test_checkers_pass_without_warnings(controller: str) -> None:
         sb3_check_env(env, warn=True)
 
 
-NARROW = {"base": "randomized", "envelope_x": 0.01}  # pid leaves it on seeds 5 and 6, not on 3 and 4
+NARROW = {"base": "randomized", "envelope_x": 0.003}  # pid (as tuned) leaves it on seed 4, not on 3, 5 and 6
 
 
 @pytest.mark.parametrize(("controller", "scenario"), [("antsmc_ndo", "randomized"), ("residual_sac", "randomized"),

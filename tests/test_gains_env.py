@@ -67,12 +67,13 @@ def test_an_action_is_the_base_controller_with_its_gains_scaled(base: str) -> No
     assert _versus_plain(base, "randomized", action, 400, scale_gains=True) == 400
 
 
+@pytest.mark.usefixtures("design_rule_gains")  # a base whose every scaled gain acts from the first ticks
 def test_each_scaled_gain_changes_the_torque() -> None:
     """So that the test above is not passed by an env that ignores (part of) its action."""
     def torques(action: np.ndarray) -> np.ndarray:
         env = gym.make("PipeRobotGains-v0", scenario="randomized", decision_period=1)
         env.reset(seed=1)
-        return np.array([env.step(action)[4]["tau_applied"] for _ in range(50)])
+        return np.array([env.step(action)[4]["tau_applied"] for _ in range(300)])  # k-hat grows from 0
 
     unscaled = torques(np.zeros(6, np.float32))
     for k in range(6):
@@ -177,6 +178,7 @@ def test_sb3_sac_runs_on_the_adapter() -> None:
     assert action.shape == (2, 6) and np.all(np.abs(action) <= 1)
 
 
+@pytest.mark.usefixtures("design_rule_gains")  # boundary layers the pushed error leaves
 def test_the_switching_multiplier_scales_k_hat_in_the_law_not_its_adaptation() -> None:
     """antsmc_ndo in mid-episode, copied, one copy with G_K_SCALE 2: the next tick, on the arm's
     error outside its boundary layer, adapts k-hat alike and gives torques scaled in their
