@@ -41,6 +41,8 @@ nav:
   - Classical controllers: controllers.md
   - Learned agents: agents.md
   - Robustness: robustness.md
+  - "Your robot: record and identify": identify.md
+  - Reliability: reliability.md
   - Reproducing the results: reproducing.md
   - Speed: speed.md
   - Generated reports:
@@ -54,6 +56,8 @@ nav:
       - Adversary: adversary.md
       - Robust training: robust.md
       - Error budget: error_budget.md
+      - Identification, 20 plants: identify_validation.md
+      - Identification, the loop closed: identify_closed_loop.md
   - API reference:
       - pipe_robot_env: api/pipe_robot_env.md
       - baselines: api/baselines.md
