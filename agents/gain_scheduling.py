@@ -17,8 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from agents import _kernel
-from agents.residual import BASE_FEATURES, SLIDING_BASES
-from baselines import layout as B
+from agents.residual import BASE_FEATURES, SLIDING_BASES, agent_arrays
 from baselines.controllers import ClassicalController, make_controller
 from baselines.gains import ControllerGains, gains_from_dict
 from pipe_robot_env.core import BatchCore
@@ -44,6 +43,8 @@ class GainsCore(BatchCore):
 
     action_entries = GAIN_ACTIONS
     action_meaning = "gain exponents"
+    agent: _kernel.Agent
+    """The agent's side of the tick (``agents._kernel.Agent``)."""
     gain_arrays: _kernel.Gains
     """The gain-scheduling kernel's own arrays (``agents._kernel.Gains``)."""
 
@@ -64,11 +65,8 @@ class GainsCore(BatchCore):
         self.gain_range = float(gain_range)
         self.obs_dim = self.plant_obs.shape[1] + 2 * len(BASE_FEATURES)
         self.obs = np.zeros((num_envs, self.obs_dim))
-        n, k = num_envs, _kernel.N_GAIN_ACTIONS
-        self.gain_arrays = _kernel.Gains(self.gain_range, np.ones((n, k)), np.zeros((n, k)),
-                                         np.tile(controller.arrays.gains, (n, 1)), np.zeros_like(self.plant_obs),
-                                         self.obs, np.zeros((n, 4)), np.zeros((n, 3)), 0.0, 0.0, scenario.control_dt,
-                                         np.zeros((n, 5)), np.empty(0), np.zeros((n, B.C_SIZE)))
+        self.agent = agent_arrays(controller, self.plant_obs.shape[1], gain_range=self.gain_range)
+        self.gain_arrays = _kernel.Gains(np.zeros((num_envs, _kernel.N_GAIN_ACTIONS)), self.obs)
         self._bind()
 
     _BOUND = (*BatchCore._BOUND, "_gains_observe")
@@ -78,20 +76,19 @@ class GainsCore(BatchCore):
         if not hasattr(self, "gain_arrays"):  # the plant's core binds before the gains' arrays exist
             return
         step = _kernel.gains_step_batch_parallel if self.parallel else _kernel.gains_step_batch
-        self._bind_step(step, self.plant, self.settings, self.base.arrays, self.gain_arrays)
-        self._gains_observe = bind(_kernel.observe_env, self.plant, self.base.arrays, self.gain_arrays, 0)
+        self._bind_step(step, self.plant, self.settings, self.base.arrays, self.agent, self.gain_arrays)
+        self._gains_observe = bind(_kernel.observe_env, self.plant, self.base.arrays, self.agent, self.gain_arrays, 0)
 
     def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
         drawn = super().reset_env(i, rng)
         self.base.reset([i])
-        self.gain_arrays.multipliers[i] = 1.0
         self.gain_arrays.previous[i] = 0.0
-        self.gain_arrays.rows[i] = self.base.arrays.gains
-        self._gains_observe(self.plant, self.base.arrays, self.gain_arrays, i)
+        _kernel.reset_agent(self.agent, i, self.base.arrays.gains)
+        self._gains_observe(self.plant, self.base.arrays, self.agent, self.gain_arrays, i)
         return drawn
 
     def _extra_fields(self, rows: NDArray[np.int64] | slice | int) -> dict[str, Any]:
-        return {"gain_multipliers": self.gain_arrays.multipliers[rows].copy()}
+        return {"gain_multipliers": self.agent.multipliers[rows].copy()}
 
 
 class _GainsShell:

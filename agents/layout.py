@@ -5,27 +5,27 @@ Columns are handed out in the order declared (``pipe_robot_env.layout.Columns``)
 consecutive columns: ``COL + 0`` (axial) and ``COL + 1`` (arm).
 """
 
+from baselines import layout as B
 from pipe_robot_env.layout import Columns
 
-# EST: per env, the alpha-beta state estimator's state; its first columns also lay out any
-# estimated state (the observer estimator's, read from its rows)
+# EST: the alpha-beta state estimator's state; its first columns also lay out any estimated
+# state (the observer estimator's, read from its rows)
 ESTIMATE_COLUMNS = Columns()
 EST_Q = ESTIMATE_COLUMNS.pair()
 EST_V = ESTIMATE_COLUMNS.pair()
 EST_STARTED = ESTIMATE_COLUMNS.scalar()
 EST_SIZE = ESTIMATE_COLUMNS.size
 
-# ADD: per env, the torque added to the base controller's, through its low-pass filter
-ADDED_COLUMNS = Columns()
-ADD_TORQUE = ADDED_COLUMNS.pair()  # added at the last tick (the last stage's output)
-ADD_FIRST_STAGE = ADDED_COLUMNS.pair()  # the first stage's output, with two
-ADD_SIZE = ADDED_COLUMNS.size
-
-# CH: per env, the base controller's own torque variation
-CHATTER_COLUMNS = Columns()
-CH_VARIATION = CHATTER_COLUMNS.scalar()  # summed since the episode's start, each joint / tau_max
-CH_LAST = CHATTER_COLUMNS.pair()  # its own torque at the last tick
-CH_SIZE = CHATTER_COLUMNS.size
+# AG: per env, the agent's own state, shape (N, AG_SIZE)
+AGENT_COLUMNS = Columns()
+AG_TORQUE = AGENT_COLUMNS.pair()  # the torque a residual agent holds for the decision period
+AG_ADDED = AGENT_COLUMNS.pair()  # the torque added at the last tick (the low-pass filter's output)
+AG_FIRST_STAGE = AGENT_COLUMNS.pair()  # the filter's first stage's output, with two
+AG_VARIATION = AGENT_COLUMNS.scalar()  # the base controller's own torque variation since the episode's start
+AG_OWN_TAU = AGENT_COLUMNS.pair()  # the base controller's own torque at the last tick
+AG_ESTIMATE = AGENT_COLUMNS.block(EST_SIZE)  # the alpha-beta estimator's state (EST_)
+AG_OBSERVER = AGENT_COLUMNS.block(B.C_SIZE)  # the observer estimator's state, as a base controller's row (B.C_)
+AG_SIZE = AGENT_COLUMNS.size
 
 # FEAT: the base controller's signals in the agent's observation, after the plant's
 # (``agents.residual.BASE_FEATURES``, in that order)

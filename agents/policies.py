@@ -2,9 +2,11 @@
 
 The evaluation runs every controller every control tick on ``PipeRobot-v0``; a learned agent
 decides every ``decision_period`` ticks (as it was trained) and holds its action in between.
-A residual agent carries its base controller, rebuilt with the name and gains recorded in its
-description, which acts every tick with the held residual added before saturation: exactly what
-``PipeRobotResidual-v0`` does inside.
+A residual or gains agent carries its base controller, rebuilt with the name and gains recorded
+in its description, and runs its side of each tick with the functions its training env runs
+inside (``agents._kernel``: ``agent_ticks`` calls ``decide`` and ``agent_tick``,
+``agent_observations`` ``agent_entries``), so that it acts exactly as in ``PipeRobotResidual-v0``
+or ``PipeRobotGains-v0``.
 
 Agents load from their weights-only files (``agents.weights``: safetensors and YAML, no
 pickle), so a shipped or downloaded agent cannot run code and needs neither torch nor
@@ -18,29 +20,22 @@ import zipfile
 from pathlib import Path
 from typing import Any
 
+import numba
 import numpy as np
 import yaml
 from numpy.typing import NDArray
 
+from agents import layout as A
 from agents._kernel import (
     N_CHATTER_RATE,
     N_ESTIMATE,
-    boundary_layer_rows,
-    chatter_rate,
-    estimate_ticks,
-    observer_ticks,
-    own_chatter_ticks,
-    scaled_gain_rows,
+    agent_observations,
+    agent_ticks,
+    agent_ticks_parallel,
+    reset_agent,
 )
-from agents.residual import (
-    BASE_FEATURES,
-    ResidualOptions,
-    base_features,
-    boundary_layer_multipliers,
-    low_pass_tick,
-)
+from agents.residual import BASE_FEATURES, ResidualOptions, agent_arrays, boundary_layer_multipliers
 from agents.weights import load_policy
-from baselines import layout as B
 from baselines.controllers import ClassicalController, make_controller
 from pipe_robot_env import OBS
 from pipe_robot_env.presets import resolve_scenario
@@ -110,7 +105,6 @@ class LearnedController:
         """A residual agent's options, as its description records them (None for other agents)."""
         options = self.residual or ResidualOptions()  # another agent's: none of them acts
         self.gain_range = float(description.get("gain_range") or 0.0)
-        self.residual_keep = options.residual_keep(self.scenario.control_dt)
         self.tau_max = np.array(self.scenario.actuators.tau_max)
         self.base: ClassicalController | None = None
         base = self.policy.base_controller
@@ -121,8 +115,6 @@ class LearnedController:
         self.plant_obs_dim = PLANT_OBS_DIM[self.full_state]
         self.history = int(description["observation"].get("history", 1))
         self._estimating = options.estimator_bandwidth is not None
-        self.estimator_discount, self._observer_gains = options.estimator_setup(
-            self.scenario.control_dt, np.empty(0) if self.base is None else self.base.arrays.gains)
         self.chattering_rate_observed = bool(description["observation"].get("chattering_rate", False))
         """Whether the policy observes its base controller's running chattering rate."""
         step_dim = (self.plant_obs_dim + (0 if self.base is None else BASE_OBS_DIM)
@@ -136,26 +128,18 @@ class LearnedController:
         self._stack = np.zeros((num_envs, self.history * step_dim), np.float32)
         self._ticks = np.zeros(num_envs, dtype=np.int64)
         self._held = np.zeros((num_envs, int(description["action"]["shape"][0])))
-        self._added = np.zeros((num_envs, 4))  # the residual torque of the last tick (its low-pass state)
-        self._estimate = np.zeros((num_envs, 5))  # the state estimator's state, as the residual env's
-        self._estimated = np.zeros((num_envs, N_ESTIMATE))
-        self._observer = np.zeros((num_envs, B.C_SIZE))  # the observer estimator's rows, as the residual env's
-        self._chatter = np.zeros((num_envs, 3))  # the base controller's own torque variation, as the residual env's
-        self._gain_rows = None if self.base is None or not (
-            self.env_kind == "gains" or options.boundary_layer_range is not None) \
-            else np.tile(self.base.arrays.gains, (num_envs, 1))
+        self._agent = None if self.base is None else agent_arrays(
+            self.base, self.plant_obs_dim, self.residual, chattering_rate=self.chattering_rate_observed,
+            gain_range=self.gain_range if self.env_kind == "gains" else 0.0)
 
     def reset(self, indices: NDArray[np.int64] | list[int] | None = None) -> None:
         rows = slice(None) if indices is None else np.asarray(indices, dtype=np.int64)
         self._ticks[rows] = 0
         self._held[rows] = 0.0
-        self._added[rows] = 0.0
-        self._estimate[rows] = 0.0
-        self._observer[rows] = 0.0
-        self._chatter[rows] = 0.0
         self._stack[rows] = 0.0
-        if self.base is not None:
+        if self.base is not None and self._agent is not None:
             self.base.reset(indices)
+            reset_agent(self._agent, rows, self.base.arrays.gains)
 
     def predict(self, observation: NDArray[Any], state: Any = None, episode_start: NDArray[np.bool_] | None = None,
                 deterministic: bool = True) -> tuple[NDArray[np.float32], None]:
@@ -170,69 +154,58 @@ class LearnedController:
         if episode_start is not None:
             self.reset(np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)))
         deciding = self._ticks % self.decision_period == 0
-        # every tick, as the env's kernel runs it (the observer before the base acts: it takes the
-        # torque of the tick before)
-        if self.estimator_discount:
-            estimate_ticks(self._estimate, obs.astype(np.float64), self.estimator_discount, self.scenario.control_dt,
-                           self._estimated)
-        elif self._observer_gains.size and self.base is not None:
-            observer_ticks(self._observer_gains, self._observer, obs.astype(np.float64), self.base.arrays,
-                           self._estimated)
-        if deciding.any():
-            # a diverging plant's features overflow float32 to inf, as the env's do, and the policy's
-            # non-finite action then fails the episode: nothing to warn about
-            with np.errstate(over="ignore", invalid="ignore"):
-                policy_obs = obs if self.base is None else np.concatenate(
-                    [obs, base_features(self.base, obs.astype(np.float64)).astype(np.float32)], axis=1)
-                if self._estimating:
-                    policy_obs = np.concatenate([policy_obs, self._estimated.astype(np.float32)], axis=1)
-                if self.chattering_rate_observed:
-                    rates = [chatter_rate(own, ticks)
-                             for own, ticks in zip(self._chatter[:, 0], self._ticks, strict=True)]
-                    policy_obs = np.concatenate([policy_obs, np.array(rates, np.float32)[:, None]], axis=1)
-                step_dim = policy_obs.shape[1]
-                self._stack[deciding] = np.concatenate([self._stack[deciding, step_dim:], policy_obs[deciding]],
-                                                       axis=1)
-                self._held[deciding] = np.clip(self.policy.act(self._stack[deciding]), -1.0, 1.0)
-            if self._gain_rows is not None and self.base is not None:
-                if self.env_kind == "gains":
-                    rows, held = self._gain_rows[deciding], self._held[deciding]
-                    scaled_gain_rows(self.base.arrays.gains, held, self.gain_range, rows, np.empty_like(held))
-                    self._gain_rows[deciding] = rows
-                else:  # the layers change at every boundary_layer_hold-th decision only
-                    assert self.residual is not None and self.residual.boundary_layer_range is not None
-                    choosing = deciding & (self._ticks // self.decision_period % self.residual.boundary_layer_hold == 0)
-                    rows = self._gain_rows[choosing]
-                    boundary_layer_rows(self.base.arrays.gains, self._held[choosing, 2:],
-                                        self.residual.boundary_layer_range, rows)
-                    self._gain_rows[choosing] = rows
-        self._ticks += 1
-        if self.base is None:
+        plant_obs = obs.astype(np.float64)
+        if self.base is not None:
+            self.base.invalid(plant_obs)  # raises on a non-finite entry the base controller reads
+        failed = self._decide(obs, plant_obs, deciding) if deciding.any() else None
+        if self.base is None or self._agent is None:
             out = self._held.astype(np.float32)
-        elif self.env_kind == "gains":
-            out = self.base.act(obs, gain_rows=self._gain_rows)
         else:
-            assert self.residual is not None
-            extra = self._held[:, :2] * self.residual.residual_scale * self.tau_max
-            filtered = low_pass_tick(self._added, extra, self.residual_keep, self.residual.residual_filter_order)
-            out = self.base.act(obs, extra=filtered, gain_rows=self._gain_rows)
-            if self.chattering_rate_observed:
-                own_chatter_ticks(self.base.arrays, self._chatter)
+            actions = np.empty((self.num_envs, 2))
+            tick = agent_ticks_parallel if self.base.parallel else agent_ticks
+            if self.base.parallel:
+                numba.set_num_threads(self.base.num_threads)
+            tick(self._agent, self.base.arrays, plant_obs, self._held, self._ticks // self.decision_period, deciding,
+                 actions)
+            out = actions.astype(np.float32)
+        self._ticks += 1
+        if failed is not None:
+            out[failed] = np.nan  # the env ends such an episode as diverged
         return (out[0] if single else out), None
+
+    def _decide(self, obs: NDArray[np.float32], plant_obs: NDArray[np.float64], deciding: NDArray[np.bool_]
+                ) -> NDArray[np.bool_]:
+        """The deciding envs' observations onto their stacks and the policy's actions held (taken
+        by the agent's side at this tick); returns the envs whose entries overflowed."""
+        policy_obs, failed = obs, np.zeros(self.num_envs, dtype=bool)
+        if self.base is not None and self._agent is not None:
+            entries = np.zeros((self.num_envs, self._stack.shape[1] // self.history - self.plant_obs_dim))
+            finite = np.ones(self.num_envs, dtype=bool)
+            agent_observations(self._agent, self.base.arrays, plant_obs, self._ticks, deciding, entries, finite)
+            policy_obs, failed = np.concatenate([obs, entries.astype(np.float32)], axis=1), deciding & ~finite
+        step_dim = policy_obs.shape[1]
+        self._stack[deciding] = np.concatenate([self._stack[deciding, step_dim:], policy_obs[deciding]], axis=1)
+        # a diverging plant's large entries may take the network to a non-finite action, which
+        # fails the episode: nothing to warn about
+        with np.errstate(over="ignore", invalid="ignore"):
+            self._held[deciding] = np.clip(self.policy.act(self._stack[deciding]), -1.0, 1.0)
+        return failed
 
     @property
     def boundary_layer_multipliers(self) -> NDArray[np.float64]:
         """(N, 2): the multipliers on the base controller's boundary layers (x, theta) in effect,
         ones for an agent that does not scale them."""
-        if self._gain_rows is None or self.base is None or self.env_kind != "residual":
+        if self._agent is None or self.base is None or not self._agent.boundary_layer_range:
             return np.ones((self.num_envs, 2))
-        return boundary_layer_multipliers(self._gain_rows, self.base.arrays.gains)
+        return boundary_layer_multipliers(self._agent.rows, self.base.arrays.gains)
 
     @property
     def residual_torque(self) -> NDArray[np.float64]:
         """(N, 2) [N, N m]: the torque a residual agent added at the last tick, after its low-pass
         (zero for other agents)."""
-        return self._added[:, :2].copy()
+        if self._agent is None:
+            return np.zeros((self.num_envs, 2))
+        return self._agent.state[:, A.AG_ADDED : A.AG_ADDED + 2].copy()
 
     @property
     def has_disturbance_observer(self) -> bool:

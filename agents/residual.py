@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from agents import _kernel
+from agents import layout as A
 from baselines import layout as B
 from baselines.controllers import ClassicalController, kernel_rungs, make_controller
 from baselines.gains import ControllerGains, gains_from_dict
@@ -264,17 +265,24 @@ def _plain(value: Any, hint: Any) -> Any:
     return value if kind is None else kind(value)
 
 
-def low_pass_tick(state: NDArray[np.float64], extra: NDArray[np.float64], keep: float, order: int
-                  ) -> NDArray[np.float64]:
-    """One tick of the residual torque's low-pass, as the residual env's kernel runs it: ``state``
-    (N, 4), updated in place, holds the filtered torque then the first of two stages' output;
-    ``extra`` (N, 2) is the held residual torque. Returns the filtered torque, ``state[:, :2]``."""
-    drive = extra
-    if order == 2:
-        state[:, 2:] = keep * state[:, 2:] + (1.0 - keep) * extra
-        drive = state[:, 2:]
-    state[:, :2] = keep * state[:, :2] + (1.0 - keep) * drive
-    return state[:, :2]
+def agent_arrays(base: ClassicalController, plant_obs_dim: int, options: ResidualOptions | None = None, *,
+                 gain_range: float = 0.0, chattering_rate: bool = False) -> _kernel.Agent:
+    """The arrays of an agent's side of the tick (``agents._kernel.Agent``) over the base
+    controller ``base`` (its envs, at its control period) and the plant's observations of
+    ``plant_obs_dim`` entries: a residual agent's with ``options`` (the defaults if None; a
+    frequency beyond the control rate's Nyquist is refused in one line), or with ``gain_range``
+    > 0 a gains agent's. ``chattering_rate``: whether the agent observes its base controller's
+    running chattering rate."""
+    options = options or ResidualOptions()
+    n, dt = base.num_envs, base.dt
+    discount, observer_gains = options.estimator_setup(dt, base.arrays.gains)
+    return _kernel.Agent(
+        scale=0.0 if gain_range else options.residual_scale, keep=options.residual_keep(dt),
+        stages=options.residual_filter_order, boundary_layer_range=options.boundary_layer_range or 0.0,
+        boundary_layer_hold=options.boundary_layer_hold, gain_range=float(gain_range), estimator_discount=discount,
+        dt=dt, observer_gains=observer_gains, observing=observer_gains.size > 0, chattering_rate=chattering_rate,
+        state=np.zeros((n, A.AG_SIZE)), rows=np.tile(base.arrays.gains, (n, 1)),
+        multipliers=np.ones((n, A.N_GAIN_ACTIONS)), seen=np.zeros((n, plant_obs_dim)))
 
 
 class ResidualCore(BatchCore):
@@ -299,21 +307,17 @@ class ResidualCore(BatchCore):
                              f"got {base!r}")
         controller = make_controller(base, scenario, num_envs, gains=gains)
         assert isinstance(controller, ClassicalController)  # every kernel rung is
-        discount, observer_gains = self.options.estimator_setup(scenario.control_dt, controller.arrays.gains)
         self.base: ClassicalController = controller
         self.obs_dim = (self.plant_obs.shape[1] + 2 * len(BASE_FEATURES)
                         + (_kernel.N_ESTIMATE if self.options.estimator_bandwidth is not None else 0)
                         + (_kernel.N_CHATTER_RATE if self.options.observes_chattering_rate else 0))
         self.obs = np.zeros((num_envs, self.obs_dim))
-        self.residual = _kernel.Residual(self.options.residual_scale, self.options.residual_keep(scenario.control_dt),
-                                         self.options.residual_filter_order, self.options.residual_variation_weight,
-                                         self.options.chattering_ratio_weight,
-                                         np.zeros((num_envs, 2)), np.zeros((num_envs, 4)),
-                                         np.zeros((num_envs, 3)), np.ones(num_envs), discount, scenario.control_dt,
-                                         np.zeros((num_envs, 5)), observer_gains, np.zeros((num_envs, B.C_SIZE)),
-                                         np.zeros_like(self.plant_obs), self.obs, self.boundary_layer_range or 0.0,
-                                         np.tile(controller.arrays.gains, (num_envs, 1)),
-                                         self.options.boundary_layer_hold)
+        self.agent = agent_arrays(controller, self.plant_obs.shape[1], self.options,
+                                  chattering_rate=self.options.observes_chattering_rate)
+        """The agent's side of the tick (``agents._kernel.Agent``)."""
+        self.residual = _kernel.Residual(self.options.residual_variation_weight,
+                                         self.options.chattering_ratio_weight, np.zeros((num_envs, 2)),
+                                         np.ones(num_envs), self.obs)
         # the chattering ratio's denominator: each episode replayed with the base controller alone
         self._alone: tuple[Plant, Any] | None = None
         if self.options.observes_chattering_rate:
@@ -328,20 +332,17 @@ class ResidualCore(BatchCore):
         if not hasattr(self, "residual"):  # the plant's core binds before the residual's arrays exist
             return
         step = _kernel.residual_step_batch_parallel if self.parallel else _kernel.residual_step_batch
-        self._bind_step(step, self.plant, self.settings, self.base.arrays, self.residual)
-        self._residual_observe = bind(_kernel.observe_env, self.plant, self.base.arrays, self.residual, 0)
+        self._bind_step(step, self.plant, self.settings, self.base.arrays, self.agent, self.residual)
+        self._residual_observe = bind(_kernel.observe_env, self.plant, self.base.arrays, self.agent, self.residual, 0)
 
     def reset_env(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
         drawn = super().reset_env(i, rng)
         self.base.reset([i])
         self.residual.previous[i] = 0.0
-        self.residual.added[i] = 0.0
-        self.residual.chatter[i] = 0.0
-        self.residual.estimate[i] = 0.0
-        self.residual.observer[i] = 0.0
+        _kernel.reset_agent(self.agent, i, self.base.arrays.gains)
         if self._alone is not None:
             self.residual.base_rate[i] = self._base_alone_rate(i)
-        self._residual_observe(self.plant, self.base.arrays, self.residual, i)
+        self._residual_observe(self.plant, self.base.arrays, self.agent, self.residual, i)
         return drawn
 
     def _base_alone_rate(self, i: int) -> float:
@@ -361,7 +362,7 @@ class ResidualCore(BatchCore):
         fields = {"tau_residual": np.array(c[..., B.C_EXTRA : B.C_EXTRA + 2]),
                   "tau_base": c[..., B.C_TAU : B.C_TAU + 2] - c[..., B.C_EXTRA : B.C_EXTRA + 2]}
         if self.boundary_layer_range is not None:
-            fields["boundary_layer_multipliers"] = boundary_layer_multipliers(self.residual.rows[rows],
+            fields["boundary_layer_multipliers"] = boundary_layer_multipliers(self.agent.rows[rows],
                                                                               self.base.arrays.gains)
         return fields
 
@@ -371,15 +372,6 @@ def boundary_layer_multipliers(rows: NDArray[np.float64], base_gains: NDArray[np
     apply to the base controller's gain row ``base_gains``."""
     phi = slice(B.G_PHI, B.G_PHI + 2)
     return rows[..., phi] / base_gains[phi]
-
-
-def base_features(controller: ClassicalController, plant_obs: NDArray[np.float64]) -> NDArray[np.float64]:
-    """The observation entries ``BASE_FEATURES`` (N, 10) from the base controller's state (as its
-    last tick left it) and the plant observations (N, plant obs dim) of the same envs, as the
-    residual env computes them."""
-    features = np.empty((plant_obs.shape[0], _kernel.N_FEATURES))
-    _kernel.base_features(controller.arrays, np.ascontiguousarray(plant_obs, dtype=np.float64), features)
-    return features
 
 
 class _ResidualShell:

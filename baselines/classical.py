@@ -121,7 +121,7 @@ class ClassicalController:
         if obs.ndim != 2 or obs.shape[0] != self.num_envs or obs.shape[1] < OBS["inclination"] + 1:
             raise ValueError(f"observations must have shape ({self.num_envs}, >= {OBS['inclination'] + 1}), "
                              f"got {obs.shape}")
-        skip = self._invalid(obs)
+        skip = self.invalid(obs)
         added = self._no_extra if extra is None else np.asarray(extra, dtype=np.float64).reshape(self.num_envs, 2)
         if gain_rows is not None:
             rows = np.ascontiguousarray(gain_rows, dtype=np.float64)
@@ -135,7 +135,10 @@ class ClassicalController:
             control_batch(self.arrays, obs, skip, added, self._actions)
         return self._actions.astype(np.float32)
 
-    def _invalid(self, obs: NDArray[np.float64]) -> NDArray[np.bool_]:
+    def invalid(self, obs: NDArray[np.float64]) -> NDArray[np.bool_]:
+        """The envs whose observations (N, obs dim) hold a non-finite value the law reads: refused
+        in one ``ValueError`` naming the field (``on_invalid="raise"``), else returned (N,), to hold
+        their torque."""
         finite = np.isfinite(obs[:, : OBS["prev_action"]]).all(axis=1) & np.isfinite(obs[:, OBS["inclination"]])
         if finite.all():
             return self._all_valid

@@ -34,9 +34,11 @@ from agents.train import (
 from agents.vec_env import PipeRobotResidualSB3VecEnv
 from agents.weights import DESCRIPTION_FILE, WEIGHTS_FILE, combine_policies, load_policy
 from baselines import default_gains
+from baselines import layout as B
 from baselines import make_controller as make_classical
 from evaluation.episodes import episode_rows
 from evaluation.rollout import run_episodes
+from pipe_robot_env import TERMINATION_REASONS
 
 TINY = {"learning_starts": 50, "batch_size": 32, "buffer_size": 2000, "train_freq": 4, "gradient_steps": 1,
         "n_envs": 2}
@@ -310,6 +312,30 @@ def test_registry_loads_each_shipped_agent_and_runs_an_episode(name: str) -> Non
         ticks = int(finite[:, i].sum())
         assert finite[:ticks, i].all() and (ticks == 1000 or traces.failed[i])
     assert not traces.failed.any()  # one second of the randomized preset is well within every agent's reach
+
+
+def test_observation_entries_beyond_float32_end_the_episode_in_evaluation_as_in_training() -> None:
+    # the adaptive switching gain poked beyond float32 after the first tick: the env ends the
+    # episode as diverged at that decision's end, and the controller fails it at its next decision
+    huge = 1e300
+    env = gym.make("agents:PipeRobotResidual-v0", scenario="randomized")
+    env.reset(seed=3)
+    env.step(np.zeros(2, np.float32))
+    env.unwrapped._core.base.arrays.state[0, B.C_KH : B.C_KH + 2] = huge
+    _, _, terminated, _, info = env.step(np.zeros(2, np.float32))
+    assert terminated and TERMINATION_REASONS[int(info["termination_reason"])] == "diverged"
+    controller = make_controller("residual_sac", "randomized")
+    plain = gym.make("PipeRobot-v0", scenario="randomized", decision_period=1)
+    obs, _ = plain.reset(seed=3)
+    actions = []
+    for tick in range(2 * controller.decision_period):
+        if tick == 1:
+            controller.base.arrays.state[0, B.C_KH : B.C_KH + 2] = huge
+        action, _ = controller.predict(obs, episode_start=np.array([tick == 0]))
+        actions.append(action)
+        obs = plain.step(np.nan_to_num(action))[0]
+    finite = np.isfinite(actions).all(axis=1)
+    assert finite[: controller.decision_period].all() and not finite[controller.decision_period]
 
 
 @pytest.mark.parametrize("algo", ["sac", "td3"])

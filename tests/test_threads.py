@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import agents  # noqa: F401  (registers the residual and gain-scheduling envs)
+from agents.registry import make_controller as make_agent
 from agents.vec_env import PipeRobotGainsSB3VecEnv, PipeRobotResidualSB3VecEnv
 from baselines import make_controller
 from pipe_robot_env.core import PARALLEL_MIN_ENVS
@@ -73,6 +74,21 @@ def test_controller_batch_is_bit_identical_on_one_and_two_threads() -> None:
         controller = make_controller("antsmc_ndo", "randomized", num_envs=N, num_threads=threads)
         actions.append([controller.act(o) for o in obs] + [controller.state.copy()])
     assert_identical(*actions)
+
+
+@pytest.mark.parametrize("name", ["residual_ppo", "gains_sac"])
+def test_a_learned_controllers_batch_is_bit_identical_serial_and_on_threads(name: str) -> None:
+    rng = np.random.default_rng(4)
+    obs = rng.normal(0.0, 0.1, (30, PARALLEL_MIN_ENVS, 13)).astype(np.float32)
+    runs = []
+    for parallel in (False, True):
+        controller = make_agent(name, "randomized", num_envs=PARALLEL_MIN_ENVS)
+        assert controller.base.parallel  # a batch this large shares its envs among the threads
+        controller.base.parallel = parallel
+        record = [controller.predict(o, episode_start=np.full(PARALLEL_MIN_ENVS, k == 0))[0]
+                  for k, o in enumerate(obs)]
+        runs.append([*record, controller.base.state.copy()])
+    assert_identical(*runs)
 
 
 @pytest.mark.parametrize("bad", [0, -1, 10_000, 1.5, True])
