@@ -14,6 +14,11 @@ format (a run kept in an older one is migrated, so that the shipped agent loads 
     python -m experiments.release agent residual_ppo 'experiments/runs/residual_ppo_wide128_ensemble/ensemble_*' \\
         [--seeds 50]
 
+``formats`` rewrites every kept run's ``policy.yaml`` under ``--runs`` in the current format,
+once, after the format changes (the weights are untouched; a file already current is left as is):
+
+    python -m experiments.release formats [--runs experiments/runs]
+
 Then regenerate the pages that read them (docs/reproducing.md lists the commands).
 """
 
@@ -24,14 +29,15 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from agents.policy_format import description_text, read_description
+from agents.policy_format import FORMAT, description_text, read_description
 from agents.registry import PRETRAINED_DESCRIPTIONS, PRETRAINED_DIR
 from agents.weights import DESCRIPTION_FILE
 from baselines.gains import TUNED_DIR, load_gains
+from evaluation.results import write_text_atomic
 from evaluation.tuning import RUNG_GAINS
 from experiments.learned import evaluate_family, median_run
 from experiments.learning_curves import families_from
-from experiments.protocol import AGENT_TEST_SEED
+from experiments.protocol import AGENT_TEST_SEED, RUNS
 
 AGENT_FILES = ("policy.yaml", "policy.safetensors", "config.yaml", "evaluations.csv", "curve.png")
 """What an installed agent keeps of its run (those the run has): weights-only, never a pickle."""
@@ -71,6 +77,17 @@ def install_agent(name: str, folders: list[Path], seeds: list[int]) -> Path:
     return chosen
 
 
+def rewrite_formats(runs: Path) -> tuple[int, list[Path]]:
+    """Rewrite each ``policy.yaml`` under ``runs`` in the current format; every file is read and
+    checked first, so one that does not read rewrites none. Returns (files found, files rewritten)."""
+    paths = sorted(runs.rglob(DESCRIPTION_FILE))
+    texts = {path: description_text(read_description(path), path) for path in paths}
+    rewritten = [path for path, text in texts.items() if path.read_text() != text]
+    for path in rewritten:
+        write_text_atomic(path, texts[path])
+    return len(paths), rewritten
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     steps = parser.add_subparsers(dest="step", required=True)
@@ -83,7 +100,18 @@ def main() -> None:
     agent.add_argument("name", help=f"the shipped agent: {', '.join(PRETRAINED_DESCRIPTIONS)}")
     agent.add_argument("runs", help="a glob of the family's run folders (quoted)")
     agent.add_argument("--seeds", type=int, default=50, help=f"test episodes, seeds {AGENT_TEST_SEED}.. (default 50)")
+    formats = steps.add_parser("formats", help="rewrite the kept runs' policy.yaml in the current format")
+    formats.add_argument("--runs", type=Path, default=RUNS, help=f"the runs' root (default {RUNS})")
     args = parser.parse_args()
+    if args.step == "formats":
+        if not args.runs.is_dir():
+            parser.error(f"--runs: no folder at {args.runs}")
+        try:
+            found, rewritten = rewrite_formats(args.runs)
+        except ValueError as error:
+            parser.error(str(error))
+        print(f"rewrote {len(rewritten)} of {found} {DESCRIPTION_FILE} files under {args.runs} in {FORMAT}")
+        return
     if args.step == "gains":
         rungs = [r for r in args.rungs.split(",") if r]
         unknown = sorted(set(rungs) - set(RUNG_GAINS))

@@ -62,3 +62,22 @@ def test_an_agent_kept_in_an_older_format_is_installed_in_the_current_one(tmp_pa
     assert written["format"] == FORMAT and written == described
     assert (installed / WEIGHTS_FILE).read_bytes() == (run / WEIGHTS_FILE).read_bytes()
     assert load_policy(installed).description == described
+
+
+def test_formats_rewrites_old_descriptions_once_and_a_bad_one_rewrites_none(tmp_path: Path) -> None:
+    runs = tmp_path / "runs"
+    for seed in (0, 1):
+        shutil.copytree(ROOT / "experiments" / "runs" / "pure_ppo" / f"seed_{seed}", runs / f"seed_{seed}")
+    old = runs / "seed_0" / DESCRIPTION_FILE
+    described = read_description(old)
+    as_version_1 = yaml.safe_dump({**{k: v for k, v in described.items() if v is not None},
+                                   "format": f"{FORMAT_NAME}/1"}, sort_keys=False)
+    old.write_text(as_version_1)
+    (runs / "seed_1" / DESCRIPTION_FILE).write_text("format: pipe-robot-policy/1\nenv: nowhere\n")
+    with pytest.raises(ValueError, match="seed_1"):
+        release.rewrite_formats(runs)
+    assert old.read_text() == as_version_1
+    shutil.rmtree(runs / "seed_1")
+    assert release.rewrite_formats(runs) == (1, [old])
+    assert yaml.safe_load(old.read_text()) == described and described["format"] == FORMAT
+    assert release.rewrite_formats(runs) == (1, [])

@@ -1,4 +1,4 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: ppo
 env: pure
 weights: {file: policy.safetensors, sha256: 6eef6c20872086a75699f72ab713f15dd10c63eeae3e2f4e0b2527cbb7362c25}
@@ -34,6 +34,7 @@ observation:
   normalization: {kind: mean_std, clip: 10.0, epsilon: 1.0e-08}
   full_state: false
   history: 4
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -41,8 +42,15 @@ action:
 decision_period: 10
 residual_scale: null
 residual_cutoff: null
+residual_filter_order: null
+estimator_bandwidth: null
+estimator: null
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller: null
+adversary: null
+ensemble: null
 training:
   command: pipe-robot train --algo ppo --env pure --scenario randomized --out runs/pure_ppo/seed_1 --seed 1 --residual-scale
     0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale

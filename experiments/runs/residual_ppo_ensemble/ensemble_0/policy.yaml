@@ -1,6 +1,7 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: ppo
 env: residual
+weights: {file: policy.safetensors, sha256: 9049b8d32ac33855f61a76534e61b9f2919464601cbb9887fcdc5181b397e62a}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
@@ -23,6 +24,7 @@ observation:
   normalization: {kind: mean_std, clip: 10.0, epsilon: 1.0e-08}
   full_state: false
   history: 1
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -33,6 +35,8 @@ residual_cutoff: 10.0
 residual_filter_order: 1
 estimator_bandwidth: 25.0
 estimator: observer
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -59,15 +63,15 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
-weights: {file: policy.safetensors, sha256: 9049b8d32ac33855f61a76534e61b9f2919464601cbb9887fcdc5181b397e62a}
+adversary: null
 ensemble: 5
 training:
   members:
   - weights_sha256: 04202943f045d7e8ed04b8cdacf63251f4977ff5740e2fb082c2f977d64cec32
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_0 --seed 0 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --gain-range 3.0 --opponent antsmc_ndo --amplitude
-      45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --gain-range 3.0 --opponent antsmc_ndo
+      --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
       0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history
       1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -84,8 +88,8 @@ training:
   - weights_sha256: 689e14938e6f9c8808e77c342dca0af18c520443226010074054e7a9ddb165d1
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_1 --seed 1 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --gain-range 3.0 --opponent antsmc_ndo --amplitude
-      45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --gain-range 3.0 --opponent antsmc_ndo
+      --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
       0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history
       1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -102,8 +106,8 @@ training:
   - weights_sha256: b9705baebfb9dc069362d74ab8b4f9f525135199e33d1ce97172dc3883cea207
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_2 --seed 2 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --gain-range 3.0 --opponent antsmc_ndo --amplitude
-      45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --gain-range 3.0 --opponent antsmc_ndo
+      --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
       0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history
       1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -120,8 +124,8 @@ training:
   - weights_sha256: 6d9a991cdc0f798525a33aa2d09a77820d938bd95fa5472e1aa3d66ed0b65844
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_3 --seed 3 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --gain-range 3.0 --opponent antsmc_ndo --amplitude
-      45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --gain-range 3.0 --opponent antsmc_ndo
+      --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
       0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history
       1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -138,8 +142,8 @@ training:
   - weights_sha256: e10ca720e82dd08ed42da40ba47156c5d0c0b3aa5f691979758ed28f8b7c38cd
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_4 --seed 4 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --gain-range 3.0 --opponent antsmc_ndo --amplitude
-      45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --gain-range 3.0 --opponent antsmc_ndo
+      --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight 8.0 --quadratic-weight
       0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std 0.05 --history
       1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000

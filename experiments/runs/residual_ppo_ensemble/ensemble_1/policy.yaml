@@ -1,6 +1,7 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: ppo
 env: residual
+weights: {file: policy.safetensors, sha256: 7eb1edda49148b29cd3482da05933be6ea9c9a33118703cf85a41aeb92dc85fa}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
@@ -23,6 +24,7 @@ observation:
   normalization: {kind: mean_std, clip: 10.0, epsilon: 1.0e-08}
   full_state: false
   history: 1
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -33,6 +35,8 @@ residual_cutoff: 10.0
 residual_filter_order: 1
 estimator_bandwidth: 25.0
 estimator: observer
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -59,15 +63,15 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
-weights: {file: policy.safetensors, sha256: 7eb1edda49148b29cd3482da05933be6ea9c9a33118703cf85a41aeb92dc85fa}
+adversary: null
 ensemble: 5
 training:
   members:
   - weights_sha256: 47f39c296b8418cc6b3c611a2bb781d7efe8178bebf6c26b09cf8da3a19ee14b
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_5 --seed 5 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -84,8 +88,8 @@ training:
   - weights_sha256: 7f62bc31f2d6ab77aaa5ea9c8d5a82d77a7e5b18bd2191476776da954661f5c7
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_6 --seed 6 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -102,8 +106,8 @@ training:
   - weights_sha256: fd967b0b9bccf6ccabc3242d4a06e6a5f2257b67840e53ac53481706c05d5039
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_7 --seed 7 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -120,8 +124,8 @@ training:
   - weights_sha256: e3d453691eda98d5bc11b01a9f8fab35a65d3fb461fbb6069502474565616bbf
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_8 --seed 8 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -138,8 +142,8 @@ training:
   - weights_sha256: 3ac51a3d6e23ee184c7d672a35218ef835c1daa0e83c085c1fb4ce2b9a8a9f61
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_9 --seed 9 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000

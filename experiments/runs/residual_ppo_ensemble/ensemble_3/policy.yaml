@@ -1,6 +1,7 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: ppo
 env: residual
+weights: {file: policy.safetensors, sha256: cf03f8471e3ad99fc92c3dfc886f491ca094f0bb3cb8168b9b9fed1d167dd1be}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
@@ -23,6 +24,7 @@ observation:
   normalization: {kind: mean_std, clip: 10.0, epsilon: 1.0e-08}
   full_state: false
   history: 1
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -33,6 +35,8 @@ residual_cutoff: 10.0
 residual_filter_order: 1
 estimator_bandwidth: 25.0
 estimator: observer
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -59,15 +63,15 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
-weights: {file: policy.safetensors, sha256: cf03f8471e3ad99fc92c3dfc886f491ca094f0bb3cb8168b9b9fed1d167dd1be}
+adversary: null
 ensemble: 5
 training:
   members:
   - weights_sha256: c152feb9aed389f82d3b046bc61a376820f6e1d98093e223c678a7bbf443a58e
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_15 --seed 15 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -84,8 +88,8 @@ training:
   - weights_sha256: 0db5aa77101ee502ccef3720c976a5289c67b12feaf5f588b4cc7d14149df692
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_16 --seed 16 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -102,8 +106,8 @@ training:
   - weights_sha256: ec3faae01cd78691bfc8704c7a10c75ce23eefb1e8ba7c845f78ea704e51f0ab
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_17 --seed 17 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -120,8 +124,8 @@ training:
   - weights_sha256: 2ee7a59ef14a2c7ca0e2f62bf6042ebb8c40f6a5f74b5b368146294cb1c64f6b
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_18 --seed 18 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -138,8 +142,8 @@ training:
   - weights_sha256: 6d7770f7415349aefe48e770aeb4ff062d4453e492cf8fe3207a4370ab0175d0
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_19 --seed 19 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000

@@ -1,6 +1,7 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: ppo
 env: residual
+weights: {file: policy.safetensors, sha256: 8bf2f223f606bae661710ddb0c1f6042c78ce81868330c6e497e17b76cd9d46e}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [64, 64]
@@ -23,6 +24,7 @@ observation:
   normalization: {kind: mean_std, clip: 10.0, epsilon: 1.0e-08}
   full_state: false
   history: 1
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -33,6 +35,8 @@ residual_cutoff: 10.0
 residual_filter_order: 1
 estimator_bandwidth: 25.0
 estimator: observer
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -59,15 +63,15 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
-weights: {file: policy.safetensors, sha256: 8bf2f223f606bae661710ddb0c1f6042c78ce81868330c6e497e17b76cd9d46e}
+adversary: null
 ensemble: 5
 training:
   members:
   - weights_sha256: 46eb0636d7afb66462f17ed31c1d66e670c69811bd4355c5ce08ed838ada5a4e
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_20 --seed 20 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -84,8 +88,8 @@ training:
   - weights_sha256: c4b30bc350c15e0426b12f6c175cca29717dbb2214b313963d2bf73e960bb16c
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_21 --seed 21 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -102,8 +106,8 @@ training:
   - weights_sha256: 8477c6d48e74b082474f72564f36a4a84c32011b947e58f40300309d0e675783
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_22 --seed 22 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -120,8 +124,8 @@ training:
   - weights_sha256: 10426202feb224b003e0c52bb9a80c22bbee0b3d131597807ff1da3c3466c581
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_23 --seed 23 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000
@@ -138,8 +142,8 @@ training:
   - weights_sha256: 32bde794c76ad8caf32ac9abcbac6a64ff2c539a5d8a858e87c4e0725a3ed472
     command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_24 --seed 24 --residual-scale
       1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
-      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0 --opponent
-      antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+      25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+      --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
       8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
       0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
     total_timesteps: 6000000

@@ -1,4 +1,4 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: ppo
 env: residual
 weights: {file: policy.safetensors, sha256: 9b9a7ac2bc01f69905930fd5018c469312aec43fc10aaaeb29698854759652fc}
@@ -24,6 +24,7 @@ observation:
   normalization: {kind: mean_std, clip: 10.0, epsilon: 1.0e-08}
   full_state: false
   history: 1
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -34,6 +35,8 @@ residual_cutoff: 10.0
 residual_filter_order: 1
 estimator_bandwidth: 25.0
 estimator: observer
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -60,6 +63,8 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
+adversary: null
+ensemble: null
 training:
   command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/residual_ppo/seed_2 --seed 2 --residual-scale
     1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth

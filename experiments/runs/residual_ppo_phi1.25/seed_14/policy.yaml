@@ -1,4 +1,4 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: ppo
 env: residual
 weights: {file: policy.safetensors, sha256: 6b573428a9582de12b6eb426c142df814634500906daeb527dd5e241689d756c}
@@ -24,6 +24,7 @@ observation:
   normalization: {kind: mean_std, clip: 10.0, epsilon: 1.0e-08}
   full_state: false
   history: 1
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -34,6 +35,8 @@ residual_cutoff: 10.0
 residual_filter_order: 1
 estimator_bandwidth: 25.0
 estimator: observer
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -60,14 +63,15 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
+adversary: null
+ensemble: null
 training:
-  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_14 --seed 14
-    --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight
-    0.0 --estimator-bandwidth 25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold
-    1 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007
-    0.005 --smoothness-weight 8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight
-    0.05 --caps-spatial-std 0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress
-    --device cpu
+  command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/phi1.25/seed_14 --seed 14 --residual-scale
+    1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight 0.0 --estimator-bandwidth
+    25.0 --estimator observer --base-gains experiments/levers/base_phi_x1.25.yaml --boundary-layer-hold 1 --gain-range 3.0
+    --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 5 --reward-scale 0.0007 0.005 --smoothness-weight
+    8.0 --quadratic-weight 0.0 --torque-variation-weight 0.0 --caps-temporal-weight 0.0 --caps-spatial-weight 0.05 --caps-spatial-std
+    0.05 --history 1 --normalize --eval-freq 500000 --eval-episodes 5 --checkpoint-freq 500000 --no-progress --device cpu
   total_timesteps: 6000000
   scenario: randomized
   seed: 14

@@ -1,4 +1,4 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: ppo
 env: residual
 weights: {file: policy.safetensors, sha256: dc721f9536cb8d1c06c109c1b6d906319c63b7bdd7d6f52321ef16874bd5dfd7}
@@ -24,6 +24,7 @@ observation:
   normalization: {kind: mean_std, clip: 10.0, epsilon: 1.0e-08}
   full_state: false
   history: 1
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -34,6 +35,8 @@ residual_cutoff: 10.0
 residual_filter_order: 1
 estimator_bandwidth: 25.0
 estimator: observer
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -60,6 +63,8 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
+adversary: null
+ensemble: null
 training:
   command: pipe-robot train --algo ppo --env residual --scenario randomized --out runs/hp_wide/seed_10 --seed 10 --timesteps
     12000000 --residual-scale 1.0 --residual-cutoff 10.0 --residual-filter-order 1 --residual-variation-weight 0.5 --chattering-ratio-weight

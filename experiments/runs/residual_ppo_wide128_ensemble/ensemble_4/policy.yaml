@@ -1,6 +1,7 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: ppo
 env: residual
+weights: {file: policy.safetensors, sha256: 6bd79fe6f255158153c5a38c56b6dec7d718cc41f62fcc4b681f935ecd868a01}
 network:
   layers: [mlp_extractor.policy_net.0, mlp_extractor.policy_net.2, action_net]
   net_arch: [128, 128]
@@ -23,6 +24,7 @@ observation:
   normalization: {kind: mean_std, clip: 10.0, epsilon: 1.0e-08}
   full_state: false
   history: 1
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -33,6 +35,8 @@ residual_cutoff: 10.0
 residual_filter_order: 1
 estimator_bandwidth: 25.0
 estimator: observer
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -59,7 +63,7 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
-weights: {file: policy.safetensors, sha256: 6bd79fe6f255158153c5a38c56b6dec7d718cc41f62fcc4b681f935ecd868a01}
+adversary: null
 ensemble: 5
 training:
   members:

@@ -1,4 +1,4 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: sac
 env: residual
 weights: {file: policy.safetensors, sha256: 3ecc7898c9d529ac5d887712cbc2b5958365a6e0999ac2508ae0590c5af3c6b2}
@@ -22,6 +22,7 @@ observation:
   normalization: none
   full_state: false
   history: 1
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -29,6 +30,11 @@ action:
 decision_period: 10
 residual_scale: 0.2
 residual_cutoff: null
+residual_filter_order: null
+estimator_bandwidth: null
+estimator: null
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -55,6 +61,8 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
+adversary: null
+ensemble: null
 training:
   command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac/seed_3 --seed 3 --residual-scale
     0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale

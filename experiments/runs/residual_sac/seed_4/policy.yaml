@@ -1,4 +1,4 @@
-format: pipe-robot-policy/1
+format: pipe-robot-policy/2
 algorithm: sac
 env: residual
 weights: {file: policy.safetensors, sha256: 0fbf1b72f7bdba590c3bd18083cbd576f3d7ab9180317e293ee8dc69b00492f3}
@@ -22,6 +22,7 @@ observation:
   normalization: none
   full_state: false
   history: 1
+  chattering_rate: false
 action:
   shape: [2]
   low: [-1.0, -1.0]
@@ -29,6 +30,11 @@ action:
 decision_period: 10
 residual_scale: 0.2
 residual_cutoff: null
+residual_filter_order: null
+estimator_bandwidth: null
+estimator: null
+boundary_layer_range: null
+boundary_layer_hold: null
 gain_range: null
 base_controller:
   name: antsmc_ndo
@@ -55,6 +61,8 @@ base_controller:
     ctc:
       kp: [80.0, 150.0]
       kd: [18.0, 25.0]
+adversary: null
+ensemble: null
 training:
   command: pipe-robot train --algo sac --env residual --scenario randomized --out runs/residual_sac/seed_4 --seed 4 --residual-scale
     0.2 --gain-range 3.0 --opponent antsmc_ndo --amplitude 45.0 1.3 --rate 4500.0 130.0 --decision-period 10 --reward-scale
