@@ -291,7 +291,7 @@ class ResidualCore(BatchCore):
                  gains: ControllerGains | None = None, num_threads: int | None = None,
                  options: ResidualOptions | None = None):
         if base not in kernel_rungs():
-            # the env fuses the base's law with the plant in one Numba kernel: an MPC's CasADi solve cannot be in it
+            # the env fuses the base's law with the plant in one Numba kernel: an MPC's QP solve cannot be in it
             raise ValueError(f"base must be one of {', '.join(kernel_rungs())} (a rung of the Numba control kernel), "
                              f"got {base!r}")
         self.options = options or ResidualOptions()

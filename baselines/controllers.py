@@ -36,7 +36,7 @@ class ControllerSpec:
     kernel: bool = True
     """Whether a classical rung's law runs in the Numba control kernel (``baselines.kernel``), so
     that the residual and gains envs can fuse it with the plant as their ``base``; the MPC rungs'
-    solves are CasADi calls, which cannot."""
+    QP solves are calls to DAQP, which cannot."""
 
 
 def _rung(name: str, kind: int, description: str) -> tuple[str, ControllerSpec]:
@@ -52,7 +52,7 @@ def _mpc(name: str, use_ndo: bool, description: str) -> tuple[str, ControllerSpe
     def build(scenario: Scenario | str | Path, num_envs: int = 1, gains: ControllerGains | None = None,
               on_invalid: InvalidPolicy = "raise", control_period: float | None = None,
               num_threads: int | None = None) -> Any:
-        from baselines.mpc import MpcController  # CasADi only when an MPC is built (the control extra)
+        from baselines.mpc import MpcController  # DAQP only when an MPC is built (the control extra)
 
         return MpcController(name, scenario, num_envs, gains, on_invalid, control_period, num_threads,
                              use_ndo=use_ndo)
@@ -70,7 +70,7 @@ CONTROLLERS: dict[str, ControllerSpec] = dict([
     _rung("ntsmc_ndo", B.NTSMC_NDO, "NTSMC plus the nonlinear disturbance observer's compensation."),
     _rung("antsmc_ndo", B.ANTSMC_NDO, "The paper's full design: NTSMC + NDO + adaptive switching gain "
           "(dead zone, frozen while saturated)."),
-    _mpc("mpc", False, "Nonlinear MPC on the nominal model (one SQP iteration per 10 ms solve, CasADi + DAQP), hard "
+    _mpc("mpc", False, "Nonlinear MPC on the nominal model (one SQP iteration per 10 ms solve, DAQP), hard "
          "torque limits, reference previewed by extrapolation; velocity from the high-gain observer."),
     _mpc("mpc_ndo", True, "The MPC offset-free: the NDO's estimate as a known disturbance over the horizon."),
 ])

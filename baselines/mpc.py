@@ -2,12 +2,19 @@
 
 Every ``solve_period`` the controller solves one QP per env, a real-time iteration (RTI) of
 sequential quadratic programming: the previous solution, shifted by one step, is simulated
-forward from the current estimate on the nominal model (``pipe_robot_env.symbolic``, RK4 with
-substeps of at most 2 ms), linearized along the way with CasADi's exact Jacobians, condensed
-to the torques alone, and the box-constrained QP in the torques is solved by DAQP through
-CasADi's ``conic`` interface (the torque limits are hard constraints). One CasADi function,
-mapped over the envs, does all of this in one call. The first torque is held until the next
-solve, as the prediction assumes.
+forward from the current estimate on the nominal model (RK4 with substeps of at most 2 ms),
+linearized along the way with its exact Jacobians, condensed to the torques alone, and the
+box-constrained QP in the torques is solved by DAQP, an exact active-set solver (the torque
+limits are hard constraints). The first torque is held until the next solve, as the
+prediction assumes.
+
+The linearization and condensing run compiled (``baselines.rti``, Numba), several times faster
+than CasADi's virtual machine evaluates the same computation as an expression graph with
+algorithmic differentiation. That graph is :func:`build_qp_data` (on the symbolic model,
+``pipe_robot_env.symbolic``), and the tests hold the compiled QP to it. DAQP is called through
+its own package: CasADi's ``conic`` interface to the same solver spends most of a solve
+converting the QP's arrays (``benchmarks/bench_mpc.py --solvers`` compares the two, and other
+QP solvers, on recorded problems).
 
 The cost, over the horizon: dt (e' Q e + w' R w) per step, e the error of position and
 velocity from the previewed reference, w = (tau - tau_ff) / tau_max, tau_ff the nominal
@@ -27,7 +34,7 @@ an offset.
 
 Where the rungs do not fit: the residual and gains envs' ``base=`` fuses a classical rung's
 control law with the plant in one Numba kernel, tick by tick (``agents._kernel``); an MPC
-solve is a CasADi call and cannot be inside it, so those envs refuse ``base=mpc``.
+solve calls CasADi's QP solver and cannot be inside it, so those envs refuse ``base=mpc``.
 """
 
 from __future__ import annotations
@@ -36,6 +43,7 @@ import math
 from pathlib import Path
 from typing import Any
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
@@ -43,13 +51,12 @@ from baselines import layout as B
 from baselines.classical import ClassicalController, InvalidPolicy
 from baselines.gains import ControllerGains
 from baselines.kernel import observe_batch
+from baselines.rti import RtiModel, condensed_qps, condensed_qps_parallel
 from pipe_robot_env import OBS
 from pipe_robot_env.core import resolve_threads
 from pipe_robot_env.params import as_float
 from pipe_robot_env.scenario import Scenario
 
-QP_SOLVER = "daqp"
-"""CasADi ``conic`` plugin of the condensed QP (``benchmarks/bench_mpc.py --solvers`` compares others)."""
 MAX_SUBSTEP = 2e-3
 """[s]: the longest RK4 substep of the prediction. The nominal friction's slope near zero
 velocity over the arm's inertia is about 1100 1/s; RK4 is stable below 2.78 / 1100 s."""
@@ -60,8 +67,16 @@ def _casadi() -> Any:
     try:
         import casadi
     except ImportError:
-        raise ImportError("the mpc rungs need CasADi: pip install 'pipe-robot-gym[control]'") from None
+        raise ImportError("the QP as a CasADi function needs CasADi: pip install 'pipe-robot-gym[control]'") from None
     return casadi
+
+
+def _daqp() -> Any:
+    try:
+        import daqp
+    except ImportError:
+        raise ImportError("the mpc rungs need DAQP: pip install 'pipe-robot-gym[control]'") from None
+    return daqp
 
 
 def joint_cost_to_go(inertia: tuple[float, float], tau_max: NDArray[np.float64], position: tuple[float, float],
@@ -81,21 +96,43 @@ def joint_cost_to_go(inertia: tuple[float, float], tau_max: NDArray[np.float64],
     return P
 
 
-def build_qp_data(scenario: Scenario, gains: ControllerGains, control_dt: float) -> Any:
-    """The condensed QP of one env's RTI step as a ``casadi.Function``
-    ``qp_data(x0[4], plan[2, N], ref[8], inclination, disturbance[2]) -> (H[2N, 2N], g[2N], predicted[4, N])``:
-    minimize 1/2 du' H du + g' du over the change du of the plan (see :func:`build_rti`)."""
-    ca = _casadi()
-    from pipe_robot_env import symbolic
-
+def rti_model(scenario: Scenario, gains: ControllerGains, control_dt: float) -> RtiModel:
+    """The RTI step's model, steps and weights for ``gains.mpc`` at the control period ``control_dt``."""
     mg = gains.mpc
-    period_ticks = max(1, round(mg.solve_period / control_dt))
-    h = period_ticks * control_dt
-    n = max(1, round(mg.horizon / h))
-    substeps = max(1, math.ceil(h / MAX_SUBSTEP - 1e-9))
+    h = max(1, round(mg.solve_period / control_dt)) * control_dt
     nominal = scenario.nominal
     robot = nominal.robot
     tau_max = np.array(scenario.actuators.tau_max, dtype=float)
+    Q = h * np.diag(np.array([*mg.position, *mg.velocity], dtype=float))
+    R = h * np.diag(np.array(mg.torque, dtype=float))
+    inertia = (as_float(robot.total_mass), as_float(robot.inertia_pivot))
+    Q_end = Q + joint_cost_to_go(inertia, tau_max, mg.position, mg.velocity, mg.torque)
+    return RtiModel(robot=np.array([robot.m_body, robot.m_arm, robot.inertia_arm, robot.l_com, robot.gravity],
+                                   dtype=float),
+                    friction=np.array([*nominal.coulomb, *nominal.viscous, nominal.v_eps], dtype=float),
+                    tau_max=tau_max, step=h, substeps=max(1, math.ceil(h / MAX_SUBSTEP - 1e-9)), Q=Q, R=R,
+                    Q_end=Q_end)
+
+
+def horizon_steps(gains: ControllerGains, control_dt: float) -> int:
+    """The horizon's steps: ``gains.mpc.horizon`` in whole solve periods, at least one."""
+    h = max(1, round(gains.mpc.solve_period / control_dt)) * control_dt
+    return max(1, round(gains.mpc.horizon / h))
+
+
+def build_qp_data(scenario: Scenario, gains: ControllerGains, control_dt: float) -> Any:
+    """The condensed QP of one env's RTI step as a ``casadi.Function`` on the symbolic model
+    ``qp_data(x0[4], plan[2, N], ref[8], inclination, disturbance[2]) -> (H[2N, 2N], g[2N], predicted[4, N])``:
+    minimize 1/2 du' H du + g' du over the change du of the plan (``plan`` the normalized
+    torques tau / tau_max of the N steps, ``ref`` the reference's position, velocity,
+    acceleration and jerk pairs now). What ``baselines.rti.condensed_qp`` computes compiled."""
+    ca = _casadi()
+    from pipe_robot_env import symbolic
+
+    model = rti_model(scenario, gains, control_dt)
+    h, n, substeps, tau_max = model.step, horizon_steps(gains, control_dt), model.substeps, model.tau_max
+    nominal = scenario.nominal
+    robot = nominal.robot
     friction = {"coulomb": nominal.coulomb, "viscous": nominal.viscous, "v_eps": nominal.v_eps}
     step = symbolic.discrete_step(nominal, h, substeps)
 
@@ -117,11 +154,7 @@ def build_qp_data(scenario: Scenario, gains: ControllerGains, control_dt: float)
                + symbolic.gravity_vector(q_r, p) + symbolic.nominal_friction(qd_r, **friction) - d)
         return tau / tau_max
 
-    weights = np.array([*mg.position, *mg.velocity])
-    Q = h * np.diag(weights)
-    R = h * np.diag(mg.torque)
-    inertia = (as_float(robot.total_mass), as_float(robot.inertia_pivot))
-    Q_end = Q + joint_cost_to_go(inertia, tau_max, mg.position, mg.velocity, mg.torque)
+    Q, R, Q_end = model.Q, model.R, model.Q_end
 
     # the trajectory of the plan from x0 and its sensitivities: x_{k+1} = A_k x_k + B_k u_k
     As, Bs, Xs, errors = [], [], [], []
@@ -157,32 +190,6 @@ def build_qp_data(scenario: Scenario, gains: ControllerGains, control_dt: float)
     return ca.Function("qp_data", [x0, plan, ref, alpha, d], [H, g, ca.horzcat(*Xs)])
 
 
-def build_rti(scenario: Scenario, gains: ControllerGains, control_dt: float, qp_solver: str = QP_SOLVER) -> Any:
-    """The RTI step of one env as a ``casadi.Function``
-    ``rti(x0[4], plan[2, N], ref[8], inclination, disturbance[2]) -> (plan[2, N], predicted[4, N])``:
-    ``plan`` the normalized torques tau / tau_max of the N steps (in: the shifted previous
-    solution; out: the new one, within [-1, 1]), ``ref`` the reference's position, velocity,
-    acceleration and jerk (pairs) now."""
-    ca = _casadi()
-    qp_data = build_qp_data(scenario, gains, control_dt)
-    n = qp_data.size1_out(1) // _NU
-    options: dict[str, Any] = {"error_on_fail": False}
-    if qp_solver == "qpoases":
-        options["printLevel"] = "none"
-    elif qp_solver == "osqp":
-        options["osqp"] = {"verbose": False, "eps_abs": 1e-8, "eps_rel": 1e-8}
-    conic = ca.conic("qp", qp_solver, {"h": ca.Sparsity.dense(_NU * n, _NU * n), "a": ca.Sparsity(0, _NU * n)},
-                     options)
-    args = [ca.MX.sym("x0", _NX), ca.MX.sym("plan", _NU, n), ca.MX.sym("ref", 8), ca.MX.sym("alpha"),
-            ca.MX.sym("d", 2)]
-    H_mx, g_mx, predicted = qp_data(*args)
-    flat = ca.vec(args[1])
-    solution = conic(h=H_mx, g=g_mx, lbx=-1.0 - flat, ubx=1.0 - flat)
-    new_plan = ca.reshape(flat + solution["x"], _NU, n)
-    return ca.Function("rti", args, [new_plan, predicted], ["x0", "plan", "ref", "inclination", "disturbance"],
-                       ["new_plan", "predicted"])
-
-
 class MpcController:
     """Nonlinear MPC for ``num_envs`` envs of one scenario, behind stable-baselines3's ``predict``.
 
@@ -193,8 +200,7 @@ class MpcController:
 
     def __init__(self, name: str, scenario: Scenario | str | Path, num_envs: int = 1,
                  gains: ControllerGains | None = None, on_invalid: InvalidPolicy = "raise",
-                 control_period: float | None = None, num_threads: int | None = None, *, use_ndo: bool = False,
-                 qp_solver: str = QP_SOLVER):
+                 control_period: float | None = None, num_threads: int | None = None, *, use_ndo: bool = False):
         # the ladder's observers come with a host rung: its gain row, its checks of the arguments
         # and of the observers' sampling, without its control law
         host = ClassicalController(name, B.NTSMC_NDO if use_ndo else B.NTSMC, scenario, num_envs, gains, on_invalid,
@@ -208,10 +214,11 @@ class MpcController:
         self._observer = np.zeros((num_envs, B.C_SIZE))
         self.tau_max = np.array(self.scenario.actuators.tau_max, dtype=float)
         self.period_ticks = max(1, round(self.gains.mpc.solve_period / self.dt))
-        self.horizon_steps = max(1, round(self.gains.mpc.horizon / (self.period_ticks * self.dt)))
-        self._rti = build_rti(self.scenario, self.gains, self.dt, qp_solver)
-        threads, parallel = resolve_threads(num_envs, num_threads)
-        self._rti_all = self._rti.map(num_envs, "thread", threads) if parallel else self._rti.map(num_envs)
+        self.horizon_steps = horizon_steps(self.gains, self.dt)
+        self._model = rti_model(self.scenario, self.gains, self.dt)
+        self._daqp = _daqp()
+        self._no_rows = np.zeros((0, _NU * self.horizon_steps))  # the QP has bounds only
+        self.num_threads, self.parallel = resolve_threads(num_envs, num_threads)
         self._plan = np.zeros((num_envs, _NU, self.horizon_steps))
         self._ticks = np.zeros(num_envs, dtype=np.int64)  # since the episode's start
         self._applied = np.zeros((num_envs, 2))  # the saturated torque of the last tick [N, N m]
@@ -291,18 +298,23 @@ class MpcController:
 
     def _solve(self, rows: NDArray[np.int64], estimates: dict[str, NDArray[np.float64]], ref: NDArray[np.float64],
                alpha: NDArray[np.float64], first: NDArray[np.bool_]) -> None:
-        """One RTI for each env in ``rows``, from its plan shifted by a step (zero at an episode's
-        start); all envs in one mapped call when all are due, as they are when they start together."""
+        """One RTI for each env in ``rows``, from its plan shifted by a step (zero at an episode's start)."""
         x0 = np.hstack([estimates["q_hat"], estimates["v_hat"]])
         d_hat = estimates["d_hat"]  # zero without the disturbance observer
         shifted = np.concatenate([self._plan[:, :, 1:], self._plan[:, :, -1:]], axis=2)
         shifted[first] = 0.0
-        if rows.size == self.num_envs:
-            plan, _ = self._rti_all(x0.T, shifted.transpose(1, 0, 2).reshape(_NU, -1), ref.T, alpha[None, :], d_hat.T)
-            new = np.asarray(plan).reshape(_NU, self.num_envs, self.horizon_steps).transpose(1, 0, 2)
-        else:
-            new = np.stack([np.asarray(self._rti(x0[i], shifted[i], ref[i], alpha[i], d_hat[i])[0]) for i in rows])
-        ok = np.isfinite(new).all(axis=(1, 2))
+        m, n = rows.size, self.horizon_steps
+        H, g, predicted = np.empty((m, _NU * n, _NU * n)), np.empty((m, _NU * n)), np.empty((m, _NX, n))
+        if self.parallel:
+            numba.set_num_threads(self.num_threads)
+        build = condensed_qps_parallel if self.parallel else condensed_qps
+        build(self._model, x0[rows], shifted[rows], ref[rows], alpha[rows], d_hat[rows], H, g, predicted)
+        flat = shifted[rows].transpose(0, 2, 1).reshape(m, _NU * n)  # du[2k + j] moves plan[j, k]
+        step, ok = np.zeros_like(flat), np.ones(m, dtype=bool)
+        for k in range(m):
+            du, _, exitflag, _ = self._daqp.solve(H[k], g[k], self._no_rows, 1.0 - flat[k], -1.0 - flat[k])
+            step[k], ok[k] = du, exitflag >= 1 and np.isfinite(du).all()
+        new = (flat + step).reshape(m, n, _NU).transpose(0, 2, 1)
         # a failed QP (none in the tests) keeps the shifted plan rather than emit NaN; the plan is
         # the QP's solution unclipped, so ``signals["tau"]`` shows whether it kept the limits
         self._plan[rows] = np.where(ok[:, None, None], new, shifted[rows])

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -46,13 +47,15 @@ def main() -> None:
     args = parser.parse_args()
     if args.rounds < 1:
         parser.error(f"--rounds must be >= 1, got {args.rounds}")
+    # a terminated run still removes its worktree and temporary folder (the finally below)
+    signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(128 + signum))
     with tempfile.TemporaryDirectory() as tmp:
         reference = Path(tmp) / "reference"
         subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "--quiet", str(reference),
                         args.reference], check=True)
         try:
-            for tree in (reference, ROOT):  # untimed: each tree compiles its Numba kernels into its cache
-                run_benchmark(tree, Path(tmp) / "warm-up", quick=True)
+            for side, tree in (("reference", reference), ("ours", ROOT)):  # untimed: each tree fills its Numba cache
+                run_benchmark(tree, Path(tmp) / f"warm-up-{side}", quick=True)
             rounds = []
             for k in range(args.rounds):
                 times = {"reference": run_benchmark(reference, Path(tmp) / f"ref{k}", args.quick),

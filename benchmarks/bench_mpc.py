@@ -3,11 +3,13 @@
 Target: at most 200 us per control tick per env on average over an episode, on one core. Each
 figure is the mean of ``predict``'s wall time per tick over an episode (as the evaluation's
 compute column measures it) divided by the envs, the best of the repeats. ``--solvers`` also
-times one RTI solve of mpc_ndo with other QP solvers of CasADi's ``conic`` on the same recorded
-problems (an episode's solves), in interleaved rounds, best of the rounds per problem, and
-checks that their plans agree with the default's (the solver comparison).
+times the QP solve alone on the same recorded problems (an episode's solves of mpc_ndo): DAQP
+through its own package (the rungs' solver) against QP solvers behind CasADi's ``conic``
+interface (DAQP among them), the arrays converted as each interface needs, in interleaved
+rounds, best of the rounds per problem, and checks that their solutions agree with the
+default's (the solver comparison).
 
-    python benchmarks/bench_mpc.py [--quick] [--solvers qpoases,osqp,proxqp,piqp]
+    python benchmarks/bench_mpc.py [--quick] [--solvers daqp,qpoases,osqp,proxqp,piqp]
 """
 
 from __future__ import annotations
@@ -19,13 +21,12 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import time  # noqa: E402
+from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 
 from baselines import make_controller  # noqa: E402
-from baselines.mpc import QP_SOLVER, build_rti  # noqa: E402
 from evaluation.rollout import run_episodes  # noqa: E402
-from pipe_robot_env.presets import resolve_scenario  # noqa: E402
 
 BUDGET_US = 200.0
 
@@ -40,40 +41,61 @@ def per_tick_us(build: object, seeds: list[int], episode_time: float, repeats: i
     return best, worst_error
 
 
-def recorded_solves(envs: int, episode_time: float) -> list[tuple[np.ndarray, ...]]:
-    """The arguments of every batched solve of mpc_ndo over an episode of the randomized preset."""
+def recorded_qps(envs: int, episode_time: float) -> list[tuple[np.ndarray, ...]]:
+    """The QPs (H, g, upper, lower bounds) mpc_ndo solves over an episode of the randomized preset."""
     controller = make_controller("mpc_ndo", "randomized", num_envs=envs)
-    solve, calls = controller._rti_all, []
+    solver, problems = controller._daqp, []
 
-    def record(*args: np.ndarray) -> object:
-        calls.append(tuple(np.array(a) for a in args))
-        return solve(*args)
+    class Recording:
+        @staticmethod
+        def solve(H: np.ndarray, g: np.ndarray, A: np.ndarray, upper: np.ndarray, lower: np.ndarray) -> object:
+            problems.append((H.copy(), g.copy(), upper.copy(), lower.copy()))
+            return solver.solve(H, g, A, upper, lower)
 
-    controller._rti_all = record
+    controller._daqp = Recording
     run_episodes(controller, "randomized", list(range(envs)), episode_time=episode_time)
-    return calls
+    return problems
+
+
+def casadi_conic(plugin: str, size: int) -> Callable[..., np.ndarray]:
+    """A solve through CasADi's ``conic`` interface with ``plugin``, the arrays converted each call."""
+    import casadi as ca
+
+    options: dict[str, object] = {"error_on_fail": False}
+    if plugin == "qpoases":
+        options["printLevel"] = "none"
+    elif plugin == "osqp":
+        options["osqp"] = {"verbose": False, "eps_abs": 1e-8, "eps_rel": 1e-8}
+    qp = ca.conic("qp", plugin, {"h": ca.Sparsity.dense(size, size), "a": ca.Sparsity(0, size)}, options)
+    return lambda H, g, upper, lower: np.asarray(qp(h=H, g=g, lbx=lower, ubx=upper)["x"]).ravel()
 
 
 def compare_solvers(solvers: list[str], envs: int, episode_time: float, rounds: int) -> None:
-    """us per env and solve of each solver on the same problems, and its plans' distance from the default's."""
-    calls = recorded_solves(envs, episode_time)
-    gains = make_controller("mpc_ndo", "randomized").gains
-    mapped = {s: build_rti(resolve_scenario("randomized"), gains, 1e-3, s).map(envs) for s in [QP_SOLVER, *solvers]}
-    best = {s: np.full(len(calls), np.inf) for s in mapped}
-    plans = {s: [np.asarray(f(*c)[0]) for c in calls] for s, f in mapped.items()}
+    """us per QP of each solver on the same problems, and its solutions' distance from the default's."""
+    import daqp
+
+    problems = recorded_qps(envs, episode_time)
+    size = problems[0][0].shape[0]
+    no_rows = np.zeros((0, size))
+    default = "daqp (its package)"
+    solve: dict[str, Callable[..., np.ndarray]] = {
+        default: lambda H, g, upper, lower: daqp.solve(H, g, no_rows, upper, lower)[0],
+        **{f"{s} (CasADi conic)": casadi_conic(s, size) for s in solvers}}
+    best = {s: np.full(len(problems), np.inf) for s in solve}
+    solutions = {s: [f(*p) for p in problems] for s, f in solve.items()}
     for _ in range(rounds):
-        for s, f in mapped.items():
-            for k, c in enumerate(calls):
+        for s, f in solve.items():
+            for k, p in enumerate(problems):
                 start = time.perf_counter()
-                f(*c)
+                f(*p)
                 best[s][k] = min(best[s][k], time.perf_counter() - start)
-    reference = best[QP_SOLVER].sum()
-    print(f"\n{len(calls)} solves of mpc_ndo ({envs} envs each), best of {rounds} interleaved rounds")
-    print("| QP solver | us per env and solve | x default | max |plan - default's| |")
+    reference = best[default].sum()
+    print(f"\n{len(problems)} QPs of mpc_ndo ({size} torques each), best of {rounds} interleaved rounds")
+    print("| QP solver | us per solve | x default | max |solution - default's| |")
     print("|---|---|---|---|")
-    for s in mapped:
-        gap = max(float(np.abs(p - q).max()) for p, q in zip(plans[s], plans[QP_SOLVER], strict=True))
-        print(f"| {s} | {best[s].sum() / len(calls) / envs * 1e6:.0f} | {best[s].sum() / reference:.2f} | {gap:.1e} |")
+    for s in solve:
+        gap = max(float(np.abs(x - y).max()) for x, y in zip(solutions[s], solutions[default], strict=True))
+        print(f"| {s} | {best[s].sum() / len(problems) * 1e6:.0f} | {best[s].sum() / reference:.2f} | {gap:.1e} |")
 
 
 def main() -> None:
@@ -90,15 +112,14 @@ def main() -> None:
                               episode_time, repeats)
             for name in ("antsmc_ndo", "mpc", "mpc_ndo")}
     reference = rows["antsmc_ndo"][0]
-    print(f"randomized, {len(seeds)} envs, {episode_time:g} s episodes, best of {repeats}; "
-          f"default QP solver {QP_SOLVER}")
+    print(f"randomized, {len(seeds)} envs, {episode_time:g} s episodes, best of {repeats}")
     print("| controller | us per tick per env | x antsmc_ndo | within 200 us | max axial error [mm] |")
     print("|---|---|---|---|---|")
     for name, (us, error) in rows.items():
         within = "yes" if us <= BUDGET_US else "NO"
         print(f"| {name} | {us:.1f} | {us / reference:.1f} | {within} | {error * 1e3:.2f} |")
     if args.solvers:
-        compare_solvers([s.strip() for s in args.solvers.split(",") if s.strip() != QP_SOLVER], 4,
+        compare_solvers([s.strip() for s in args.solvers.split(",") if s.strip()], 4,
                         0.5 if args.quick else 2.0, 2 if args.quick else 5)
 
 

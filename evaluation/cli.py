@@ -95,7 +95,7 @@ def missing_extra(args: argparse.Namespace) -> str | None:
     if getattr(args, "backend", None) == "ray":
         needs.append(("ray", ("ray",)))
     if any(name in CONTROLLERS and not CONTROLLERS[name].kernel for name in _named_controllers(args)):
-        needs.append(("control", ("casadi",)))  # the mpc rungs
+        needs.append(("control", ("daqp",)))  # the mpc rungs' QP solver
     for extra, modules in needs:
         missing = [m for m in modules if not _installed(m)]
         if missing:

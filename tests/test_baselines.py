@@ -170,7 +170,7 @@ TRACKING_BOUNDS = {
 @pytest.mark.parametrize("name", list(CONTROLLERS))
 def test_each_controller_tracks_the_reference(name: str, preset: str) -> None:
     if not CONTROLLERS[name].kernel:
-        pytest.importorskip("casadi")
+        pytest.importorskip("daqp")
     seeds = [0, 1]
     controller = make_controller(name, preset, num_envs=len(seeds))
     traces = run_episodes(controller, preset, seeds, episode_time=4.0)

@@ -88,7 +88,7 @@ def test_the_written_worst_case_replays_its_cost_through_evaluate(tmp_path, caps
 
 @pytest.mark.parametrize("name", ["mpc_ndo"])
 def test_an_mpc_rung_is_searched_and_its_worst_case_replays(name, tmp_path):
-    pytest.importorskip("casadi")
+    pytest.importorskip("daqp")
     summary = falsify(name, "randomized", 8, tmp_path / name, log=lambda _: None, **SMALL)
     assert summary["episodes"] == 8 and summary["replay"]["reproduced"]
     assert main(["evaluate", "--scenario", str(tmp_path / name / "worst.yaml"), "--controllers", name,

@@ -18,9 +18,35 @@ from evaluation.rollout import run_episodes
 from pipe_robot_env.config import Range
 from pipe_robot_env.presets import resolve_scenario
 
-pytest.importorskip("casadi")
+pytest.importorskip("daqp")
 
 MPC_RUNGS = ("mpc", "mpc_ndo")
+
+
+@pytest.mark.parametrize(("name", "mpc_gains"), [("mpc", {}), ("mpc_ndo", {}),
+                                                 ("mpc", {"horizon": 0.001, "solve_period": 0.001})])
+def test_the_compiled_qp_is_the_one_casadi_differentiates(name: str, mpc_gains: dict) -> None:
+    """The RTI's linearization and condensing (Numba) against the same QP built on the symbolic
+    model with CasADi's algorithmic differentiation, at random states, plans, references,
+    inclinations and disturbances: the shipped horizons, and one step of one substep."""
+    pytest.importorskip("casadi")
+    from baselines.mpc import build_qp_data, horizon_steps, rti_model
+    from baselines.rti import condensed_qp
+
+    sc = resolve_scenario("randomized")
+    controller = make_controller(name, sc, gains={"mpc": mpc_gains} if mpc_gains else None)
+    gains, dt = controller.gains, controller.dt
+    model, n, reference = rti_model(sc, gains, dt), horizon_steps(gains, dt), build_qp_data(sc, gains, dt)
+    rng = np.random.default_rng(3)
+    for _ in range(10):
+        x0 = rng.normal(size=4) * [0.05, 0.8, 0.3, 2.0]
+        plan, ref = rng.uniform(-1.0, 1.0, (2, n)), rng.normal(size=8) * [0.05, 0.5, 0.2, 1.0, 1.0, 5.0, 10.0, 50.0]
+        alpha, d = rng.uniform(-1.5, 1.5), rng.normal(size=2) * [5.0, 1.0]
+        H, g, predicted = np.empty((2 * n, 2 * n)), np.empty(2 * n), np.empty((4, n))
+        condensed_qp(model, x0, plan, ref, alpha, d, H, g, predicted)
+        for ours, theirs in zip((H, g, predicted), reference(x0, plan, ref, alpha, d), strict=True):
+            theirs = np.asarray(theirs).reshape(ours.shape)
+            np.testing.assert_allclose(ours, theirs, rtol=0, atol=1e-12 * np.abs(theirs).max())
 
 
 def test_the_rungs_are_registered_outside_the_kernel() -> None:

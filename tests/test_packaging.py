@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-HEAVY = ("torch", "stable_baselines3", "matplotlib", "tensorboard", "tqdm", "rich", "ray", "optuna", "casadi")
+HEAVY = ("torch", "stable_baselines3", "matplotlib", "tensorboard", "tqdm", "rich", "ray", "optuna", "casadi", "daqp")
 
 
 def _python(code: str) -> subprocess.CompletedProcess[str]:
@@ -44,7 +44,8 @@ def test_core_dependencies_are_the_light_four_and_the_extras_cover_the_rest() ->
     assert {"matplotlib", "optuna", "tqdm", "rich", "imageio-ffmpeg"} <= names(extras["eval"])
     assert names(extras["ray"]) == {"ray"}
     assert names(extras["sysid"]) == {"scipy", "matplotlib"}
-    assert names(extras["control"]) == {"casadi"}
+    assert names(extras["control"]) == {"casadi", "daqp"}
+    assert "daqp" in names(extras["eval"])  # the benchmark runs the mpc rungs
     assert extras["all"] == ["pipe-robot-gym[rl,eval,ray,sysid,control]"]
     assert "pipe-robot-gym[all,experiments,docs]" in extras["dev"]
     assert "scipy" in names(extras["experiments"])  # the chattering split's filters
@@ -71,8 +72,8 @@ def test_package_data_ships_weights_only_agents() -> None:
     (["evaluate", "--scenario", "nominal", "--controllers", "pid", "--seeds", "1", "--out", "{tmp}/ray",
       "--backend", "ray"], "ray", "ray"),
     (["evaluate", "--scenario", "nominal", "--controllers", "pid,mpc", "--seeds", "1", "--out", "{tmp}/mpc"],
-     "casadi", "control"),
-    (["tune", "mpc_ndo", "--out", "{tmp}/tune"], "casadi", "control"),
+     "daqp", "control"),
+    (["tune", "mpc_ndo", "--out", "{tmp}/tune"], "daqp", "control"),
 ])
 def test_a_command_without_its_extra_fails_with_one_line_naming_it(argv: list[str], hidden: str, extra: str,
                                                                    tmp_path: Path) -> None:
