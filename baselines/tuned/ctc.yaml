@@ -1,10 +1,10 @@
-# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 432 of 600, objective 1.323 (normalized RMSE 0.6616 + 0.1 x chattering 6.61)
+# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 860 of 900, objective 1.314 (normalized RMSE 0.7263 + 0.1 x chattering 5.875)
 ctc:
   kd:
-  - 32.7977328025123
-  - 62.37537717122766
+  - 35.44710085969884
+  - 49.28205511064861
   kp:
-  - 4281.581017603327
-  - 6848.408679868009
+  - 3749.752743257485
+  - 5387.966171017085
 observer:
-  eps: 0.007729867285207576
+  eps: 0.007493537154510981

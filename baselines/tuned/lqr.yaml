@@ -1,13 +1,13 @@
-# lqr tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 553 of 600, objective 1.554 (normalized RMSE 0.9392 + 0.1 x chattering 6.145)
+# lqr tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 875 of 900, objective 1.452 (normalized RMSE 0.8279 + 0.1 x chattering 6.239)
 lqr:
   q_int:
-  - 202.062083652434
-  - 91255.98574502804
+  - 700.3135613378229
+  - 2719075.9602305465
   q_pos:
-  - 20589055.675036713
-  - 106087285.54743299
+  - 24333848.58024899
+  - 60690581.35405699
   q_vel:
-  - 295.9054925003023
-  - 1236.9188367619035
+  - 156.91906998809614
+  - 374.72581035598466
 observer:
-  eps: 0.01084452929061174
+  eps: 0.010062480702924034

@@ -1,16 +1,16 @@
-# mpc_ndo tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 549 of 600, objective 0.7765 (normalized RMSE 0.4787 + 0.1 x chattering 2.978)
+# mpc_ndo tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 754 of 900, objective 0.7727 (normalized RMSE 0.4557 + 0.1 x chattering 3.17)
 mpc:
-  horizon: 0.06697012541632948
+  horizon: 0.03824979096778799
   position:
-  - 5000.604456881252
-  - 202.43529631888677
+  - 5235.836874539256
+  - 232.38548790397243
   torque:
-  - 0.19074765634139754
-  - 0.4578496721394658
+  - 0.30069197506888523
+  - 0.30533779419860957
   velocity:
-  - 0.19480817034673853
-  - 0.007402393036684738
+  - 0.10044324571784874
+  - 0.012615836411619995
 ndo:
-  gain: 24.292089351601987
+  gain: 24.955358847021124
 observer:
-  eps: 0.0096549199104946
+  eps: 0.009158109497766966

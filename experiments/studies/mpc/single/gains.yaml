@@ -1,14 +1,14 @@
-# mpc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 541 of 600, objective 1.477 (normalized RMSE 0.8171 + 0.1 x chattering 6.597)
+# mpc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 816 of 900, objective 1.452 (normalized RMSE 0.8307 + 0.1 x chattering 6.209)
 mpc:
-  horizon: 0.11358430545345613
+  horizon: 0.06974406310651327
   position:
-  - 123743.89106301633
-  - 2474.5454356895443
+  - 239111.8511093261
+  - 943.2382450945722
   torque:
-  - 1.2857136696920237
-  - 1.6503091793080868
+  - 2.7180808277103576
+  - 0.6934245715157058
   velocity:
-  - 2.0278439462921303
-  - 0.011164516981964969
+  - 0.8254977263800592
+  - 0.013302611542699225
 observer:
-  eps: 0.005769417054444946
+  eps: 0.005856181618308829

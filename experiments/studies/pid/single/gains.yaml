@@ -1,13 +1,13 @@
-# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 462 of 600, objective 1.69 (normalized RMSE 1.003 + 0.1 x chattering 6.868)
+# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 896 of 900, objective 1.526 (normalized RMSE 0.8697 + 0.1 x chattering 6.563)
 observer:
-  eps: 0.014718084028760726
+  eps: 0.015334631239546762
 pid:
   kd:
-  - 769.7173535664605
-  - 6.367624053250597
+  - 627.3506881686461
+  - 7.880962130966105
   ki:
-  - 1706.7740911728447
-  - 6.034675497852845
+  - 50387.47410617601
+  - 2.564982511288216
   kp:
-  - 137129.5326160218
-  - 941.464872250106
+  - 108688.10169754166
+  - 1088.9062384580504
