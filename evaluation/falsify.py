@@ -175,20 +175,21 @@ def falsify(controller: str, scenario: Scenario | str, budget: int, out: str | P
         es.tell(list(asked), [-r["cost"] for r in done["rows"]])
     if search.lines:
         log(f"{controller}: resuming the search after generation {len(search.lines)} of {generations}")
-    tic = time.perf_counter()
+    # each line's seconds: the search's wall time so far, this run's added to the runs' before it
+    tic, before = time.perf_counter(), search.seconds
     for g in range(len(search.lines), generations):
         asked = np.array(es.ask())
         rows = evaluate([seed] * pop, [pin(sc, dims, u) for u in asked])
         es.tell(list(asked), [-r["cost"] for r in rows])
         search.append({"generation": g, "u": asked.tolist(), "rows": rows,
-                       "seconds": time.perf_counter() - tic + search.seconds})
+                       "seconds": before + time.perf_counter() - tic})
         log(f"{controller}: generation {g + 1}/{generations}, worst cost so far {search.worst_cost:.4g}")
     random = _Record(out / "random.jsonl", "seeds")
-    tic = time.perf_counter()
+    tic, before = time.perf_counter(), random.seconds
     for g in range(len(random.lines), generations):
         seeds = list(range(seed + 1 + g * pop, seed + 1 + (g + 1) * pop))
         random.append({"generation": g, "seeds": seeds, "rows": evaluate(seeds, None),
-                       "seconds": time.perf_counter() - tic + random.seconds})
+                       "seconds": before + time.perf_counter() - tic})
     log(f"{controller}: {generations * pop} random episodes, worst cost {random.worst_cost:.4g}")
     return _finish(controller, sc, dims, seed, top, gains, out, settings, search, random)
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 
 import numpy as np
 import pytest
@@ -126,6 +127,17 @@ def test_a_stopped_search_resumes_to_the_uninterrupted_result(tmp_path):
     assert resumed["search"] == whole["search"] | {"seconds": resumed["search"]["seconds"]}
     assert record.read_text().count("\n") == 3
     assert resumed["random"]["cost"] == whole["random"]["cost"]
+
+
+def test_a_record_states_the_wall_time_the_search_took(tmp_path):
+    """Each line's seconds: the search's wall time up to it (never the sum of the lines before)."""
+    tic = time.perf_counter()
+    summary = falsify("smc", "randomized", 16, tmp_path / "s", seed=3, log=lambda _: None, **SMALL)
+    wall = time.perf_counter() - tic
+    seconds = [json.loads(line)["seconds"] for line in (tmp_path / "s" / "search.jsonl").read_text().splitlines()]
+    assert len(seconds) == 4 and all(b > a > 0 for a, b in zip(seconds, seconds[1:], strict=False))
+    assert summary["search"]["seconds"] == seconds[-1]
+    assert summary["search"]["seconds"] + summary["random"]["seconds"] <= wall
 
 
 def test_a_folder_of_another_search_is_refused_and_bad_arguments_named(tmp_path):

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2944393238086554
-    high: 0.2944393238086554
+    low: 0.2837392614207401
+    high: 0.2837392614207401
     kind: relative
   m_arm:
-    low: 0.11081083941736714
-    high: 0.11081083941736714
+    low: 0.04462958106663223
+    high: 0.04462958106663223
     kind: relative
   inertia_arm:
-    low: -0.06120962659481688
-    high: -0.06120962659481688
+    low: -0.2559596055108849
+    high: -0.2559596055108849
     kind: relative
   l_com:
-    low: 0.22909840373867724
-    high: 0.22909840373867724
+    low: 0.10724991701110514
+    high: 0.10724991701110514
     kind: relative
   inclination:
-    low: 1.2436501045692134
-    high: 1.2436501045692134
+    low: 1.568958000486556
+    high: 1.568958000486556
     kind: absolute
   inclination_error:
-    low: 0.02579217666770002
-    high: 0.02579217666770002
+    low: -0.005437875209978783
+    high: -0.005437875209978783
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.14952347991905413
-    high: 0.14952347991905413
+    low: 0.2121965824343534
+    high: 0.2121965824343534
     kind: relative
 disturbances:
   constant_x:
-    low: -5.356533782259884
-    high: -5.356533782259884
+    low: -10.330869382045012
+    high: -10.330869382045012
     kind: absolute
   constant_theta:
-    low: 0.399019594397824
-    high: 0.399019594397824
+    low: 0.29307827787903673
+    high: 0.29307827787903673
     kind: absolute
   step_x:
-    low: -17.159696190555405
-    high: -17.159696190555405
+    low: -19.155045629107377
+    high: -19.155045629107377
     kind: absolute
   step_theta:
-    low: 0.4113344271519639
-    high: 0.4113344271519639
+    low: -0.10672341431483895
+    high: -0.10672341431483895
     kind: absolute
   step_time:
-    low: 7.204951074365046
-    high: 7.204951074365046
+    low: 5.4126017065257
+    high: 5.4126017065257
     kind: absolute
   sine_x:
-    low: 8.896675347374721
-    high: 8.896675347374721
+    low: 7.175773925335516
+    high: 7.175773925335516
     kind: absolute
   sine_theta:
-    low: 0.13642619868846792
-    high: 0.13642619868846792
+    low: 0.03406429983047853
+    high: 0.03406429983047853
     kind: absolute
   sine_frequency:
-    low: 2.1179157902571175
-    high: 2.1179157902571175
+    low: 0.6899096116242402
+    high: 0.6899096116242402
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 20.3825749325564
-    high: 20.3825749325564
+    low: 36.92381863580037
+    high: 36.92381863580037
     kind: absolute
   impact_theta:
-    low: 1.5003356857206618
-    high: 1.5003356857206618
+    low: 1.4934546584646204
+    high: 1.4934546584646204
     kind: absolute
   impact_duration:
-    low: 0.0787056195087986
-    high: 0.0787056195087986
+    low: 0.07812275587667267
+    high: 0.07812275587667267
     kind: absolute
   cable_base:
-    low: 2.6751291734885774
-    high: 2.6751291734885774
+    low: 4.987349813998806
+    high: 4.987349813998806
     kind: absolute
   cable_gain:
-    low: 13.940853401239512
-    high: 13.940853401239512
+    low: 19.940084616343395
+    high: 19.940084616343395
     kind: absolute
   seam_force:
-    low: 18.834661043610936
-    high: 18.834661043610936
+    low: 14.937353032954652
+    high: 14.937353032954652
     kind: absolute
   seam_spacing:
-    low: 0.39685667422368676
-    high: 0.39685667422368676
+    low: 0.27480179360438434
+    high: 0.27480179360438434
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 2.5188346030244202e-05
-    high: 2.5188346030244202e-05
+    low: 3.601581896468139e-05
+    high: 3.601581896468139e-05
     kind: absolute
   noise_theta:
-    low: 0.0007351793023539156
-    high: 0.0007351793023539156
+    low: 0.0003528696528436781
+    high: 0.0003528696528436781
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.004373265385053954
-    high: 0.004373265385053954
+    low: 0.004157992020818275
+    high: 0.004157992020818275
     kind: absolute
 reference:
   kind: scan
   amplitude_x:
-    low: 0.19603476583461615
-    high: 0.19603476583461615
+    low: 0.1307028838720925
+    high: 0.1307028838720925
     kind: absolute
   amplitude_theta:
-    low: 0.5121558219753146
-    high: 0.5121558219753146
+    low: 0.4127548483531539
+    high: 0.4127548483531539
     kind: absolute
   frequency_x:
-    low: 0.15958497781275688
-    high: 0.15958497781275688
+    low: 0.19918448439264502
+    high: 0.19918448439264502
     kind: absolute
   frequency_theta:
-    low: 0.5180935165269946
-    high: 0.5180935165269946
+    low: 0.6331210661454088
+    high: 0.6331210661454088
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.000461298771811
-    high: 1.000461298771811
+    low: 1.2443223358332163
+    high: 1.2443223358332163
     kind: absolute
   scan_step:
-    low: 0.099558781819048
-    high: 0.099558781819048
+    low: 0.09971408738145564
+    high: 0.09971408738145564
     kind: absolute
 reward:
   scale_x: 0.01
@@ -180,13 +180,14 @@ reward:
   effort_weight: 0.01
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  quadratic_weight: 0.0
 initial_error_x:
-  low: -0.004908443767828321
-  high: -0.004908443767828321
+  low: 0.002098177704336651
+  high: 0.002098177704336651
   kind: absolute
 initial_error_theta:
-  low: -1.726935045171657e-05
-  high: -1.726935045171657e-05
+  low: 0.0467660140314259
+  high: 0.0467660140314259
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
