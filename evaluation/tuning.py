@@ -657,7 +657,7 @@ def plot_fronts(studies: dict[str, Path], operating: dict[str, tuple[float, floa
     ax.plot([], [], "*", color="0.5", ms=12, mec="k", label="shipped gains")
     ax.set(xlabel="chattering: total variation of τ/τmax per second [1/s]",
            ylabel="normalized RMSE (1 = 1 mm and 5 mrad)", xscale="log", yscale="log",
-           title="RMSE against chattering: the fronts of the six rungs (validation seeds, no failures)")
+           title=f"RMSE against chattering: the fronts of the {len(studies)} rungs (validation seeds, no failures)")
     ax.title.set_fontsize(9)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7, ncol=2)

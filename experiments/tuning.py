@@ -178,7 +178,10 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
         lines += ["## RMSE against chattering: the fronts", "",
                   f"A two-objective study per rung (multi-objective TPE, {pareto_trials} trials, seed 0; same "
                   "seeds, ranges and start): normalized RMSE against chattering. The stars are the shipped "
-                  "(single-objective) gains.", "", "![Pareto fronts of the rungs](figures/pareto.png)", "",
+                  "(single-objective) gains: where a star lies below its rung's front, the front is "
+                  "under-searched at this budget (the single-objective search had many more trials), and it "
+                  "shows the trade-off's shape rather than its limit.", "",
+                  "![Pareto fronts of the rungs](figures/pareto.png)", "",
                   "Coverage C(row, column): the fraction of the column rung's front that the row rung's front "
                   "weakly dominates (1: the row's front dominates all of it).", "",
                   "| | " + " | ".join(pareto) + " |", "|---|" + "---|" * len(pareto)]
