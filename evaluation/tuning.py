@@ -249,7 +249,8 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = TUNING
         study, dims = _tpe_search(rdb, base, search_space(rung, sc), sc, trials, evaluate, recorded, where, out,
                                   pareto, sampler_seed, progress)
     wall = time.perf_counter() - started
-    return _write_outputs(study, rung, sc, dims, out, seeds, holdout, pareto, trials, wall, _stage_starts(rdb, base))
+    return _write_outputs(study, rung, sc, dims, out, seeds, holdout, pareto, trials, wall, _stage_starts(rdb, base),
+                          _earlier_stages_seconds(rdb, base))
 
 
 def _stage_name(base: str, stage: int) -> str:
@@ -512,7 +513,7 @@ def pareto_front(trials: list[Any]) -> list[Any]:
 
 def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], out: Path, seeds: tuple[int, ...],
                    holdout: tuple[int, ...], pareto: bool, trials: int, wall: float,
-                   widened_at: list[int]) -> dict[str, Any]:
+                   widened_at: list[int], earlier_seconds: float = 0.0) -> dict[str, Any]:
     import optuna
 
     # the budget: the first ``trials`` complete trials (a study may hold more: another run's, or
@@ -537,7 +538,7 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
         "method": study.user_attrs["setup"]["method"],
         "validation_seeds": [seeds[0], seeds[-1]], "holdout_seeds": [holdout[0], holdout[-1]] if holdout else None,
         "chatter_weight": CHATTER_WEIGHT, "wall_seconds_this_run": wall,
-        "trial_seconds": float(sum(t.duration.total_seconds() for t in finished if t.duration is not None)),
+        "trial_seconds": earlier_seconds + _seconds(finished),
         "ranges": {d.name: [d.low, d.high, "log" if d.log else "linear"] for d in dims},
         "widened_at": widened_at,
         "binding": binding(dims, best.params),
@@ -591,6 +592,21 @@ def _stage_starts(rdb: Any, base: str) -> list[int]:
 
     return [int(optuna.load_study(study_name=_stage_name(base, stage), storage=rdb).user_attrs["first_trial"])
             for stage in range(1, _latest_stage(rdb, base) + 1)]
+
+
+def _seconds(trials: list[Any]) -> float:
+    """The trials' running time; a trial copied into a later stage has none, so each counts once."""
+    return float(sum(t.duration.total_seconds() for t in trials if t.duration is not None))
+
+
+def _earlier_stages_seconds(rdb: Any, base: str) -> float:
+    """The running time of the trials the stages before the last one ran (each widening starts a
+    stage holding copies of the trials before it)."""
+    import optuna
+
+    return sum(_seconds(optuna.load_study(study_name=_stage_name(base, stage), storage=rdb)
+                        .get_trials(states=(optuna.trial.TrialState.COMPLETE,)))
+               for stage in range(_latest_stage(rdb, base)))
 
 
 def binding(dims: list[Dimension], params: dict[str, float]) -> dict[str, str]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import sqlite3
 
 import numpy as np
 import pytest
@@ -183,6 +184,12 @@ def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_pat
     common = {"seeds": (0,), "holdout": (1,), "progress": False}
     summary = tune("pid", TINY, tmp_path / "a", trials=60, **common)
     assert summary["trials"] == 60 and len(_trials(tmp_path / "a")) == 61
+    # the compute: every stage's own trials (a widening's copies of the trials before it take none)
+    with sqlite3.connect(f"file:{tmp_path / 'a' / 'study.db'}?mode=ro", uri=True) as db:
+        per_stage = [seconds for (seconds,) in db.execute(
+            "SELECT SUM((julianday(datetime_complete) - julianday(datetime_start)) * 86400) FROM trials "
+            "WHERE state = 'COMPLETE' GROUP BY study_id ORDER BY study_id")]
+    assert len(per_stage) >= 2 and summary["trial_seconds"] == pytest.approx(sum(per_stage), rel=1e-3)
     assert summary["widened_at"] and all(21 <= at < 60 for at in summary["widened_at"])  # after the random start
     low, high, _ = summary["ranges"]["pid.kp.0"]
     decades = round(math.log10(high / (1682.0 * 100)))  # other sides may bind too: the objective ignores them
