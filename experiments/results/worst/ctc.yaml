@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.10887206321860382
-    high: 0.10887206321860382
+    low: 0.27792495917285814
+    high: 0.27792495917285814
     kind: relative
   m_arm:
-    low: 0.2737291607983086
-    high: 0.2737291607983086
+    low: 0.0772131267976699
+    high: 0.0772131267976699
     kind: relative
   inertia_arm:
-    low: 0.06159941442578398
-    high: 0.06159941442578398
+    low: -0.23651751824101055
+    high: -0.23651751824101055
     kind: relative
   l_com:
-    low: -0.06129198722474499
-    high: -0.06129198722474499
+    low: -0.11652626603101993
+    high: -0.11652626603101993
     kind: relative
   inclination:
-    low: -1.5279107533618765
-    high: -1.5279107533618765
+    low: -1.3710152585509052
+    high: -1.3710152585509052
     kind: absolute
   inclination_error:
-    low: 0.024881500320496006
-    high: 0.024881500320496006
+    low: 0.030243486624915876
+    high: 0.030243486624915876
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: -0.09422984127463749
-    high: -0.09422984127463749
+    low: 0.2639533905371347
+    high: 0.2639533905371347
     kind: relative
 disturbances:
   constant_x:
-    low: 11.64871053043088
-    high: 11.64871053043088
+    low: 13.322893539143518
+    high: 13.322893539143518
     kind: absolute
   constant_theta:
-    low: -0.4946720414248821
-    high: -0.4946720414248821
+    low: -0.31121547184441184
+    high: -0.31121547184441184
     kind: absolute
   step_x:
-    low: 18.66394866282502
-    high: 18.66394866282502
+    low: 19.882145818572397
+    high: 19.882145818572397
     kind: absolute
   step_theta:
-    low: -0.14373588310688656
-    high: -0.14373588310688656
+    low: -0.21658830278629765
+    high: -0.21658830278629765
     kind: absolute
   step_time:
-    low: 4.629407319771343
-    high: 4.629407319771343
+    low: 5.777450996394076
+    high: 5.777450996394076
     kind: absolute
   sine_x:
-    low: 7.591422383244174
-    high: 7.591422383244174
+    low: 6.128067522687818
+    high: 6.128067522687818
     kind: absolute
   sine_theta:
-    low: 0.1275587047745675
-    high: 0.1275587047745675
+    low: 0.21356423090470641
+    high: 0.21356423090470641
     kind: absolute
   sine_frequency:
-    low: 0.5714536989667303
-    high: 0.5714536989667303
+    low: 2.1905755062564207
+    high: 2.1905755062564207
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 24.12193703244013
-    high: 24.12193703244013
+    low: 57.481465313948526
+    high: 57.481465313948526
     kind: absolute
   impact_theta:
-    low: 0.6322934608758739
-    high: 0.6322934608758739
+    low: 1.3722910432736395
+    high: 1.3722910432736395
     kind: absolute
   impact_duration:
-    low: 0.05336163779453114
-    high: 0.05336163779453114
+    low: 0.07702553689852647
+    high: 0.07702553689852647
     kind: absolute
   cable_base:
-    low: 4.97215328812493
-    high: 4.97215328812493
+    low: 4.117690960165564
+    high: 4.117690960165564
     kind: absolute
   cable_gain:
-    low: 11.727551023234378
-    high: 11.727551023234378
+    low: 17.944463923480644
+    high: 17.944463923480644
     kind: absolute
   seam_force:
-    low: 18.509452389907587
-    high: 18.509452389907587
+    low: 17.790646538154185
+    high: 17.790646538154185
     kind: absolute
   seam_spacing:
-    low: 0.4926895893241213
-    high: 0.4926895893241213
+    low: 0.4600570313296883
+    high: 0.4600570313296883
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 5.055467649261543e-05
-    high: 5.055467649261543e-05
+    low: 4.356428686448511e-05
+    high: 4.356428686448511e-05
     kind: absolute
   noise_theta:
-    low: 0.0007687211387965677
-    high: 0.0007687211387965677
+    low: 0.0008402464140022935
+    high: 0.0008402464140022935
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.004065049252476942
-    high: 0.004065049252476942
+    low: 0.0034389308377074093
+    high: 0.0034389308377074093
     kind: absolute
 reference:
   kind: multisine
   amplitude_x:
-    low: 0.1942012481133047
-    high: 0.1942012481133047
+    low: 0.19547539908881212
+    high: 0.19547539908881212
     kind: absolute
   amplitude_theta:
-    low: 0.193970863382875
-    high: 0.193970863382875
+    low: 0.5639467183140328
+    high: 0.5639467183140328
     kind: absolute
   frequency_x:
-    low: 0.3799298021589844
-    high: 0.3799298021589844
+    low: 0.35726296725606754
+    high: 0.35726296725606754
     kind: absolute
   frequency_theta:
-    low: 0.7745470338468852
-    high: 0.7745470338468852
+    low: 0.6244925433611763
+    high: 0.6244925433611763
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.0835039853477288
-    high: 1.0835039853477288
+    low: 2.997856212449529
+    high: 2.997856212449529
     kind: absolute
   scan_step:
-    low: 0.026650475647957847
-    high: 0.026650475647957847
+    low: 0.08979117883646416
+    high: 0.08979117883646416
     kind: absolute
 reward:
   scale_x: 0.01
@@ -180,13 +180,14 @@ reward:
   effort_weight: 0.01
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  quadratic_weight: 0.0
 initial_error_x:
-  low: 0.004579915560404056
-  high: 0.004579915560404056
+  low: -0.0035394362238139166
+  high: -0.0035394362238139166
   kind: absolute
 initial_error_theta:
-  low: 0.02461655710923956
-  high: 0.02461655710923956
+  low: 0.029111515887384226
+  high: 0.029111515887384226
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2895227027436034
-    high: 0.2895227027436034
+    low: 0.29536212946640145
+    high: 0.29536212946640145
     kind: relative
   m_arm:
-    low: -0.05227020921427042
-    high: -0.05227020921427042
+    low: 0.07960874400089296
+    high: 0.07960874400089296
     kind: relative
   inertia_arm:
-    low: -0.02621644226770209
-    high: -0.02621644226770209
+    low: 0.23044588424832152
+    high: 0.23044588424832152
     kind: relative
   l_com:
-    low: -0.2621144634711876
-    high: -0.2621144634711876
+    low: -0.16731871755231748
+    high: -0.16731871755231748
     kind: relative
   inclination:
-    low: -1.5312513447306386
-    high: -1.5312513447306386
+    low: -1.3827607161884532
+    high: -1.3827607161884532
     kind: absolute
   inclination_error:
-    low: 0.002260840131795998
-    high: 0.002260840131795998
+    low: -0.03477147653165403
+    high: -0.03477147653165403
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.2391747379370856
-    high: 0.2391747379370856
+    low: 0.2932361883923171
+    high: 0.2932361883923171
     kind: relative
 disturbances:
   constant_x:
-    low: 10.388957835427885
-    high: 10.388957835427885
+    low: 11.042473343397752
+    high: 11.042473343397752
     kind: absolute
   constant_theta:
-    low: -0.4584217300038314
-    high: -0.4584217300038314
+    low: -0.49972745511278327
+    high: -0.49972745511278327
     kind: absolute
   step_x:
-    low: 19.98320034271582
-    high: 19.98320034271582
+    low: 12.271939059333612
+    high: 12.271939059333612
     kind: absolute
   step_theta:
-    low: -0.2794730242069614
-    high: -0.2794730242069614
+    low: -0.43237132631063
+    high: -0.43237132631063
     kind: absolute
   step_time:
-    low: 6.464881391725759
-    high: 6.464881391725759
+    low: 6.072073333776538
+    high: 6.072073333776538
     kind: absolute
   sine_x:
-    low: 8.018750098985551
-    high: 8.018750098985551
+    low: 8.335336767046156
+    high: 8.335336767046156
     kind: absolute
   sine_theta:
-    low: 0.07241455464237004
-    high: 0.07241455464237004
+    low: 0.038060851684520294
+    high: 0.038060851684520294
     kind: absolute
   sine_frequency:
-    low: 1.305426016806348
-    high: 1.305426016806348
+    low: 0.638980762850887
+    high: 0.638980762850887
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 57.70445077467543
-    high: 57.70445077467543
+    low: 36.436117366886705
+    high: 36.436117366886705
     kind: absolute
   impact_theta:
-    low: 1.2708382414513133
-    high: 1.2708382414513133
+    low: 0.5349614510528794
+    high: 0.5349614510528794
     kind: absolute
   impact_duration:
-    low: 0.04017122733317832
-    high: 0.04017122733317832
+    low: 0.06558327830610576
+    high: 0.06558327830610576
     kind: absolute
   cable_base:
-    low: 3.0616258067504725
-    high: 3.0616258067504725
+    low: 1.3731682616667629
+    high: 1.3731682616667629
     kind: absolute
   cable_gain:
-    low: 17.806083147041893
-    high: 17.806083147041893
+    low: 18.585893212055485
+    high: 18.585893212055485
     kind: absolute
   seam_force:
-    low: 17.557517474053697
-    high: 17.557517474053697
+    low: 5.41514354521355
+    high: 5.41514354521355
     kind: absolute
   seam_spacing:
-    low: 0.40348326449413185
-    high: 0.40348326449413185
+    low: 0.3592634733875988
+    high: 0.3592634733875988
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 9.855554018227491e-05
-    high: 9.855554018227491e-05
+    low: 1.0069861644411167e-05
+    high: 1.0069861644411167e-05
     kind: absolute
   noise_theta:
-    low: 0.00031000185135631234
-    high: 0.00031000185135631234
+    low: 0.0005071376325914805
+    high: 0.0005071376325914805
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0011164315861115954
-    high: 0.0011164315861115954
+    low: 0.0009542509696164636
+    high: 0.0009542509696164636
     kind: absolute
 reference:
-  kind: multisine
+  kind: min_jerk
   amplitude_x:
-    low: 0.19154093861483062
-    high: 0.19154093861483062
+    low: 0.18724669568012003
+    high: 0.18724669568012003
     kind: absolute
   amplitude_theta:
-    low: 0.24488165201423706
-    high: 0.24488165201423706
+    low: 0.4310411530459466
+    high: 0.4310411530459466
     kind: absolute
   frequency_x:
-    low: 0.3989545837661269
-    high: 0.3989545837661269
+    low: 0.39986998098859805
+    high: 0.39986998098859805
     kind: absolute
   frequency_theta:
-    low: 0.25920123309319737
-    high: 0.25920123309319737
+    low: 0.6984325656706114
+    high: 0.6984325656706114
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.9649366473768044
-    high: 1.9649366473768044
+    low: 1.5038817621291436
+    high: 1.5038817621291436
     kind: absolute
   scan_step:
-    low: 0.06562399051259252
-    high: 0.06562399051259252
+    low: 0.02288320666830919
+    high: 0.02288320666830919
     kind: absolute
 reward:
   scale_x: 0.01
@@ -180,13 +180,14 @@ reward:
   effort_weight: 0.01
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  quadratic_weight: 0.0
 initial_error_x:
-  low: -0.0034159386875271163
-  high: -0.0034159386875271163
+  low: 0.0022398861511473247
+  high: 0.0022398861511473247
   kind: absolute
 initial_error_theta:
-  low: -0.017684109777687716
-  high: -0.017684109777687716
+  low: -0.012837489764517873
+  high: -0.012837489764517873
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2941517791528851
-    high: 0.2941517791528851
+    low: 0.299501312776512
+    high: 0.299501312776512
     kind: relative
   m_arm:
-    low: 0.07242339625631727
-    high: 0.07242339625631727
+    low: -0.0707998931428307
+    high: -0.0707998931428307
     kind: relative
   inertia_arm:
-    low: -0.27976998275022275
-    high: -0.27976998275022275
+    low: 0.2489060124749088
+    high: 0.2489060124749088
     kind: relative
   l_com:
-    low: -0.1320593442414336
-    high: -0.1320593442414336
+    low: 0.2853793472654706
+    high: 0.2853793472654706
     kind: relative
   inclination:
-    low: -1.5015479777799856
-    high: -1.5015479777799856
+    low: 1.4788548443179574
+    high: 1.4788548443179574
     kind: absolute
   inclination_error:
-    low: 0.013980279286944536
-    high: 0.013980279286944536
+    low: 0.022914618000290564
+    high: 0.022914618000290564
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.16828643956748063
-    high: 0.16828643956748063
+    low: 0.12862583655224713
+    high: 0.12862583655224713
     kind: relative
 disturbances:
   constant_x:
-    low: 2.3144116696688073
-    high: 2.3144116696688073
+    low: -14.24259977186526
+    high: -14.24259977186526
     kind: absolute
   constant_theta:
-    low: -0.07926858305445156
-    high: -0.07926858305445156
+    low: 0.3244381731776972
+    high: 0.3244381731776972
     kind: absolute
   step_x:
-    low: -15.379988803488075
-    high: -15.379988803488075
+    low: -19.991675491689513
+    high: -19.991675491689513
     kind: absolute
   step_theta:
-    low: -0.1319540534388507
-    high: -0.1319540534388507
+    low: 0.010889402665045789
+    high: 0.010889402665045789
     kind: absolute
   step_time:
-    low: 7.194917274920356
-    high: 7.194917274920356
+    low: 4.281889649732571
+    high: 4.281889649732571
     kind: absolute
   sine_x:
-    low: 0.23505766423178795
-    high: 0.23505766423178795
+    low: 0.5994768205624776
+    high: 0.5994768205624776
     kind: absolute
   sine_theta:
-    low: 0.1693907827784617
-    high: 0.1693907827784617
+    low: 0.2502760588731692
+    high: 0.2502760588731692
     kind: absolute
   sine_frequency:
-    low: 0.8471574498276825
-    high: 0.8471574498276825
+    low: 2.0865726771753983
+    high: 2.0865726771753983
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 46.66398737197591
-    high: 46.66398737197591
+    low: 50.50760346214515
+    high: 50.50760346214515
     kind: absolute
   impact_theta:
-    low: 1.539642276874503
-    high: 1.539642276874503
+    low: 0.5242396336929055
+    high: 0.5242396336929055
     kind: absolute
   impact_duration:
-    low: 0.07427633274611957
-    high: 0.07427633274611957
+    low: 0.03388971716576833
+    high: 0.03388971716576833
     kind: absolute
   cable_base:
-    low: 4.027900574915083
-    high: 4.027900574915083
+    low: 4.3417863208715834
+    high: 4.3417863208715834
     kind: absolute
   cable_gain:
-    low: 12.439351279383601
-    high: 12.439351279383601
+    low: 14.34875841000318
+    high: 14.34875841000318
     kind: absolute
   seam_force:
-    low: 5.045827901516004
-    high: 5.045827901516004
+    low: 13.341599915893838
+    high: 13.341599915893838
     kind: absolute
   seam_spacing:
-    low: 0.462738144514709
-    high: 0.462738144514709
+    low: 0.4911784511042407
+    high: 0.4911784511042407
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 1.880323992514666e-05
-    high: 1.880323992514666e-05
+    low: 3.51599818876204e-05
+    high: 3.51599818876204e-05
     kind: absolute
   noise_theta:
-    low: 0.0009964128267961128
-    high: 0.0009964128267961128
+    low: 0.0004441406252830539
+    high: 0.0004441406252830539
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.004934363740127158
-    high: 0.004934363740127158
+    low: 0.002786102139466285
+    high: 0.002786102139466285
     kind: absolute
 reference:
   kind: multisine
   amplitude_x:
-    low: 0.19968542878935935
-    high: 0.19968542878935935
+    low: 0.18929226903085805
+    high: 0.18929226903085805
     kind: absolute
   amplitude_theta:
-    low: 0.14626062986998756
-    high: 0.14626062986998756
+    low: 0.13834294365877256
+    high: 0.13834294365877256
     kind: absolute
   frequency_x:
-    low: 0.396083611112108
-    high: 0.396083611112108
+    low: 0.308945244319475
+    high: 0.308945244319475
     kind: absolute
   frequency_theta:
-    low: 0.7177899744115275
-    high: 0.7177899744115275
+    low: 0.7986839872175089
+    high: 0.7986839872175089
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.7705050312230235
-    high: 1.7705050312230235
+    low: 1.3634749765397087
+    high: 1.3634749765397087
     kind: absolute
   scan_step:
-    low: 0.024545828017791857
-    high: 0.024545828017791857
+    low: 0.09979971757397396
+    high: 0.09979971757397396
     kind: absolute
 reward:
   scale_x: 0.01
@@ -180,13 +180,14 @@ reward:
   effort_weight: 0.01
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  quadratic_weight: 0.0
 initial_error_x:
-  low: -0.0016580885960817415
-  high: -0.0016580885960817415
+  low: 0.0017976812045071965
+  high: 0.0017976812045071965
   kind: absolute
 initial_error_theta:
-  low: 0.01761301091382847
-  high: 0.01761301091382847
+  low: 0.037624208565898695
+  high: 0.037624208565898695
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.1906941260348725
-    high: 0.1906941260348725
+    low: 0.286562448789272
+    high: 0.286562448789272
     kind: relative
   m_arm:
-    low: 0.28479628144139807
-    high: 0.28479628144139807
+    low: -0.10639788428433608
+    high: -0.10639788428433608
     kind: relative
   inertia_arm:
-    low: -0.2999454275488101
-    high: -0.2999454275488101
+    low: -0.15002579080578257
+    high: -0.15002579080578257
     kind: relative
   l_com:
-    low: 0.283540825274954
-    high: 0.283540825274954
+    low: -0.10844682077557152
+    high: -0.10844682077557152
     kind: relative
   inclination:
-    low: -1.538735491505532
-    high: -1.538735491505532
+    low: -1.5441632449928022
+    high: -1.5441632449928022
     kind: absolute
   inclination_error:
-    low: 0.0029217520465866023
-    high: 0.0029217520465866023
+    low: 0.021815602513769454
+    high: 0.021815602513769454
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.298170641592761
-    high: 0.298170641592761
+    low: -0.09232676077487928
+    high: -0.09232676077487928
     kind: relative
 disturbances:
   constant_x:
-    low: 14.456616334137784
-    high: 14.456616334137784
+    low: 5.364785254699786
+    high: 5.364785254699786
     kind: absolute
   constant_theta:
-    low: 0.15200431248412938
-    high: 0.15200431248412938
+    low: -0.4459890640900301
+    high: -0.4459890640900301
     kind: absolute
   step_x:
-    low: 14.678054751662906
-    high: 14.678054751662906
+    low: -3.8581558446850224
+    high: -3.8581558446850224
     kind: absolute
   step_theta:
-    low: -0.1395603943952392
-    high: -0.1395603943952392
+    low: -0.48478938516603276
+    high: -0.48478938516603276
     kind: absolute
   step_time:
-    low: 7.205648312244319
-    high: 7.205648312244319
+    low: 6.508691029502988
+    high: 6.508691029502988
     kind: absolute
   sine_x:
-    low: 5.696879956166603
-    high: 5.696879956166603
+    low: 9.295626783599944
+    high: 9.295626783599944
     kind: absolute
   sine_theta:
-    low: 0.20308865960290196
-    high: 0.20308865960290196
+    low: 0.0008194396372964431
+    high: 0.0008194396372964431
     kind: absolute
   sine_frequency:
-    low: 1.8875912319271697
-    high: 1.8875912319271697
+    low: 0.5484704433295762
+    high: 0.5484704433295762
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 30.254881991701872
-    high: 30.254881991701872
+    low: 35.701751894044705
+    high: 35.701751894044705
     kind: absolute
   impact_theta:
-    low: 1.1436546487763086
-    high: 1.1436546487763086
+    low: 0.524966488636834
+    high: 0.524966488636834
     kind: absolute
   impact_duration:
-    low: 0.027270774047420083
-    high: 0.027270774047420083
+    low: 0.0629546762951999
+    high: 0.0629546762951999
     kind: absolute
   cable_base:
-    low: 4.338496188719531
-    high: 4.338496188719531
+    low: 3.764379037655832
+    high: 3.764379037655832
     kind: absolute
   cable_gain:
-    low: 18.337812865323578
-    high: 18.337812865323578
+    low: 16.9646395679881
+    high: 16.9646395679881
     kind: absolute
   seam_force:
-    low: 19.788714217219606
-    high: 19.788714217219606
+    low: 19.951229337766392
+    high: 19.951229337766392
     kind: absolute
   seam_spacing:
-    low: 0.37397404173799764
-    high: 0.37397404173799764
+    low: 0.49807092882856424
+    high: 0.49807092882856424
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 4.3644719771243816e-07
-    high: 4.3644719771243816e-07
+    low: 9.988416467335145e-05
+    high: 9.988416467335145e-05
     kind: absolute
   noise_theta:
-    low: 0.0006323728641740064
-    high: 0.0006323728641740064
+    low: 3.762022286399223e-05
+    high: 3.762022286399223e-05
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0013201332030559987
-    high: 0.0013201332030559987
+    low: 0.004986091988563765
+    high: 0.004986091988563765
     kind: absolute
 reference:
   kind: multisine
   amplitude_x:
-    low: 0.15833758845612655
-    high: 0.15833758845612655
+    low: 0.18950953649838992
+    high: 0.18950953649838992
     kind: absolute
   amplitude_theta:
-    low: 0.46539811810196274
-    high: 0.46539811810196274
+    low: 0.46102215776552535
+    high: 0.46102215776552535
     kind: absolute
   frequency_x:
-    low: 0.27857337232109797
-    high: 0.27857337232109797
+    low: 0.39633580536088064
+    high: 0.39633580536088064
     kind: absolute
   frequency_theta:
-    low: 0.7121126898429369
-    high: 0.7121126898429369
+    low: 0.49623313811576164
+    high: 0.49623313811576164
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.0465406315933146
-    high: 1.0465406315933146
+    low: 1.256004932717461
+    high: 1.256004932717461
     kind: absolute
   scan_step:
-    low: 0.05799920487914377
-    high: 0.05799920487914377
+    low: 0.03351261152813663
+    high: 0.03351261152813663
     kind: absolute
 reward:
   scale_x: 0.01
@@ -180,13 +180,14 @@ reward:
   effort_weight: 0.01
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  quadratic_weight: 0.0
 initial_error_x:
-  low: -0.0026742206251814714
-  high: -0.0026742206251814714
+  low: 0.004977534113530842
+  high: 0.004977534113530842
   kind: absolute
 initial_error_theta:
-  low: 0.012191773882330559
-  high: 0.012191773882330559
+  low: 0.038197701341016174
+  high: 0.038197701341016174
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2992642494103646
-    high: 0.2992642494103646
+    low: -0.2689292444705451
+    high: -0.2689292444705451
     kind: relative
   m_arm:
-    low: -0.16193100551787282
-    high: -0.16193100551787282
+    low: 0.28663616693160116
+    high: 0.28663616693160116
     kind: relative
   inertia_arm:
-    low: 0.08700299234587777
-    high: 0.08700299234587777
+    low: -0.19668954593513394
+    high: -0.19668954593513394
     kind: relative
   l_com:
-    low: -0.08162718870573848
-    high: -0.08162718870573848
+    low: 0.27832626967268376
+    high: 0.27832626967268376
     kind: relative
   inclination:
-    low: 1.5694118451759396
-    high: 1.5694118451759396
+    low: 1.4124885516877637
+    high: 1.4124885516877637
     kind: absolute
   inclination_error:
-    low: -0.002298651733290316
-    high: -0.002298651733290316
+    low: 0.0095246058743901
+    high: 0.0095246058743901
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.12650462956616004
-    high: 0.12650462956616004
+    low: 0.1947174414171522
+    high: 0.1947174414171522
     kind: relative
 disturbances:
   constant_x:
-    low: -14.37670448896046
-    high: -14.37670448896046
+    low: 12.827317251077954
+    high: 12.827317251077954
     kind: absolute
   constant_theta:
-    low: 0.4988610075960628
-    high: 0.4988610075960628
+    low: -0.3949620255850328
+    high: -0.3949620255850328
     kind: absolute
   step_x:
-    low: -17.08052920398562
-    high: -17.08052920398562
+    low: 15.756466770216633
+    high: 15.756466770216633
     kind: absolute
   step_theta:
-    low: 0.3864529139047638
-    high: 0.3864529139047638
+    low: -0.45004173570611095
+    high: -0.45004173570611095
     kind: absolute
   step_time:
-    low: 1.481189392296158
-    high: 1.481189392296158
+    low: 1.1263187728656723
+    high: 1.1263187728656723
     kind: absolute
   sine_x:
-    low: 4.194649422305236
-    high: 4.194649422305236
+    low: 2.1433555015710404
+    high: 2.1433555015710404
     kind: absolute
   sine_theta:
-    low: 0.18347163776812989
-    high: 0.18347163776812989
+    low: 0.28542147999219225
+    high: 0.28542147999219225
     kind: absolute
   sine_frequency:
-    low: 2.6894349728793427
-    high: 2.6894349728793427
+    low: 2.31216243488831
+    high: 2.31216243488831
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 57.52454733498538
-    high: 57.52454733498538
+    low: 30.79348669561775
+    high: 30.79348669561775
     kind: absolute
   impact_theta:
-    low: 1.7506421842452051
-    high: 1.7506421842452051
+    low: 1.5566828906521704
+    high: 1.5566828906521704
     kind: absolute
   impact_duration:
-    low: 0.05320694956972247
-    high: 0.05320694956972247
+    low: 0.0468946394765654
+    high: 0.0468946394765654
     kind: absolute
   cable_base:
-    low: 2.1929631935474725
-    high: 2.1929631935474725
+    low: 0.7376989848179356
+    high: 0.7376989848179356
     kind: absolute
   cable_gain:
-    low: 6.33366901723099
-    high: 6.33366901723099
+    low: 9.880119516311577
+    high: 9.880119516311577
     kind: absolute
   seam_force:
-    low: 19.615522034962233
-    high: 19.615522034962233
+    low: 13.796815512630975
+    high: 13.796815512630975
     kind: absolute
   seam_spacing:
-    low: 0.3187128593191855
-    high: 0.3187128593191855
+    low: 0.3985020494022202
+    high: 0.3985020494022202
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 3.362905141258442e-07
-    high: 3.362905141258442e-07
+    low: 4.017979461119296e-05
+    high: 4.017979461119296e-05
     kind: absolute
   noise_theta:
-    low: 4.459401672914587e-05
-    high: 4.459401672914587e-05
+    low: 2.2405865134837385e-05
+    high: 2.2405865134837385e-05
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0005265706755470593
-    high: 0.0005265706755470593
+    low: 0.00179172158219856
+    high: 0.00179172158219856
     kind: absolute
 reference:
   kind: multisine
   amplitude_x:
-    low: 0.18456859668509712
-    high: 0.18456859668509712
+    low: 0.07286476861965513
+    high: 0.07286476861965513
     kind: absolute
   amplitude_theta:
-    low: 0.5933899694911996
-    high: 0.5933899694911996
+    low: 0.18072620760334385
+    high: 0.18072620760334385
     kind: absolute
   frequency_x:
-    low: 0.39940120332830054
-    high: 0.39940120332830054
+    low: 0.39008191531064784
+    high: 0.39008191531064784
     kind: absolute
   frequency_theta:
-    low: 0.5432328573914544
-    high: 0.5432328573914544
+    low: 0.30884184991818997
+    high: 0.30884184991818997
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.9458953072332354
-    high: 1.9458953072332354
+    low: 2.9939498857324596
+    high: 2.9939498857324596
     kind: absolute
   scan_step:
-    low: 0.021009060695923395
-    high: 0.021009060695923395
+    low: 0.05393021252927803
+    high: 0.05393021252927803
     kind: absolute
 reward:
   scale_x: 0.01
@@ -180,13 +180,14 @@ reward:
   effort_weight: 0.01
   smoothness_weight: 0.01
   torque_variation_weight: 0.0
+  quadratic_weight: 0.0
 initial_error_x:
-  low: -0.003927102020874197
-  high: -0.003927102020874197
+  low: -0.002386412584340596
+  high: -0.002386412584340596
   kind: absolute
 initial_error_theta:
-  low: 0.010923034838826805
-  high: 0.010923034838826805
+  low: -0.042016899006435
+  high: -0.042016899006435
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
