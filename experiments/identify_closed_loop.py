@@ -16,11 +16,16 @@ Each is deployed where it belongs, on the true plant with its own nominal model,
 reported, with their ratio.
 
     python -m experiments.identify_closed_loop --plant 0 --trials 16 --out docs/identify_closed_loop.md
+
+``--work DIR`` keeps the logs, the identified scenario and the two studies in DIR, so that a
+stopped run resumes where it stopped (a long budget takes hours); without it they live in a
+temporary folder.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 import tempfile
@@ -76,18 +81,25 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--tune-seconds", type=float, default=5.0, help="episode length while tuning (default 5)")
     parser.add_argument("--held-out", type=int, default=20, help="held-out true-plant episodes (default 20)")
     parser.add_argument("--out", default=None, help="markdown to write (default: print only)")
+    parser.add_argument("--work", type=Path, default=None,
+                        help="keep the logs and studies here, and resume from them (default: a temporary folder)")
     args = parser.parse_args(argv)
     tic = time.perf_counter()
     recording, truth = identify_validation.plant_scenario(args.plant)
     seeds = tuple(TUNING_SEEDS[: args.tune_seeds])
     holdout = tuple(TUNING_HOLDOUT_SEEDS[: args.tune_seeds])
     held_out = list(range(IDENTIFICATION_HELD_OUT_SEED, IDENTIFICATION_HELD_OUT_SEED + args.held_out))
-    with tempfile.TemporaryDirectory() as tmp:
+    work = tempfile.TemporaryDirectory() if args.work is None else contextlib.nullcontext(str(args.work))
+    with work as tmp:
         folder = Path(tmp)
-        logs = record(RUNG, recording, [IDENTIFICATION_LOG_SEED + 6 * args.plant + k for k in range(6)],
-                      folder / "logs")
-        identified = load_scenario(identify([w["path"] for w in logs], folder / "identified.yaml",
-                                            arm_mass=truth["m_arm"], base="randomized", figure=False)["scenario"])
+        folder.mkdir(parents=True, exist_ok=True)
+        identified_path = folder / "identified.yaml"
+        if not identified_path.is_file():  # a resumed run identifies once
+            logs = record(RUNG, recording, [IDENTIFICATION_LOG_SEED + 6 * args.plant + k for k in range(6)],
+                          folder / "logs")
+            identify([w["path"] for w in logs], identified_path, arm_mass=truth["m_arm"], base="randomized",
+                     figure=False)
+        identified = load_scenario(identified_path)
         true_nominal = NominalParams(
             robot=RobotParams(**{k: truth[k] for k in ("m_body", "m_arm", "inertia_arm", "l_com", "inclination")}),
             coulomb=(truth["coulomb[0]"], truth["coulomb[1]"]), viscous=(truth["viscous[0]"], truth["viscous[1]"]))
