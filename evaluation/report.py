@@ -135,7 +135,32 @@ def verdicts(rows: list[dict[str, Any]]) -> list[str]:
                  f"; in the worst tail {safest} ({tail} {per[safest].tail:.3g}, against {per[best].tail:.3g})")
         lines.append(text + (f"; {', '.join(failing)} fail{'s' if len(failing) == 1 else ''} episodes."
                              if failing else "."))
-    return lines + [""]
+    return lines + sweep_verdicts(rows) + [""]
+
+
+def sweep_verdicts(rows: list[dict[str, Any]]) -> list[str]:
+    """For each sweep (scenarios named ``FAMILY/LEVEL``, three levels or more): whose mean nRMSE
+    varies least and most across the levels (its worst level over its best), among the
+    controllers that fail no episode at any level."""
+    per_scenario = standings(rows)
+    families: dict[str, list[str]] = {}
+    for scenario in per_scenario:
+        if "/" in scenario:
+            families.setdefault(scenario.rsplit("/", 1)[0], []).append(scenario)
+    lines = []
+    for family, levels in families.items():
+        clean = [c for c in per_scenario[levels[0]]
+                 if all(c in per_scenario[lv] and per_scenario[lv][c].failures == 0 for lv in levels)]
+        if len(levels) < 3 or len(clean) < 2:
+            continue
+        spread = {c: [per_scenario[lv][c].nrmse for lv in levels] for c in clean}
+        ratio = {c: max(v) / min(v) for c, v in spread.items()}
+        least, most = (f"{c} (nRMSE {min(spread[c]):.3g} to {max(spread[c]):.3g}, {ratio[c]:.1f}x)"
+                       for c in (min(ratio, key=ratio.__getitem__), max(ratio, key=ratio.__getitem__)))
+        lines.append(f"- **{family}** (levels {levels[0].rsplit('/', 1)[1]} to {levels[-1].rsplit('/', 1)[1]}): "
+                     f"the least sensitive {least}, the most {most}, among the {len(clean)} controllers "
+                     "that complete every level.")
+    return ([""] + lines) if lines else []
 
 
 def overview(rows: list[dict[str, Any]]) -> list[str]:

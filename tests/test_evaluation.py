@@ -270,6 +270,18 @@ def _row(scenario: str, controller: str, seed: int, nrmse: float, failed: bool =
             "rmse_x": nrmse * 1e-3, "rmse_theta": nrmse * 5e-3, "chattering": 2.0}
 
 
+def test_a_sweep_names_the_least_and_most_sensitive_among_those_that_complete_it() -> None:
+    from evaluation.report import verdicts
+
+    growth = {"a": 2.0, "b": 5.0, "c": 1.5}
+    rows = [_row(f"s/mismatch/{level}", c, seed, 1.0 + k * (g - 1.0) / 2, failed=c == "c" and k == 2)
+            for k, level in enumerate((0, 0.3, 0.6)) for c, g in growth.items() for seed in range(4)]
+    rows += [_row("plain", "a", 0, 1.0)]
+    sweep = [line for line in verdicts(rows) if line.startswith("- **s/mismatch**")]
+    assert sweep == ["- **s/mismatch** (levels 0 to 0.6): the least sensitive a (nRMSE 1 to 2, 2.0x), the most b "
+                     "(nRMSE 1 to 5, 5.0x), among the 2 controllers that complete every level."]  # c fails at 0.6
+
+
 def test_verdicts_crown_no_controller_that_fails_and_no_one_where_all_fail() -> None:
     from evaluation.report import overview, verdicts
 
