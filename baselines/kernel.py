@@ -18,7 +18,14 @@ from numpy.typing import NDArray
 from baselines import layout as B
 from pipe_robot_env import layout as L
 from pipe_robot_env.kernel import key_caches_on_sources
-from pipe_robot_env.terms import acceleration, coriolis_term, gravity_terms, mass_terms, nominal_friction
+from pipe_robot_env.terms import (
+    acceleration,
+    coriolis_term,
+    gravity_terms,
+    inverse_dynamics,
+    mass_terms,
+    nominal_friction,
+)
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 _jit_parallel = numba.njit(cache=True, nogil=True, error_model="numpy", parallel=True)
@@ -139,15 +146,12 @@ def control_env(kind, g, c, o, extra_x, extra_th):  # type: ignore[no-untyped-de
             k1 = (c[B.C_KH + 1] if kind == B.ANTSMC_NDO else g[B.G_SWITCH + 1]) * g[B.G_K_SCALE + 1]
             v0 = a0 - g[B.G_REACH] * s0 - k0 * boundary_sat(s0 / g[B.G_PHI])
             v1 = a1 - g[B.G_REACH + 1] * s1 - k1 * boundary_sat(s1 / g[B.G_PHI + 1])
-        cos_th, sin_th = math.cos(qth), math.sin(qth)
-        m11, m12, m22 = mass_terms(cos_th, g[B.G_M_BODY], g[B.G_M_ARM], g[B.G_INERTIA], g[B.G_L_COM])
-        c12 = coriolis_term(sin_th, vth, g[B.G_M_ARM], g[B.G_L_COM])
-        g_x, g_th = gravity_terms(cos_th, sin_th, cos_a, sin_a, g[B.G_M_BODY], g[B.G_M_ARM], g[B.G_L_COM],
-                                   g[B.G_GRAVITY])
-        tau0 = (m11 * v0 + m12 * v1 + c12 * vth + g_x
-                + nominal_friction(vx, g[B.G_COULOMB], g[B.G_VISCOUS], g[B.G_V_EPS]) - c[B.C_DH])
-        tau1 = (m12 * v0 + m22 * v1 + g_th
-                + nominal_friction(vth, g[B.G_COULOMB + 1], g[B.G_VISCOUS + 1], g[B.G_V_EPS]) - c[B.C_DH + 1])
+        tau0, tau1 = inverse_dynamics(
+            math.cos(qth), math.sin(qth), vth, v0, v1,
+            nominal_friction(vx, g[B.G_COULOMB], g[B.G_VISCOUS], g[B.G_V_EPS]),
+            nominal_friction(vth, g[B.G_COULOMB + 1], g[B.G_VISCOUS + 1], g[B.G_V_EPS]),
+            cos_a, sin_a, g[B.G_M_BODY], g[B.G_M_ARM], g[B.G_INERTIA], g[B.G_L_COM], g[B.G_GRAVITY])
+        tau0, tau1 = tau0 - c[B.C_DH], tau1 - c[B.C_DH + 1]
     c[B.C_TAU], c[B.C_TAU + 1] = tau0 + extra_x, tau1 + extra_th
     c[B.C_EXTRA], c[B.C_EXTRA + 1] = extra_x, extra_th
     for j in range(2):

@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipe_robot_env.kernel import key_caches_on_sources
-from pipe_robot_env.terms import coriolis_term, gravity_terms, mass_terms, nominal_friction
+from pipe_robot_env.terms import coriolis_term, gravity_terms, inverse_dynamics, mass_terms, nominal_friction
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 _jit_parallel = numba.njit(cache=True, nogil=True, error_model="numpy", parallel=True)
@@ -198,15 +198,12 @@ def _feedforward(ref, s, cos_a, sin_a, d, model, out):  # type: ignore[no-untype
     q, qd, qdd = np.empty(2), np.empty(2), np.empty(2)
     _preview(ref, s, q, qd, qdd)
     robot, friction = model.robot, model.friction
-    m_body, m_arm, inertia_arm, l_com, gravity = robot[0], robot[1], robot[2], robot[3], robot[4]
-    cos_th, sin_th = math.cos(q[1]), math.sin(q[1])
-    m11, m12, m22 = mass_terms(cos_th, m_body, m_arm, inertia_arm, l_com)
-    c12 = coriolis_term(sin_th, qd[1], m_arm, l_com)
-    g_x, g_theta = gravity_terms(cos_th, sin_th, cos_a, sin_a, m_body, m_arm, l_com, gravity)
-    out[0] = (m11 * qdd[0] + m12 * qdd[1] + c12 * qd[1] + g_x
-              + nominal_friction(qd[0], friction[0], friction[2], friction[4]) - d[0]) / model.tau_max[0]
-    out[1] = (m12 * qdd[0] + m22 * qdd[1] + g_theta
-              + nominal_friction(qd[1], friction[1], friction[3], friction[4]) - d[1]) / model.tau_max[1]
+    tau_x, tau_th = inverse_dynamics(math.cos(q[1]), math.sin(q[1]), qd[1], qdd[0], qdd[1],
+                                     nominal_friction(qd[0], friction[0], friction[2], friction[4]),
+                                     nominal_friction(qd[1], friction[1], friction[3], friction[4]),
+                                     cos_a, sin_a, robot[0], robot[1], robot[2], robot[3], robot[4])
+    out[0] = (tau_x - d[0]) / model.tau_max[0]
+    out[1] = (tau_th - d[1]) / model.tau_max[1]
 
 
 @_jit

@@ -50,6 +50,18 @@ def acceleration(cos_th, sin_th, theta_dot, f_x, f_theta, cos_a, sin_a, m_body, 
 
 
 @register_jitable
+def inverse_dynamics(cos_th, sin_th, theta_dot, acc_x, acc_theta, f_x, f_theta, cos_a, sin_a, m_body, m_arm,  # type: ignore[no-untyped-def]
+                     inertia_arm, l_com, gravity):
+    """tau = M qdd + C qd + G + f: the generalized forces that give the accelerations (acc_x,
+    acc_theta), ``acceleration``'s inverse, with f the friction to overcome."""
+    m11, m12, m22 = mass_terms(cos_th, m_body, m_arm, inertia_arm, l_com)
+    c12 = coriolis_term(sin_th, theta_dot, m_arm, l_com)
+    g_x, g_theta = gravity_terms(cos_th, sin_th, cos_a, sin_a, m_body, m_arm, l_com, gravity)
+    tau_x = m11 * acc_x + m12 * acc_theta + c12 * theta_dot + g_x + f_x
+    return tau_x, m12 * acc_x + m22 * acc_theta + g_theta + f_theta
+
+
+@register_jitable
 def energy(x, cos_th, sin_th, x_dot, theta_dot, cos_a, sin_a, m_body, m_arm, inertia_arm, l_com,  # type: ignore[no-untyped-def]
             gravity):
     m11, m12, m22 = mass_terms(cos_th, m_body, m_arm, inertia_arm, l_com)
