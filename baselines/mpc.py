@@ -96,10 +96,15 @@ def joint_cost_to_go(inertia: tuple[float, float], tau_max: NDArray[np.float64],
     return P
 
 
+def solve_ticks(gains: ControllerGains, control_dt: float) -> int:
+    """Control ticks between solves: ``gains.mpc.solve_period`` in whole control periods, at least one."""
+    return max(1, round(gains.mpc.solve_period / control_dt))
+
+
 def rti_model(scenario: Scenario, gains: ControllerGains, control_dt: float) -> RtiModel:
     """The RTI step's model, steps and weights for ``gains.mpc`` at the control period ``control_dt``."""
     mg = gains.mpc
-    h = max(1, round(mg.solve_period / control_dt)) * control_dt
+    h = solve_ticks(gains, control_dt) * control_dt
     nominal = scenario.nominal
     robot = nominal.robot
     tau_max = np.array(scenario.actuators.tau_max, dtype=float)
@@ -116,8 +121,7 @@ def rti_model(scenario: Scenario, gains: ControllerGains, control_dt: float) -> 
 
 def horizon_steps(gains: ControllerGains, control_dt: float) -> int:
     """The horizon's steps: ``gains.mpc.horizon`` in whole solve periods, at least one."""
-    h = max(1, round(gains.mpc.solve_period / control_dt)) * control_dt
-    return max(1, round(gains.mpc.horizon / h))
+    return max(1, round(gains.mpc.horizon / (solve_ticks(gains, control_dt) * control_dt)))
 
 
 def build_qp_data(scenario: Scenario, gains: ControllerGains, control_dt: float) -> Any:
@@ -213,7 +217,7 @@ class MpcController:
         self._observer_gains = host.arrays.gains
         self._observer = np.zeros((num_envs, B.C_SIZE))
         self.tau_max = np.array(self.scenario.actuators.tau_max, dtype=float)
-        self.period_ticks = max(1, round(self.gains.mpc.solve_period / self.dt))
+        self.period_ticks = solve_ticks(self.gains, self.dt)
         self.horizon_steps = horizon_steps(self.gains, self.dt)
         self._model = rti_model(self.scenario, self.gains, self.dt)
         self._daqp = _daqp()
