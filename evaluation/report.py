@@ -122,7 +122,8 @@ def verdicts(rows: list[dict[str, Any]]) -> list[str]:
     lines = ["## Verdicts", "",
              f"Among the controllers that fail no episode: the lowest mean normalized RMSE, and the lowest {tail} "
              f"(the mean of the worst {CVAR_LEVEL:.0%} of the episodes: the worst case a user should expect).", ""]
-    for scenario, per in standings(rows).items():
+    per_scenario = standings(rows)
+    for scenario, per in per_scenario.items():
         best, safest = winner(per, "nrmse"), winner(per, "tail")
         if best is None or safest is None:
             fewest = min(per, key=lambda c: per[c].failures)
@@ -135,14 +136,13 @@ def verdicts(rows: list[dict[str, Any]]) -> list[str]:
                  f"; in the worst tail {safest} ({tail} {per[safest].tail:.3g}, against {per[best].tail:.3g})")
         lines.append(text + (f"; {', '.join(failing)} fail{'s' if len(failing) == 1 else ''} episodes."
                              if failing else "."))
-    return lines + sweep_verdicts(rows) + [""]
+    return lines + sweep_verdicts(per_scenario) + [""]
 
 
-def sweep_verdicts(rows: list[dict[str, Any]]) -> list[str]:
-    """For each sweep (scenarios named ``FAMILY/LEVEL``, three levels or more): whose mean nRMSE
-    varies least and most across the levels (its worst level over its best), among the
-    controllers that fail no episode at any level."""
-    per_scenario = standings(rows)
+def sweep_verdicts(per_scenario: dict[str, dict[str, Standing]]) -> list[str]:
+    """For each sweep (scenarios named ``FAMILY/LEVEL``, three levels or more, as ``standings``
+    gives them): whose mean nRMSE varies least and most across the levels (its worst level
+    over its best), among the controllers that fail no episode at any level."""
     families: dict[str, list[str]] = {}
     for scenario in per_scenario:
         if "/" in scenario:

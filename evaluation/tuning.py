@@ -249,8 +249,7 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = TUNING
         study, dims = _tpe_search(rdb, base, search_space(rung, sc), sc, trials, evaluate, recorded, where, out,
                                   pareto, sampler_seed, progress)
     wall = time.perf_counter() - started
-    return _write_outputs(study, rung, sc, dims, out, seeds, holdout, pareto, trials, wall, _stage_starts(rdb, base),
-                          _earlier_stages_seconds(rdb, base))
+    return _write_outputs(study, rung, sc, dims, out, seeds, holdout, pareto, trials, wall, *_stages(rdb, base))
 
 
 def _stage_name(base: str, stage: int) -> str:
@@ -586,27 +585,26 @@ def last_third_improvement(objective: NDArray[np.float64]) -> float:
     return float((before - best[-1]) / before)
 
 
-def _stage_starts(rdb: Any, base: str) -> list[int]:
-    """The trial numbers where the search's ranges were widened (one per later stage)."""
-    import optuna
-
-    return [int(optuna.load_study(study_name=_stage_name(base, stage), storage=rdb).user_attrs["first_trial"])
-            for stage in range(1, _latest_stage(rdb, base) + 1)]
-
-
 def _seconds(trials: list[Any]) -> float:
     """The trials' running time; a trial copied into a later stage has none, so each counts once."""
     return float(sum(t.duration.total_seconds() for t in trials if t.duration is not None))
 
 
-def _earlier_stages_seconds(rdb: Any, base: str) -> float:
-    """The running time of the trials the stages before the last one ran (each widening starts a
-    stage holding copies of the trials before it)."""
+def _stages(rdb: Any, base: str) -> tuple[list[int], float]:
+    """The trial numbers where the search's ranges were widened (one per later stage), and the
+    running time of the trials the stages before the last one ran (each widening starts a stage
+    holding copies of the trials before it)."""
     import optuna
 
-    return sum(_seconds(optuna.load_study(study_name=_stage_name(base, stage), storage=rdb)
-                        .get_trials(states=(optuna.trial.TrialState.COMPLETE,)))
-               for stage in range(_latest_stage(rdb, base)))
+    widened_at, earlier_seconds = [], 0.0
+    last = _latest_stage(rdb, base)
+    for stage in range(last + 1):
+        study = optuna.load_study(study_name=_stage_name(base, stage), storage=rdb)
+        if stage > 0:
+            widened_at.append(int(study.user_attrs["first_trial"]))
+        if stage < last:
+            earlier_seconds += _seconds(study.get_trials(states=(optuna.trial.TrialState.COMPLETE,)))
+    return widened_at, earlier_seconds
 
 
 def binding(dims: list[Dimension], params: dict[str, float]) -> dict[str, str]:
