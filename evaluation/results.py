@@ -159,6 +159,8 @@ def traces_of(out: Path, scenario: str) -> dict[str, dict[str, np.ndarray]]:
     safe = safe_name(scenario)
     found = {}
     for npz in sorted((out / "parts").glob(f"*_{safe}__*.npz")):
+        if npz.name.startswith("."):  # a temporary of write_atomic's, left by a killed run
+            continue
         try:
             with np.load(npz) as data:
                 # parts written before the name was kept in them are named after their controller

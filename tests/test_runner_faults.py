@@ -197,7 +197,9 @@ def test_workers_exit_when_their_parent_is_killed(tmp_path: Path) -> None:
 def test_ctrl_c_ends_in_one_line_and_keeps_the_finished_jobs(tmp_path: Path) -> None:
     out = tmp_path / "run"
     proc = _cli(out, "--episode-time", "10")  # seconds of work left after the first job
-    assert _wait(lambda: any((out / "parts").glob("*.jsonl")) if (out / "parts").exists() else False, 120)
+    # a finished job's rows, not the temporary a job writes them to first (hidden, same suffix)
+    assert _wait(lambda: any(not p.name.startswith(".") for p in (out / "parts").glob("*.jsonl"))
+                 if (out / "parts").exists() else False, 120)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
@@ -206,3 +208,11 @@ def test_ctrl_c_ends_in_one_line_and_keeps_the_finished_jobs(tmp_path: Path) -> 
     kept = sorted(p.name for p in (out / "parts").glob("*.jsonl"))
     assert 1 <= len(kept) < 6
     assert not (out / "results.jsonl").exists()
+
+
+def test_traces_skip_a_temporary_left_by_a_killed_run(tmp_path: Path) -> None:
+    from evaluation.results import traces_of
+
+    (tmp_path / "parts").mkdir()
+    (tmp_path / "parts" / ".nominal_nominal__pid.npz.x1y2.npz").write_bytes(b"half-written")
+    assert traces_of(tmp_path, "nominal") == {}
