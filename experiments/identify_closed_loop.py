@@ -15,11 +15,15 @@ Each is deployed where it belongs, on the true plant with its own nominal model,
 ``--held-out`` episodes from ``IDENTIFICATION_HELD_OUT_SEED`` on. The mean nRMSE of the two is
 reported, with their ratio.
 
-    python -m experiments.identify_closed_loop --plant 0 --trials 16 --out docs/identify_closed_loop.md
+Several ``--plant`` indices repeat this per plant, into one table and one figure. The ratio's
+95% interval is a paired bootstrap over the held-out episodes (both controllers meet the same
+ones).
 
-``--work DIR`` keeps the logs, the identified scenario and the two studies in DIR, so that a
-stopped run resumes where it stopped (a long budget takes hours); without it they live in a
-temporary folder.
+    python -m experiments.identify_closed_loop --plant 0 1 --trials 16 --out docs/identify_closed_loop.md
+
+``--work DIR`` keeps each plant's logs, identified scenario and two studies in ``DIR/plantK``, so
+that a stopped run resumes where it stopped (the full budget takes about an hour of one core per
+plant); without it they live in a temporary folder.
 """
 
 from __future__ import annotations
@@ -29,7 +33,6 @@ import contextlib
 import json
 import sys
 import tempfile
-import time
 from pathlib import Path
 from typing import Any
 
@@ -37,6 +40,7 @@ import numpy as np
 
 from evaluation.episodes import episode_rows
 from evaluation.identify import identify
+from evaluation.plots import pyplot, save_figure
 from evaluation.record import record
 from evaluation.results import write_text_atomic
 from evaluation.tuning import tune
@@ -54,6 +58,12 @@ from pipe_robot_env.protocol import (
 from pipe_robot_env.scenario import NominalParams, PlantConfig, Scenario
 
 RUNG = "antsmc_ndo"
+TARGET = 0.05
+"""The loop is closed when tuning on the identified scenario is within 5% of tuning on the truth."""
+BOOTSTRAP = 2000
+LABELS = {"identified": "identified", "true plant": "true values", "shipped gains, identified model": "identified",
+          "shipped gains, true values": "true values"}
+"""Each result's label and the nominal model its controller is given."""
 
 
 def task_on_plant(truth: dict[str, float], recording: Scenario, nominal: NominalParams) -> Scenario:
@@ -73,68 +83,139 @@ def task_on_plant(truth: dict[str, float], recording: Scenario, nominal: Nominal
                         actuators=recording.actuators)
 
 
+def close_loop(plant: int, folder: Path, args: argparse.Namespace) -> dict[str, Any]:
+    """Plant ``plant`` recorded, identified, tuned on both ways and judged: per label its held-out
+    episodes' nRMSE and failures, and per study its convergence."""
+    recording, truth = identify_validation.plant_scenario(plant)
+    seeds = tuple(TUNING_SEEDS[: args.tune_seeds])
+    holdout = tuple(TUNING_HOLDOUT_SEEDS[: args.tune_seeds])
+    held_out = list(range(IDENTIFICATION_HELD_OUT_SEED, IDENTIFICATION_HELD_OUT_SEED + args.held_out))
+    folder.mkdir(parents=True, exist_ok=True)
+    identified_path = folder / "identified.yaml"
+    if not identified_path.is_file():  # a resumed run identifies once
+        logs = record(RUNG, recording, [IDENTIFICATION_LOG_SEED + 6 * plant + k for k in range(6)], folder / "logs")
+        identify([w["path"] for w in logs], identified_path, arm_mass=truth["m_arm"], base="randomized",
+                 figure=False)
+    identified = load_scenario(identified_path)
+    true_nominal = NominalParams(
+        robot=RobotParams(**{k: truth[k] for k in ("m_body", "m_arm", "inertia_arm", "l_com", "inclination")}),
+        coulomb=(truth["coulomb[0]"], truth["coulomb[1]"]), viscous=(truth["viscous[0]"], truth["viscous[1]"]))
+    oracle = task_on_plant(truth, recording, true_nominal)
+    deployed = task_on_plant(truth, recording, identified.nominal)
+    results: dict[str, Any] = {}
+    studies: dict[str, Any] = {}
+
+    def judged(rows: list[dict[str, Any]]) -> dict[str, Any]:
+        return {"nrmse": [float(r["nrmse"]) for r in rows], "failures": int(sum(r["failed"] for r in rows))}
+
+    for label, scenario, judged_on in (("identified", identified, deployed), ("true plant", oracle, oracle)):
+        study = folder / label.replace(" ", "_")
+        summary = tune(RUNG, scenario.replace(episode_time=args.tune_seconds), study, trials=args.trials,
+                       seeds=seeds, holdout=holdout, progress=False)
+        studies[label] = {k: summary[k] for k in ("trials", "validation", "last_third_improvement", "trial_seconds")}
+        results[label] = judged(episode_rows(RUNG, judged_on, held_out, gains=str(study / "gains.yaml"))[0])
+    for label, scenario in (("shipped gains, identified model", deployed), ("shipped gains, true values", oracle)):
+        results[label] = judged(episode_rows(RUNG, scenario, held_out)[0])
+    return {"plant": plant, "seeds": list(seeds), "held_out": held_out, "results": results, "studies": studies,
+            **ratio_interval(results["identified"]["nrmse"], results["true plant"]["nrmse"], seed=plant)}
+
+
+def ratio_interval(identified: list[float], true_plant: list[float], seed: int) -> dict[str, float]:
+    """The ratio of the two mean nRMSEs and its 95% paired-bootstrap interval over the episodes."""
+    a, b = np.asarray(identified), np.asarray(true_plant)
+    picks = np.random.default_rng(seed).integers(0, len(a), size=(BOOTSTRAP, len(a)))
+    ratios = a[picks].mean(axis=1) / b[picks].mean(axis=1)
+    low, high = np.quantile(ratios, [0.025, 0.975])
+    return {"ratio": float(a.mean() / b.mean()), "ratio_low": float(low), "ratio_high": float(high)}
+
+
+def plot(plants: list[dict[str, Any]], out: Path) -> Path:
+    """Left, per plant, the held-out mean nRMSE of each result with its episodes' standard error;
+    right, the ratio of the two tuned results with its interval, against the target band."""
+    plt = pyplot()
+    fig, (bars, ratios) = plt.subplots(1, 2, figsize=(4.5 + 2.0 * len(plants), 3.8),
+                                       gridspec_kw={"width_ratios": [2, 1]})
+    width = 0.8 / len(LABELS)
+    where = np.arange(len(plants))
+    for k, label in enumerate(LABELS):
+        nrmse = [np.asarray(p["results"][label]["nrmse"]) for p in plants]
+        errors = [x.std(ddof=1) / np.sqrt(len(x)) for x in nrmse]
+        bars.bar(where + (k - (len(LABELS) - 1) / 2) * width, [x.mean() for x in nrmse], width, yerr=errors,
+                 capsize=3, color=f"C{k}", alpha=1.0 if k < 2 else 0.45,
+                 label={"identified": "tuned on the identified scenario",
+                        "true plant": "tuned on the true plant"}.get(label, label))
+    names = [f"plant {p['plant']}" for p in plants]
+    bars.set_xticks(where, names)
+    bars.set_ylabel("mean nRMSE on the true plant")
+    bars.set_title("held-out episodes of the true plant", fontsize=10)
+    bars.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2)
+    ratios.axhspan(1 - TARGET, 1 + TARGET, color="0.9", label="target: within 5%")
+    ratios.axhline(1.0, color="0.5", lw=0.8)
+    ratio = np.array([p["ratio"] for p in plants])
+    spread = np.array([ratio - [p["ratio_low"] for p in plants], [p["ratio_high"] for p in plants] - ratio])
+    ratios.errorbar(where, ratio, yerr=spread, fmt="o", capsize=4, color="C0", label="ratio, 95% interval")
+    ratios.set_xticks(where, names)
+    ratios.set_xlim(-0.6, len(plants) - 0.4)
+    ratios.set_ylim(min(1 - 1.5 * TARGET, min(p["ratio_low"] for p in plants) - 0.01),
+                    max(1 + 1.5 * TARGET, max(p["ratio_high"] for p in plants) + 0.01))
+    ratios.set_title("tuned on identified / on truth", fontsize=10)
+    ratios.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1))
+    fig.suptitle(f"{RUNG}: tuned on the identified scenario against tuned on the true plant", fontsize=11)
+    return save_figure(fig, out)
+
+
+def page(plants: list[dict[str, Any]], args: argparse.Namespace, figure: Path | None) -> str:
+    first = plants[0]
+    lines = [f"Plants {', '.join(str(p['plant']) for p in plants)} of the validation; {RUNG} tuned with "
+             f"`evaluation.tuning.tune`, {args.trials} trials of {args.tune_seeds} episodes of {args.tune_seconds:g} s "
+             f"each (seeds {first['seeds'][0]}-{first['seeds'][-1]}); judged on {args.held_out} held-out 10 s "
+             f"episodes of the true plant (seeds {first['held_out'][0]}-{first['held_out'][-1]}), `randomized`'s "
+             "references and disturbances.", "",
+             "| plant | tuned on | controller's model | mean nRMSE on the true plant | failures |",
+             "|---|---|---|---|---|"]
+    for p in plants:
+        for label, r in p["results"].items():
+            lines.append(f"| {p['plant']} | {label} | {LABELS[label]} | {np.mean(r['nrmse']):.4f} | {r['failures']} |")
+    lines += ["", "| plant | identified / true plant (95% interval) | within 5% | study | best validation objective "
+                  "| last third improved | trial compute [min] |", "|---|---|---|---|---|---|---|"]
+    for p in plants:
+        verdict = "yes" if abs(p["ratio"] - 1) <= TARGET else "no"
+        for k, (label, s) in enumerate(p["studies"].items()):
+            head = (f"| {p['plant']} | {p['ratio']:.3f} ({p['ratio_low']:.3f}-{p['ratio_high']:.3f}) | {verdict} "
+                    if k == 0 else "| | | ")
+            lines.append(head + f"| {label} | {s['validation']['objective']:.4f} "
+                                f"| {100 * s['last_third_improvement']:.2g}% | {s['trial_seconds'] / 60:.1f} |")
+    if figure is not None:
+        lines += ["", f"![the loop closed, per plant]({figure.parent.name}/{figure.name})"]
+    return "\n".join(lines) + "\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--plant", type=int, default=0, help="the validation's plant index (default 0)")
+    parser.add_argument("--plant", type=int, nargs="+", default=[0],
+                        help="the validation's plant indices (default 0)")
     parser.add_argument("--trials", type=int, default=16, help="tuning budget: trials per study (default 16)")
     parser.add_argument("--tune-seeds", type=int, default=6, help="episodes per trial (default 6)")
     parser.add_argument("--tune-seconds", type=float, default=5.0, help="episode length while tuning (default 5)")
     parser.add_argument("--held-out", type=int, default=20, help="held-out true-plant episodes (default 20)")
-    parser.add_argument("--out", default=None, help="markdown to write (default: print only)")
+    parser.add_argument("--out", default=None, help="markdown to write, with its figure (default: print only)")
     parser.add_argument("--work", type=Path, default=None,
-                        help="keep the logs and studies here, and resume from them (default: a temporary folder)")
+                        help="keep each plant's logs and studies in WORK/plantK, and resume from them "
+                             "(default: a temporary folder)")
     args = parser.parse_args(argv)
-    tic = time.perf_counter()
-    recording, truth = identify_validation.plant_scenario(args.plant)
-    seeds = tuple(TUNING_SEEDS[: args.tune_seeds])
-    holdout = tuple(TUNING_HOLDOUT_SEEDS[: args.tune_seeds])
-    held_out = list(range(IDENTIFICATION_HELD_OUT_SEED, IDENTIFICATION_HELD_OUT_SEED + args.held_out))
+    if len(set(args.plant)) != len(args.plant) or min(args.plant) < 0:
+        parser.error(f"--plant takes distinct indices >= 0, got {' '.join(map(str, args.plant))}")
+    if args.held_out < 2:
+        parser.error(f"--held-out must be >= 2 for the ratio's interval, got {args.held_out}")
     work = tempfile.TemporaryDirectory() if args.work is None else contextlib.nullcontext(str(args.work))
     with work as tmp:
-        folder = Path(tmp)
-        folder.mkdir(parents=True, exist_ok=True)
-        identified_path = folder / "identified.yaml"
-        if not identified_path.is_file():  # a resumed run identifies once
-            logs = record(RUNG, recording, [IDENTIFICATION_LOG_SEED + 6 * args.plant + k for k in range(6)],
-                          folder / "logs")
-            identify([w["path"] for w in logs], identified_path, arm_mass=truth["m_arm"], base="randomized",
-                     figure=False)
-        identified = load_scenario(identified_path)
-        true_nominal = NominalParams(
-            robot=RobotParams(**{k: truth[k] for k in ("m_body", "m_arm", "inertia_arm", "l_com", "inclination")}),
-            coulomb=(truth["coulomb[0]"], truth["coulomb[1]"]), viscous=(truth["viscous[0]"], truth["viscous[1]"]))
-        oracle = task_on_plant(truth, recording, true_nominal)
-        deployed = task_on_plant(truth, recording, identified.nominal)
-        results: dict[str, Any] = {}
-        for label, scenario, judged_on in (("identified", identified, deployed), ("true plant", oracle, oracle)):
-            short = scenario.replace(episode_time=args.tune_seconds)
-            tune(RUNG, short, folder / label.replace(" ", "_"), trials=args.trials, seeds=seeds, holdout=holdout,
-                 progress=False)
-            gains = str(folder / label.replace(" ", "_") / "gains.yaml")
-            rows, _ = episode_rows(RUNG, judged_on, held_out, gains=gains)
-            results[label] = {"nrmse": float(np.mean([r["nrmse"] for r in rows])),
-                              "failures": int(sum(r["failed"] for r in rows))}
-        for label, scenario in (("shipped gains, identified model", deployed), ("shipped gains, true values", oracle)):
-            shipped, _ = episode_rows(RUNG, scenario, held_out)
-            results[label] = {"nrmse": float(np.mean([r["nrmse"] for r in shipped])),
-                              "failures": int(sum(r["failed"] for r in shipped))}
-    ratio = results["identified"]["nrmse"] / results["true plant"]["nrmse"]
-    lines = [f"Plant {args.plant} of the validation; {RUNG} tuned with `evaluation.tuning.tune`, {args.trials} trials "
-             f"of {args.tune_seeds} episodes of {args.tune_seconds:g} s each (seeds {seeds[0]}-{seeds[-1]}); judged on "
-             f"{args.held_out} held-out 10 s episodes of the true plant (seeds {held_out[0]}-{held_out[-1]}), "
-             f"`randomized`'s references and disturbances; {time.perf_counter() - tic:.0f} s.", "",
-             "| tuned on | controller's model | mean nRMSE on the true plant | failures |", "|---|---|---|---|"]
-    models = {"identified": "identified", "true plant": "true values", "shipped gains, identified model": "identified",
-              "shipped gains, true values": "true values"}
-    for label, r in results.items():
-        lines.append(f"| {label} | {models[label]} | {r['nrmse']:.4f} | {r['failures']} |")
-    lines += ["", f"Tuned on the identified scenario / tuned on the true plant: {ratio:.3f} "
-                  f"({100 * (ratio - 1):+.1f}%; target within 5%)."]
-    text = "\n".join(lines) + "\n"
+        plants = [close_loop(plant, Path(tmp) / f"plant{plant}", args) for plant in args.plant]
+    figure = None if args.out is None else plot(plants, Path(args.out).parent / "figures" / "identify_closed_loop.png")
+    text = page(plants, args, figure)
     print(text)
     if args.out:
         write_text_atomic(Path(args.out), text)
-        write_text_atomic(data_file(args.out), json.dumps(results, indent=1) + "\n")
+        write_text_atomic(data_file(args.out), json.dumps(plants, indent=1) + "\n")
     return 0
 
 
