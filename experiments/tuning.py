@@ -32,6 +32,7 @@ from evaluation.tuning import (
     RUNG_GAINS,
     WIDEN_DECADES,
     evaluate_gains,
+    last_third_improvement,
     plot_fronts,
     tune,
 )
@@ -87,6 +88,33 @@ def plot_convergence(single: dict[str, dict], folders: dict[str, Path], path: Pa
     save_figure(fig, path, dpi=100)
 
 
+BUDGET_STEP = 300
+"""The convergence table's budgets: every multiple of this up to the tuning's budget."""
+
+
+def best_by_budget(folders: dict[str, Path], trials: int) -> dict[str, list[tuple[int, float, float]]]:
+    """Per rung, for each budget, the best objective and the last third's improvement that a
+    study stopped there had: a resumed study's first trials are that shorter study."""
+    budgets = [*range(BUDGET_STEP, trials, BUDGET_STEP), trials]
+    table = {}
+    for rung, folder in folders.items():
+        objective = np.genfromtxt(folder / "trials.csv", delimiter=",", names=True, ndmin=1)["objective"]
+        table[rung] = [(b, float(np.min(objective[:b])), last_third_improvement(objective[:b])) for b in budgets]
+    return table
+
+
+def relapses(by_budget: dict[str, list[tuple[int, float, float]]]) -> dict[str, tuple[int, int]]:
+    """Per rung that passed the convergence test at a budget and failed it at a larger one, the
+    first such pair of budgets."""
+    found = {}
+    for rung, row in by_budget.items():
+        passed = [b for b, _, gain in row if gain < CONVERGED]
+        failed = [b for b, _, gain in row if passed and b > passed[0] and gain >= CONVERGED]
+        if failed:
+            found[rung] = (passed[0], failed[0])
+    return found
+
+
 def _gain_cell(value: object) -> str:
     if isinstance(value, list):
         return "(" + ", ".join(f"{v:.3g}" for v in value) + ")"
@@ -94,7 +122,8 @@ def _gain_cell(value: object) -> str:
 
 
 def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, dict], trials: int,
-           pareto_trials: int, unchecked: tuple[str, ...] = ()) -> str:
+           pareto_trials: int, unchecked: tuple[str, ...] = (),
+           by_budget: dict[str, list[tuple[int, float, float]]] | None = None) -> str:
     first = next(iter(single.values()))
     lines = [
         "# How the shipped gains were chosen: equal-budget tuning",
@@ -141,6 +170,23 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
                      f"{', '.join(map(str, s['widened_at'])) or '–'} | {edges} | {s['trial_seconds'] / 60:.1f} |")
     lines += ["", "Held-out objectives close to the validation ones mean the gains did not overfit the seeds.", "",
               "![The best objective against trials, per rung](figures/tuning_convergence.png)", ""]
+    if by_budget:
+        budgets = [b for b, _, _ in next(iter(by_budget.values()))]
+        lines += ["### Convergence by budget", "",
+                  "What a study stopped at each budget had: its best validation objective and how much its last "
+                  "third improved it (bold: below 1%). The studies are resumed, so the first N trials of the "
+                  "final study are the N-trial study.", "",
+                  "| rung | " + " | ".join(f"{b} trials" for b in budgets) + " |", "|---|" + "---|" * len(budgets)]
+        for rung, row in by_budget.items():
+            cells = [f"{best:.4g}, " + (f"**{100 * gain:.2g}%**" if gain < CONVERGED else f"{100 * gain:.2g}%")
+                     for _, best, gain in row]
+            lines.append(f"| {rung} | " + " | ".join(cells) + " |")
+        relapsed = relapses(by_budget)
+        if relapsed:
+            lines += ["", "A stall is not convergence: " + "; ".join(
+                f"{rung} passed the test at {early} trials and failed it at {late}"
+                for rung, (early, late) in relapsed.items()) + ". The test is necessary, not sufficient."]
+        lines.append("")
     if checks:
         lines += ["## The second search", "",
                   f"A different method on seeds the tuning never saw: CMA-ES (the `cma` library) in each rung's "
@@ -259,7 +305,9 @@ def main() -> None:
     if pareto:
         operating = {r: (s["validation"]["chattering"], s["validation"]["nrmse"]) for r, s in single.items()}
         plot_fronts({r: args.out / r / "pareto" for r in pareto}, operating, FIGURES / "pareto.png")
-    (DOCS / "TUNING.md").write_text(report(single, pareto, checks, args.trials, args.pareto_trials, tuple(unchecked)))
+    by_budget = best_by_budget({r: args.out / r / "single" for r in single}, args.trials)
+    (DOCS / "TUNING.md").write_text(report(single, pareto, checks, args.trials, args.pareto_trials, tuple(unchecked),
+                                           by_budget))
     print(f"wrote {DOCS / 'TUNING.md'}" + (f" and installed the gains in {TUNED_DIR}" if args.install else ""))
 
 

@@ -1,0 +1,41 @@
+"""The tuning page's convergence by budget: what a study stopped at each budget had."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from experiments import tuning
+
+
+def test_each_budget_reads_only_its_first_trials(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(tuning, "BUDGET_STEP", 3)
+    objective = [5.0, 4.0, 4.0, 4.0, 4.0, 2.0, 2.0, 1.9]  # improves late: at 6 trials, and a little at 8
+    folder = tmp_path / "rung"
+    folder.mkdir()
+    (folder / "trials.csv").write_text("trial,objective\n" + "".join(f"{k},{v}\n" for k, v in enumerate(objective)))
+    table = tuning.best_by_budget({"rung": folder}, trials=8)["rung"]
+    assert [b for b, _, _ in table] == [3, 6, 8]
+    assert [best for _, best, _ in table] == [4.0, 2.0, 1.9]
+    # 3 trials: the best after two (4.0) is the best after three; 6: 4.0 after four, then 2.0; 8: 2.0 after six
+    assert [gain for _, _, gain in table] == pytest.approx([0.0, 0.5, 0.05])
+
+
+def test_the_page_marks_the_converged_budgets() -> None:
+    row = [(300, 1.6, 0.08), (600, 1.5, 0.004)]
+    single = {"pid": {"validation": {"objective": 1.5, "nrmse": 1.0, "chattering": 5.0, "failures": 0},
+                      "holdout": {"objective": 1.5, "nrmse": 1.0, "chattering": 5.0, "failures": 0},
+                      "start_validation": {"objective": 3.0}, "shipped_holdout": {"objective": 2.0},
+                      "binding": {}, "ranges": {}, "last_third_improvement": 0.004, "widened_at": [],
+                      "trial_seconds": 60.0, "validation_seeds": [0, 19], "holdout_seeds": [20, 39]}}
+    page = tuning.report(single, {}, {}, 600, 0, by_budget={"pid": row})
+    assert "| rung | 300 trials | 600 trials |" in page
+    assert "| pid | 1.6, 8% | 1.5, **0.4%** |" in page
+
+
+def test_a_rung_that_passes_then_fails_the_test_is_named() -> None:
+    by_budget = {"lqr": [(300, 1.6, 0.02), (600, 1.55, 0.009), (900, 1.45, 0.066)],
+                 "smc": [(300, 1.9, 0.003), (600, 1.9, 0.0), (900, 1.9, 0.0)],
+                 "pid": [(300, 1.7, 0.04), (600, 1.69, 0.016), (900, 1.53, 0.097)]}
+    assert tuning.relapses(by_budget) == {"lqr": (600, 900)}
