@@ -13,7 +13,9 @@ Two controllers are then tuned with ``evaluation.tuning.tune`` at the same small
 
 Each is deployed where it belongs, on the true plant with its own nominal model, over
 ``--held-out`` episodes from ``IDENTIFICATION_HELD_OUT_SEED`` on. The mean nRMSE of the two is
-reported, with their ratio.
+reported, with their ratio. So are the shipped gains and the shipped residual agent (``AGENT``,
+its base's gains fixed in its policy) deployed with either model: what the identified model
+alone costs a controller that is not retuned.
 
 Several ``--plant`` indices repeat this per plant, into one table and one figure. The ratio's
 95% interval is a paired bootstrap over the held-out episodes (both controllers meet the same
@@ -58,11 +60,14 @@ from pipe_robot_env.protocol import (
 from pipe_robot_env.scenario import NominalParams, PlantConfig, Scenario
 
 RUNG = "antsmc_ndo"
+AGENT = "residual_ppo"
+"""The residual agent deployed on the true plant, its base given either model."""
 TARGET = 0.05
 """The loop is closed when tuning on the identified scenario is within 5% of tuning on the truth."""
 BOOTSTRAP = 2000
 LABELS = {"identified": "identified", "true plant": "true values", "shipped gains, identified model": "identified",
-          "shipped gains, true values": "true values"}
+          "shipped gains, true values": "true values", f"{AGENT}, identified model": "identified",
+          f"{AGENT}, true values": "true values"}
 """Each result's label and the nominal model its controller is given."""
 
 
@@ -116,8 +121,13 @@ def close_loop(plant: int, folder: Path, args: argparse.Namespace) -> dict[str, 
         results[label] = judged(episode_rows(RUNG, judged_on, held_out, gains=str(study / "gains.yaml"))[0])
     for label, scenario in (("shipped gains, identified model", deployed), ("shipped gains, true values", oracle)):
         results[label] = judged(episode_rows(RUNG, scenario, held_out)[0])
+    for label, scenario in ((f"{AGENT}, identified model", deployed), (f"{AGENT}, true values", oracle)):
+        results[label] = judged(episode_rows(AGENT, scenario, held_out)[0])
+    agent = ratio_interval(results[f"{AGENT}, identified model"]["nrmse"], results[f"{AGENT}, true values"]["nrmse"],
+                           seed=plant)
     return {"plant": plant, "seeds": list(seeds), "held_out": held_out, "results": results, "studies": studies,
-            **ratio_interval(results["identified"]["nrmse"], results["true plant"]["nrmse"], seed=plant)}
+            **ratio_interval(results["identified"]["nrmse"], results["true plant"]["nrmse"], seed=plant),
+            "agent": agent}
 
 
 def ratio_interval(identified: list[float], true_plant: list[float], seed: int) -> dict[str, float]:
@@ -141,7 +151,8 @@ def plot(plants: list[dict[str, Any]], out: Path) -> Path:
         nrmse = [np.asarray(p["results"][label]["nrmse"]) for p in plants]
         errors = [x.std(ddof=1) / np.sqrt(len(x)) for x in nrmse]
         bars.bar(where + (k - (len(LABELS) - 1) / 2) * width, [x.mean() for x in nrmse], width, yerr=errors,
-                 capsize=3, color=f"C{k}", alpha=1.0 if k < 2 else 0.45,
+                 capsize=3, color="C0" if LABELS[label] == "identified" else "C1", alpha=1.0 if k < 2 else 0.5,
+                 hatch={2: "..", 4: "//"}.get(k - k % 2),
                  label={"identified": "tuned on the identified scenario",
                         "true plant": "tuned on the true plant"}.get(label, label))
     names = [f"plant {p['plant']}" for p in plants]
@@ -153,14 +164,21 @@ def plot(plants: list[dict[str, Any]], out: Path) -> Path:
     ratios.axhline(1.0, color="0.5", lw=0.8)
     ratio = np.array([p["ratio"] for p in plants])
     spread = np.array([ratio - [p["ratio_low"] for p in plants], [p["ratio_high"] for p in plants] - ratio])
-    ratios.errorbar(where, ratio, yerr=spread, fmt="o", capsize=4, color="C0", label="ratio, 95% interval")
+    ratios.errorbar(where - 0.1, ratio, yerr=spread, fmt="o", capsize=4, color="C2",
+                    label=f"{RUNG}: tuned on identified / on truth")
+    agent = np.array([p["agent"]["ratio"] for p in plants])
+    ratios.errorbar(where + 0.1, agent, yerr=[agent - [p["agent"]["ratio_low"] for p in plants],
+                                             [p["agent"]["ratio_high"] for p in plants] - agent],
+                    fmt="s", capsize=4, color="C4", label=f"{AGENT}: identified model / true values")
     ratios.set_xticks(where, names)
     ratios.set_xlim(-0.6, len(plants) - 0.4)
-    ratios.set_ylim(min(1 - 1.5 * TARGET, min(p["ratio_low"] for p in plants) - 0.01),
-                    max(1 + 1.5 * TARGET, max(p["ratio_high"] for p in plants) + 0.01))
-    ratios.set_title("tuned on identified / on truth", fontsize=10)
+    intervals = [*plants, *(p["agent"] for p in plants)]
+    ratios.set_ylim(min(1 - 1.5 * TARGET, min(r["ratio_low"] for r in intervals) - 0.01),
+                    max(1 + 1.5 * TARGET, max(r["ratio_high"] for r in intervals) + 0.01))
+    ratios.set_title("ratios, 95% intervals", fontsize=10)
     ratios.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1))
-    fig.suptitle(f"{RUNG}: tuned on the identified scenario against tuned on the true plant", fontsize=11)
+    fig.suptitle("The loop closed: controllers from the identified model against the truth, on the true plant",
+                 fontsize=11)
     return save_figure(fig, out)
 
 
@@ -171,18 +189,23 @@ def page(plants: list[dict[str, Any]], args: argparse.Namespace, figure: Path | 
              f"each (seeds {first['seeds'][0]}-{first['seeds'][-1]}); judged on {args.held_out} held-out 10 s "
              f"episodes of the true plant (seeds {first['held_out'][0]}-{first['held_out'][-1]}), `randomized`'s "
              "references and disturbances.", "",
-             "| plant | tuned on | controller's model | mean nRMSE on the true plant | failures |",
+             "| plant | controller | its nominal model | mean nRMSE on the true plant | failures |",
              "|---|---|---|---|---|"]
     for p in plants:
         for label, r in p["results"].items():
-            lines.append(f"| {p['plant']} | {label} | {LABELS[label]} | {np.mean(r['nrmse']):.4f} | {r['failures']} |")
-    lines += ["", "| plant | identified / true plant (95% interval) | within 5% | study | best validation objective "
-                  "| last third improved | trial compute [min] |", "|---|---|---|---|---|---|---|"]
+            name = {"identified": f"{RUNG} tuned on the identified scenario",
+                    "true plant": f"{RUNG} tuned on the true plant"}.get(label, label.split(",")[0])
+            lines.append(f"| {p['plant']} | {name.replace('shipped gains', f'{RUNG}, shipped gains')} | "
+                         f"{LABELS[label]} | {np.mean(r['nrmse']):.4f} | {r['failures']} |")
+    lines += ["", "| plant | tuned on identified / on true plant (95% interval) | within 5% | "
+                  f"{AGENT}: identified model / true values | study | best validation objective | last third improved "
+                  "| trial compute [min] |", "|---|---|---|---|---|---|---|---|"]
     for p in plants:
         verdict = "yes" if abs(p["ratio"] - 1) <= TARGET else "no"
         for k, (label, s) in enumerate(p["studies"].items()):
-            head = (f"| {p['plant']} | {p['ratio']:.3f} ({p['ratio_low']:.3f}-{p['ratio_high']:.3f}) | {verdict} "
-                    if k == 0 else "| | | ")
+            a = p["agent"]
+            head = (f"| {p['plant']} | {p['ratio']:.3f} ({p['ratio_low']:.3f}-{p['ratio_high']:.3f}) | {verdict} | "
+                    f"{a['ratio']:.3f} ({a['ratio_low']:.3f}-{a['ratio_high']:.3f}) " if k == 0 else "| | | | ")
             lines.append(head + f"| {label} | {s['validation']['objective']:.4f} "
                                 f"| {100 * s['last_third_improvement']:.2g}% | {s['trial_seconds'] / 60:.1f} |")
     if figure is not None:
