@@ -104,7 +104,8 @@ def main(argv: list[str] | None = None) -> int:
     last = IDENTIFICATION_CALIBRATION_PLANT_SEED + args.plants - 1
     provenance = (f"{args.plants} plants from `randomized` (seeds {IDENTIFICATION_CALIBRATION_PLANT_SEED}-{last}, "
                   f"logs from seed {IDENTIFICATION_CALIBRATION_LOG_SEED}), {args.logs} logs of {args.seconds:g} s each "
-                  f"(antsmc_ndo on the excitation reference, default encoders), {args.bootstrap} bootstrap resamples; "
+                  "(antsmc_ndo at the identification's gains on the excitation reference, default encoders), "
+                  f"{args.bootstrap} bootstrap resamples; "
                   f"floors for {args.coverage:.0%} coverage")
     text = (f"{provenance}; {time.perf_counter() - tic:.0f} s.\n\n{table(rows, floor)}\n\nThe calibrated coverage "
             f"here is at least {args.coverage:.0%} by construction; the validation's plants test it.\n")

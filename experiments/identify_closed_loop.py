@@ -13,8 +13,9 @@ Two controllers are then tuned with ``evaluation.tuning.tune`` at the same small
 
 Each is deployed where it belongs, on the true plant with its own nominal model, over
 ``--held-out`` episodes from ``IDENTIFICATION_HELD_OUT_SEED`` on. The mean nRMSE of the two is
-reported, with their ratio. So are the shipped gains and the shipped residual agent (``AGENT``,
-its base's gains fixed in its policy) deployed with either model: what the identified model
+reported, with their ratio. So are antsmc_ndo at fixed gains (the recording's,
+``experiments.protocol.IDENTIFICATION_GAINS``) and the shipped residual agent (``AGENT``, its
+base's gains fixed in its policy), each deployed with either model: what the identified model
 alone costs a controller that is not retuned.
 
 Several ``--plant`` indices repeat this per plant, into one table and one figure. The ratio's
@@ -47,7 +48,7 @@ from evaluation.record import record
 from evaluation.results import write_text_atomic
 from evaluation.tuning import tune
 from experiments import identify_validation
-from experiments.protocol import data_file
+from experiments.protocol import IDENTIFICATION_GAINS, data_file
 from pipe_robot_env.config import Range
 from pipe_robot_env.params import RobotParams
 from pipe_robot_env.presets import get_preset, load_scenario
@@ -65,8 +66,8 @@ AGENT = "residual_ppo"
 TARGET = 0.05
 """The loop is closed when tuning on the identified scenario is within 5% of tuning on the truth."""
 BOOTSTRAP = 2000
-LABELS = {"identified": "identified", "true plant": "true values", "shipped gains, identified model": "identified",
-          "shipped gains, true values": "true values", f"{AGENT}, identified model": "identified",
+LABELS = {"identified": "identified", "true plant": "true values", "fixed gains, identified model": "identified",
+          "fixed gains, true values": "true values", f"{AGENT}, identified model": "identified",
           f"{AGENT}, true values": "true values"}
 """Each result's label and the nominal model its controller is given."""
 
@@ -98,7 +99,8 @@ def close_loop(plant: int, folder: Path, args: argparse.Namespace) -> dict[str, 
     folder.mkdir(parents=True, exist_ok=True)
     identified_path = folder / "identified.yaml"
     if not identified_path.is_file():  # a resumed run identifies once
-        logs = record(RUNG, recording, [IDENTIFICATION_LOG_SEED + 6 * plant + k for k in range(6)], folder / "logs")
+        logs = record(RUNG, recording, [IDENTIFICATION_LOG_SEED + 6 * plant + k for k in range(6)], folder / "logs",
+                      gains=str(IDENTIFICATION_GAINS))
         identify([w["path"] for w in logs], identified_path, arm_mass=truth["m_arm"], base="randomized",
                  figure=False)
     identified = load_scenario(identified_path)
@@ -119,8 +121,8 @@ def close_loop(plant: int, folder: Path, args: argparse.Namespace) -> dict[str, 
                        seeds=seeds, holdout=holdout, progress=False)
         studies[label] = {k: summary[k] for k in ("trials", "validation", "last_third_improvement", "trial_seconds")}
         results[label] = judged(episode_rows(RUNG, judged_on, held_out, gains=str(study / "gains.yaml"))[0])
-    for label, scenario in (("shipped gains, identified model", deployed), ("shipped gains, true values", oracle)):
-        results[label] = judged(episode_rows(RUNG, scenario, held_out)[0])
+    for label, scenario in (("fixed gains, identified model", deployed), ("fixed gains, true values", oracle)):
+        results[label] = judged(episode_rows(RUNG, scenario, held_out, gains=str(IDENTIFICATION_GAINS))[0])
     for label, scenario in ((f"{AGENT}, identified model", deployed), (f"{AGENT}, true values", oracle)):
         results[label] = judged(episode_rows(AGENT, scenario, held_out)[0])
     agent = ratio_interval(results[f"{AGENT}, identified model"]["nrmse"], results[f"{AGENT}, true values"]["nrmse"],
@@ -195,7 +197,7 @@ def page(plants: list[dict[str, Any]], args: argparse.Namespace, figure: Path | 
         for label, r in p["results"].items():
             name = {"identified": f"{RUNG} tuned on the identified scenario",
                     "true plant": f"{RUNG} tuned on the true plant"}.get(label, label.split(",")[0])
-            lines.append(f"| {p['plant']} | {name.replace('shipped gains', f'{RUNG}, shipped gains')} | "
+            lines.append(f"| {p['plant']} | {name.replace('fixed gains', f'{RUNG}, fixed gains')} | "
                          f"{LABELS[label]} | {np.mean(r['nrmse']):.4f} | {r['failures']} |")
     lines += ["", "| plant | tuned on identified / on true plant (95% interval) | within 5% | "
                   f"{AGENT}: identified model / true values | study | best validation objective | last third improved "

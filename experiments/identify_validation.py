@@ -4,7 +4,8 @@ Draws plants from the ``randomized`` preset (masses, inertia, centre of mass, in
 inclination error, LuGre friction scale, actuator lag), records on each, with the default
 encoders (noise 1e-5 m and rad, no quantization) and no external disturbance (an
 identification run on a bench or a quiet pipe), ``--logs`` episodes of the ``excitation``
-reference under antsmc_ndo built on the nominal model, identifies them with the arm's mass given
+reference under antsmc_ndo built on the nominal model (at the fixed
+``experiments.protocol.IDENTIFICATION_GAINS``), identifies them with the arm's mass given
 (weighed: the dynamics cannot separate it from the centre of mass and the inertia), and writes a
 table of the errors per parameter and of how often the reported ranges hold the true values:
 the calibrated ranges ``identify`` writes, and the bootstrap's alone (their floors come from
@@ -33,7 +34,7 @@ import numpy as np
 from evaluation.identify import CALIBRATION_FILE, identify_logs
 from evaluation.record import record
 from evaluation.results import write_text_atomic
-from experiments.protocol import data_file
+from experiments.protocol import IDENTIFICATION_GAINS, data_file
 from pipe_robot_env.config import Range
 from pipe_robot_env.core import BatchCore
 from pipe_robot_env.presets import get_preset
@@ -79,14 +80,15 @@ def plant_scenario(index: int, plant_seed: int = IDENTIFICATION_PLANT_SEED) -> t
 
 
 def validate_plant(index: int, logs: int, seconds: float, bootstrap: int, folder: Path,
-                   controller: str = "antsmc_ndo", plant_seed: int = IDENTIFICATION_PLANT_SEED,
+                   plant_seed: int = IDENTIFICATION_PLANT_SEED,
                    log_seed: int = IDENTIFICATION_LOG_SEED) -> dict[str, Any]:
     """Record, identify and compare one plant: per parameter the estimate, the truth, the
     relative (inclination: absolute) error, and the calibrated range and the bootstrap's alone,
     each with whether it holds the truth and its width (relative to the truth; inclination: rad)."""
     sc, truth = plant_scenario(index, plant_seed)
     seeds = [log_seed + logs * index + k for k in range(logs)]
-    written = record(controller, sc, seeds, folder / f"plant_{index}", episode_time=seconds)
+    written = record("antsmc_ndo", sc, seeds, folder / f"plant_{index}", episode_time=seconds,
+                     gains=str(IDENTIFICATION_GAINS))
     ident = identify_logs([read_log(w["path"]) for w in written], arm_mass=truth["m_arm"], bootstrap=bootstrap)
     row: dict[str, Any] = {"plant": index, "model": ident.fit.model, "failed_logs": sum(w["failed"] for w in written),
                            "inclination_deg": math.degrees(truth["inclination"])}
@@ -146,8 +148,9 @@ def main(argv: list[str] | None = None) -> int:
             print(f"plant {i}: " + ", ".join(f"{n} {100 * rows[-1][n]['error']:+.2f}%" for n in TOLERANCES),
                   file=sys.stderr)
     calibration = json.loads(CALIBRATION_FILE.read_text())["calibration"]
-    text = (f"{args.plants} plants from `randomized`, {args.logs} logs of {args.seconds:g} s each (antsmc_ndo on the "
-            f"excitation reference, default encoders), {args.bootstrap} bootstrap resamples; "
+    text = (f"{args.plants} plants from `randomized`, {args.logs} logs of {args.seconds:g} s each (antsmc_ndo at the "
+            "identification's gains on the excitation reference, default encoders), "
+            f"{args.bootstrap} bootstrap resamples; "
             f"{time.perf_counter() - tic:.0f} s. The ranges' floors were calibrated on {calibration}.\n\n"
             f"{table(rows)}\n")
     print(text)

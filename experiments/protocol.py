@@ -10,7 +10,8 @@ from pathlib import Path
 from pipe_robot_env.protocol import AGENT_TEST_SEED, AGENT_VALIDATION_SEED, BENCHMARK_SEED, LADDER_SEED
 
 __all__ = ["AGENT_TEST_SEED", "AGENT_VALIDATION_SEED", "BENCHMARK_SEED", "CHATTER_TOLERANCE", "CURVE_TARGET",
-           "DOCS", "EXPORT_TOLERANCE", "FIGURES", "GOAL", "LADDER_SEED", "LEVERS", "RUNS", "WORST_CASE_SEED"]
+           "DOCS", "EXPORT_TOLERANCE", "FIGURES", "GOAL", "IDENTIFICATION_GAINS", "LADDER_SEED", "LEVERS", "RUNS",
+           "WORST_CASE_SEED"]
 
 GOAL = {"rmse_x": -20.0, "rmse_theta": -20.0, "chattering": 0.0}
 """The goal of a residual agent against antsmc_ndo, paired on the same episodes: the mean
@@ -42,4 +43,8 @@ def data_file(page: str | Path, suffix: str = ".json") -> Path:
 RUNS = Path(__file__).resolve().parent / "runs"
 """The kept training runs, weights only, one folder per family with its registry.yaml."""
 LEVERS = Path(__file__).resolve().parent / "levers"
-"""Inputs of the residual levers: base-gain files (``--base-gains``) and the levers' table."""
+"""Fixed inputs: the residual levers' base-gain files (``--base-gains``) and table, and the
+identification's recording gains."""
+IDENTIFICATION_GAINS = LEVERS / "antsmc_ndo_identification.yaml"
+"""The gains antsmc_ndo records the identification experiments' logs with: fixed, so that a
+retuning of the ladder leaves the logs, and the identification's results, as they are."""

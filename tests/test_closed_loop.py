@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 pytest.importorskip("scipy")
 pytest.importorskip("optuna")
@@ -54,3 +55,15 @@ def test_plants_must_be_distinct(capsys: pytest.CaptureFixture[str]) -> None:
     with pytest.raises(SystemExit):
         identify_closed_loop.main(["--plant", "0", "0", *TINY])
     assert "--plant takes distinct indices" in capsys.readouterr().err
+
+
+def test_the_identification_records_with_fixed_gains_of_its_own() -> None:
+    """The recording gains are a file of the experiments, complete for antsmc_ndo, so that a retuning
+    of the shipped gains leaves the identification's logs as they are."""
+    from baselines.gains import ControllerGains, load_gains
+    from experiments.protocol import IDENTIFICATION_GAINS
+
+    fixed = load_gains(IDENTIFICATION_GAINS).to_dict()
+    written = yaml.safe_load(IDENTIFICATION_GAINS.read_text())
+    assert {"observer", "ndo", "sliding", "adaptive"} <= set(written)
+    assert fixed != ControllerGains().to_dict()
