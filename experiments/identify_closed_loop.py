@@ -4,7 +4,7 @@ true plant, both judged on held-out episodes of the true plant.
 One plant of the identification's validation (``identify_validation.plant_scenario``) is the
 "real robot". It is recorded (six 10 s excitation logs) and identified with its arm mass given,
 ``--base randomized`` supplying the task: references, disturbances, lag range, encoder noise.
-Two controllers are then tuned with ``evaluation.tuning.tune`` at the same small budget:
+Two controllers are then tuned with ``evaluation.tuning.tune`` at the same budget:
 
 - on the identified scenario, where the controller's nominal model is the identified one and
   the plant is drawn from the identified ranges;
