@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2608540316541261
-    high: 0.2608540316541261
+    low: 0.2608540316542067
+    high: 0.2608540316542067
     kind: relative
   m_arm:
-    low: 0.2968182780419602
-    high: 0.2968182780419602
+    low: 0.2968182780419421
+    high: 0.2968182780419421
     kind: relative
   inertia_arm:
-    low: -0.03813041687685059
-    high: -0.03813041687685059
+    low: -0.038130416876777706
+    high: -0.038130416876777706
     kind: relative
   l_com:
-    low: 0.05140233177951986
-    high: 0.05140233177951986
+    low: 0.051402331779474064
+    high: 0.051402331779474064
     kind: relative
   inclination:
-    low: -1.5462086211819646
-    high: -1.5462086211819646
+    low: -1.5462086211814314
+    high: -1.5462086211814314
     kind: absolute
   inclination_error:
-    low: -0.0037844135400726606
-    high: -0.0037844135400726606
+    low: -0.0037844135400740345
+    high: -0.0037844135400740345
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.2960786391357059
-    high: 0.2960786391357059
+    low: 0.29607863913564997
+    high: 0.29607863913564997
     kind: relative
 disturbances:
   constant_x:
-    low: 10.156593566360506
-    high: 10.156593566360506
+    low: 10.156593566362204
+    high: 10.156593566362204
     kind: absolute
   constant_theta:
-    low: -0.39478689906524916
-    high: -0.39478689906524916
+    low: -0.39478689906542314
+    high: -0.39478689906542314
     kind: absolute
   step_x:
-    low: 15.377408227137629
-    high: 15.377408227137629
+    low: 15.37740822712292
+    high: 15.37740822712292
     kind: absolute
   step_theta:
-    low: 0.45708471922459537
-    high: 0.45708471922459537
+    low: 0.4570847192245766
+    high: 0.4570847192245766
     kind: absolute
   step_time:
-    low: 4.652332275524191
-    high: 4.652332275524191
+    low: 4.652332275523797
+    high: 4.652332275523797
     kind: absolute
   sine_x:
-    low: 5.368885865024229
-    high: 5.368885865024229
+    low: 5.368885865022996
+    high: 5.368885865022996
     kind: absolute
   sine_theta:
-    low: 0.288460764162405
-    high: 0.288460764162405
+    low: 0.28846076416242605
+    high: 0.28846076416242605
     kind: absolute
   sine_frequency:
-    low: 0.5109264399251854
-    high: 0.5109264399251854
+    low: 0.5109264399251705
+    high: 0.5109264399251705
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 53.67473809122902
-    high: 53.67473809122902
+    low: 53.674738091226395
+    high: 53.674738091226395
     kind: absolute
   impact_theta:
-    low: 1.7099011866636302
-    high: 1.7099011866636302
+    low: 1.7099011866637488
+    high: 1.7099011866637488
     kind: absolute
   impact_duration:
-    low: 0.054193911173177886
-    high: 0.054193911173177886
+    low: 0.05419391117318878
+    high: 0.05419391117318878
     kind: absolute
   cable_base:
-    low: 2.739617171217655
-    high: 2.739617171217655
+    low: 2.7396171712171338
+    high: 2.7396171712171338
     kind: absolute
   cable_gain:
-    low: 9.921307977829443
-    high: 9.921307977829443
+    low: 9.921307977830763
+    high: 9.921307977830763
     kind: absolute
   seam_force:
-    low: 9.189449981880417
-    high: 9.189449981880417
+    low: 9.189449981874358
+    high: 9.189449981874358
     kind: absolute
   seam_spacing:
-    low: 0.49781430828550177
-    high: 0.49781430828550177
+    low: 0.4978143082854982
+    high: 0.4978143082854982
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 2.8848757181788144e-05
-    high: 2.8848757181788144e-05
+    low: 2.8848757181787795e-05
+    high: 2.8848757181787795e-05
     kind: absolute
   noise_theta:
-    low: 0.0008775555535921125
-    high: 0.0008775555535921125
+    low: 0.0008775555535921742
+    high: 0.0008775555535921742
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.002103481340560955
-    high: 0.002103481340560955
+    low: 0.0021034813405619774
+    high: 0.0021034813405619774
     kind: absolute
 reference:
   kind: sinusoid
   amplitude_x:
-    low: 0.1776038529172414
-    high: 0.1776038529172414
+    low: 0.17760385291723446
+    high: 0.17760385291723446
     kind: absolute
   amplitude_theta:
-    low: 0.17783733313936745
-    high: 0.17783733313936745
+    low: 0.17783733313917688
+    high: 0.17783733313917688
     kind: absolute
   frequency_x:
-    low: 0.38568289749190476
-    high: 0.38568289749190476
+    low: 0.38568289749200113
+    high: 0.38568289749200113
     kind: absolute
   frequency_theta:
-    low: 0.7521423078288525
-    high: 0.7521423078288525
+    low: 0.752142307829023
+    high: 0.752142307829023
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.1162896668916797
-    high: 2.1162896668916797
+    low: 2.1162896668918325
+    high: 2.1162896668918325
     kind: absolute
   scan_step:
-    low: 0.04305868373869834
-    high: 0.04305868373869834
+    low: 0.04305868373869189
+    high: 0.04305868373869189
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 0.004110696955801746
-  high: 0.004110696955801746
+  low: 0.004110696955804038
+  high: 0.004110696955804038
   kind: absolute
 initial_error_theta:
-  low: -0.029794675100186397
-  high: -0.029794675100186397
+  low: -0.02979467510015056
+  high: -0.02979467510015056
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
