@@ -4,29 +4,31 @@ true plant, both judged on held-out episodes of the true plant.
 One plant of the identification's validation (``identify_validation.plant_scenario``) is the
 "real robot". It is recorded (six 10 s excitation logs) and identified with its arm mass given,
 ``--base randomized`` supplying the task: references, disturbances, lag range, encoder noise.
-Two controllers are then tuned with ``evaluation.tuning.tune`` at the same budget:
+Three studies of ``evaluation.tuning.tune`` follow, at the same budget:
 
 - on the identified scenario, where the controller's nominal model is the identified one and
-  the plant is drawn from the identified ranges;
-- on the true plant with its true values as the nominal model (the best the identification
-  could hope to give).
+  the plant is drawn from the identified ranges with the identified friction law;
+- on the true plant, the controller's nominal model the identified one: what tuning on the
+  robot itself gives, the same controller;
+- on the true plant with its true values as the nominal model.
 
 Each is deployed where it belongs, on the true plant with its own nominal model, over
-``--held-out`` episodes from ``IDENTIFICATION_HELD_OUT_SEED`` on. The mean nRMSE of the two is
-reported, with their ratio. So are antsmc_ndo at fixed gains (the recording's,
+``--held-out`` episodes from ``IDENTIFICATION_HELD_OUT_SEED`` on, and the first is compared with
+the other two (ratios of mean nRMSE). So are antsmc_ndo at fixed gains (the recording's,
 ``experiments.protocol.IDENTIFICATION_GAINS``) and the shipped residual agent (``AGENT``, its
 base's gains fixed in its policy), each deployed with either model: what the identified model
-alone costs a controller that is not retuned.
+alone costs a controller that is not retuned. Each true-plant study's objective is also taken
+at the identified study's gains: a study that scores better there is short of its optimum.
 
-Several ``--plant`` indices repeat this per plant, into one table and one figure. The ratio's
+Several ``--plant`` indices repeat this per plant, into one table and one figure. A ratio's
 95% interval is a paired bootstrap over the held-out episodes (both controllers meet the same
 ones).
 
     python -m experiments.identify_closed_loop --plant 0 1 --trials 16 --out docs/identify_closed_loop.md
 
-``--work DIR`` keeps each plant's logs, identified scenario and two studies in ``DIR/plantK``, so
-that a stopped run resumes where it stopped (the full budget takes about an hour of one core per
-plant); without it they live in a temporary folder.
+``--work DIR`` keeps each plant's logs, identified scenario and three studies in ``DIR/plantK``, so
+that a stopped run resumes where it stopped (the full budget takes about two and a half hours of one
+core per plant); without it they live in a temporary folder.
 """
 
 from __future__ import annotations
@@ -46,7 +48,7 @@ from evaluation.identify import identify
 from evaluation.plots import pyplot, save_figure
 from evaluation.record import record
 from evaluation.results import write_text_atomic
-from evaluation.tuning import tune
+from evaluation.tuning import score, tune
 from experiments import identify_validation
 from experiments.protocol import IDENTIFICATION_GAINS, data_file
 from pipe_robot_env.config import Range
@@ -66,7 +68,12 @@ AGENT = "residual_ppo"
 TARGET = 0.05
 """The loop is closed when tuning on the identified scenario is within 5% of tuning on the truth."""
 BOOTSTRAP = 2000
-LABELS = {"identified": "identified", "true plant": "true values", "fixed gains, identified model": "identified",
+SAME_MODEL = "true plant, identified model"
+STUDIES = {"identified": "identified", SAME_MODEL: "true_plant_identified_model", "true plant": "true_plant"}
+"""Each study's folder: tuned on the identified scenario, on the true plant with the identified
+model, on the true plant with the true values."""
+LABELS = {"identified": "identified", SAME_MODEL: "identified", "true plant": "true values",
+          "fixed gains, identified model": "identified",
           "fixed gains, true values": "true values", f"{AGENT}, identified model": "identified",
           f"{AGENT}, true values": "true values"}
 """Each result's label and the nominal model its controller is given."""
@@ -115,21 +122,28 @@ def close_loop(plant: int, folder: Path, args: argparse.Namespace) -> dict[str, 
     def judged(rows: list[dict[str, Any]]) -> dict[str, Any]:
         return {"nrmse": [float(r["nrmse"]) for r in rows], "failures": int(sum(r["failed"] for r in rows))}
 
-    for label, scenario, judged_on in (("identified", identified, deployed), ("true plant", oracle, oracle)):
-        study = folder / label.replace(" ", "_")
-        summary = tune(RUNG, scenario.replace(episode_time=args.tune_seconds), study, trials=args.trials,
-                       seeds=seeds, holdout=holdout, progress=False)
+    for label, scenario, judged_on in (("identified", identified, deployed), (SAME_MODEL, deployed, deployed),
+                                       ("true plant", oracle, oracle)):
+        summary = tune(RUNG, scenario.replace(episode_time=args.tune_seconds), folder / STUDIES[label],
+                       trials=args.trials, seeds=seeds, holdout=holdout, progress=False)
         studies[label] = {k: summary[k] for k in ("trials", "validation", "last_third_improvement", "trial_seconds")}
-        results[label] = judged(episode_rows(RUNG, judged_on, held_out, gains=str(study / "gains.yaml"))[0])
+        results[label] = judged(episode_rows(RUNG, judged_on, held_out,
+                                             gains=str(folder / STUDIES[label] / "gains.yaml"))[0])
+        if label != "identified":  # a true-plant study that scores better at these gains is short of its optimum
+            rows = episode_rows(RUNG, scenario.replace(episode_time=args.tune_seconds), list(seeds),
+                                gains=str(folder / STUDIES["identified"] / "gains.yaml"))[0]
+            studies[label]["at_identified_gains"] = score(rows)["objective"]
     for label, scenario in (("fixed gains, identified model", deployed), ("fixed gains, true values", oracle)):
         results[label] = judged(episode_rows(RUNG, scenario, held_out, gains=str(IDENTIFICATION_GAINS))[0])
     for label, scenario in ((f"{AGENT}, identified model", deployed), (f"{AGENT}, true values", oracle)):
         results[label] = judged(episode_rows(AGENT, scenario, held_out)[0])
-    agent = ratio_interval(results[f"{AGENT}, identified model"]["nrmse"], results[f"{AGENT}, true values"]["nrmse"],
-                           seed=plant)
+
+    def ratio(a: str, b: str) -> dict[str, float]:
+        return ratio_interval(results[a]["nrmse"], results[b]["nrmse"], seed=plant)
+
     return {"plant": plant, "seeds": list(seeds), "held_out": held_out, "results": results, "studies": studies,
-            **ratio_interval(results["identified"]["nrmse"], results["true plant"]["nrmse"], seed=plant),
-            "agent": agent}
+            "ratios": {"same model": ratio("identified", SAME_MODEL), "true values": ratio("identified", "true plant"),
+                       AGENT: ratio(f"{AGENT}, identified model", f"{AGENT}, true values")}}
 
 
 def ratio_interval(identified: list[float], true_plant: list[float], seed: int) -> dict[str, float]:
@@ -141,47 +155,59 @@ def ratio_interval(identified: list[float], true_plant: list[float], seed: int) 
     return {"ratio": float(a.mean() / b.mean()), "ratio_low": float(low), "ratio_high": float(high)}
 
 
+RATIOS = {"same model": ("C2", "o", f"{RUNG}: tuned on identified / on true plant, same model"),
+          "true values": ("C3", "D", f"{RUNG}: tuned on identified / on true plant with true values"),
+          AGENT: ("C4", "s", f"{AGENT}: identified model / true values")}
+"""The figure's ratios: colour, marker and legend of each."""
+NAMES = {"identified": f"{RUNG} tuned on the identified scenario", SAME_MODEL: f"{RUNG} tuned on the true plant",
+         "true plant": f"{RUNG} tuned on the true plant", "fixed gains, identified model": f"{RUNG}, fixed gains",
+         "fixed gains, true values": f"{RUNG}, fixed gains", f"{AGENT}, identified model": AGENT,
+         f"{AGENT}, true values": AGENT}
+"""Each result's controller, as the table names it (its model in the next column)."""
+
+
 def plot(plants: list[dict[str, Any]], out: Path) -> Path:
     """Left, per plant, the held-out mean nRMSE of each result with its episodes' standard error;
-    right, the ratio of the two tuned results with its interval, against the target band."""
+    right, the ratios with their intervals, against the target band."""
     plt = pyplot()
-    fig, (bars, ratios) = plt.subplots(1, 2, figsize=(4.5 + 2.0 * len(plants), 3.8),
+    fig, (bars, ratios) = plt.subplots(1, 2, figsize=(5.5 + 2.4 * len(plants), 4.2),
                                        gridspec_kw={"width_ratios": [2, 1]})
-    width = 0.8 / len(LABELS)
+    width = 0.84 / len(LABELS)
     where = np.arange(len(plants))
     for k, label in enumerate(LABELS):
         nrmse = [np.asarray(p["results"][label]["nrmse"]) for p in plants]
         errors = [x.std(ddof=1) / np.sqrt(len(x)) for x in nrmse]
+        tuned = label in STUDIES
         bars.bar(where + (k - (len(LABELS) - 1) / 2) * width, [x.mean() for x in nrmse], width, yerr=errors,
-                 capsize=3, color="C0" if LABELS[label] == "identified" else "C1", alpha=1.0 if k < 2 else 0.5,
-                 hatch={2: "..", 4: "//"}.get(k - k % 2),
-                 label={"identified": "tuned on the identified scenario",
-                        "true plant": "tuned on the true plant"}.get(label, label))
+                 capsize=2, color="C2" if label == SAME_MODEL else "C0" if LABELS[label] == "identified" else "C1",
+                 alpha=1.0 if tuned else 0.5, hatch=None if tuned else ".." if label.startswith("fixed") else "//",
+                 label=f"{NAMES[label]}, {LABELS[label]} model")
     names = [f"plant {p['plant']}" for p in plants]
     bars.set_xticks(where, names)
     bars.set_ylabel("mean nRMSE on the true plant")
     bars.set_title("held-out episodes of the true plant", fontsize=10)
-    bars.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2)
+    bars.legend(fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=2)
     ratios.axhspan(1 - TARGET, 1 + TARGET, color="0.9", label="target: within 5%")
     ratios.axhline(1.0, color="0.5", lw=0.8)
-    ratio = np.array([p["ratio"] for p in plants])
-    spread = np.array([ratio - [p["ratio_low"] for p in plants], [p["ratio_high"] for p in plants] - ratio])
-    ratios.errorbar(where - 0.1, ratio, yerr=spread, fmt="o", capsize=4, color="C2",
-                    label=f"{RUNG}: tuned on identified / on truth")
-    agent = np.array([p["agent"]["ratio"] for p in plants])
-    ratios.errorbar(where + 0.1, agent, yerr=[agent - [p["agent"]["ratio_low"] for p in plants],
-                                             [p["agent"]["ratio_high"] for p in plants] - agent],
-                    fmt="s", capsize=4, color="C4", label=f"{AGENT}: identified model / true values")
+    ends = []
+    for k, (key, (color, marker, legend)) in enumerate(RATIOS.items()):
+        r = [p["ratios"][key] for p in plants]
+        value = np.array([x["ratio"] for x in r])
+        spread = [value - [x["ratio_low"] for x in r], [x["ratio_high"] for x in r] - value]
+        ratios.errorbar(where + 0.15 * (k - 1), value, yerr=spread, fmt=marker, capsize=3, color=color, label=legend)
+        ends += [x["ratio_low"] for x in r] + [x["ratio_high"] for x in r]
     ratios.set_xticks(where, names)
     ratios.set_xlim(-0.6, len(plants) - 0.4)
-    intervals = [*plants, *(p["agent"] for p in plants)]
-    ratios.set_ylim(min(1 - 1.5 * TARGET, min(r["ratio_low"] for r in intervals) - 0.01),
-                    max(1 + 1.5 * TARGET, max(r["ratio_high"] for r in intervals) + 0.01))
-    ratios.set_title("ratios, 95% intervals", fontsize=10)
-    ratios.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1))
+    ratios.set_ylim(min(1 - 1.5 * TARGET, min(ends) - 0.02), max(1 + 1.5 * TARGET, max(ends) + 0.02))
+    ratios.set_title("ratios of mean nRMSE, 95% intervals", fontsize=10)
+    ratios.legend(fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.08))
     fig.suptitle("The loop closed: controllers from the identified model against the truth, on the true plant",
                  fontsize=11)
     return save_figure(fig, out)
+
+
+def _interval(r: dict[str, float]) -> str:
+    return f"{r['ratio']:.3f} ({r['ratio_low']:.3f}-{r['ratio_high']:.3f})"
 
 
 def page(plants: list[dict[str, Any]], args: argparse.Namespace, figure: Path | None) -> str:
@@ -195,21 +221,26 @@ def page(plants: list[dict[str, Any]], args: argparse.Namespace, figure: Path | 
              "|---|---|---|---|---|"]
     for p in plants:
         for label, r in p["results"].items():
-            name = {"identified": f"{RUNG} tuned on the identified scenario",
-                    "true plant": f"{RUNG} tuned on the true plant"}.get(label, label.split(",")[0])
-            lines.append(f"| {p['plant']} | {name.replace('fixed gains', f'{RUNG}, fixed gains')} | "
-                         f"{LABELS[label]} | {np.mean(r['nrmse']):.4f} | {r['failures']} |")
-    lines += ["", "| plant | tuned on identified / on true plant (95% interval) | within 5% | "
-                  f"{AGENT}: identified model / true values | study | best validation objective | last third improved "
-                  "| trial compute [min] |", "|---|---|---|---|---|---|---|---|"]
+            lines.append(f"| {p['plant']} | {NAMES[label]} | {LABELS[label]} | {np.mean(r['nrmse']):.4f} "
+                         f"| {r['failures']} |")
+    lines += ["", "Tuned on the identified scenario against tuned on the true plant, each deployed on the true plant "
+                  "(ratios of mean nRMSE, 95% paired-bootstrap intervals over the held-out episodes):", "",
+              "| plant | with the same (identified) model | within 5% | against the true values as the model "
+              f"| {AGENT}: identified model / true values |", "|---|---|---|---|---|"]
     for p in plants:
-        verdict = "yes" if abs(p["ratio"] - 1) <= TARGET else "no"
-        for k, (label, s) in enumerate(p["studies"].items()):
-            a = p["agent"]
-            head = (f"| {p['plant']} | {p['ratio']:.3f} ({p['ratio_low']:.3f}-{p['ratio_high']:.3f}) | {verdict} | "
-                    f"{a['ratio']:.3f} ({a['ratio_low']:.3f}-{a['ratio_high']:.3f}) " if k == 0 else "| | | | ")
-            lines.append(head + f"| {label} | {s['validation']['objective']:.4f} "
-                                f"| {100 * s['last_third_improvement']:.2g}% | {s['trial_seconds'] / 60:.1f} |")
+        same = p["ratios"]["same model"]
+        verdict = "yes" if abs(same["ratio"] - 1) <= TARGET else "no"
+        lines.append(f"| {p['plant']} | {_interval(same)} | {verdict} | {_interval(p['ratios']['true values'])} | "
+                     f"{_interval(p['ratios'][AGENT])} |")
+    lines += ["", "The studies (a true-plant study that scores better at the identified study's gains than at its own "
+                  "best is short of its optimum):", "",
+              "| plant | study | best validation objective | its objective at the identified study's gains "
+              "| last third improved | trial compute [min] |", "|---|---|---|---|---|---|"]
+    for p in plants:
+        for label, s in p["studies"].items():
+            crossed = f"{s['at_identified_gains']:.4f}" if "at_identified_gains" in s else "–"
+            lines.append(f"| {p['plant']} | {label} | {s['validation']['objective']:.4f} | {crossed} "
+                         f"| {100 * s['last_third_improvement']:.2g}% | {s['trial_seconds'] / 60:.1f} |")
     if figure is not None:
         lines += ["", f"![the loop closed, per plant]({figure.parent.name}/{figure.name})"]
     return "\n".join(lines) + "\n"
