@@ -48,7 +48,7 @@ from evaluation.identify import identify
 from evaluation.plots import pyplot, save_figure
 from evaluation.record import record
 from evaluation.results import write_text_atomic
-from evaluation.tuning import score, tune
+from evaluation.tuning import CHATTER_WEIGHT, score, tune
 from experiments import identify_validation
 from experiments.protocol import IDENTIFICATION_GAINS, data_file
 from pipe_robot_env.config import Range
@@ -120,7 +120,8 @@ def close_loop(plant: int, folder: Path, args: argparse.Namespace) -> dict[str, 
     studies: dict[str, Any] = {}
 
     def judged(rows: list[dict[str, Any]]) -> dict[str, Any]:
-        return {"nrmse": [float(r["nrmse"]) for r in rows], "failures": int(sum(r["failed"] for r in rows))}
+        return {"nrmse": [float(r["nrmse"]) for r in rows], "chattering": [float(r["chattering"]) for r in rows],
+                "failures": int(sum(r["failed"] for r in rows))}
 
     for label, scenario, judged_on in (("identified", identified, deployed), (SAME_MODEL, deployed, deployed),
                                        ("true plant", oracle, oracle)):
@@ -178,14 +179,19 @@ def plot(plants: list[dict[str, Any]], out: Path) -> Path:
         nrmse = [np.asarray(p["results"][label]["nrmse"]) for p in plants]
         errors = [x.std(ddof=1) / np.sqrt(len(x)) for x in nrmse]
         tuned = label in STUDIES
-        bars.bar(where + (k - (len(LABELS) - 1) / 2) * width, [x.mean() for x in nrmse], width, yerr=errors,
+        at = where + (k - (len(LABELS) - 1) / 2) * width
+        for x, height, error, p in zip(at, [x.mean() for x in nrmse], errors, plants, strict=True):
+            bars.text(x, height + error + 0.01, f"{np.mean(p['results'][label]['chattering']):.1f}", ha="center",
+                      va="bottom", fontsize=6.5, rotation=90)
+        bars.bar(at, [x.mean() for x in nrmse], width, yerr=errors,
                  capsize=2, color="C2" if label == SAME_MODEL else "C0" if LABELS[label] == "identified" else "C1",
                  alpha=1.0 if tuned else 0.5, hatch=None if tuned else ".." if label.startswith("fixed") else "//",
                  label=f"{NAMES[label]}, {LABELS[label]} model")
     names = [f"plant {p['plant']}" for p in plants]
     bars.set_xticks(where, names)
     bars.set_ylabel("mean nRMSE on the true plant")
-    bars.set_title("held-out episodes of the true plant", fontsize=10)
+    bars.set_title("held-out episodes of the true plant (above each bar: its chattering [1/s])", fontsize=9)
+    bars.set_ylim(0, bars.get_ylim()[1] * 1.12)
     bars.legend(fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=2)
     ratios.axhspan(1 - TARGET, 1 + TARGET, color="0.9", label="target: within 5%")
     ratios.axhline(1.0, color="0.5", lw=0.8)
@@ -222,12 +228,13 @@ def page(plants: list[dict[str, Any]], args: argparse.Namespace, figure: Path | 
              f"each (seeds {first['seeds'][0]}-{first['seeds'][-1]}); judged on {args.held_out} held-out 10 s "
              f"episodes of the true plant (seeds {first['held_out'][0]}-{first['held_out'][-1]}), `randomized`'s "
              "references and disturbances.", "",
-             "| plant | controller | its nominal model | mean nRMSE on the true plant | failures |",
-             "|---|---|---|---|---|"]
+             "| plant | controller | its nominal model | mean nRMSE on the true plant | chattering [1/s] "
+             f"| objective (nRMSE + {CHATTER_WEIGHT:g} s x chattering) | failures |", "|---|---|---|---|---|---|---|"]
     for p in plants:
         for label, r in p["results"].items():
-            lines.append(f"| {p['plant']} | {NAMES[label]} | {LABELS[label]} | {np.mean(r['nrmse']):.4f} "
-                         f"| {r['failures']} |")
+            nrmse, chattering = np.mean(r["nrmse"]), np.mean(r["chattering"])
+            lines.append(f"| {p['plant']} | {NAMES[label]} | {LABELS[label]} | {nrmse:.4f} | {chattering:.3g} "
+                         f"| {nrmse + CHATTER_WEIGHT * chattering:.3f} | {r['failures']} |")
     lines += ["", "Tuned on the identified scenario against tuned on the true plant, each deployed on the true plant "
                   "(ratios of mean nRMSE, 95% paired-bootstrap intervals over the held-out episodes):", "",
               "| plant | with the same (identified) model | within 5% | against the true values as the model "
