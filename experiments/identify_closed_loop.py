@@ -97,8 +97,8 @@ def task_on_plant(truth: dict[str, float], recording: Scenario, nominal: Nominal
 
 
 def close_loop(plant: int, folder: Path, args: argparse.Namespace) -> dict[str, Any]:
-    """Plant ``plant`` recorded, identified, tuned on both ways and judged: per label its held-out
-    episodes' nRMSE and failures, and per study its convergence."""
+    """Plant ``plant`` recorded, identified, tuned three ways and judged: per label its held-out
+    episodes' nRMSE, chattering and failures; per study its convergence; and the ratios."""
     recording, truth = identify_validation.plant_scenario(plant)
     seeds = tuple(TUNING_SEEDS[: args.tune_seeds])
     holdout = tuple(TUNING_HOLDOUT_SEEDS[: args.tune_seeds])
