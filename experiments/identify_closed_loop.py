@@ -180,10 +180,11 @@ def plot(plants: list[dict[str, Any]], out: Path) -> Path:
         errors = [x.std(ddof=1) / np.sqrt(len(x)) for x in nrmse]
         tuned = label in STUDIES
         at = where + (k - (len(LABELS) - 1) / 2) * width
-        for x, height, error, p in zip(at, [x.mean() for x in nrmse], errors, plants, strict=True):
+        heights = [x.mean() for x in nrmse]
+        for x, height, error, p in zip(at, heights, errors, plants, strict=True):
             bars.text(x, height + error + 0.01, f"{np.mean(p['results'][label]['chattering']):.1f}", ha="center",
                       va="bottom", fontsize=6.5, rotation=90)
-        bars.bar(at, [x.mean() for x in nrmse], width, yerr=errors,
+        bars.bar(at, heights, width, yerr=errors,
                  capsize=2, color="C2" if label == SAME_MODEL else "C0" if LABELS[label] == "identified" else "C1",
                  alpha=1.0 if tuned else 0.5, hatch=None if tuned else ".." if label.startswith("fixed") else "//",
                  label=f"{NAMES[label]}, {LABELS[label]} model")
