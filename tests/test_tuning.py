@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import sqlite3
+from datetime import datetime
 
 import numpy as np
 import pytest
@@ -186,10 +188,12 @@ def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_pat
     assert summary["trials"] == 60 and len(_trials(tmp_path / "a")) == 61
     # the compute: every stage's own trials (a widening's copies of the trials before it take none)
     with sqlite3.connect(f"file:{tmp_path / 'a' / 'study.db'}?mode=ro", uri=True) as db:
-        per_stage = [seconds for (seconds,) in db.execute(
-            "SELECT SUM((julianday(datetime_complete) - julianday(datetime_start)) * 86400) FROM trials "
-            "WHERE state = 'COMPLETE' GROUP BY study_id ORDER BY study_id")]
-    assert len(per_stage) >= 2 and summary["trial_seconds"] == pytest.approx(sum(per_stage), rel=1e-3)
+        rows = db.execute("SELECT study_id, datetime_start, datetime_complete FROM trials "
+                          "WHERE state = 'COMPLETE' ORDER BY study_id").fetchall()
+    # timestamps parsed here, not by SQLite's julianday: its days-as-doubles lose ~50 us a trial
+    per_stage = [sum((datetime.fromisoformat(end) - datetime.fromisoformat(start)).total_seconds()
+                     for _, start, end in group) for _, group in itertools.groupby(rows, key=lambda r: r[0])]
+    assert len(per_stage) >= 2 and summary["trial_seconds"] == pytest.approx(sum(per_stage), rel=1e-9)
     assert summary["widened_at"] and all(21 <= at < 60 for at in summary["widened_at"])  # after the random start
     low, high, _ = summary["ranges"]["pid.kp.0"]
     decades = round(math.log10(high / (1682.0 * 100)))  # other sides may bind too: the objective ignores them
