@@ -118,19 +118,60 @@ INTEGRATOR_RATE = (2.0, 2.0)
 """[1/s]: the PID's third pole, slow beside the others so it only removes steady offsets."""
 
 
-def _nominal_inertia() -> Pair:
+def nominal_inertia() -> Pair:
+    """The nominal model's inertia per joint: total mass [kg], arm inertia about the pivot [kg m^2]."""
     robot = RobotParams()
     return as_float(robot.total_mass), as_float(robot.inertia_pivot)
 
 
+def modes_from_poles(surface: Pair, reaching: Pair) -> tuple[Pair, Pair]:
+    """(omega, zeta) per joint of the pair of real poles -surface, -reaching: the factor
+    s^2 + 2 zeta omega s + omega^2 = (s + surface)(s + reaching)."""
+    omega = tuple(math.sqrt(a * b) for a, b in zip(surface, reaching, strict=True))
+    zeta = tuple((a + b) / (2.0 * w) for a, b, w in zip(surface, reaching, omega, strict=True))
+    return (omega[0], omega[1]), (zeta[0], zeta[1])
+
+
+DESIGN_OMEGA, DESIGN_ZETA = modes_from_poles(_SURFACE_RATE, _REACHING_RATE)
+"""The design rule's linear poles as a natural frequency [1/s] and a damping per joint (real
+poles: zeta >= 1): where the tuning of the linear rungs (pid, ctc, lqr) starts."""
+
+
+def _cubic(omega: float, zeta: float, integrator: float) -> tuple[float, float, float]:
+    """(a2, a1, a0) of (s^2 + 2 zeta omega s + omega^2)(s + integrator) = s^3 + a2 s^2 + a1 s + a0."""
+    return 2.0 * zeta * omega + integrator, omega * omega + 2.0 * zeta * omega * integrator, omega * omega * integrator
+
+
+def _check_modes(group: str, omega: Pair, zeta: Pair, integrator: Pair | None = None, zeta_min: float = 0.0) -> None:
+    _positive_pair(f"{group}.omega", omega)
+    for j, z in enumerate(zeta):
+        check_value(f"{group}.zeta[{j}]", z, zeta_min, math.inf, low_open=zeta_min == 0.0)
+    if integrator is not None:
+        _positive_pair(f"{group}.integrator", integrator)
+
+
+def pid_from_modes(omega: Pair, zeta: Pair, integrator: Pair, inertia: Pair | None = None) -> PidGains:
+    """kp, ki, kd giving M s^3 + kd s^2 + kp s + ki the poles of the pair (omega, zeta) and the
+    real pole -integrator, on the nominal inertia M unless ``inertia`` is given."""
+    _check_modes("pid", omega, zeta, integrator)
+    kp, ki, kd = [], [], []
+    for m, w, z, c in zip(inertia or nominal_inertia(), omega, zeta, integrator, strict=True):
+        a2, a1, a0 = _cubic(w, z, c)
+        kd.append(m * a2)
+        kp.append(m * a1)
+        ki.append(m * a0)
+    return PidGains(kp=(kp[0], kp[1]), ki=(ki[0], ki[1]), kd=(kd[0], kd[1]))
+
+
 def pid_from_poles(inertia: Pair, surface: Pair, reaching: Pair, integrator: Pair) -> PidGains:
     """kp, ki, kd placing the poles of M s^3 + kd s^2 + kp s + ki at -surface, -reaching, -integrator."""
-    kp, ki, kd = [], [], []
-    for m, a, b, c in zip(inertia, surface, reaching, integrator, strict=True):
-        kd.append(m * (a + b + c))
-        kp.append(m * (a * b + a * c + b * c))
-        ki.append(m * a * b * c)
-    return PidGains(kp=(kp[0], kp[1]), ki=(ki[0], ki[1]), kd=(kd[0], kd[1]))
+    return pid_from_modes(*modes_from_poles(surface, reaching), integrator, inertia)
+
+
+def ctc_from_modes(omega: Pair, zeta: Pair) -> CtcGains:
+    """kp, kd giving s^2 + kd s + kp the poles of the pair (omega, zeta)."""
+    _check_modes("ctc", omega, zeta)
+    return CtcGains(kp=(omega[0] ** 2, omega[1] ** 2), kd=(2 * zeta[0] * omega[0], 2 * zeta[1] * omega[1]))
 
 
 def ctc_from_poles(surface: Pair, reaching: Pair) -> CtcGains:
@@ -171,16 +212,31 @@ class CtcGains:
         _positive_pair("ctc.kd", self.kd)
 
 
-def lqr_weights_from_poles(surface: Pair, reaching: Pair, integrator: Pair) -> LqrGains:
-    """The state weights (R = 1) whose LQR on (int e, e, ed) places the closed-loop poles at
-    -surface, -reaching and -integrator: with p(s) = s^3 + a2 s^2 + a1 s + a0, the return
-    difference identity gives p(s) p(-s) = -s^6 + q_vel s^4 - q_pos s^2 + q_int."""
+LQR_ZETA_MIN = 1.0 / math.sqrt(2.0)
+"""The least damping of the pair that ``lqr_weights_from_modes`` places: at or above it every
+integrator pole gives positive weights. (Below it only an integrator pole about as fast as the
+pair does, which the tuning leaves out.)"""
+
+
+def lqr_weights_from_modes(omega: Pair, zeta: Pair, integrator: Pair) -> LqrGains:
+    """The state weights (R = 1) whose LQR on (int e, e, ed) places the closed-loop poles at the
+    pair (omega, zeta) and at -integrator: with p(s) = s^3 + a2 s^2 + a1 s + a0, the return
+    difference identity gives p(s) p(-s) = -s^6 + q_vel s^4 - q_pos s^2 + q_int, so q_int = a0^2,
+    q_pos = omega^4 + (4 zeta^2 - 2) omega^2 c^2 and q_vel = (4 zeta^2 - 2) omega^2 + c^2 (c the
+    integrator pole), positive for zeta >= ``LQR_ZETA_MIN``."""
+    _check_modes("lqr", omega, zeta, integrator, LQR_ZETA_MIN)
     weights = []
-    for a, b, c in zip(surface, reaching, integrator, strict=True):
-        a2, a1, a0 = a + b + c, a * b + a * c + b * c, a * b * c
-        weights.append((a0**2, a1**2 - 2 * a0 * a2, a2**2 - 2 * a1))
+    for w, z, c in zip(omega, zeta, integrator, strict=True):
+        spread = max(4.0 * z * z - 2.0, 0.0)  # >= 0 at zeta >= 1/sqrt(2); max() only drops the rounding
+        weights.append(((w * w * c) ** 2, w**4 + spread * w * w * c * c, spread * w * w + c * c))
     (i0, p0, v0), (i1, p1, v1) = weights
     return LqrGains(q_int=(i0, i1), q_pos=(p0, p1), q_vel=(v0, v1))
+
+
+def lqr_weights_from_poles(surface: Pair, reaching: Pair, integrator: Pair) -> LqrGains:
+    """The state weights (R = 1) whose LQR on (int e, e, ed) places the closed-loop poles at
+    -surface, -reaching and -integrator (``lqr_weights_from_modes``)."""
+    return lqr_weights_from_modes(*modes_from_poles(surface, reaching), integrator)
 
 
 @dataclass(frozen=True)
@@ -253,7 +309,7 @@ def mpc_weights_from_poles(inertia: Pair, tau_max: Pair, surface: Pair, reaching
     return (position[0], position[1]), (velocity[0], velocity[1])
 
 
-_MPC_POSITION, _MPC_VELOCITY = mpc_weights_from_poles(_nominal_inertia(), _tau_max(), _SURFACE_RATE, _REACHING_RATE)
+_MPC_POSITION, _MPC_VELOCITY = mpc_weights_from_poles(nominal_inertia(), _tau_max(), _SURFACE_RATE, _REACHING_RATE)
 
 
 @dataclass(frozen=True)

@@ -41,7 +41,17 @@ import yaml
 from numpy.typing import NDArray
 
 from baselines import CONTROLLERS, ControllerGains, gains_from_dict
-from baselines.gains import MPC_MAX_HORIZON, MpcGains
+from baselines.gains import (
+    DESIGN_OMEGA,
+    DESIGN_ZETA,
+    INTEGRATOR_RATE,
+    LQR_ZETA_MIN,
+    MPC_MAX_HORIZON,
+    MpcGains,
+    ctc_from_modes,
+    lqr_weights_from_modes,
+    pid_from_modes,
+)
 from evaluation.episodes import episode_rows
 from evaluation.plots import pyplot, save_figure
 from evaluation.results import write_text_atomic
@@ -68,10 +78,10 @@ VALIDATION_SEEDS = TUNING_SEEDS
 HOLDOUT_SEEDS = TUNING_HOLDOUT_SEEDS
 STARTUP_TRIALS = 20
 """Random trials (after the start) before TPE models the objective."""
-RUNG_GAINS: dict[str, tuple[str, ...]] = {
-    "pid": ("observer.eps", "pid.kp", "pid.ki", "pid.kd"),
-    "ctc": ("observer.eps", "ctc.kp", "ctc.kd"),
-    "lqr": ("observer.eps", "lqr.q_int", "lqr.q_pos", "lqr.q_vel"),
+RUNG_COORDINATES: dict[str, tuple[str, ...]] = {
+    "pid": ("observer.eps", "pid.omega", "pid.zeta", "pid.integrator"),
+    "ctc": ("observer.eps", "ctc.omega", "ctc.zeta"),
+    "lqr": ("observer.eps", "lqr.omega", "lqr.zeta", "lqr.integrator"),
     "smc": ("observer.eps", "sliding.k1", "sliding.reaching", "sliding.phi", "sliding.switching"),
     "ntsmc": ("observer.eps", "sliding.k1", "sliding.k2", "sliding.gamma", "sliding.mu", "sliding.reaching",
               "sliding.phi", "sliding.switching"),
@@ -82,7 +92,13 @@ RUNG_GAINS: dict[str, tuple[str, ...]] = {
     "mpc": ("observer.eps", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
     "mpc_ndo": ("observer.eps", "ndo.gain", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
 }
-"""The gains each rung reads (pairs are tuned per joint); the rest of ``ControllerGains`` it ignores."""
+"""What each rung is searched over (pairs per joint): the gains it reads, except for the linear
+rungs, searched over their closed-loop poles (``MODES``); the rest of ``ControllerGains`` it ignores."""
+MODES = ("omega", "zeta", "integrator")
+"""The poles of a linear rung's error dynamics per joint: a pair of natural frequency omega [1/s]
+and damping zeta, and for integral action a real pole -integrator [1/s]. Searched instead of the
+gains: kp, ki and kd scale as omega^2, omega^3 and omega along one ridge, which a search over the
+gains climbs slowly; the poles are independent knobs."""
 
 
 @dataclass(frozen=True)
@@ -116,11 +132,11 @@ class Dimension:
 
 def search_space(rung: str, scenario: Scenario) -> list[Dimension]:
     """The rung's dimensions under the common rules, with their principled starts."""
-    if rung not in RUNG_GAINS:
-        raise ValueError(f"unknown rung {rung!r}; valid: {', '.join(RUNG_GAINS)}")
-    defaults = ControllerGains().to_dict()
+    if rung not in RUNG_COORDINATES:
+        raise ValueError(f"unknown rung {rung!r}; valid: {', '.join(RUNG_COORDINATES)}")
+    defaults = design_start()
     dims = []
-    for path in RUNG_GAINS[rung]:
+    for path in RUNG_COORDINATES[rung]:
         group, key = path.split(".")
         value = defaults[group][key]
         for j, start in (enumerate(value) if isinstance(value, (list, tuple)) else [(None, value)]):
@@ -133,6 +149,16 @@ def search_space(rung: str, scenario: Scenario) -> list[Dimension]:
     return dims
 
 
+def design_start() -> dict[str, dict[str, Any]]:
+    """The principled start of every coordinate: the design-rule gains (``ControllerGains``'
+    defaults) and the design poles of the linear rungs, which give those defaults."""
+    start = ControllerGains().to_dict()
+    poles = {"omega": list(DESIGN_OMEGA), "zeta": list(DESIGN_ZETA), "integrator": list(INTEGRATOR_RATE)}
+    for group in ("pid", "ctc", "lqr"):
+        start[group] = {key: poles[key] for key in MODES if f"{group}.{key}" in RUNG_COORDINATES[group]}
+    return start
+
+
 def _clamped(dim: Dimension, scenario: Scenario) -> Dimension:
     """``dim`` within the law's hard limits, which then mark that side as hard."""
     low, high, hard_low, hard_high = float(dim.low), float(dim.high), False, False
@@ -140,6 +166,8 @@ def _clamped(dim: Dimension, scenario: Scenario) -> Dimension:
         low, hard_low = 2.0 * scenario.control_dt, True
     elif dim.name == "ndo.gain" and high >= 0.45 / scenario.control_dt:  # and L < 0.5 / control period
         high, hard_high = 0.45 / scenario.control_dt, True
+    elif dim.name.startswith("lqr.zeta.") and low <= LQR_ZETA_MIN:  # the weights stay positive
+        low, hard_low = LQR_ZETA_MIN, True
     elif dim.name == "mpc.horizon":  # at least one solve period, at most the compute budget's
         if low <= MpcGains().solve_period:
             low, hard_low = MpcGains().solve_period, True
@@ -167,15 +195,28 @@ def widened(dims: list[Dimension], best: dict[str, float], scenario: Scenario) -
 
 
 def gains_of(params: dict[str, float], rung: str) -> dict[str, Any]:
-    """Trial parameters -> the nested gains mapping of the rung's fields."""
+    """Trial parameters -> the nested gains mapping of the rung's fields (a linear rung's poles
+    turned into its gains)."""
     nested: dict[str, dict[str, Any]] = {}
-    for path in RUNG_GAINS[rung]:
+    for path in RUNG_COORDINATES[rung]:
         group, key = path.split(".")
         if path in params:
             nested.setdefault(group, {})[key] = float(params[path])
         else:
-            nested.setdefault(group, {})[key] = [float(params[f"{path}.0"]), float(params[f"{path}.1"])]
-    return nested
+            nested.setdefault(group, {})[key] = (float(params[f"{path}.0"]), float(params[f"{path}.1"]))
+    for group, (place, fields) in PLACED_GAINS.items():
+        if group in nested:
+            placed = dataclasses.asdict(place(**nested[group]))
+            nested[group] = {key: placed[key] for key in fields}
+    return {group: {key: list(v) if isinstance(v, tuple) else v for key, v in values.items()}
+            for group, values in nested.items()}
+
+
+PLACED_GAINS: dict[str, tuple[Any, tuple[str, ...]]] = {
+    "pid": (pid_from_modes, ("kp", "ki", "kd")), "ctc": (ctc_from_modes, ("kp", "kd")),
+    "lqr": (lqr_weights_from_modes, ("q_int", "q_pos", "q_vel"))}
+"""What places a linear rung's gains from its poles, and the gains it sets (LQR's R stays 1:
+only Q / R matters)."""
 
 
 def score(rows: list[dict[str, Any]]) -> dict[str, float]:
@@ -214,8 +255,8 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = TUNING
     held-out seeds (``vs_shipped``)."""
     import optuna
 
-    if rung not in CONTROLLERS or rung not in RUNG_GAINS:
-        raise ValueError(f"unknown rung {rung!r}; tune one of: {', '.join(RUNG_GAINS)}")
+    if rung not in CONTROLLERS or rung not in RUNG_COORDINATES:
+        raise ValueError(f"unknown rung {rung!r}; tune one of: {', '.join(RUNG_COORDINATES)}")
     if trials < 1:
         raise ValueError(f"--trials must be >= 1, got {trials}")
     if method not in METHODS:
@@ -289,6 +330,13 @@ def _open_stage(rdb: Any, name: str, directions: list[Any], sampler: Any, record
     return study
 
 
+def _check_coordinates(where: str, name: str, stored: list[str], dims: list[Dimension]) -> None:
+    """Refuse a study kept from a version that searched the rung over other coordinates."""
+    if sorted(stored) != sorted(d.name for d in dims):
+        raise ValueError(f"{where}: study {name!r} searches {', '.join(sorted(stored))}, not this version's "
+                         f"{', '.join(sorted(d.name for d in dims))}; use another --out or --storage")
+
+
 def _ranges_attr(dims: list[Dimension]) -> list[list[Any]]:
     return [list(dataclasses.astuple(d)) for d in dims]
 
@@ -318,6 +366,7 @@ def _tpe_search(rdb: Any, base: str, initial: list[Dimension], sc: Scenario, tri
         study = _open_stage(rdb, _stage_name(base, stage), list(directions), sampler, recorded, where, out,
                             initial if stage == 0 else None)
         dims = [Dimension(*row) for row in study.user_attrs["ranges"]]
+        _check_coordinates(where, _stage_name(base, stage), [d.name for d in dims], initial)
         moved: list[list[Dimension]] = []
 
         def objective(trial: Any, dims: list[Dimension] = dims) -> Any:
@@ -387,6 +436,8 @@ def _cma_search(rdb: Any, name: str, dims: list[Dimension], trials: int, evaluat
                         out)
     stored = sorted(study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,)),
                     key=lambda t: t.number)
+    if stored:
+        _check_coordinates(where, name, list(stored[0].params), dims)
     dists = _distributions(dims)
     es = cma.CMAEvolutionStrategy([d.position(d.start) for d in dims], CMA_SIGMA,
                                   {"bounds": [0.0, 1.0], "seed": sampler_seed + 1, "verbose": -9})
@@ -543,6 +594,7 @@ def _write_outputs(study: Any, rung: str, sc: Scenario, dims: list[Dimension], o
         "binding": binding(dims, best.params),
         "last_third_improvement": last_third_improvement(objective),
         "start": start, "best": gains, "best_trial": best.number,
+        "start_params": {d.name: d.start for d in dims}, "best_params": dict(best.params),
         "validation": {k: best.user_attrs[k] for k in ("objective", "nrmse", "chattering", "failures")},
         "start_validation": None if start_trial is None else {
             k: start_trial.user_attrs[k] for k in ("objective", "nrmse", "chattering", "failures")},

@@ -34,7 +34,7 @@ from agents.registry import PRETRAINED_DESCRIPTIONS, PRETRAINED_DIR
 from agents.weights import DESCRIPTION_FILE
 from baselines.gains import TUNED_DIR, load_gains
 from evaluation.results import write_text_atomic
-from evaluation.tuning import RUNG_GAINS
+from evaluation.tuning import RUNG_COORDINATES
 from experiments.learned import evaluate_family, median_run
 from experiments.learning_curves import families_from
 from experiments.protocol import AGENT_TEST_SEED, RUNS
@@ -94,8 +94,8 @@ def main() -> None:
     gains = steps.add_parser("gains", help="install the tuned gains into baselines/tuned/")
     gains.add_argument("--from", dest="tuned", type=Path, default=Path("results/tuning"),
                        help="the tuning's --out folder (default results/tuning)")
-    gains.add_argument("--rungs", default=",".join(RUNG_GAINS),
-                       help=f"comma-separated (default {','.join(RUNG_GAINS)})")
+    gains.add_argument("--rungs", default=",".join(RUNG_COORDINATES),
+                       help=f"comma-separated (default {','.join(RUNG_COORDINATES)})")
     agent = steps.add_parser("agent", help="choose a family's median run on the test seeds and install it")
     agent.add_argument("name", help=f"the shipped agent: {', '.join(PRETRAINED_DESCRIPTIONS)}")
     agent.add_argument("runs", help="a glob of the family's run folders (quoted)")
@@ -114,9 +114,9 @@ def main() -> None:
         return
     if args.step == "gains":
         rungs = [r for r in args.rungs.split(",") if r]
-        unknown = sorted(set(rungs) - set(RUNG_GAINS))
+        unknown = sorted(set(rungs) - set(RUNG_COORDINATES))
         if unknown or not rungs:
-            parser.error(f"--rungs: {', '.join(unknown) or 'none given'}; valid: {', '.join(RUNG_GAINS)}")
+            parser.error(f"--rungs: {', '.join(unknown) or 'none given'}; valid: {', '.join(RUNG_COORDINATES)}")
         try:
             installed = install_gains(args.tuned, rungs)
         except ValueError as error:

@@ -29,7 +29,8 @@ from evaluation.tuning import (
     EDGE_FRACTION,
     GAMMA_RANGE,
     MAX_WIDENINGS,
-    RUNG_GAINS,
+    PLACED_GAINS,
+    RUNG_COORDINATES,
     WIDEN_DECADES,
     evaluate_gains,
     last_third_improvement,
@@ -139,9 +140,14 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
         "run through the same evaluation path as the benchmark.",
         "- **Start**: trial 0 is the principled start, the design-rule gains of `baselines/gains.py` (the "
         "procedure below).",
-        f"- **Ranges**: every gain the rung reads, per joint, log-uniform over {DECADES:g} decades each way of its "
+        "- **Coordinates**: the gains the rung reads, except for the linear rungs (pid, ctc, lqr), searched over "
+        "the poles of their error dynamics per joint: a pair's natural frequency omega and damping zeta, and the "
+        "integrator's real pole where there is integral action (their gains scale as omega, omega^2 and "
+        "omega^3 along one ridge, which a search over the gains climbs slowly).",
+        f"- **Ranges**: every coordinate, per joint, log-uniform over {DECADES:g} decades each way of its "
         f"start; the terminal exponent uniform in {list(GAMMA_RANGE)}; the observer's eps at least 2 control "
-        "periods and the NDO's L below 0.45 / control period (their explicit Euler limits). A range does not "
+        "periods and the NDO's L below 0.45 / control period (their explicit Euler limits); LQR's zeta at least "
+        "1/sqrt(2), where its weights stay positive for any integrator pole. A range does not "
         f"decide the result: when the best trial sits within {EDGE_FRACTION:.0%} (in log space) of an edge that "
         f"is not one of those hard limits, that side widens by {WIDEN_DECADES:g} decade (at most {MAX_WIDENINGS} "
         "times) and the search goes on with every trial so far.",
@@ -210,15 +216,13 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
         lines.append("")
     lines += ["## The tuned gains and their ranges", ""]
     for rung, s in single.items():
-        lines += [f"### {rung}", "", "| gain | start | range | tuned |", "|---|---|---|---|"]
+        lines += [f"### {rung}", "", "| searched | start | range | tuned |", "|---|---|---|---|"]
         for name, (low, high, kind) in s["ranges"].items():
-            group, key, *joint = name.split(".")
-            start = s["start"][group][key]
-            tuned = s["best"][group][key]
-            if joint:
-                start, tuned = start[int(joint[0])], tuned[int(joint[0])]
-            lines.append(f"| {name} | {_gain_cell(start)} | [{low:.3g}, {high:.3g}] {kind} | {_gain_cell(tuned)}"
-                         f"{_edge(name, s['binding'])} |")
+            lines.append(f"| {name} | {_gain_cell(s['start_params'][name])} | [{low:.3g}, {high:.3g}] {kind} | "
+                         f"{_gain_cell(s['best_params'][name])}{_edge(name, s['binding'])} |")
+        if rung in PLACED_GAINS:
+            placed = ", ".join(f"{rung}.{key} = {_gain_cell(v)}" for key, v in s["best"][rung].items())
+            lines.append(f"\nThe gains these poles place: {placed}.")
         lines.append("")
     if pareto:
         lines += ["## RMSE against chattering: the fronts", "",
@@ -242,9 +246,9 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
               "2. **Observers faster than the loop.** The high-gain observer's double pole sqrt(a2)/eps is several "
               "times the fastest control pole; the disturbance observer's rate L sits between the two.",
               "3. **The rest of the ladder shares these poles.** CTC's kp = K1 K, kd = K1 + K; the PID places "
-              "them on the nominal inertia with a slow third integrator pole (`baselines.gains.pid_from_poles`); "
-              "LQR's weights place the same three poles through the return difference identity "
-              "(`baselines.gains.lqr_weights_from_poles`); "
+              "them on the nominal inertia with a slow third integrator pole (`baselines.gains.pid_from_modes`, "
+              "the pair -K1, -K as omega = sqrt(K1 K), zeta = (K1 + K) / (2 omega)); LQR's weights place the "
+              "same three poles through the return difference identity (`baselines.gains.lqr_weights_from_modes`); "
               "the fixed switching gain of smc, ntsmc and ntsmc_ndo is about twice the design case's M0^-1 d.", ""]
     return "\n".join(lines)
 
@@ -262,7 +266,7 @@ def main() -> None:
     parser.add_argument("--trials", type=int, default=TUNING_TRIALS)
     parser.add_argument("--pareto-trials", type=int, default=100)
     parser.add_argument("--check-trials", type=int, default=150, help="the second search's budget (0: none)")
-    parser.add_argument("--rungs", default=",".join(RUNG_GAINS), help="comma-separated (default: every rung)")
+    parser.add_argument("--rungs", default=",".join(RUNG_COORDINATES), help="comma-separated (default: every rung)")
     parser.add_argument("--out", type=Path, default=Path("results/tuning"))
     parser.add_argument("--install", action="store_true", help="then install the tuned gains into baselines/tuned/ "
                         "(python -m experiments.release gains)")

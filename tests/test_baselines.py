@@ -13,8 +13,11 @@ from baselines.gains import (
     ControllerGains,
     ObserverGains,
     SlidingGains,
+    ctc_from_modes,
     ctc_from_poles,
     gains_from_dict,
+    nominal_inertia,
+    pid_from_modes,
     pid_from_poles,
 )
 from baselines.kernel import beta
@@ -250,6 +253,20 @@ def test_gains_load_from_yaml(tmp_path) -> None:  # type: ignore[no-untyped-def]
     controller = make_controller("antsmc_ndo", "nominal", gains=path)
     assert controller.gains.sliding.phi == (0.02, 0.05) and controller.gains.adaptive.eta == 5.0
     assert controller.gains.sliding.k1 == SlidingGains().k1  # the rest keeps its defaults
+
+
+@pytest.mark.parametrize(("omega", "zeta", "integrator"), [((30.0, 100.0), (0.5, 0.4), (10.0, 0.2)),
+                                                         ((9.0, 12.0), (1.0, 2.5), (2.0, 2.0))])
+def test_pid_and_ctc_from_modes_place_the_pair_and_the_integrator_pole(omega, zeta, integrator) -> None:  # type: ignore[no-untyped-def]
+    inertia = nominal_inertia()
+    pid, ctc = pid_from_modes(omega, zeta, integrator), ctc_from_modes(omega, zeta)
+    for j in range(2):
+        pair = [1.0, 2 * zeta[j] * omega[j], omega[j] ** 2]
+        np.testing.assert_allclose(np.array([inertia[j], pid.kd[j], pid.kp[j], pid.ki[j]]) / inertia[j],
+                                   np.polymul(pair, [1.0, integrator[j]]), rtol=1e-12)
+        np.testing.assert_allclose([1.0, ctc.kd[j], ctc.kp[j]], pair, rtol=1e-12)
+    with pytest.raises(ValueError, match=r"pid\.zeta\[0\] must be in \(0, inf\]"):
+        pid_from_modes(omega, (0.0, 1.0), integrator)
 
 
 def test_default_ladder_gains_share_the_sliding_poles() -> None:

@@ -8,7 +8,14 @@ import pytest
 
 from baselines import layout as B
 from baselines import make_controller
-from baselines.gains import LqrGains, lqr_feedback, lqr_weights_from_poles, pid_from_poles
+from baselines.gains import (
+    LQR_ZETA_MIN,
+    LqrGains,
+    lqr_feedback,
+    lqr_weights_from_modes,
+    lqr_weights_from_poles,
+    pid_from_poles,
+)
 from pipe_robot_env import OBS
 from pipe_robot_env.dynamics import gravity_vector, mass_matrix
 from pipe_robot_env.params import RobotParams
@@ -33,7 +40,23 @@ def test_the_design_rule_weights_place_the_pid_design_poles() -> None:
     for j in range(2):
         poles = np.sort(np.roots(closed_loop_poly(gains, j)).real)
         np.testing.assert_allclose(poles, np.sort([-surface[j], -reaching[j], -integrator[j]]), rtol=1e-6)
-    assert LqrGains() == gains  # the shipped defaults are these weights
+    defaults = LqrGains()  # the shipped defaults are these weights
+    for name in ("q_int", "q_pos", "q_vel", "r"):
+        np.testing.assert_allclose(getattr(defaults, name), getattr(gains, name), rtol=1e-12)
+
+
+@pytest.mark.parametrize(("zeta", "integrator"), [(LQR_ZETA_MIN, 1e-4), (0.8, 0.1), (1.0, 5.0), (3.0, 40.0)])
+def test_the_weights_from_modes_place_a_damped_pair_and_the_integrator_pole(zeta: float, integrator: float) -> None:
+    omega = (40.0, 90.0)
+    gains = lqr_weights_from_modes(omega, (zeta, zeta), (integrator, 2 * integrator))
+    for j in range(2):
+        expected = np.polymul([1.0, 2 * zeta * omega[j], omega[j] ** 2], [1.0, (1 + j) * integrator])
+        np.testing.assert_allclose(closed_loop_poly(gains, j), expected, rtol=1e-6)
+
+
+def test_a_pair_less_damped_than_the_weights_allow_is_refused_by_name() -> None:
+    with pytest.raises(ValueError, match=r"lqr\.zeta\[1\] must be in \[0\.707107, inf\], got 0\.6"):
+        lqr_weights_from_modes((10.0, 10.0), (0.8, 0.6), (1.0, 1.0))
 
 
 @pytest.mark.parametrize("seed", range(5))

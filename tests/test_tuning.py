@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import sqlite3
@@ -10,16 +11,27 @@ import numpy as np
 import pytest
 
 from baselines import ControllerGains, make_controller
-from baselines.gains import MPC_MAX_HORIZON, MpcGains
+from baselines.gains import (
+    DESIGN_OMEGA,
+    LQR_ZETA_MIN,
+    MPC_MAX_HORIZON,
+    MpcGains,
+    ctc_from_modes,
+    lqr_weights_from_modes,
+    pid_from_modes,
+)
 from evaluation.cli import main
 from evaluation.results import read_results
 from evaluation.tuning import (
     DECADES,
     GAMMA_RANGE,
     MAX_WIDENINGS,
-    RUNG_GAINS,
+    MODES,
+    RUNG_COORDINATES,
     Dimension,
     binding,
+    design_start,
+    gains_of,
     last_third_improvement,
     plot_fronts,
     search_space,
@@ -31,9 +43,9 @@ from pipe_robot_env.presets import get_preset
 TINY = get_preset("randomized").replace(episode_time=0.3)
 
 
-@pytest.mark.parametrize("rung", list(RUNG_GAINS))
-def test_every_gain_starts_spanning_two_decades_each_way_of_its_design_rule_start(rung: str) -> None:
-    defaults = ControllerGains().to_dict()
+@pytest.mark.parametrize("rung", list(RUNG_COORDINATES))
+def test_every_coordinate_starts_spanning_two_decades_each_way_of_its_design_rule_start(rung: str) -> None:
+    defaults = design_start()
     span = 10**DECADES
     assert span == 100.0
     for dim in search_space(rung, TINY):
@@ -53,8 +65,34 @@ def test_every_gain_starts_spanning_two_decades_each_way_of_its_design_rule_star
             assert (dim.low, dim.high) == (max(dim.start / span, MpcGains().solve_period),
                                            min(dim.start * span, MPC_MAX_HORIZON))
             assert dim.hard_low and dim.hard_high
+        elif rung == "lqr" and key == "zeta":  # its weights stay positive for any integrator pole
+            assert (dim.low, dim.high) == (LQR_ZETA_MIN, dim.start * span) and dim.hard_low and not dim.hard_high
         else:
             assert dim.log and math.isclose(dim.high / dim.low, span**2) and not (dim.hard_low or dim.hard_high)
+
+
+@pytest.mark.parametrize("rung", ["pid", "ctc", "lqr"])
+def test_a_linear_rung_starts_at_its_design_rule_gains_and_its_poles_place_the_gains(rung: str) -> None:
+    dims = search_space(rung, TINY)
+    start = gains_of({d.name: d.start for d in dims}, rung)
+    defaults = ControllerGains().to_dict()
+    for key, value in start[rung].items():
+        np.testing.assert_allclose(value, defaults[rung][key], rtol=1e-12)
+    # away from the start: the gains are the rung's own placing of the same poles
+    params = {d.name: d.value_at(0.3 + 0.1 * k) for k, d in enumerate(dims)}
+    placed = gains_of(params, rung)[rung]
+    poles = {key: tuple(params[f"{rung}.{key}.{j}"] for j in range(2)) for key in MODES
+             if f"{rung}.{key}.0" in params}
+    place = {"pid": pid_from_modes, "ctc": ctc_from_modes, "lqr": lqr_weights_from_modes}[rung]
+    assert placed == {key: list(value) for key, value in dataclasses.asdict(place(**poles)).items() if key in placed}
+    assert set(placed) == set(start[rung])
+
+
+def test_a_study_kept_over_other_coordinates_is_refused_not_resumed(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    tune("smc", TINY, tmp_path, trials=1, seeds=(0,), holdout=(), progress=False)
+    monkeypatch.setitem(RUNG_COORDINATES, "smc", tuple(p for p in RUNG_COORDINATES["smc"] if p != "sliding.phi"))
+    with pytest.raises(ValueError, match=r"searches .*sliding\.phi\.0.*not this version's"):
+        tune("smc", TINY, tmp_path, trials=2, seeds=(0,), holdout=(), progress=False)
 
 
 def test_a_binding_side_widens_by_a_decade_unless_it_is_a_hard_limit() -> None:
@@ -79,11 +117,11 @@ def test_a_binding_side_widens_by_a_decade_unless_it_is_a_hard_limit() -> None:
 
 
 def test_widening_stops_after_its_limit_and_the_side_is_reported_as_binding() -> None:
-    dims = [Dimension("pid.kp.0", 10.0, 1000.0, True, 100.0)]
+    dims = [Dimension("pid.omega.0", 10.0, 1000.0, True, 100.0)]
     for _ in range(MAX_WIDENINGS + 2):
-        dims = widened(dims, {"pid.kp.0": dims[0].high}, TINY)
+        dims = widened(dims, {"pid.omega.0": dims[0].high}, TINY)
     assert dims[0].high == pytest.approx(100.0 * 10 ** (DECADES + MAX_WIDENINGS))
-    assert binding(dims, {"pid.kp.0": dims[0].high}) == {"pid.kp.0": "high"}
+    assert binding(dims, {"pid.omega.0": dims[0].high}) == {"pid.omega.0": "high"}
 
 
 def test_the_last_third_improvement_is_read_off_the_best_so_far() -> None:
@@ -94,7 +132,7 @@ def test_the_last_third_improvement_is_read_off_the_best_so_far() -> None:
 
 
 def test_the_rungs_share_the_rules_and_differ_only_in_what_they_read() -> None:
-    pairs = {name: len(search_space(name, TINY)) for name in RUNG_GAINS}
+    pairs = {name: len(search_space(name, TINY)) for name in RUNG_COORDINATES}
     assert pairs == {"pid": 7, "ctc": 5, "lqr": 7, "smc": 9, "ntsmc": 13, "ntsmc_ndo": 14, "antsmc_ndo": 13,
                      "mpc": 8, "mpc_ndo": 9}
 
@@ -172,17 +210,18 @@ def test_evaluate_takes_gains_files_per_rung(tmp_path, capsys) -> None:  # type:
         assert message in err and len(err.splitlines()) == 1
 
 
-def _toward_large_kp(rung, gains, scenario, seeds):  # type: ignore[no-untyped-def]
-    """A stand-in objective whose optimum (axial kp = 1e6) lies past the initial range's top."""
-    kp = (gains or {}).get("pid", {}).get("kp", [1.0])[0]
-    value = abs(math.log10(kp) - 6.0) + 0.01
+def _toward_fast_axial_pair(rung, gains, scenario, seeds):  # type: ignore[no-untyped-def]
+    """A stand-in objective whose optimum (CTC's axial omega = sqrt(kp) = 1e4) lies past the
+    initial range's top."""
+    kp = (gains or {}).get("ctc", {}).get("kp", [1.0])[0]
+    value = abs(0.5 * math.log10(kp) - 4.0) + 0.01
     return {"nrmse": value, "chattering": 0.0, "objective": value, "failures": 0}
 
 
 def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_large_kp)
+    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_fast_axial_pair)
     common = {"seeds": (0,), "holdout": (1,), "progress": False}
-    summary = tune("pid", TINY, tmp_path / "a", trials=60, **common)
+    summary = tune("ctc", TINY, tmp_path / "a", trials=60, **common)
     assert summary["trials"] == 60 and len(_trials(tmp_path / "a")) == 61
     # the compute: every stage's own trials (a widening's copies of the trials before it take none)
     with sqlite3.connect(f"file:{tmp_path / 'a' / 'study.db'}?mode=ro", uri=True) as db:
@@ -191,24 +230,26 @@ def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_pat
             "WHERE state = 'COMPLETE' GROUP BY study_id ORDER BY study_id")]
     assert len(per_stage) >= 2 and summary["trial_seconds"] == pytest.approx(sum(per_stage), rel=1e-3)
     assert summary["widened_at"] and all(21 <= at < 60 for at in summary["widened_at"])  # after the random start
-    low, high, _ = summary["ranges"]["pid.kp.0"]
-    decades = round(math.log10(high / (1682.0 * 100)))  # other sides may bind too: the objective ignores them
-    assert 1 <= decades <= len(summary["widened_at"]) and high == pytest.approx(1682.0 * 100 * 10**decades)
-    assert summary["best"]["pid"]["kp"][0] > 1682.0 * 100  # found past the initial range
+    top = DESIGN_OMEGA[0] * 100
+    low, high, _ = summary["ranges"]["ctc.omega.0"]
+    decades = round(math.log10(high / top))  # other sides may bind too: the objective ignores them
+    assert 1 <= decades <= len(summary["widened_at"]) and high == pytest.approx(top * 10**decades)
+    assert summary["best_params"]["ctc.omega.0"] > top  # found past the initial range
+    assert summary["best"]["ctc"]["kp"][0] == pytest.approx(summary["best_params"]["ctc.omega.0"] ** 2)
     assert [int(r.split(",")[0]) for r in _trials(tmp_path / "a")[1:]] == list(range(60))
     # a second run of the same study only reads it; a fresh one of the same seed is the same
-    again = tune("pid", TINY, tmp_path / "a", trials=60, **common)
+    again = tune("ctc", TINY, tmp_path / "a", trials=60, **common)
     assert again["best"] == summary["best"] and again["widened_at"] == summary["widened_at"]
-    tune("pid", TINY, tmp_path / "b", trials=60, **common)
+    tune("ctc", TINY, tmp_path / "b", trials=60, **common)
     assert _trials(tmp_path / "b") == _trials(tmp_path / "a")
 
 
 def test_a_cma_search_resumed_ends_where_an_uninterrupted_one_does(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_large_kp)
+    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_fast_axial_pair)
     common = {"seeds": (0,), "holdout": (1,), "progress": False, "method": "cma"}
-    whole = tune("pid", TINY, tmp_path / "whole", trials=25, **common)
-    tune("pid", TINY, tmp_path / "cut", trials=11, **common)  # stopped mid-generation
-    resumed = tune("pid", TINY, tmp_path / "cut", trials=25, **common)
+    whole = tune("ctc", TINY, tmp_path / "whole", trials=25, **common)
+    tune("ctc", TINY, tmp_path / "cut", trials=11, **common)  # stopped mid-generation
+    resumed = tune("ctc", TINY, tmp_path / "cut", trials=25, **common)
     assert _trials(tmp_path / "cut") == _trials(tmp_path / "whole") and resumed["best"] == whole["best"]
     assert whole["validation"]["objective"] < whole["start_holdout"]["objective"]  # it searched
     assert whole["method"] == "cma" and whole["start_validation"] is None

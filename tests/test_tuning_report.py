@@ -28,10 +28,16 @@ def test_the_page_marks_the_converged_budgets() -> None:
                       "holdout": {"objective": 1.5, "nrmse": 1.0, "chattering": 5.0, "failures": 0},
                       "start_validation": {"objective": 3.0}, "shipped_holdout": {"objective": 2.0},
                       "binding": {}, "ranges": {}, "last_third_improvement": 0.004, "widened_at": [],
-                      "trial_seconds": 60.0, "validation_seeds": [0, 19], "holdout_seeds": [20, 39]}}
+                      "trial_seconds": 60.0, "validation_seeds": [0, 19], "holdout_seeds": [20, 39],
+                      "start_params": {"pid.omega.0": 9.0}, "best_params": {"pid.omega.0": 30.0},
+                      "best": {"pid": {"kp": [1.0, 2.0], "ki": [3.0, 4.0], "kd": [5.0, 6.0]}}}}
+    single["pid"]["ranges"] = {"pid.omega.0": [0.09, 900.0, "log"]}
     page = tuning.report(single, {}, {}, 600, 0, by_budget={"pid": row})
     assert "| rung | 300 trials | 600 trials |" in page
     assert "| pid | 1.6, 8% | 1.5, **0.4%** |" in page
+    # a linear rung's table holds the poles searched, then the gains they place
+    assert "| pid.omega.0 | 9 | [0.09, 900] log | 30 |" in page
+    assert "The gains these poles place: pid.kp = (1, 2), pid.ki = (3, 4), pid.kd = (5, 6)." in page
 
 
 def test_a_rung_that_passes_then_fails_the_test_is_named() -> None:
