@@ -48,7 +48,6 @@ from baselines.gains import (
     LQR_ZETA_MIN,
     MPC_MAX_HORIZON,
     MpcGains,
-    ctc_from_modes,
     lqr_weights_from_modes,
     pid_from_modes,
 )
@@ -80,7 +79,7 @@ STARTUP_TRIALS = 20
 """Random trials (after the start) before TPE models the objective."""
 RUNG_COORDINATES: dict[str, tuple[str, ...]] = {
     "pid": ("observer.eps", "pid.omega", "pid.zeta", "pid.integrator"),
-    "ctc": ("observer.eps", "ctc.omega", "ctc.zeta"),
+    "ctc": ("observer.eps", "ctc.kp", "ctc.kd"),
     "lqr": ("observer.eps", "lqr.omega", "lqr.zeta", "lqr.integrator"),
     "smc": ("observer.eps", "sliding.k1", "sliding.reaching", "sliding.phi", "sliding.switching"),
     "ntsmc": ("observer.eps", "sliding.k1", "sliding.k2", "sliding.gamma", "sliding.mu", "sliding.reaching",
@@ -92,13 +91,15 @@ RUNG_COORDINATES: dict[str, tuple[str, ...]] = {
     "mpc": ("observer.eps", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
     "mpc_ndo": ("observer.eps", "ndo.gain", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
 }
-"""What each rung is searched over (pairs per joint): the gains it reads, except for the linear
-rungs, searched over their closed-loop poles (``MODES``); the rest of ``ControllerGains`` it ignores."""
+"""What each rung is searched over (pairs per joint): the gains it reads, except for the rungs
+with integral action, searched over their closed-loop poles (``MODES``); the rest of
+``ControllerGains`` it ignores."""
 MODES = ("omega", "zeta", "integrator")
-"""The poles of a linear rung's error dynamics per joint: a pair of natural frequency omega [1/s]
-and damping zeta, and for integral action a real pole -integrator [1/s]. Searched instead of the
-gains: kp, ki and kd scale as omega^2, omega^3 and omega along one ridge, which a search over the
-gains climbs slowly; the poles are independent knobs."""
+"""The poles of the error dynamics per joint of a rung with integral action (pid, lqr): a pair of
+natural frequency omega [1/s] and damping zeta, and a real pole -integrator [1/s]. Searched
+instead of the gains: kp, ki and kd scale as omega^2, omega^3 and omega along one ridge, which a
+search over the gains climbs slowly (neither rung converged in 1500 trials over its gains); the
+poles are independent knobs."""
 
 
 @dataclass(frozen=True)
@@ -151,11 +152,11 @@ def search_space(rung: str, scenario: Scenario) -> list[Dimension]:
 
 def design_start() -> dict[str, dict[str, Any]]:
     """The principled start of every coordinate: the design-rule gains (``ControllerGains``'
-    defaults) and the design poles of the linear rungs, which give those defaults."""
+    defaults) and the design poles of pid and lqr, which give their defaults."""
     start = ControllerGains().to_dict()
     poles = {"omega": list(DESIGN_OMEGA), "zeta": list(DESIGN_ZETA), "integrator": list(INTEGRATOR_RATE)}
-    for group in ("pid", "ctc", "lqr"):
-        start[group] = {key: poles[key] for key in MODES if f"{group}.{key}" in RUNG_COORDINATES[group]}
+    for group in PLACED_GAINS:
+        start[group] = {key: poles[key] for key in MODES}
     return start
 
 
@@ -195,8 +196,8 @@ def widened(dims: list[Dimension], best: dict[str, float], scenario: Scenario) -
 
 
 def gains_of(params: dict[str, float], rung: str) -> dict[str, Any]:
-    """Trial parameters -> the nested gains mapping of the rung's fields (a linear rung's poles
-    turned into its gains)."""
+    """Trial parameters -> the nested gains mapping of the rung's fields (poles turned into the
+    gains they place)."""
     nested: dict[str, dict[str, Any]] = {}
     for path in RUNG_COORDINATES[rung]:
         group, key = path.split(".")
@@ -213,10 +214,9 @@ def gains_of(params: dict[str, float], rung: str) -> dict[str, Any]:
 
 
 PLACED_GAINS: dict[str, tuple[Any, tuple[str, ...]]] = {
-    "pid": (pid_from_modes, ("kp", "ki", "kd")), "ctc": (ctc_from_modes, ("kp", "kd")),
-    "lqr": (lqr_weights_from_modes, ("q_int", "q_pos", "q_vel"))}
-"""What places a linear rung's gains from its poles, and the gains it sets (LQR's R stays 1:
-only Q / R matters)."""
+    "pid": (pid_from_modes, ("kp", "ki", "kd")), "lqr": (lqr_weights_from_modes, ("q_int", "q_pos", "q_vel"))}
+"""What places a rung's gains from its poles, and the gains it sets (LQR's R stays 1: only
+Q / R matters)."""
 
 
 def score(rows: list[dict[str, Any]]) -> dict[str, float]:

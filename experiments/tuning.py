@@ -140,10 +140,10 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
         "run through the same evaluation path as the benchmark.",
         "- **Start**: trial 0 is the principled start, the design-rule gains of `baselines/gains.py` (the "
         "procedure below).",
-        "- **Coordinates**: the gains the rung reads, except for the linear rungs (pid, ctc, lqr), searched over "
-        "the poles of their error dynamics per joint: a pair's natural frequency omega and damping zeta, and the "
-        "integrator's real pole where there is integral action (their gains scale as omega, omega^2 and "
-        "omega^3 along one ridge, which a search over the gains climbs slowly).",
+        "- **Coordinates**: the gains the rung reads, except for the rungs with integral action (pid, lqr), "
+        "searched over the poles of their error dynamics per joint: a pair's natural frequency omega and damping "
+        "zeta, and the integrator's real pole (their gains scale as omega, omega^2 and omega^3 along one ridge, "
+        "which a search over the gains climbs slowly: neither converged in 1500 trials over its gains).",
         f"- **Ranges**: every coordinate, per joint, log-uniform over {DECADES:g} decades each way of its "
         f"start; the terminal exponent uniform in {list(GAMMA_RANGE)}; the observer's eps at least 2 control "
         "periods and the NDO's L below 0.45 / control period (their explicit Euler limits); LQR's zeta at least "

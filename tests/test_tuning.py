@@ -12,11 +12,9 @@ import pytest
 
 from baselines import ControllerGains, make_controller
 from baselines.gains import (
-    DESIGN_OMEGA,
     LQR_ZETA_MIN,
     MPC_MAX_HORIZON,
     MpcGains,
-    ctc_from_modes,
     lqr_weights_from_modes,
     pid_from_modes,
 )
@@ -71,8 +69,8 @@ def test_every_coordinate_starts_spanning_two_decades_each_way_of_its_design_rul
             assert dim.log and math.isclose(dim.high / dim.low, span**2) and not (dim.hard_low or dim.hard_high)
 
 
-@pytest.mark.parametrize("rung", ["pid", "ctc", "lqr"])
-def test_a_linear_rung_starts_at_its_design_rule_gains_and_its_poles_place_the_gains(rung: str) -> None:
+@pytest.mark.parametrize("rung", ["pid", "lqr"])
+def test_a_rung_searched_over_poles_starts_at_its_design_rule_gains_and_its_poles_place_the_gains(rung: str) -> None:
     dims = search_space(rung, TINY)
     start = gains_of({d.name: d.start for d in dims}, rung)
     defaults = ControllerGains().to_dict()
@@ -83,7 +81,7 @@ def test_a_linear_rung_starts_at_its_design_rule_gains_and_its_poles_place_the_g
     placed = gains_of(params, rung)[rung]
     poles = {key: tuple(params[f"{rung}.{key}.{j}"] for j in range(2)) for key in MODES
              if f"{rung}.{key}.0" in params}
-    place = {"pid": pid_from_modes, "ctc": ctc_from_modes, "lqr": lqr_weights_from_modes}[rung]
+    place = {"pid": pid_from_modes, "lqr": lqr_weights_from_modes}[rung]
     assert placed == {key: list(value) for key, value in dataclasses.asdict(place(**poles)).items() if key in placed}
     assert set(placed) == set(start[rung])
 
@@ -210,16 +208,15 @@ def test_evaluate_takes_gains_files_per_rung(tmp_path, capsys) -> None:  # type:
         assert message in err and len(err.splitlines()) == 1
 
 
-def _toward_fast_axial_pair(rung, gains, scenario, seeds):  # type: ignore[no-untyped-def]
-    """A stand-in objective whose optimum (CTC's axial omega = sqrt(kp) = 1e4) lies past the
-    initial range's top."""
+def _toward_large_kp(rung, gains, scenario, seeds):  # type: ignore[no-untyped-def]
+    """A stand-in objective whose optimum (CTC's axial kp = 1e6) lies past the initial range's top."""
     kp = (gains or {}).get("ctc", {}).get("kp", [1.0])[0]
-    value = abs(0.5 * math.log10(kp) - 4.0) + 0.01
+    value = abs(math.log10(kp) - 6.0) + 0.01
     return {"nrmse": value, "chattering": 0.0, "objective": value, "failures": 0}
 
 
 def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_fast_axial_pair)
+    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_large_kp)
     common = {"seeds": (0,), "holdout": (1,), "progress": False}
     summary = tune("ctc", TINY, tmp_path / "a", trials=60, **common)
     assert summary["trials"] == 60 and len(_trials(tmp_path / "a")) == 61
@@ -230,12 +227,11 @@ def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_pat
             "WHERE state = 'COMPLETE' GROUP BY study_id ORDER BY study_id")]
     assert len(per_stage) >= 2 and summary["trial_seconds"] == pytest.approx(sum(per_stage), rel=1e-3)
     assert summary["widened_at"] and all(21 <= at < 60 for at in summary["widened_at"])  # after the random start
-    top = DESIGN_OMEGA[0] * 100
-    low, high, _ = summary["ranges"]["ctc.omega.0"]
+    top = ControllerGains().ctc.kp[0] * 100
+    low, high, _ = summary["ranges"]["ctc.kp.0"]
     decades = round(math.log10(high / top))  # other sides may bind too: the objective ignores them
     assert 1 <= decades <= len(summary["widened_at"]) and high == pytest.approx(top * 10**decades)
-    assert summary["best_params"]["ctc.omega.0"] > top  # found past the initial range
-    assert summary["best"]["ctc"]["kp"][0] == pytest.approx(summary["best_params"]["ctc.omega.0"] ** 2)
+    assert summary["best"]["ctc"]["kp"][0] == summary["best_params"]["ctc.kp.0"] > top  # past the initial range
     assert [int(r.split(",")[0]) for r in _trials(tmp_path / "a")[1:]] == list(range(60))
     # a second run of the same study only reads it; a fresh one of the same seed is the same
     again = tune("ctc", TINY, tmp_path / "a", trials=60, **common)
@@ -245,7 +241,7 @@ def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_pat
 
 
 def test_a_cma_search_resumed_ends_where_an_uninterrupted_one_does(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_fast_axial_pair)
+    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_large_kp)
     common = {"seeds": (0,), "holdout": (1,), "progress": False, "method": "cma"}
     whole = tune("ctc", TINY, tmp_path / "whole", trials=25, **common)
     tune("ctc", TINY, tmp_path / "cut", trials=11, **common)  # stopped mid-generation
