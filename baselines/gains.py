@@ -207,9 +207,9 @@ class CtcGains:
 
 
 LQR_ZETA_MIN = 1.0 / math.sqrt(2.0)
-"""The least damping of the pair that ``lqr_weights_from_modes`` places: at or above it every
-integrator pole gives positive weights. (Below it only an integrator pole about as fast as the
-pair does, which the tuning leaves out.)"""
+"""The least damping of a pair that state weights place (``lqr_weights_from_modes``,
+``mpc_weights_from_modes``): at or above it every integrator pole gives positive weights.
+(Below it only an integrator pole about as fast as the pair does, which the tuning leaves out.)"""
 
 
 def lqr_weights_from_modes(omega: Pair, zeta: Pair, integrator: Pair) -> LqrGains:
@@ -291,19 +291,30 @@ def _tau_max() -> Pair:
     return float(limits[0]), float(limits[1])
 
 
-def mpc_weights_from_poles(inertia: Pair, tau_max: Pair, surface: Pair, reaching: Pair) -> tuple[Pair, Pair]:
-    """(position, velocity) weights whose LQR on each joint as a double integrator, torque
-    normalized by ``tau_max`` and weighted 1, puts the closed-loop poles at -surface and
-    -reaching: q_p = (a b)^2 / u^2, q_v = (a^2 + b^2) / u^2 with u = tau_max / inertia."""
+def mpc_weights_from_modes(omega: Pair, zeta: Pair, torque: Pair = (1.0, 1.0)) -> tuple[Pair, Pair]:
+    """(position, velocity) weights whose LQR on each joint as a double integrator (the nominal
+    inertia, the torque normalized by the default limits and weighted ``torque``) puts the
+    closed-loop poles at the pair (omega, zeta): q_p = r omega^4 / u^2 and
+    q_v = r (4 zeta^2 - 2) omega^2 / u^2 with u = tau_max / inertia, >= 0 for zeta >= 1/sqrt(2)."""
+    _check_modes("mpc", omega, zeta, zeta_min=LQR_ZETA_MIN)
+    _positive_pair("mpc.torque", torque)
     position, velocity = [], []
-    for m, limit, a, b in zip(inertia, tau_max, surface, reaching, strict=True):
+    for m, limit, w, z, r in zip(nominal_inertia(), _tau_max(), omega, zeta, torque, strict=True):
         gain2 = (limit / m) ** 2
-        position.append((a * b) ** 2 / gain2)
-        velocity.append((a * a + b * b) / gain2)
+        position.append(r * w**4 / gain2)
+        velocity.append(r * max(4.0 * z * z - 2.0, 0.0) * w * w / gain2)  # max() only drops the rounding
     return (position[0], position[1]), (velocity[0], velocity[1])
 
 
-_MPC_POSITION, _MPC_VELOCITY = mpc_weights_from_poles(nominal_inertia(), _tau_max(), _SURFACE_RATE, _REACHING_RATE)
+def mpc_from_modes(horizon: float, omega: Pair, zeta: Pair, arm_torque: float) -> MpcGains:
+    """The MPC whose weights place the pair (omega, zeta) on each joint, the axis's torque
+    weighted 1 and the arm's ``arm_torque``: only the weights' ratios matter, so fixing one
+    leaves no direction of the weights that changes nothing."""
+    position, velocity = mpc_weights_from_modes(omega, zeta, (1.0, arm_torque))
+    return MpcGains(horizon=horizon, position=position, velocity=velocity, torque=(1.0, arm_torque))
+
+
+_MPC_POSITION, _MPC_VELOCITY = mpc_weights_from_modes(DESIGN_OMEGA, DESIGN_ZETA)
 
 
 @dataclass(frozen=True)

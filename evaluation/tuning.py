@@ -49,6 +49,7 @@ from baselines.gains import (
     MPC_MAX_HORIZON,
     MpcGains,
     lqr_weights_from_modes,
+    mpc_from_modes,
     pid_from_modes,
 )
 from evaluation.episodes import episode_rows
@@ -88,18 +89,19 @@ RUNG_COORDINATES: dict[str, tuple[str, ...]] = {
                   "sliding.reaching", "sliding.phi", "sliding.switching"),
     "antsmc_ndo": ("observer.eps", "ndo.gain", "sliding.k1", "sliding.k2", "sliding.gamma", "sliding.mu",
                    "sliding.reaching", "sliding.phi", "adaptive.eta"),
-    "mpc": ("observer.eps", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
-    "mpc_ndo": ("observer.eps", "ndo.gain", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
+    "mpc": ("observer.eps", "mpc.horizon", "mpc.omega", "mpc.zeta", "mpc.arm_torque"),
+    "mpc_ndo": ("observer.eps", "ndo.gain", "mpc.horizon", "mpc.omega", "mpc.zeta", "mpc.arm_torque"),
 }
-"""What each rung is searched over (pairs per joint): the gains it reads, except for the rungs
-with integral action, searched over their closed-loop poles (``MODES``); the rest of
-``ControllerGains`` it ignores."""
+"""What each rung is searched over (pairs per joint): the gains it reads, except for the
+model-based rungs, searched over the closed-loop poles their gains place (``MODES``); the rest
+of ``ControllerGains`` it ignores."""
 MODES = ("omega", "zeta", "integrator")
-"""The poles of the error dynamics per joint of a rung with integral action (pid, lqr): a pair of
-natural frequency omega [1/s] and damping zeta, and a real pole -integrator [1/s]. Searched
-instead of the gains: kp, ki and kd scale as omega^2, omega^3 and omega along one ridge, which a
-search over the gains climbs slowly (neither rung converged in 1500 trials over its gains); the
-poles are independent knobs."""
+"""The poles the model-based rungs (pid, lqr, mpc, mpc_ndo) are searched over per joint instead
+of their gains or weights: a pair of natural frequency omega [1/s] and damping zeta, and for
+integral action a real pole -integrator [1/s]. Gains and weights scale as powers of omega (kp,
+ki and kd as omega^2, omega^3 and omega; the weights on an error as omega^4 or omega^6) along
+one ridge, which a search over them climbs slowly (none of the four converged in 1500 trials
+over its gains or weights); the poles are independent knobs."""
 
 
 @dataclass(frozen=True)
@@ -152,11 +154,13 @@ def search_space(rung: str, scenario: Scenario) -> list[Dimension]:
 
 def design_start() -> dict[str, dict[str, Any]]:
     """The principled start of every coordinate: the design-rule gains (``ControllerGains``'
-    defaults) and the design poles of pid and lqr, which give their defaults."""
+    defaults) and, for the rungs searched over poles, the design poles (and MPC's arm torque
+    weight 1), which give their defaults."""
     start = ControllerGains().to_dict()
-    poles = {"omega": list(DESIGN_OMEGA), "zeta": list(DESIGN_ZETA), "integrator": list(INTEGRATOR_RATE)}
+    poles = {"omega": list(DESIGN_OMEGA), "zeta": list(DESIGN_ZETA), "integrator": list(INTEGRATOR_RATE),
+             "arm_torque": 1.0}
     for group in PLACED_GAINS:
-        start[group] = {key: poles[key] for key in MODES}
+        start[group].update(poles)
     return start
 
 
@@ -167,7 +171,7 @@ def _clamped(dim: Dimension, scenario: Scenario) -> Dimension:
         low, hard_low = 2.0 * scenario.control_dt, True
     elif dim.name == "ndo.gain" and high >= 0.45 / scenario.control_dt:  # and L < 0.5 / control period
         high, hard_high = 0.45 / scenario.control_dt, True
-    elif dim.name.startswith("lqr.zeta.") and low <= LQR_ZETA_MIN:  # the weights stay positive
+    elif dim.name.startswith(("lqr.zeta.", "mpc.zeta.")) and low <= LQR_ZETA_MIN:  # the weights stay positive
         low, hard_low = LQR_ZETA_MIN, True
     elif dim.name == "mpc.horizon":  # at least one solve period, at most the compute budget's
         if low <= MpcGains().solve_period:
@@ -214,7 +218,8 @@ def gains_of(params: dict[str, float], rung: str) -> dict[str, Any]:
 
 
 PLACED_GAINS: dict[str, tuple[Any, tuple[str, ...]]] = {
-    "pid": (pid_from_modes, ("kp", "ki", "kd")), "lqr": (lqr_weights_from_modes, ("q_int", "q_pos", "q_vel"))}
+    "pid": (pid_from_modes, ("kp", "ki", "kd")), "lqr": (lqr_weights_from_modes, ("q_int", "q_pos", "q_vel")),
+    "mpc": (mpc_from_modes, ("horizon", "position", "velocity", "torque"))}
 """What places a rung's gains from its poles, and the gains it sets (LQR's R stays 1: only
 Q / R matters)."""
 

@@ -140,14 +140,15 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
         "run through the same evaluation path as the benchmark.",
         "- **Start**: trial 0 is the principled start, the design-rule gains of `baselines/gains.py` (the "
         "procedure below).",
-        "- **Coordinates**: the gains the rung reads, except for the rungs with integral action (pid, lqr), "
-        "searched over the poles of their error dynamics per joint: a pair's natural frequency omega and damping "
-        "zeta, and the integrator's real pole (their gains scale as omega, omega^2 and omega^3 along one ridge, "
-        "which a search over the gains climbs slowly: neither converged in 1500 trials over its gains).",
+        "- **Coordinates**: the gains the rung reads, except for the model-based rungs (pid, lqr, mpc, mpc_ndo), "
+        "searched over the poles their gains or weights place per joint: a pair's natural frequency omega and "
+        "damping zeta, the integrator's real pole where there is integral action, and for MPC the arm's torque "
+        "weight against the axis's (their gains and weights scale as powers of omega along one ridge, which a "
+        "search over them climbs slowly: none of the four converged in 1500 trials over its gains or weights).",
         f"- **Ranges**: every coordinate, per joint, log-uniform over {DECADES:g} decades each way of its "
         f"start; the terminal exponent uniform in {list(GAMMA_RANGE)}; the observer's eps at least 2 control "
-        "periods and the NDO's L below 0.45 / control period (their explicit Euler limits); LQR's zeta at least "
-        "1/sqrt(2), where its weights stay positive for any integrator pole. A range does not "
+        "periods and the NDO's L below 0.45 / control period (their explicit Euler limits); LQR's and MPC's zeta at "
+        "least 1/sqrt(2), where their weights stay positive for any integrator pole. A range does not "
         f"decide the result: when the best trial sits within {EDGE_FRACTION:.0%} (in log space) of an edge that "
         f"is not one of those hard limits, that side widens by {WIDEN_DECADES:g} decade (at most {MAX_WIDENINGS} "
         "times) and the search goes on with every trial so far.",

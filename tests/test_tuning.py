@@ -16,6 +16,7 @@ from baselines.gains import (
     MPC_MAX_HORIZON,
     MpcGains,
     lqr_weights_from_modes,
+    mpc_from_modes,
     pid_from_modes,
 )
 from evaluation.cli import main
@@ -63,7 +64,7 @@ def test_every_coordinate_starts_spanning_two_decades_each_way_of_its_design_rul
             assert (dim.low, dim.high) == (max(dim.start / span, MpcGains().solve_period),
                                            min(dim.start * span, MPC_MAX_HORIZON))
             assert dim.hard_low and dim.hard_high
-        elif rung == "lqr" and key == "zeta":  # its weights stay positive for any integrator pole
+        elif group in ("lqr", "mpc") and key == "zeta":  # the weights stay positive for any integrator pole
             assert (dim.low, dim.high) == (LQR_ZETA_MIN, dim.start * span) and dim.hard_low and not dim.hard_high
         else:
             assert dim.log and math.isclose(dim.high / dim.low, span**2) and not (dim.hard_low or dim.hard_high)
@@ -84,6 +85,23 @@ def test_a_rung_searched_over_poles_starts_at_its_design_rule_gains_and_its_pole
     place = {"pid": pid_from_modes, "lqr": lqr_weights_from_modes}[rung]
     assert placed == {key: list(value) for key, value in dataclasses.asdict(place(**poles)).items() if key in placed}
     assert set(placed) == set(start[rung])
+
+
+@pytest.mark.parametrize("rung", ["mpc", "mpc_ndo"])
+def test_an_mpc_starts_at_its_design_rule_weights_and_its_poles_place_them(rung: str) -> None:
+    dims = search_space(rung, TINY)
+    start = gains_of({d.name: d.start for d in dims}, rung)["mpc"]
+    defaults = MpcGains()
+    for key in ("position", "velocity", "torque"):
+        np.testing.assert_allclose(start[key], getattr(defaults, key), rtol=1e-12)
+    assert start["horizon"] == defaults.horizon
+    params = {d.name: d.value_at(0.3 + 0.1 * k) for k, d in enumerate(dims)}
+    placed = gains_of(params, rung)["mpc"]
+    expected = mpc_from_modes(params["mpc.horizon"], (params["mpc.omega.0"], params["mpc.omega.1"]),
+                              (params["mpc.zeta.0"], params["mpc.zeta.1"]), params["mpc.arm_torque"])
+    assert placed == {key: list(v) if isinstance(v, tuple) else v
+                      for key, v in dataclasses.asdict(expected).items() if key in placed}
+    assert placed["torque"][0] == 1.0  # only the weights' ratios matter: the axis's torque is the unit
 
 
 def test_a_study_kept_over_other_coordinates_is_refused_not_resumed(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
@@ -132,7 +150,7 @@ def test_the_last_third_improvement_is_read_off_the_best_so_far() -> None:
 def test_the_rungs_share_the_rules_and_differ_only_in_what_they_read() -> None:
     pairs = {name: len(search_space(name, TINY)) for name in RUNG_COORDINATES}
     assert pairs == {"pid": 7, "ctc": 5, "lqr": 7, "smc": 9, "ntsmc": 13, "ntsmc_ndo": 14, "antsmc_ndo": 13,
-                     "mpc": 8, "mpc_ndo": 9}
+                     "mpc": 7, "mpc_ndo": 8}
 
 
 def _trials(path) -> list[str]:  # type: ignore[no-untyped-def]
