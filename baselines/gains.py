@@ -134,7 +134,7 @@ def modes_from_poles(surface: Pair, reaching: Pair) -> tuple[Pair, Pair]:
 
 DESIGN_OMEGA, DESIGN_ZETA = modes_from_poles(_SURFACE_RATE, _REACHING_RATE)
 """The design rule's linear poles as a natural frequency [1/s] and a damping per joint (real
-poles: zeta >= 1): where the tuning of pid and lqr starts."""
+poles: zeta >= 1): where the tuning of the rungs searched over poles starts."""
 
 
 def _cubic(omega: float, zeta: float, integrator: float) -> tuple[float, float, float]:
@@ -166,6 +166,12 @@ def pid_from_modes(omega: Pair, zeta: Pair, integrator: Pair, inertia: Pair | No
 def pid_from_poles(inertia: Pair, surface: Pair, reaching: Pair, integrator: Pair) -> PidGains:
     """kp, ki, kd placing the poles of M s^3 + kd s^2 + kp s + ki at -surface, -reaching, -integrator."""
     return pid_from_modes(*modes_from_poles(surface, reaching), integrator, inertia)
+
+
+def ctc_from_modes(omega: Pair, zeta: Pair) -> CtcGains:
+    """kp, kd giving s^2 + kd s + kp the poles of the pair (omega, zeta)."""
+    _check_modes("ctc", omega, zeta)
+    return CtcGains(kp=(omega[0] ** 2, omega[1] ** 2), kd=(2 * zeta[0] * omega[0], 2 * zeta[1] * omega[1]))
 
 
 def ctc_from_poles(surface: Pair, reaching: Pair) -> CtcGains:

@@ -48,6 +48,7 @@ from baselines.gains import (
     LQR_ZETA_MIN,
     MPC_MAX_HORIZON,
     MpcGains,
+    ctc_from_modes,
     lqr_weights_from_modes,
     mpc_from_modes,
     pid_from_modes,
@@ -74,13 +75,18 @@ MAX_WIDENINGS = 3
 as binding instead of chased forever."""
 GAMMA_RANGE = (0.3, 0.95)
 """The terminal exponent, in (0, 1): searched uniformly in this range."""
+ZETA_RANGE = (0.1, 10.0)
+"""A pair's damping, searched log-uniformly in this range, never widened (LQR's and MPC's from
+``LQR_ZETA_MIN``): below 0.1 the pair barely damps; above 10 it is two real poles more than
+400x apart, which (omega, zeta) reach only by moving both along a ridge, the coupling the poles
+are searched to avoid."""
 VALIDATION_SEEDS = TUNING_SEEDS
 HOLDOUT_SEEDS = TUNING_HOLDOUT_SEEDS
 STARTUP_TRIALS = 20
 """Random trials (after the start) before TPE models the objective."""
 RUNG_COORDINATES: dict[str, tuple[str, ...]] = {
     "pid": ("observer.eps", "pid.omega", "pid.zeta", "pid.integrator"),
-    "ctc": ("observer.eps", "ctc.kp", "ctc.kd"),
+    "ctc": ("observer.eps", "ctc.omega", "ctc.zeta"),
     "lqr": ("observer.eps", "lqr.omega", "lqr.zeta", "lqr.integrator"),
     "smc": ("observer.eps", "sliding.k1", "sliding.reaching", "sliding.phi", "sliding.switching"),
     "ntsmc": ("observer.eps", "sliding.k1", "sliding.k2", "sliding.gamma", "sliding.mu", "sliding.reaching",
@@ -96,12 +102,12 @@ RUNG_COORDINATES: dict[str, tuple[str, ...]] = {
 model-based rungs, searched over the closed-loop poles their gains place (``MODES``); the rest
 of ``ControllerGains`` it ignores."""
 MODES = ("omega", "zeta", "integrator")
-"""The poles the model-based rungs (pid, lqr, mpc, mpc_ndo) are searched over per joint instead
-of their gains or weights: a pair of natural frequency omega [1/s] and damping zeta, and for
-integral action a real pole -integrator [1/s]. Gains and weights scale as powers of omega (kp,
-ki and kd as omega^2, omega^3 and omega; the weights on an error as omega^4 or omega^6) along
-one ridge, which a search over them climbs slowly (none of the four converged in 1500 trials
-over its gains or weights); the poles are independent knobs."""
+"""The poles the model-based rungs (pid, ctc, lqr, mpc, mpc_ndo) are searched over per joint
+instead of their gains or weights: a pair of natural frequency omega [1/s] and damping zeta, and
+for integral action a real pole -integrator [1/s]. Gains and weights scale as powers of omega
+(kp, ki and kd as omega^2, omega^3 and omega; the weights on an error as omega^4 or omega^6)
+along one ridge, which a search over them climbs slowly (pid, lqr and mpc still improved by 3.6-14%
+in the last third of 1500 trials over their gains); the poles are independent knobs."""
 
 
 @dataclass(frozen=True)
@@ -147,6 +153,10 @@ def search_space(rung: str, scenario: Scenario) -> list[Dimension]:
             if path == "sliding.gamma":
                 dims.append(Dimension(name, GAMMA_RANGE[0], GAMMA_RANGE[1], False, float(start), True, True))
                 continue
+            if key == "zeta":
+                low = LQR_ZETA_MIN if group in ("lqr", "mpc") else ZETA_RANGE[0]
+                dims.append(Dimension(name, low, ZETA_RANGE[1], True, float(start), True, True))
+                continue
             dims.append(_clamped(Dimension(name, start / 10**DECADES, start * 10**DECADES, True, float(start)),
                                  scenario))
     return dims
@@ -171,8 +181,6 @@ def _clamped(dim: Dimension, scenario: Scenario) -> Dimension:
         low, hard_low = 2.0 * scenario.control_dt, True
     elif dim.name == "ndo.gain" and high >= 0.45 / scenario.control_dt:  # and L < 0.5 / control period
         high, hard_high = 0.45 / scenario.control_dt, True
-    elif dim.name.startswith(("lqr.zeta.", "mpc.zeta.")) and low <= LQR_ZETA_MIN:  # the weights stay positive
-        low, hard_low = LQR_ZETA_MIN, True
     elif dim.name == "mpc.horizon":  # at least one solve period, at most the compute budget's
         if low <= MpcGains().solve_period:
             low, hard_low = MpcGains().solve_period, True
@@ -218,7 +226,8 @@ def gains_of(params: dict[str, float], rung: str) -> dict[str, Any]:
 
 
 PLACED_GAINS: dict[str, tuple[Any, tuple[str, ...]]] = {
-    "pid": (pid_from_modes, ("kp", "ki", "kd")), "lqr": (lqr_weights_from_modes, ("q_int", "q_pos", "q_vel")),
+    "pid": (pid_from_modes, ("kp", "ki", "kd")), "ctc": (ctc_from_modes, ("kp", "kd")),
+    "lqr": (lqr_weights_from_modes, ("q_int", "q_pos", "q_vel")),
     "mpc": (mpc_from_modes, ("horizon", "position", "velocity", "torque"))}
 """What places a rung's gains from its poles, and the gains it sets (LQR's R stays 1: only
 Q / R matters)."""

@@ -32,6 +32,7 @@ from evaluation.tuning import (
     PLACED_GAINS,
     RUNG_COORDINATES,
     WIDEN_DECADES,
+    ZETA_RANGE,
     evaluate_gains,
     last_third_improvement,
     plot_fronts,
@@ -140,15 +141,17 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
         "run through the same evaluation path as the benchmark.",
         "- **Start**: trial 0 is the principled start, the design-rule gains of `baselines/gains.py` (the "
         "procedure below).",
-        "- **Coordinates**: the gains the rung reads, except for the model-based rungs (pid, lqr, mpc, mpc_ndo), "
-        "searched over the poles their gains or weights place per joint: a pair's natural frequency omega and "
-        "damping zeta, the integrator's real pole where there is integral action, and for MPC the arm's torque "
-        "weight against the axis's (their gains and weights scale as powers of omega along one ridge, which a "
-        "search over them climbs slowly: none of the four converged in 1500 trials over its gains or weights).",
+        "- **Coordinates**: the gains the rung reads, except for the model-based rungs (pid, ctc, lqr, mpc, "
+        "mpc_ndo), searched over the poles their gains or weights place per joint: a pair's natural frequency "
+        "omega and damping zeta, the integrator's real pole where there is integral action, and for MPC the arm's "
+        "torque weight against the axis's. Their gains and weights scale as powers of omega along one ridge, "
+        "which a search over them climbs slowly: over their gains, pid, lqr and mpc still improved by 13%, 14% "
+        "and 3.6% in the last third of 1500 trials.",
         f"- **Ranges**: every coordinate, per joint, log-uniform over {DECADES:g} decades each way of its "
-        f"start; the terminal exponent uniform in {list(GAMMA_RANGE)}; the observer's eps at least 2 control "
-        "periods and the NDO's L below 0.45 / control period (their explicit Euler limits); LQR's and MPC's zeta at "
-        "least 1/sqrt(2), where their weights stay positive for any integrator pole. A range does not "
+        f"start; the terminal exponent uniform in {list(GAMMA_RANGE)}; a pair's damping zeta log-uniform in "
+        f"{list(ZETA_RANGE)} (LQR's and MPC's from 1/sqrt(2), where their weights stay positive for any "
+        "integrator pole); the observer's eps at least 2 control "
+        "periods and the NDO's L below 0.45 / control period (their explicit Euler limits). A range does not "
         f"decide the result: when the best trial sits within {EDGE_FRACTION:.0%} (in log space) of an edge that "
         f"is not one of those hard limits, that side widens by {WIDEN_DECADES:g} decade (at most {MAX_WIDENINGS} "
         "times) and the search goes on with every trial so far.",

@@ -13,6 +13,7 @@ from baselines.gains import (
     ControllerGains,
     ObserverGains,
     SlidingGains,
+    ctc_from_modes,
     ctc_from_poles,
     gains_from_dict,
     nominal_inertia,
@@ -256,13 +257,14 @@ def test_gains_load_from_yaml(tmp_path) -> None:  # type: ignore[no-untyped-def]
 
 @pytest.mark.parametrize(("omega", "zeta", "integrator"), [((30.0, 100.0), (0.5, 0.4), (10.0, 0.2)),
                                                          ((9.0, 12.0), (1.0, 2.5), (2.0, 2.0))])
-def test_pid_from_modes_places_the_pair_and_the_integrator_pole(omega, zeta, integrator) -> None:  # type: ignore[no-untyped-def]
+def test_pid_and_ctc_from_modes_place_the_pair_and_the_integrator_pole(omega, zeta, integrator) -> None:  # type: ignore[no-untyped-def]
     inertia = nominal_inertia()
-    pid = pid_from_modes(omega, zeta, integrator)
+    pid, ctc = pid_from_modes(omega, zeta, integrator), ctc_from_modes(omega, zeta)
     for j in range(2):
         pair = [1.0, 2 * zeta[j] * omega[j], omega[j] ** 2]
         np.testing.assert_allclose(np.array([inertia[j], pid.kd[j], pid.kp[j], pid.ki[j]]) / inertia[j],
                                    np.polymul(pair, [1.0, integrator[j]]), rtol=1e-12)
+        np.testing.assert_allclose([1.0, ctc.kd[j], ctc.kp[j]], pair, rtol=1e-12)
     with pytest.raises(ValueError, match=r"pid\.zeta\[0\] must be in \(0, inf\]"):
         pid_from_modes(omega, (0.0, 1.0), integrator)
 

@@ -12,9 +12,11 @@ import pytest
 
 from baselines import ControllerGains, make_controller
 from baselines.gains import (
+    DESIGN_OMEGA,
     LQR_ZETA_MIN,
     MPC_MAX_HORIZON,
     MpcGains,
+    ctc_from_modes,
     lqr_weights_from_modes,
     mpc_from_modes,
     pid_from_modes,
@@ -27,6 +29,7 @@ from evaluation.tuning import (
     MAX_WIDENINGS,
     MODES,
     RUNG_COORDINATES,
+    ZETA_RANGE,
     Dimension,
     binding,
     design_start,
@@ -64,13 +67,14 @@ def test_every_coordinate_starts_spanning_two_decades_each_way_of_its_design_rul
             assert (dim.low, dim.high) == (max(dim.start / span, MpcGains().solve_period),
                                            min(dim.start * span, MPC_MAX_HORIZON))
             assert dim.hard_low and dim.hard_high
-        elif group in ("lqr", "mpc") and key == "zeta":  # the weights stay positive for any integrator pole
-            assert (dim.low, dim.high) == (LQR_ZETA_MIN, dim.start * span) and dim.hard_low and not dim.hard_high
+        elif key == "zeta":  # fixed; LQR's and MPC's weights stay positive for any integrator pole
+            low = LQR_ZETA_MIN if group in ("lqr", "mpc") else ZETA_RANGE[0]
+            assert (dim.low, dim.high, dim.log, dim.hard_low, dim.hard_high) == (low, ZETA_RANGE[1], True, True, True)
         else:
             assert dim.log and math.isclose(dim.high / dim.low, span**2) and not (dim.hard_low or dim.hard_high)
 
 
-@pytest.mark.parametrize("rung", ["pid", "lqr"])
+@pytest.mark.parametrize("rung", ["pid", "ctc", "lqr"])
 def test_a_rung_searched_over_poles_starts_at_its_design_rule_gains_and_its_poles_place_the_gains(rung: str) -> None:
     dims = search_space(rung, TINY)
     start = gains_of({d.name: d.start for d in dims}, rung)
@@ -82,7 +86,7 @@ def test_a_rung_searched_over_poles_starts_at_its_design_rule_gains_and_its_pole
     placed = gains_of(params, rung)[rung]
     poles = {key: tuple(params[f"{rung}.{key}.{j}"] for j in range(2)) for key in MODES
              if f"{rung}.{key}.0" in params}
-    place = {"pid": pid_from_modes, "lqr": lqr_weights_from_modes}[rung]
+    place = {"pid": pid_from_modes, "ctc": ctc_from_modes, "lqr": lqr_weights_from_modes}[rung]
     assert placed == {key: list(value) for key, value in dataclasses.asdict(place(**poles)).items() if key in placed}
     assert set(placed) == set(start[rung])
 
@@ -226,15 +230,16 @@ def test_evaluate_takes_gains_files_per_rung(tmp_path, capsys) -> None:  # type:
         assert message in err and len(err.splitlines()) == 1
 
 
-def _toward_large_kp(rung, gains, scenario, seeds):  # type: ignore[no-untyped-def]
-    """A stand-in objective whose optimum (CTC's axial kp = 1e6) lies past the initial range's top."""
+def _toward_fast_axial_pair(rung, gains, scenario, seeds):  # type: ignore[no-untyped-def]
+    """A stand-in objective whose optimum (CTC's axial omega = sqrt(kp) = 1e4) lies past the
+    initial range's top."""
     kp = (gains or {}).get("ctc", {}).get("kp", [1.0])[0]
-    value = abs(math.log10(kp) - 6.0) + 0.01
+    value = abs(0.5 * math.log10(kp) - 4.0) + 0.01
     return {"nrmse": value, "chattering": 0.0, "objective": value, "failures": 0}
 
 
 def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_large_kp)
+    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_fast_axial_pair)
     common = {"seeds": (0,), "holdout": (1,), "progress": False}
     summary = tune("ctc", TINY, tmp_path / "a", trials=60, **common)
     assert summary["trials"] == 60 and len(_trials(tmp_path / "a")) == 61
@@ -245,11 +250,12 @@ def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_pat
             "WHERE state = 'COMPLETE' GROUP BY study_id ORDER BY study_id")]
     assert len(per_stage) >= 2 and summary["trial_seconds"] == pytest.approx(sum(per_stage), rel=1e-3)
     assert summary["widened_at"] and all(21 <= at < 60 for at in summary["widened_at"])  # after the random start
-    top = ControllerGains().ctc.kp[0] * 100
-    low, high, _ = summary["ranges"]["ctc.kp.0"]
+    top = DESIGN_OMEGA[0] * 100
+    low, high, _ = summary["ranges"]["ctc.omega.0"]
     decades = round(math.log10(high / top))  # other sides may bind too: the objective ignores them
     assert 1 <= decades <= len(summary["widened_at"]) and high == pytest.approx(top * 10**decades)
-    assert summary["best"]["ctc"]["kp"][0] == summary["best_params"]["ctc.kp.0"] > top  # past the initial range
+    assert summary["best_params"]["ctc.omega.0"] > top  # found past the initial range
+    assert summary["best"]["ctc"]["kp"][0] == pytest.approx(summary["best_params"]["ctc.omega.0"] ** 2)
     assert [int(r.split(",")[0]) for r in _trials(tmp_path / "a")[1:]] == list(range(60))
     # a second run of the same study only reads it; a fresh one of the same seed is the same
     again = tune("ctc", TINY, tmp_path / "a", trials=60, **common)
@@ -259,7 +265,7 @@ def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_pat
 
 
 def test_a_cma_search_resumed_ends_where_an_uninterrupted_one_does(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_large_kp)
+    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_fast_axial_pair)
     common = {"seeds": (0,), "holdout": (1,), "progress": False, "method": "cma"}
     whole = tune("ctc", TINY, tmp_path / "whole", trials=25, **common)
     tune("ctc", TINY, tmp_path / "cut", trials=11, **common)  # stopped mid-generation
