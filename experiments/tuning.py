@@ -38,7 +38,7 @@ from evaluation.tuning import (
     plot_fronts,
     tune,
 )
-from experiments.protocol import DOCS, FIGURES
+from experiments.protocol import DOCS, FIGURES, RESULTS
 from experiments.release import install_gains
 from pipe_robot_env.presets import resolve_scenario
 from pipe_robot_env.protocol import CROSS_CHECK_SEARCH_SEEDS, CROSS_CHECK_SEEDS, TUNING_TRIALS
@@ -90,6 +90,45 @@ def plot_convergence(single: dict[str, dict], folders: dict[str, Path], path: Pa
     save_figure(fig, path, dpi=100)
 
 
+OVER_GAINS = RESULTS / "tuning_over_gains"
+"""The trials (``RUNG.csv``: trial, objective and its parts) of the studies that searched the
+model-based rungs over their gains or weights, under the same rules and budget, before the
+poles replaced them."""
+
+
+def over_gains_or_poles(folders: dict[str, Path], trials: int) -> dict[str, tuple[float, float, float, float]]:
+    """Per rung with a kept study over its gains: (best, last third's improvement) over its gains
+    and over its poles, each at ``trials``."""
+    table = {}
+    for rung, folder in folders.items():
+        kept_csv = OVER_GAINS / f"{rung}.csv"
+        if not kept_csv.is_file():
+            continue
+        gains, poles = (np.genfromtxt(f, delimiter=",", names=True, ndmin=1)["objective"][:trials]
+                        for f in (kept_csv, folder / "trials.csv"))
+        table[rung] = (float(gains.min()), last_third_improvement(gains), float(poles.min()),
+                       last_third_improvement(poles))
+    return table
+
+
+def plot_over_gains_or_poles(folders: dict[str, Path], trials: int, path: Path) -> None:
+    """The best objective so far against trials, over gains and over poles, per rung."""
+    plt = pyplot()
+    rungs = [r for r in folders if (OVER_GAINS / f"{r}.csv").is_file()]
+    fig, axes = plt.subplots(1, len(rungs), figsize=(3.2 * len(rungs), 3.4), squeeze=False)
+    for ax, rung in zip(axes[0], rungs, strict=True):
+        for label, csv, style in (("over gains", OVER_GAINS / f"{rung}.csv", "C3--"),
+                                  ("over poles", folders[rung] / "trials.csv", "C0-")):
+            objective = np.genfromtxt(csv, delimiter=",", names=True, ndmin=1)["objective"][:trials]
+            ax.plot(np.arange(len(objective)), np.minimum.accumulate(objective), style, lw=1.4, label=label)
+        ax.set(title=rung, xlabel="trial", yscale="log")
+        ax.grid(alpha=0.3, which="both")
+    axes[0][0].set_ylabel("best objective so far (log)")
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle(f"The same search over gains and over poles ({trials} trials each, the same seeds)", fontsize=10)
+    save_figure(fig, path, dpi=100)
+
+
 BUDGET_STEP = 300
 """The convergence table's budgets: every multiple of this up to the tuning's budget."""
 
@@ -117,6 +156,11 @@ def relapses(by_budget: dict[str, list[tuple[int, float, float]]]) -> dict[str, 
     return found
 
 
+def _percent(gain: float) -> str:
+    """A last third's improvement, bold where it passes the convergence test."""
+    return f"**{100 * gain:.2g}%**" if gain < CONVERGED else f"{100 * gain:.2g}%"
+
+
 def _gain_cell(value: object) -> str:
     if isinstance(value, list):
         return "(" + ", ".join(f"{v:.3g}" for v in value) + ")"
@@ -125,7 +169,8 @@ def _gain_cell(value: object) -> str:
 
 def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, dict], trials: int,
            pareto_trials: int, unchecked: tuple[str, ...] = (),
-           by_budget: dict[str, list[tuple[int, float, float]]] | None = None) -> str:
+           by_budget: dict[str, list[tuple[int, float, float]]] | None = None,
+           coordinates: dict[str, tuple[float, float, float, float]] | None = None) -> str:
     first = next(iter(single.values()))
     lines = [
         "# How the shipped gains were chosen: equal-budget tuning",
@@ -188,8 +233,7 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
                   "final study are the N-trial study.", "",
                   "| rung | " + " | ".join(f"{b} trials" for b in budgets) + " |", "|---|" + "---|" * len(budgets)]
         for rung, row in by_budget.items():
-            cells = [f"{best:.4g}, " + (f"**{100 * gain:.2g}%**" if gain < CONVERGED else f"{100 * gain:.2g}%")
-                     for _, best, gain in row]
+            cells = [f"{best:.4g}, {_percent(gain)}" for _, best, gain in row]
             lines.append(f"| {rung} | " + " | ".join(cells) + " |")
         relapsed = relapses(by_budget)
         if relapsed:
@@ -197,6 +241,17 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
                 f"{rung} passed the test at {early} trials and failed it at {late}"
                 for rung, (early, late) in relapsed.items()) + ". The test is necessary, not sufficient."]
         lines.append("")
+    if coordinates:
+        lines += ["### Over gains or over poles", "",
+                  "Searched over their gains or weights under the same rules, budget and seeds, the model-based "
+                  "rungs did not converge. The plan was to search them over the poles their gains place instead, "
+                  "at the same budget, and to keep the gains if the poles did no better. Best validation "
+                  "objective and the last third's improvement, at the budget (bold: below 1%):", "",
+                  "| rung | over gains | over poles |", "|---|---|---|"]
+        for rung, (g_best, g_gain, p_best, p_gain) in coordinates.items():
+            lines.append(f"| {rung} | {g_best:.4g}, {_percent(g_gain)} | {p_best:.4g}, {_percent(p_gain)} |")
+        lines += ["", "![Best objective against trials, over gains and over poles](figures/tuning_coordinates.png)",
+                  ""]
     if checks:
         lines += ["## The second search", "",
                   f"A different method on seeds the tuning never saw: CMA-ES (the `cma` library) in each rung's "
@@ -309,13 +364,17 @@ def main() -> None:
         if args.pareto_trials and (front := study(rung, "pareto", args.pareto_trials, pareto=True)) is not None:
             pareto[rung] = front
     FIGURES.mkdir(exist_ok=True)
-    plot_convergence(single, {r: args.out / r / "single" for r in single}, FIGURES / "tuning_convergence.png")
+    folders = {r: args.out / r / "single" for r in single}
+    plot_convergence(single, folders, FIGURES / "tuning_convergence.png")
     if pareto:
         operating = {r: (s["validation"]["chattering"], s["validation"]["nrmse"]) for r, s in single.items()}
         plot_fronts({r: args.out / r / "pareto" for r in pareto}, operating, FIGURES / "pareto.png")
-    by_budget = best_by_budget({r: args.out / r / "single" for r in single}, args.trials)
+    by_budget = best_by_budget(folders, args.trials)
+    coordinates = over_gains_or_poles(folders, args.trials)
+    if coordinates:
+        plot_over_gains_or_poles(folders, args.trials, FIGURES / "tuning_coordinates.png")
     (DOCS / "TUNING.md").write_text(report(single, pareto, checks, args.trials, args.pareto_trials, tuple(unchecked),
-                                           by_budget))
+                                           by_budget, coordinates))
     print(f"wrote {DOCS / 'TUNING.md'}" + (f" and installed the gains in {TUNED_DIR}" if args.install else ""))
 
 

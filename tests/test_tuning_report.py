@@ -22,16 +22,19 @@ def test_each_budget_reads_only_its_first_trials(tmp_path: Path, monkeypatch: py
     assert [gain for _, _, gain in table] == pytest.approx([0.0, 0.5, 0.05])
 
 
+SUMMARY = {"validation": {"objective": 1.5, "nrmse": 1.0, "chattering": 5.0, "failures": 0},
+           "holdout": {"objective": 1.5, "nrmse": 1.0, "chattering": 5.0, "failures": 0},
+           "start_validation": {"objective": 3.0}, "shipped_holdout": {"objective": 2.0},
+           "binding": {}, "ranges": {"pid.omega.0": [0.09, 900.0, "log"]}, "last_third_improvement": 0.004,
+           "widened_at": [], "trial_seconds": 60.0, "validation_seeds": [0, 19], "holdout_seeds": [20, 39],
+           "start_params": {"pid.omega.0": 9.0}, "best_params": {"pid.omega.0": 30.0},
+           "best": {"pid": {"kp": [1.0, 2.0], "ki": [3.0, 4.0], "kd": [5.0, 6.0]}}}
+"""A pid study's summary as ``tune`` writes it, cut to what the page reads."""
+
+
 def test_the_page_marks_the_converged_budgets() -> None:
     row = [(300, 1.6, 0.08), (600, 1.5, 0.004)]
-    single = {"pid": {"validation": {"objective": 1.5, "nrmse": 1.0, "chattering": 5.0, "failures": 0},
-                      "holdout": {"objective": 1.5, "nrmse": 1.0, "chattering": 5.0, "failures": 0},
-                      "start_validation": {"objective": 3.0}, "shipped_holdout": {"objective": 2.0},
-                      "binding": {}, "ranges": {}, "last_third_improvement": 0.004, "widened_at": [],
-                      "trial_seconds": 60.0, "validation_seeds": [0, 19], "holdout_seeds": [20, 39],
-                      "start_params": {"pid.omega.0": 9.0}, "best_params": {"pid.omega.0": 30.0},
-                      "best": {"pid": {"kp": [1.0, 2.0], "ki": [3.0, 4.0], "kd": [5.0, 6.0]}}}}
-    single["pid"]["ranges"] = {"pid.omega.0": [0.09, 900.0, "log"]}
+    single = {"pid": SUMMARY}
     page = tuning.report(single, {}, {}, 600, 0, by_budget={"pid": row})
     assert "| rung | 300 trials | 600 trials |" in page
     assert "| pid | 1.6, 8% | 1.5, **0.4%** |" in page
@@ -45,3 +48,21 @@ def test_a_rung_that_passes_then_fails_the_test_is_named() -> None:
                  "smc": [(300, 1.9, 0.003), (600, 1.9, 0.0), (900, 1.9, 0.0)],
                  "pid": [(300, 1.7, 0.04), (600, 1.69, 0.016), (900, 1.53, 0.097)]}
     assert tuning.relapses(by_budget) == {"lqr": (600, 900)}
+
+
+def test_the_page_sets_the_search_over_gains_beside_the_one_over_poles(tmp_path: Path,
+                                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(tuning, "OVER_GAINS", tmp_path / "over_gains")
+    (tmp_path / "over_gains").mkdir()
+    (tmp_path / "over_gains" / "pid.csv").write_text("trial,objective\n0,4.0\n1,3.0\n2,2.0\n3,1.0\n")
+    folders = {}
+    for rung in ("pid", "smc"):  # smc kept no study over other coordinates: it is left out
+        folders[rung] = tmp_path / rung
+        folders[rung].mkdir()
+        (folders[rung] / "trials.csv").write_text("trial,objective\n0,4.0\n1,1.0\n2,1.0\n3,1.0\n")
+    table = tuning.over_gains_or_poles(folders, trials=3)  # the first 3 trials of each
+    assert table == {"pid": pytest.approx((2.0, 1 / 3, 1.0, 0.0))}
+    page = tuning.report({"pid": {**SUMMARY, "ranges": {}}}, {}, {}, 3, 0, coordinates=table)
+    assert "| pid | 2, 33% | 1, **0%** |" in page
+    tuning.plot_over_gains_or_poles(folders, 3, tmp_path / "figure.png")
+    assert (tmp_path / "figure.png").stat().st_size > 0
