@@ -1,10 +1,10 @@
-# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 47 of 100, objective 2.313 (normalized RMSE 1.984 + 0.1 x chattering 3.29)
+# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 93 of 100, objective 2.51 (normalized RMSE 2.217 + 0.1 x chattering 2.923)
 ctc:
   kd:
-  - 22.91731995398963
-  - 47.3748809793878
+  - 104.86684897985093
+  - 125.39640053226782
   kp:
-  - 1098.9720027892179
-  - 1661.242077359157
+  - 2202.9374490624837
+  - 5323.37376914308
 observer:
-  eps: 0.00784052197196584
+  eps: 0.015338146759063259

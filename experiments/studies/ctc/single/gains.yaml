@@ -1,10 +1,10 @@
-# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 860 of 900, objective 1.314 (normalized RMSE 0.7263 + 0.1 x chattering 5.875)
+# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 352 of 1500, objective 1.31 (normalized RMSE 0.6913 + 0.1 x chattering 6.191)
 ctc:
   kd:
-  - 35.44710085969884
-  - 49.28205511064861
+  - 43.51352416789501
+  - 53.92722312660087
   kp:
-  - 3749.752743257485
-  - 5387.966171017085
+  - 4700.673196363833
+  - 6182.532502177669
 observer:
-  eps: 0.007493537154510981
+  eps: 0.008260594936667373

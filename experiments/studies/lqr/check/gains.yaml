@@ -1,13 +1,13 @@
-# lqr tuned by pipe-robot tune on randomized, seeds 32000..32019: trial 132 of 150, objective 2.186 (normalized RMSE 1.856 + 0.1 x chattering 3.304)
+# lqr tuned by pipe-robot tune on randomized, seeds 32000..32019: trial 123 of 150, objective 1.318 (normalized RMSE 0.568 + 0.1 x chattering 7.504)
 lqr:
   q_int:
-  - 7209.278425747188
-  - 2657170.1845112294
+  - 3753554259.2652206
+  - 93677916724.655
   q_pos:
-  - 659307.7247844485
-  - 1952195.2864397024
+  - 77680006.99010505
+  - 125410521.33839309
   q_vel:
-  - 24.079199588178007
-  - 226.92576927391846
+  - 37388.2220105513
+  - 43019.21218847561
 observer:
-  eps: 0.0071307301340460755
+  eps: 0.01460566298869723

@@ -1,13 +1,13 @@
-# lqr tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 28 of 100, objective 4.748 (normalized RMSE 4.616 + 0.1 x chattering 1.317)
+# lqr tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 0 of 100, objective 7.529 (normalized RMSE 7.387 + 0.1 x chattering 1.412)
 lqr:
   q_int:
-  - 5753.416222740505
-  - 1049108.6859974638
+  - 25600.00000000001
+  - 90000.0
   q_pos:
-  - 108624.8496039146
-  - 118256.16155800199
+  - 7056.000000000001
+  - 23800.0
   q_vel:
-  - 144.00804009779517
-  - 2917.7138676417644
+  - 168.0
+  - 329.00000000000006
 observer:
-  eps: 0.013595134560807643
+  eps: 0.01

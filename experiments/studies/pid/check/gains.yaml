@@ -1,13 +1,13 @@
-# pid tuned by pipe-robot tune on randomized, seeds 32000..32019: trial 117 of 150, objective 1.639 (normalized RMSE 1.121 + 0.1 x chattering 5.186)
+# pid tuned by pipe-robot tune on randomized, seeds 32000..32019: trial 126 of 150, objective 1.037 (normalized RMSE 0.5287 + 0.1 x chattering 5.085)
 observer:
-  eps: 0.018597396612588035
+  eps: 0.00972510052574418
 pid:
   kd:
-  - 820.4672157290424
-  - 9.772526050406572
+  - 1527.2778317858022
+  - 5.626357329707096
   ki:
-  - 3139.553294856696
-  - 740.3701837769838
+  - 920842.5776005613
+  - 5999.447460566093
   kp:
-  - 123509.39183147633
-  - 848.2474783560269
+  - 45903.13373067946
+  - 287.8899618472809

@@ -1,13 +1,13 @@
-# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 95 of 100, objective 6.702 (normalized RMSE 4.543 + 0.1 x chattering 21.59)
+# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 68 of 100, objective 2.971 (normalized RMSE 2.797 + 0.1 x chattering 1.737)
 observer:
-  eps: 0.006587614119265903
+  eps: 0.024714195170925286
 pid:
   kd:
-  - 6584.920790072783
-  - 9.94081880554737
+  - 543.8730245114481
+  - 1.4354090932217107
   ki:
-  - 147565.20966684227
-  - 2143.385946173389
+  - 44766.87544559838
+  - 39.62204220951596
   kp:
-  - 4.920379272629885
-  - 134.93467848813512
+  - 8906.968218848187
+  - 190.0223805214071
