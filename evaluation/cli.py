@@ -167,6 +167,9 @@ def _parser() -> argparse.ArgumentParser:
                       help="tpe (the tuning, default) or cma: CMA-ES in the same ranges, the second search that checks "
                            "the first converged (compare it with the shipped gains: summary.json's vs_shipped)")
     tune.add_argument("--pareto", action="store_true", help="two objectives (RMSE, chattering), multi-objective TPE")
+    tune.add_argument("--start-from", default=None, metavar="STUDY",
+                      help="a finished study's folder: its best trial is tried second, after the design start "
+                           "(a front started from the single-objective optimum)")
     tune.add_argument("--sampler-seed", type=int, default=0, help="seed of the sampler (default 0)")
     tune.add_argument("--storage", default=None, help="Optuna storage URL (default: SQLite in --out)")
     tune.add_argument("--out", required=True, help="study folder: gains.yaml, trials.csv, progress.png, summary.json")
@@ -332,12 +335,13 @@ def _render(args: argparse.Namespace) -> int:
 
 def _tune(args: argparse.Namespace) -> int:
     from evaluation.suites import parse_seeds
-    from evaluation.tuning import tune
+    from evaluation.tuning import study_best, tune
 
     seeds, holdout = tuple(parse_seeds(args.seeds)), tuple(parse_seeds(args.holdout_seeds, "--holdout-seeds"))
+    start_from = None if args.start_from is None else study_best(Path(args.start_from))
     summary = tune(args.name, args.scenario, Path(args.out), trials=args.trials, seeds=seeds, holdout=holdout,
                    pareto=args.pareto, sampler_seed=args.sampler_seed, storage=args.storage,
-                   progress=not args.no_progress, method=args.method)
+                   progress=not args.no_progress, method=args.method, start_from=start_from)
     val, held, shipped = summary["validation"], summary["holdout"], summary["shipped_holdout"]
     print(f"{args.name}: best of {summary['trials']} trials: objective {val['objective']:.4g} on the validation "
           f"seeds, {held['objective']:.4g} on the held-out seeds (the shipped gains: {shipped['objective']:.4g}, "

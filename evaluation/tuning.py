@@ -207,6 +207,45 @@ def widened(dims: list[Dimension], best: dict[str, float], scenario: Scenario) -
     return out
 
 
+def containing(dims: list[Dimension], point: dict[str, float], scenario: Scenario) -> list[Dimension]:
+    """The ranges widened by whole ``WIDEN_DECADES`` on each side that ``point`` lies beyond, so
+    that a search started there samples around it; a value past a hard limit is refused."""
+    if sorted(point) != sorted(d.name for d in dims):
+        raise ValueError(f"the start has coordinates {', '.join(sorted(point))}, not the rung's "
+                         f"{', '.join(d.name for d in dims)}")
+    factor = 10**WIDEN_DECADES
+    out = []
+    for d in dims:
+        value, low, high = float(point[d.name]), d.low, d.high
+        if not math.isfinite(value) or (d.log and value <= 0.0):
+            raise ValueError(f"the start's {d.name} must be a finite{' positive' if d.log else ''} number, got {value}")
+        if (value < low and (d.hard_low or not d.log)) or (value > high and (d.hard_high or not d.log)):
+            raise ValueError(f"the start's {d.name} = {value:.6g} lies outside its limits [{low:.6g}, {high:.6g}]")
+        while value < low:
+            low /= factor
+        while value > high:
+            high *= factor
+        out.append(d if (low, high) == (d.low, d.high) else _clamped(Dimension(d.name, low, high, d.log, d.start),
+                                                                    scenario))
+    return out
+
+
+def study_best(folder: Path) -> dict[str, float]:
+    """The coordinates of the best trial of the study kept in ``folder`` (its summary.json), to
+    start another search from."""
+    path = folder / "summary.json"
+    try:
+        summary = json.loads(path.read_text())
+    except (OSError, ValueError) as err:
+        raise ValueError(f"--start-from: cannot read {path} ({type(err).__name__}): give the folder of a "
+                         "finished pipe-robot tune study") from None
+    best = summary.get("best_params") if isinstance(summary, dict) else None
+    if not isinstance(best, dict) or not all(isinstance(v, (int, float)) for v in best.values()):
+        raise ValueError(f"--start-from: {path} has no best_params; run pipe-robot tune on that study again "
+                         "to rewrite its summary")
+    return {str(k): float(v) for k, v in best.items()}
+
+
 def gains_of(params: dict[str, float], rung: str) -> dict[str, Any]:
     """Trial parameters -> the nested gains mapping of the rung's fields (poles turned into the
     gains they place)."""
@@ -260,8 +299,12 @@ CMA_SIGMA = 0.2
 def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = TUNING_TRIALS,
          seeds: tuple[int, ...] = VALIDATION_SEEDS, holdout: tuple[int, ...] = HOLDOUT_SEEDS, pareto: bool = False,
          sampler_seed: int = 0, storage: str | None = None, progress: bool = True,
-         method: str = "tpe") -> dict[str, Any]:
+         method: str = "tpe", start_from: dict[str, float] | None = None) -> dict[str, Any]:
     """Run (or resume) the study of ``rung`` into ``out``; returns its summary (also ``summary.json``).
+
+    ``start_from`` (coordinates, as ``study_best`` reads them) is a second start, tried right
+    after the design start, with the ranges widened to hold it: a front started from the rung's
+    single-objective optimum.
 
     Writes ``gains.yaml`` (the best trial; for a Pareto study the front's point of least
     single objective), ``trials.csv`` (every trial), ``progress.png`` and, for a Pareto study,
@@ -277,6 +320,8 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = TUNING
         raise ValueError(f"--method must be one of {', '.join(METHODS)}, got {method!r}")
     if pareto and method != "tpe":
         raise ValueError("--pareto studies use --method tpe")
+    if start_from is not None and method != "tpe":
+        raise ValueError("--start-from applies to --method tpe")
     overlap = set(seeds) & set(holdout)
     if overlap:
         raise ValueError(f"the validation and held-out seeds overlap ({len(overlap)} seeds, e.g. {min(overlap)})")
@@ -289,8 +334,12 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = TUNING
     out.mkdir(parents=True, exist_ok=True)
     with _storage_errors(where, out if made else None):
         rdb = open_storage(url, out)
-    recorded = {"scenario": sc.name, "seeds": list(seeds), "chatter_weight": CHATTER_WEIGHT, "decades": DECADES,
-                "method": method}
+    recorded: dict[str, Any] = {"scenario": sc.name, "seeds": list(seeds), "chatter_weight": CHATTER_WEIGHT,
+                                "decades": DECADES, "method": method}
+    initial = search_space(rung, sc)
+    if start_from is not None:
+        initial = containing(initial, start_from, sc)
+        recorded["start_from"] = dict(start_from)
 
     def evaluate(params: dict[str, float]) -> dict[str, float]:
         return evaluate_gains(rung, gains_of(params, rung), sc, seeds)
@@ -298,11 +347,10 @@ def tune(rung: str, scenario: Scenario | str, out: Path, *, trials: int = TUNING
     started = time.perf_counter()
     base = f"{rung}-{'cma' if method == 'cma' else 'pareto' if pareto else 'single'}"
     if method == "cma":
-        study, dims = _cma_search(rdb, base, search_space(rung, sc), trials, evaluate, recorded, where, out,
-                                  sampler_seed)
+        study, dims = _cma_search(rdb, base, initial, trials, evaluate, recorded, where, out, sampler_seed)
     else:
-        study, dims = _tpe_search(rdb, base, search_space(rung, sc), sc, trials, evaluate, recorded, where, out,
-                                  pareto, sampler_seed, progress)
+        study, dims = _tpe_search(rdb, base, initial, sc, trials, evaluate, recorded, where, out, pareto,
+                                  sampler_seed, progress, start_from)
     wall = time.perf_counter() - started
     return _write_outputs(study, rung, sc, dims, out, seeds, holdout, pareto, trials, wall, *_stages(rdb, base))
 
@@ -322,9 +370,11 @@ def _latest_stage(rdb: Any, base: str) -> int:
 
 
 def _open_stage(rdb: Any, name: str, directions: list[Any], sampler: Any, recorded: dict[str, Any],
-                where: str, out: Path, initial: list[Dimension] | None = None, held: bool = False) -> Any:
+                where: str, out: Path, initial: list[Dimension] | None = None, held: bool = False,
+                start_from: dict[str, float] | None = None) -> Any:
     """The study ``name``, created if new, checked to be of this setup; a first stage
-    (``initial``: its ranges) gets the design-rule start as its first trial. Workers that start
+    (``initial``: its ranges) gets the design-rule start as its first trial, and ``start_from``
+    as its second when given. Workers that start
     together take turns here (a lock on ``out``, unless the caller ``held`` it already): one
     creates it, the others load it."""
     import optuna
@@ -339,6 +389,8 @@ def _open_stage(rdb: Any, name: str, directions: list[Any], sampler: Any, record
         study.set_user_attr("setup", recorded)
         if initial is not None and "ranges" not in study.user_attrs:
             study.enqueue_trial({d.name: d.start for d in initial})
+            if start_from is not None:
+                study.enqueue_trial(start_from)
             study.set_user_attr("first_trial", 0)
             study.set_user_attr("ranges", _ranges_attr(initial))
     return study
@@ -363,7 +415,7 @@ def _distributions(dims: list[Dimension]) -> dict[str, Any]:
 
 def _tpe_search(rdb: Any, base: str, initial: list[Dimension], sc: Scenario, trials: int, evaluate: Any,
                 recorded: dict[str, Any], where: str, out: Path, pareto: bool, sampler_seed: int,
-                progress: bool) -> tuple[Any, list[Dimension]]:
+                progress: bool, start_from: dict[str, float] | None = None) -> tuple[Any, list[Dimension]]:
     """The TPE study in stages: each stage's ranges are the last one's, widened where its best
     trial bound; a new stage starts with every finished trial of the last. Workers of one study
     follow the latest stage."""
@@ -378,7 +430,7 @@ def _tpe_search(rdb: Any, base: str, initial: list[Dimension], sc: Scenario, tri
         sampler = optuna.samplers.TPESampler(seed=sampler_seed + stage, multivariate=True,
                                              n_startup_trials=STARTUP_TRIALS)
         study = _open_stage(rdb, _stage_name(base, stage), list(directions), sampler, recorded, where, out,
-                            initial if stage == 0 else None)
+                            initial if stage == 0 else None, start_from=start_from)
         dims = [Dimension(*row) for row in study.user_attrs["ranges"]]
         _check_coordinates(where, _stage_name(base, stage), [d.name for d in dims], initial)
         moved: list[list[Dimension]] = []

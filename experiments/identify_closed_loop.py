@@ -27,7 +27,7 @@ ones).
     python -m experiments.identify_closed_loop --plant 0 1 --trials 16 --out docs/identify_closed_loop.md
 
 ``--work DIR`` keeps each plant's logs, identified scenario and three studies in ``DIR/plantK``, so
-that a stopped run resumes where it stopped (the full budget takes about two and a half hours of one
+that a stopped run resumes where it stopped (900 trials take about two and a half hours of one
 core per plant); without it they live in a temporary folder.
 """
 

@@ -36,6 +36,7 @@ from evaluation.tuning import (
     evaluate_gains,
     last_third_improvement,
     plot_fronts,
+    study_best,
     tune,
 )
 from experiments.protocol import DOCS, FIGURES, RESULTS
@@ -286,10 +287,12 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
     if pareto:
         lines += ["## RMSE against chattering: the fronts", "",
                   f"A two-objective study per rung (multi-objective TPE, {pareto_trials} trials, seed 0; same "
-                  "seeds, ranges and start): normalized RMSE against chattering. The stars are the shipped "
-                  "(single-objective) gains: where a star lies below its rung's front, the front is "
-                  "under-searched at this budget (the single-objective search had many more trials), and it "
-                  "shows the trade-off's shape rather than its limit.", "",
+                  "seeds and ranges): normalized RMSE against chattering. Each front starts from the design "
+                  "start and, second, from its rung's single-objective optimum: the star, the shipped gains, "
+                  "which every front therefore reaches (`pipe-robot tune RUNG --pareto --start-from "
+                  "STUDY`). Its other points are what the remaining trials found around them: a front "
+                  "searched with fewer trials than the single objective shows the trade-off's shape near "
+                  "the shipped gains, not its limit far from them.", "",
                   "![Pareto fronts of the rungs](figures/pareto.png)", "",
                   "Coverage C(row, column): the fraction of the column rung's front that the row rung's front "
                   "weakly dominates (1: the row's front dominates all of it).", "",
@@ -361,7 +364,9 @@ def main() -> None:
                 unchecked.append(rung)
             else:
                 checks[rung] = with_installed(rung, check)
-        if args.pareto_trials and (front := study(rung, "pareto", args.pareto_trials, pareto=True)) is not None:
+        # each front starts from its rung's single-objective optimum too, so that it reaches it
+        if args.pareto_trials and (front := study(rung, "pareto", args.pareto_trials, pareto=True,
+                                                  start_from=study_best(args.out / rung / "single"))) is not None:
             pareto[rung] = front
     FIGURES.mkdir(exist_ok=True)
     folders = {r: args.out / r / "single" for r in single}

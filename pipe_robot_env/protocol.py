@@ -23,7 +23,7 @@ CROSS_CHECK_SEARCH_SEEDS = tuple(range(32_000, 32_020))
 """The second search's own seeds (a different method, checking that the tuning converged)."""
 CROSS_CHECK_SEEDS = tuple(range(33_000, 33_050))
 """The seeds the second search's gains and the shipped gains are compared on: seen by neither search."""
-TUNING_TRIALS = 900
+TUNING_TRIALS = 1500
 """The tuning budget of every rung: trials, each one batch of the tuning seeds."""
 IDENTIFICATION_PLANT_SEED = 40_000
 """First seed of the plants the identification's validation draws from ``randomized``

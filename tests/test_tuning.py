@@ -34,11 +34,13 @@ from evaluation.tuning import (
     ZETA_RANGE,
     Dimension,
     binding,
+    containing,
     design_start,
     gains_of,
     last_third_improvement,
     plot_fronts,
     search_space,
+    study_best,
     tune,
     widened,
 )
@@ -266,6 +268,49 @@ def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_pat
     assert again["best"] == summary["best"] and again["widened_at"] == summary["widened_at"]
     tune("ctc", TINY, tmp_path / "b", trials=60, **common)
     assert _trials(tmp_path / "b") == _trials(tmp_path / "a")
+
+
+def _toward_fast_axial_pair_chattering(rung, gains, scenario, seeds):  # type: ignore[no-untyped-def]
+    """``_toward_fast_axial_pair`` with a chattering of 1/s, which a front's log axes can draw."""
+    s = _toward_fast_axial_pair(rung, gains, scenario, seeds)
+    return s | {"chattering": 1.0, "objective": s["objective"] + 0.1}
+
+
+def test_a_front_started_from_an_optimum_past_its_ranges_widens_them_and_reaches_it(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_fast_axial_pair_chattering)
+    single = tmp_path / "single"
+    single.mkdir()
+    optimum = {d.name: d.start for d in search_space("ctc", TINY)} | {"ctc.omega.0": 1e4}  # past the top 894
+    (single / "summary.json").write_text(json.dumps({"best_params": optimum}))
+    common = {"seeds": (0,), "holdout": (1,), "progress": False, "pareto": True}
+    summary = tune("ctc", TINY, tmp_path / "front", trials=3, start_from=study_best(single), **common)
+    rows = _trials(tmp_path / "front")
+    assert float(rows[2].split(",")[5 + list(optimum).index("ctc.omega.0")]) == pytest.approx(1e4, rel=1e-5)
+    assert summary["ranges"]["ctc.omega.0"][1] == pytest.approx(DESIGN_OMEGA[0] * 100 * 100)  # two decades wider
+    assert summary["validation"]["objective"] == pytest.approx(0.11)  # the front reaches the optimum
+    with pytest.raises(ValueError, match="other settings"):  # a resume from another start is refused
+        tune("ctc", TINY, tmp_path / "front", trials=3, start_from=optimum | {"ctc.omega.0": 1e3}, **common)
+    with pytest.raises(ValueError, match="applies to --method tpe"):
+        tune("ctc", TINY, tmp_path / "cma", trials=3, start_from=optimum, method="cma", seeds=(0,), holdout=())
+
+
+def test_a_start_outside_the_rungs_coordinates_or_limits_is_refused(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    dims = search_space("ctc", TINY)
+    optimum = {d.name: d.start for d in dims}
+    for bad, message in (({"ctc.zeta.0": 20.0}, r"ctc\.zeta\.0 = 20 lies outside its limits \[0\.1, 10\]"),
+                         ({"ctc.omega.1": -1.0}, r"ctc\.omega\.1 must be a finite positive number"),
+                         ({"pid.kp.0": 1.0}, "not the rung's")):
+        with pytest.raises(ValueError, match=message):
+            containing(dims, optimum | bad, TINY)
+    assert containing(dims, optimum, TINY) == dims
+    with pytest.raises(ValueError, match="cannot read .*summary.json"):
+        study_best(tmp_path)
+    (tmp_path / "summary.json").write_text(json.dumps({"best": {}}))
+    with pytest.raises(ValueError, match="has no best_params"):
+        study_best(tmp_path)
+    assert main(["tune", "ctc", "--start-from", str(tmp_path / "none"), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "--start-from: cannot read" in err and len(err.splitlines()) == 1 and not (tmp_path / "o").exists()
 
 
 def test_a_cma_search_resumed_ends_where_an_uninterrupted_one_does(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
