@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, cast
 
 import numpy as np
+from numpy.typing import NDArray
 
 from baselines.gains import TUNED_DIR, default_gains
 from evaluation.plots import pyplot, save_figure
@@ -71,14 +72,19 @@ def _edge(name: str, binding: dict[str, str]) -> str:
     return f" (at the {binding[name]} edge)" if name in binding else ""
 
 
-def plot_convergence(single: dict[str, dict], folders: dict[str, Path], path: Path) -> None:
+def objectives(folders: dict[str, Path]) -> dict[str, NDArray[np.float64]]:
+    """Each study's objective per trial, in trial order (its trials.csv), read once for the page."""
+    return {rung: np.genfromtxt(folder / "trials.csv", delimiter=",", names=True, ndmin=1)["objective"]
+            for rung, folder in folders.items()}
+
+
+def plot_convergence(single: dict[str, dict], objective: dict[str, NDArray[np.float64]], path: Path) -> None:
     """Every rung's best objective so far against trials, relative to its final best."""
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 4.5))
-    for c, (rung, folder) in enumerate(folders.items()):
-        trials = np.genfromtxt(folder / "trials.csv", delimiter=",", names=True, ndmin=1)
-        best = np.minimum.accumulate(trials["objective"])
-        ax.plot(trials["trial"], best / best[-1], color=f"C{c}", lw=1.3,
+    for c, (rung, values) in enumerate(objective.items()):
+        best = np.minimum.accumulate(values)
+        ax.plot(np.arange(len(best)), best / best[-1], color=f"C{c}", lw=1.3,
                 label=f"{rung} (last third: {100 * single[rung]['last_third_improvement']:.2g}%)")
         for at in single[rung]["widened_at"]:
             ax.plot([at], [best[at] / best[-1]], "|", color=f"C{c}", ms=9)
@@ -97,31 +103,31 @@ model-based rungs over their gains or weights, under the same rules and budget, 
 poles replaced them."""
 
 
-def over_gains_or_poles(folders: dict[str, Path], trials: int) -> dict[str, tuple[float, float, float, float]]:
-    """Per rung with a kept study over its gains: (best, last third's improvement) over its gains
-    and over its poles, each at ``trials``."""
-    table = {}
-    for rung, folder in folders.items():
-        kept_csv = OVER_GAINS / f"{rung}.csv"
-        if not kept_csv.is_file():
-            continue
-        gains, poles = (np.genfromtxt(f, delimiter=",", names=True, ndmin=1)["objective"][:trials]
-                        for f in (kept_csv, folder / "trials.csv"))
-        table[rung] = (float(gains.min()), last_third_improvement(gains), float(poles.min()),
-                       last_third_improvement(poles))
-    return table
+def over_gains(rungs: list[str]) -> dict[str, NDArray[np.float64]]:
+    """The objective per trial of the kept search over gains of each of ``rungs`` that has one."""
+    return {rung: np.genfromtxt(OVER_GAINS / f"{rung}.csv", delimiter=",", names=True, ndmin=1)["objective"]
+            for rung in rungs if (OVER_GAINS / f"{rung}.csv").is_file()}
 
 
-def plot_over_gains_or_poles(folders: dict[str, Path], trials: int, path: Path) -> None:
+def over_gains_or_poles(gains: dict[str, NDArray[np.float64]], poles: dict[str, NDArray[np.float64]],
+                        trials: int) -> dict[str, tuple[float, float, float, float]]:
+    """Per rung searched both ways: (best, last third's improvement) over its gains and over its
+    poles, each at ``trials``."""
+    return {rung: (float(gains[rung][:trials].min()), last_third_improvement(gains[rung][:trials]),
+                   float(poles[rung][:trials].min()), last_third_improvement(poles[rung][:trials]))
+            for rung in gains if rung in poles}
+
+
+def plot_over_gains_or_poles(gains: dict[str, NDArray[np.float64]], poles: dict[str, NDArray[np.float64]],
+                             trials: int, path: Path) -> None:
     """The best objective so far against trials, over gains and over poles, per rung."""
     plt = pyplot()
-    rungs = [r for r in folders if (OVER_GAINS / f"{r}.csv").is_file()]
+    rungs = [r for r in gains if r in poles]
     fig, axes = plt.subplots(1, len(rungs), figsize=(3.2 * len(rungs), 3.4), squeeze=False)
     for ax, rung in zip(axes[0], rungs, strict=True):
-        for label, csv, style in (("over gains", OVER_GAINS / f"{rung}.csv", "C3--"),
-                                  ("over poles", folders[rung] / "trials.csv", "C0-")):
-            objective = np.genfromtxt(csv, delimiter=",", names=True, ndmin=1)["objective"][:trials]
-            ax.plot(np.arange(len(objective)), np.minimum.accumulate(objective), style, lw=1.4, label=label)
+        for label, values, style in (("over gains", gains[rung], "C3--"), ("over poles", poles[rung], "C0-")):
+            ax.plot(np.arange(len(values[:trials])), np.minimum.accumulate(values[:trials]), style, lw=1.4,
+                    label=label)
         ax.set(title=rung, xlabel="trial", yscale="log")
         ax.grid(alpha=0.3, which="both")
     axes[0][0].set_ylabel("best objective so far (log)")
@@ -134,15 +140,12 @@ BUDGET_STEP = 300
 """The convergence table's budgets: every multiple of this up to the tuning's budget."""
 
 
-def best_by_budget(folders: dict[str, Path], trials: int) -> dict[str, list[tuple[int, float, float]]]:
+def best_by_budget(objective: dict[str, NDArray[np.float64]], trials: int) -> dict[str, list[tuple[int, float, float]]]:
     """Per rung, for each budget, the best objective and the last third's improvement that a
     study stopped there had: a resumed study's first trials are that shorter study."""
     budgets = [*range(BUDGET_STEP, trials, BUDGET_STEP), trials]
-    table = {}
-    for rung, folder in folders.items():
-        objective = np.genfromtxt(folder / "trials.csv", delimiter=",", names=True, ndmin=1)["objective"]
-        table[rung] = [(b, float(np.min(objective[:b])), last_third_improvement(objective[:b])) for b in budgets]
-    return table
+    return {rung: [(b, float(np.min(values[:b])), last_third_improvement(values[:b])) for b in budgets]
+            for rung, values in objective.items()}
 
 
 def relapses(by_budget: dict[str, list[tuple[int, float, float]]]) -> dict[str, tuple[int, int]]:
@@ -369,15 +372,16 @@ def main() -> None:
                                                   start_from=study_best(args.out / rung / "single"))) is not None:
             pareto[rung] = front
     FIGURES.mkdir(exist_ok=True)
-    folders = {r: args.out / r / "single" for r in single}
-    plot_convergence(single, folders, FIGURES / "tuning_convergence.png")
+    objective = objectives({r: args.out / r / "single" for r in single})
+    plot_convergence(single, objective, FIGURES / "tuning_convergence.png")
     if pareto:
         operating = {r: (s["validation"]["chattering"], s["validation"]["nrmse"]) for r, s in single.items()}
         plot_fronts({r: args.out / r / "pareto" for r in pareto}, operating, FIGURES / "pareto.png")
-    by_budget = best_by_budget(folders, args.trials)
-    coordinates = over_gains_or_poles(folders, args.trials)
+    by_budget = best_by_budget(objective, args.trials)
+    kept_over_gains = over_gains(list(single))
+    coordinates = over_gains_or_poles(kept_over_gains, objective, args.trials)
     if coordinates:
-        plot_over_gains_or_poles(folders, args.trials, FIGURES / "tuning_coordinates.png")
+        plot_over_gains_or_poles(kept_over_gains, objective, args.trials, FIGURES / "tuning_coordinates.png")
     (DOCS / "TUNING.md").write_text(report(single, pareto, checks, args.trials, args.pareto_trials, tuple(unchecked),
                                            by_budget, coordinates))
     print(f"wrote {DOCS / 'TUNING.md'}" + (f" and installed the gains in {TUNED_DIR}" if args.install else ""))

@@ -15,7 +15,7 @@ def test_each_budget_reads_only_its_first_trials(tmp_path: Path, monkeypatch: py
     folder = tmp_path / "rung"
     folder.mkdir()
     (folder / "trials.csv").write_text("trial,objective\n" + "".join(f"{k},{v}\n" for k, v in enumerate(objective)))
-    table = tuning.best_by_budget({"rung": folder}, trials=8)["rung"]
+    table = tuning.best_by_budget(tuning.objectives({"rung": folder}), trials=8)["rung"]
     assert [b for b, _, _ in table] == [3, 6, 8]
     assert [best for _, best, _ in table] == [4.0, 2.0, 1.9]
     # 3 trials: the best after two (4.0) is the best after three; 6: 4.0 after four, then 2.0; 8: 2.0 after six
@@ -60,9 +60,11 @@ def test_the_page_sets_the_search_over_gains_beside_the_one_over_poles(tmp_path:
         folders[rung] = tmp_path / rung
         folders[rung].mkdir()
         (folders[rung] / "trials.csv").write_text("trial,objective\n0,4.0\n1,1.0\n2,1.0\n3,1.0\n")
-    table = tuning.over_gains_or_poles(folders, trials=3)  # the first 3 trials of each
+    gains, poles = tuning.over_gains(list(folders)), tuning.objectives(folders)
+    assert list(gains) == ["pid"]
+    table = tuning.over_gains_or_poles(gains, poles, trials=3)  # the first 3 trials of each
     assert table == {"pid": pytest.approx((2.0, 1 / 3, 1.0, 0.0))}
     page = tuning.report({"pid": {**SUMMARY, "ranges": {}}}, {}, {}, 3, 0, coordinates=table)
     assert "| pid | 2, 33% | 1, **0%** |" in page
-    tuning.plot_over_gains_or_poles(folders, 3, tmp_path / "figure.png")
+    tuning.plot_over_gains_or_poles(gains, poles, 3, tmp_path / "figure.png")
     assert (tmp_path / "figure.png").stat().st_size > 0
