@@ -169,8 +169,10 @@ def design_start() -> dict[str, dict[str, Any]]:
     start = ControllerGains().to_dict()
     poles = {"omega": list(DESIGN_OMEGA), "zeta": list(DESIGN_ZETA), "integrator": list(INTEGRATOR_RATE),
              "arm_torque": 1.0}
-    for group in PLACED_GAINS:
-        start[group].update(poles)
+    for path in {path for paths in RUNG_COORDINATES.values() for path in paths}:
+        group, key = path.split(".")
+        if group in PLACED_GAINS and key in poles:  # each group gets the poles it is searched over, no others
+            start[group][key] = poles[key]
     return start
 
 

@@ -78,6 +78,13 @@ def test_every_coordinate_starts_spanning_two_decades_each_way_of_its_design_rul
             assert dim.log and math.isclose(dim.high / dim.low, span**2) and not (dim.hard_low or dim.hard_high)
 
 
+def test_the_start_gives_each_group_searched_over_poles_only_the_poles_it_is_searched_over() -> None:
+    start = design_start()
+    for group, gains in (("pid", {"kp", "ki", "kd"}), ("ctc", {"kp", "kd"}), ("lqr", {"q_int", "q_pos", "q_vel", "r"})):
+        assert set(start[group]) - gains == set(MODES if group != "ctc" else MODES[:2])
+    assert "integrator" not in start["mpc"] and start["mpc"]["arm_torque"] == 1.0
+
+
 @pytest.mark.parametrize("rung", ["pid", "ctc", "lqr"])
 def test_a_rung_searched_over_poles_starts_at_its_design_rule_gains_and_its_poles_place_the_gains(rung: str) -> None:
     dims = search_space(rung, TINY)
