@@ -293,9 +293,9 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
                   "seeds and ranges): normalized RMSE against chattering. Each front starts from the design "
                   "start and, second, from its rung's single-objective optimum: the star, the shipped gains, "
                   "which every front therefore reaches (`pipe-robot tune RUNG --pareto --start-from "
-                  "STUDY`). Its other points are what the remaining trials found around them: a front "
-                  "searched with fewer trials than the single objective shows the trade-off's shape near "
-                  "the shipped gains, not its limit far from them.", "",
+                  "STUDY`). Its other points are what the remaining trials found: with far fewer trials "
+                  "than the single objective, a front is under-searched away from its star, and shows the "
+                  "trade-off's shape rather than its limit.", "",
                   "![Pareto fronts of the rungs](figures/pareto.png)", "",
                   "Coverage C(row, column): the fraction of the column rung's front that the row rung's front "
                   "weakly dominates (1: the row's front dominates all of it).", "",
