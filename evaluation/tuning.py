@@ -48,9 +48,7 @@ from baselines.gains import (
     LQR_ZETA_MIN,
     MPC_MAX_HORIZON,
     MpcGains,
-    ctc_from_modes,
     lqr_weights_from_modes,
-    mpc_from_modes,
     pid_from_modes,
 )
 from evaluation.episodes import episode_rows
@@ -76,7 +74,7 @@ as binding instead of chased forever."""
 GAMMA_RANGE = (0.3, 0.95)
 """The terminal exponent, in (0, 1): searched uniformly in this range."""
 ZETA_RANGE = (0.1, 10.0)
-"""A pair's damping, searched log-uniformly in this range, never widened (LQR's and MPC's from
+"""A pair's damping, searched log-uniformly in this range, never widened (LQR's from
 ``LQR_ZETA_MIN``): below 0.1 the pair barely damps; above 10 it is two real poles more than
 400x apart, which (omega, zeta) reach only by moving both along a ridge, the coupling the poles
 are searched to avoid."""
@@ -86,7 +84,7 @@ STARTUP_TRIALS = 20
 """Random trials (after the start) before TPE models the objective."""
 RUNG_COORDINATES: dict[str, tuple[str, ...]] = {
     "pid": ("observer.eps", "pid.omega", "pid.zeta", "pid.integrator"),
-    "ctc": ("observer.eps", "ctc.omega", "ctc.zeta"),
+    "ctc": ("observer.eps", "ctc.kp", "ctc.kd"),
     "lqr": ("observer.eps", "lqr.omega", "lqr.zeta", "lqr.integrator"),
     "smc": ("observer.eps", "sliding.k1", "sliding.reaching", "sliding.phi", "sliding.switching"),
     "ntsmc": ("observer.eps", "sliding.k1", "sliding.k2", "sliding.gamma", "sliding.mu", "sliding.reaching",
@@ -95,19 +93,22 @@ RUNG_COORDINATES: dict[str, tuple[str, ...]] = {
                   "sliding.reaching", "sliding.phi", "sliding.switching"),
     "antsmc_ndo": ("observer.eps", "ndo.gain", "sliding.k1", "sliding.k2", "sliding.gamma", "sliding.mu",
                    "sliding.reaching", "sliding.phi", "adaptive.eta"),
-    "mpc": ("observer.eps", "mpc.horizon", "mpc.omega", "mpc.zeta", "mpc.arm_torque"),
-    "mpc_ndo": ("observer.eps", "ndo.gain", "mpc.horizon", "mpc.omega", "mpc.zeta", "mpc.arm_torque"),
+    "mpc": ("observer.eps", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
+    "mpc_ndo": ("observer.eps", "ndo.gain", "mpc.horizon", "mpc.position", "mpc.velocity", "mpc.torque"),
 }
-"""What each rung is searched over (pairs per joint): the gains it reads, except for the
-model-based rungs, searched over the closed-loop poles their gains place (``MODES``); the rest
-of ``ControllerGains`` it ignores."""
+"""What each rung is searched over (pairs per joint): the gains it reads, except for pid and
+lqr, searched over the closed-loop poles their gains place (``MODES``); the rest of
+``ControllerGains`` it ignores."""
 MODES = ("omega", "zeta", "integrator")
-"""The poles the model-based rungs (pid, ctc, lqr, mpc, mpc_ndo) are searched over per joint
-instead of their gains or weights: a pair of natural frequency omega [1/s] and damping zeta, and
-for integral action a real pole -integrator [1/s]. Gains and weights scale as powers of omega
-(kp, ki and kd as omega^2, omega^3 and omega; the weights on an error as omega^4 or omega^6)
-along one ridge, which a search over them climbs slowly (pid, lqr and mpc still improved by 3.6-14%
-in the last third of 1500 trials over their gains); the poles are independent knobs."""
+"""The poles pid and lqr are searched over per joint instead of their gains or weights: a pair
+of natural frequency omega [1/s] and damping zeta, and for integral action a real pole
+-integrator [1/s]. Their gains scale as powers of omega (kp, ki and kd as omega^2, omega^3 and
+omega; LQR's weights as omega^4 to omega^6) along one ridge, which a search over them climbs
+slowly (both still improved by 13-14% in the last third of 1500 trials over their gains); the
+poles are independent knobs. ctc and the MPC rungs keep their gains and weights: searched over
+poles (``ctc_from_modes``, ``mpc_from_modes``) under the same rules, they did no better at 1500
+trials (the MPC's optimum lies at the damping's hard edge 1/sqrt(2): its velocity weight near
+zero)."""
 
 
 @dataclass(frozen=True)
@@ -154,7 +155,7 @@ def search_space(rung: str, scenario: Scenario) -> list[Dimension]:
                 dims.append(Dimension(name, GAMMA_RANGE[0], GAMMA_RANGE[1], False, float(start), True, True))
                 continue
             if key == "zeta":
-                low = LQR_ZETA_MIN if group in ("lqr", "mpc") else ZETA_RANGE[0]
+                low = LQR_ZETA_MIN if group == "lqr" else ZETA_RANGE[0]
                 dims.append(Dimension(name, low, ZETA_RANGE[1], True, float(start), True, True))
                 continue
             dims.append(_clamped(Dimension(name, start / 10**DECADES, start * 10**DECADES, True, float(start)),
@@ -164,11 +165,10 @@ def search_space(rung: str, scenario: Scenario) -> list[Dimension]:
 
 def design_start() -> dict[str, dict[str, Any]]:
     """The principled start of every coordinate: the design-rule gains (``ControllerGains``'
-    defaults) and, for the rungs searched over poles, the design poles (and MPC's arm torque
-    weight 1), which give their defaults."""
+    defaults) and, for the rungs searched over poles, the design poles, which give their
+    defaults."""
     start = ControllerGains().to_dict()
-    poles = {"omega": list(DESIGN_OMEGA), "zeta": list(DESIGN_ZETA), "integrator": list(INTEGRATOR_RATE),
-             "arm_torque": 1.0}
+    poles = {"omega": list(DESIGN_OMEGA), "zeta": list(DESIGN_ZETA), "integrator": list(INTEGRATOR_RATE)}
     for path in {path for paths in RUNG_COORDINATES.values() for path in paths}:
         group, key = path.split(".")
         if group in PLACED_GAINS and key in poles:  # each group gets the poles it is searched over, no others
@@ -267,9 +267,8 @@ def gains_of(params: dict[str, float], rung: str) -> dict[str, Any]:
 
 
 PLACED_GAINS: dict[str, tuple[Any, tuple[str, ...]]] = {
-    "pid": (pid_from_modes, ("kp", "ki", "kd")), "ctc": (ctc_from_modes, ("kp", "kd")),
-    "lqr": (lqr_weights_from_modes, ("q_int", "q_pos", "q_vel")),
-    "mpc": (mpc_from_modes, ("horizon", "position", "velocity", "torque"))}
+    "pid": (pid_from_modes, ("kp", "ki", "kd")),
+    "lqr": (lqr_weights_from_modes, ("q_int", "q_pos", "q_vel"))}
 """What places a rung's gains from its poles, and the gains it sets (LQR's R stays 1: only
 Q / R matters)."""
 

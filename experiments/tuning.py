@@ -98,40 +98,54 @@ def plot_convergence(single: dict[str, dict], objective: dict[str, NDArray[np.fl
 
 
 OVER_GAINS = RESULTS / "tuning_over_gains"
-"""The trials (``RUNG.csv``: trial, objective and its parts) of the studies that searched the
-model-based rungs over their gains or weights, under the same rules and budget, before the
-poles replaced them."""
+"""The trials (``RUNG.csv``: trial, objective and its parts) of the searches over gains of the
+rungs that ship their search over poles, under the same rules, budget and seeds."""
+OVER_POLES = RESULTS / "tuning_over_poles"
+"""The same of the searches over poles of the model-based rungs that ship their search over
+gains (it did no better)."""
 
 
-def over_gains(rungs: list[str]) -> dict[str, NDArray[np.float64]]:
-    """The objective per trial of the kept search over gains of each of ``rungs`` that has one."""
-    return {rung: np.genfromtxt(OVER_GAINS / f"{rung}.csv", delimiter=",", names=True, ndmin=1)["objective"]
-            for rung in rungs if (OVER_GAINS / f"{rung}.csv").is_file()}
+def other_coordinates(rungs: list[str]) -> dict[str, NDArray[np.float64]]:
+    """The objective per trial of each rung's kept search in the coordinates it does not ship:
+    over gains for those searched over poles, over poles for the others that kept one."""
+    found = {}
+    for rung in rungs:
+        path = (OVER_GAINS if rung in PLACED_GAINS else OVER_POLES) / f"{rung}.csv"
+        if path.is_file():
+            found[rung] = np.genfromtxt(path, delimiter=",", names=True, ndmin=1)["objective"]
+    return found
 
 
-def over_gains_or_poles(gains: dict[str, NDArray[np.float64]], poles: dict[str, NDArray[np.float64]],
+def gains_and_poles(other: dict[str, NDArray[np.float64]], shipped: dict[str, NDArray[np.float64]]
+                    ) -> dict[str, tuple[NDArray[np.float64], NDArray[np.float64]]]:
+    """Per rung searched both ways: (over gains, over poles), whichever it ships."""
+    return {rung: (values, shipped[rung]) if rung in PLACED_GAINS else (shipped[rung], values)
+            for rung, values in other.items() if rung in shipped}
+
+
+def over_gains_or_poles(both: dict[str, tuple[NDArray[np.float64], NDArray[np.float64]]],
                         trials: int) -> dict[str, tuple[float, float, float, float]]:
     """Per rung searched both ways: (best, last third's improvement) over its gains and over its
     poles, each at ``trials``."""
-    return {rung: (float(gains[rung][:trials].min()), last_third_improvement(gains[rung][:trials]),
-                   float(poles[rung][:trials].min()), last_third_improvement(poles[rung][:trials]))
-            for rung in gains if rung in poles}
+    return {rung: (float(gains[:trials].min()), last_third_improvement(gains[:trials]),
+                   float(poles[:trials].min()), last_third_improvement(poles[:trials]))
+            for rung, (gains, poles) in both.items()}
 
 
-def plot_over_gains_or_poles(gains: dict[str, NDArray[np.float64]], poles: dict[str, NDArray[np.float64]],
-                             trials: int, path: Path) -> None:
+def plot_over_gains_or_poles(both: dict[str, tuple[NDArray[np.float64], NDArray[np.float64]]], trials: int,
+                             path: Path) -> None:
     """The best objective so far against trials, over gains and over poles, per rung."""
     plt = pyplot()
-    rungs = [r for r in gains if r in poles]
-    fig, axes = plt.subplots(1, len(rungs), figsize=(3.2 * len(rungs), 3.4), squeeze=False)
-    for ax, rung in zip(axes[0], rungs, strict=True):
-        for label, values, style in (("over gains", gains[rung], "C3--"), ("over poles", poles[rung], "C0-")):
+    fig, axes = plt.subplots(1, len(both), figsize=(3.2 * len(both), 3.4), squeeze=False)
+    for ax, (rung, (gains, poles)) in zip(axes[0], both.items(), strict=True):
+        shipped = "poles" if rung in PLACED_GAINS else "gains"
+        for label, values, style in (("over gains", gains, "C3--"), ("over poles", poles, "C0-")):
             ax.plot(np.arange(len(values[:trials])), np.minimum.accumulate(values[:trials]), style, lw=1.4,
-                    label=label)
+                    label=label + (" (shipped)" if label.endswith(shipped) else ""))
         ax.set(title=rung, xlabel="trial", yscale="log")
         ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
     axes[0][0].set_ylabel("best objective so far (log)")
-    axes[0][0].legend(fontsize=8)
     fig.suptitle(f"The same search over gains and over poles ({trials} trials each, the same seeds)", fontsize=10)
     save_figure(fig, path, dpi=100)
 
@@ -190,15 +204,15 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
         "run through the same evaluation path as the benchmark.",
         "- **Start**: trial 0 is the principled start, the design-rule gains of `baselines/gains.py` (the "
         "procedure below).",
-        "- **Coordinates**: the gains the rung reads, except for the model-based rungs (pid, ctc, lqr, mpc, "
-        "mpc_ndo), searched over the poles their gains or weights place per joint: a pair's natural frequency "
-        "omega and damping zeta, the integrator's real pole where there is integral action, and for MPC the arm's "
-        "torque weight against the axis's. Their gains and weights scale as powers of omega along one ridge, "
-        "which a search over them climbs slowly: over their gains, pid, lqr and mpc still improved by 13%, 14% "
-        "and 3.6% in the last third of 1500 trials.",
+        "- **Coordinates**: the gains the rung reads, except for pid and lqr, searched over the poles their "
+        "gains or weights place per joint: a pair's natural frequency omega and damping zeta, and the "
+        "integrator's real pole. Their gains scale as powers of omega along one ridge, which a search over them "
+        "climbs slowly: over their gains, pid and lqr still improved by 13% and 14% in the last third of 1500 "
+        "trials. ctc, mpc and mpc_ndo were searched over their poles too and did no better: they keep their "
+        "gains and weights (below, *Over gains or over poles*).",
         f"- **Ranges**: every coordinate, per joint, log-uniform over {DECADES:g} decades each way of its "
         f"start; the terminal exponent uniform in {list(GAMMA_RANGE)}; a pair's damping zeta log-uniform in "
-        f"{list(ZETA_RANGE)} (LQR's and MPC's from 1/sqrt(2), where their weights stay positive for any "
+        f"{list(ZETA_RANGE)} (LQR's from 1/sqrt(2), where its weights stay positive for any "
         "integrator pole); the observer's eps at least 2 control "
         "periods and the NDO's L below 0.45 / control period (their explicit Euler limits). A range does not "
         f"decide the result: when the best trial sits within {EDGE_FRACTION:.0%} (in log space) of an edge that "
@@ -247,13 +261,17 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
         lines.append("")
     if coordinates:
         lines += ["### Over gains or over poles", "",
-                  "Searched over their gains or weights under the same rules, budget and seeds, the model-based "
-                  "rungs did not converge. The plan was to search them over the poles their gains place instead, "
-                  "at the same budget, and to keep the gains if the poles did no better. Best validation "
-                  "objective and the last third's improvement, at the budget (bold: below 1%):", "",
-                  "| rung | over gains | over poles |", "|---|---|---|"]
+                  "Searched over their gains or weights, pid, lqr and mpc still improved in the last third of "
+                  "their trials: the gains move together along a ridge (kp, ki and kd as powers of one "
+                  "frequency). The plan was to search each model-based rung over the poles its gains place "
+                  "instead, under the same rules, budget and seeds, and to keep its gains if the poles did no "
+                  "better. Best validation objective and the last third's improvement, at the budget (bold: "
+                  "below 1%):", "",
+                  "| rung | over gains | over poles | ships |", "|---|---|---|---|"]
         for rung, (g_best, g_gain, p_best, p_gain) in coordinates.items():
-            lines.append(f"| {rung} | {g_best:.4g}, {_percent(g_gain)} | {p_best:.4g}, {_percent(p_gain)} |")
+            ships = "poles" if rung in PLACED_GAINS else "gains"
+            lines.append(f"| {rung} | {g_best:.4g}, {_percent(g_gain)} | {p_best:.4g}, {_percent(p_gain)} | "
+                         f"{ships} |")
         lines += ["", "![Best objective against trials, over gains and over poles](figures/tuning_coordinates.png)",
                   ""]
     if checks:
@@ -378,10 +396,10 @@ def main() -> None:
         operating = {r: (s["validation"]["chattering"], s["validation"]["nrmse"]) for r, s in single.items()}
         plot_fronts({r: args.out / r / "pareto" for r in pareto}, operating, FIGURES / "pareto.png")
     by_budget = best_by_budget(objective, args.trials)
-    kept_over_gains = over_gains(list(single))
-    coordinates = over_gains_or_poles(kept_over_gains, objective, args.trials)
+    both = gains_and_poles(other_coordinates(list(single)), objective)
+    coordinates = over_gains_or_poles(both, args.trials)
     if coordinates:
-        plot_over_gains_or_poles(kept_over_gains, objective, args.trials, FIGURES / "tuning_coordinates.png")
+        plot_over_gains_or_poles(both, args.trials, FIGURES / "tuning_coordinates.png")
     (DOCS / "TUNING.md").write_text(report(single, pareto, checks, args.trials, args.pareto_trials, tuple(unchecked),
                                            by_budget, coordinates))
     print(f"wrote {DOCS / 'TUNING.md'}" + (f" and installed the gains in {TUNED_DIR}" if args.install else ""))

@@ -14,13 +14,11 @@ import pytest
 
 from baselines import ControllerGains, make_controller
 from baselines.gains import (
-    DESIGN_OMEGA,
     LQR_ZETA_MIN,
     MPC_MAX_HORIZON,
+    CtcGains,
     MpcGains,
-    ctc_from_modes,
     lqr_weights_from_modes,
-    mpc_from_modes,
     pid_from_modes,
 )
 from evaluation.cli import main
@@ -72,7 +70,7 @@ def test_every_coordinate_starts_spanning_two_decades_each_way_of_its_design_rul
                                            min(dim.start * span, MPC_MAX_HORIZON))
             assert dim.hard_low and dim.hard_high
         elif key == "zeta":  # fixed; LQR's and MPC's weights stay positive for any integrator pole
-            low = LQR_ZETA_MIN if group in ("lqr", "mpc") else ZETA_RANGE[0]
+            low = LQR_ZETA_MIN if group == "lqr" else ZETA_RANGE[0]
             assert (dim.low, dim.high, dim.log, dim.hard_low, dim.hard_high) == (low, ZETA_RANGE[1], True, True, True)
         else:
             assert dim.log and math.isclose(dim.high / dim.low, span**2) and not (dim.hard_low or dim.hard_high)
@@ -80,12 +78,13 @@ def test_every_coordinate_starts_spanning_two_decades_each_way_of_its_design_rul
 
 def test_the_start_gives_each_group_searched_over_poles_only_the_poles_it_is_searched_over() -> None:
     start = design_start()
-    for group, gains in (("pid", {"kp", "ki", "kd"}), ("ctc", {"kp", "kd"}), ("lqr", {"q_int", "q_pos", "q_vel", "r"})):
-        assert set(start[group]) - gains == set(MODES if group != "ctc" else MODES[:2])
-    assert "integrator" not in start["mpc"] and start["mpc"]["arm_torque"] == 1.0
+    for group, gains in (("pid", {"kp", "ki", "kd"}), ("lqr", {"q_int", "q_pos", "q_vel", "r"})):
+        assert set(start[group]) - gains == set(MODES)
+    assert set(start["ctc"]) == {"kp", "kd"}  # searched over its gains
+    assert set(start["mpc"]) == {f.name for f in dataclasses.fields(MpcGains)}  # searched over its weights
 
 
-@pytest.mark.parametrize("rung", ["pid", "ctc", "lqr"])
+@pytest.mark.parametrize("rung", ["pid", "lqr"])
 def test_a_rung_searched_over_poles_starts_at_its_design_rule_gains_and_its_poles_place_the_gains(rung: str) -> None:
     dims = search_space(rung, TINY)
     start = gains_of({d.name: d.start for d in dims}, rung)
@@ -97,26 +96,9 @@ def test_a_rung_searched_over_poles_starts_at_its_design_rule_gains_and_its_pole
     placed = gains_of(params, rung)[rung]
     poles = {key: tuple(params[f"{rung}.{key}.{j}"] for j in range(2)) for key in MODES
              if f"{rung}.{key}.0" in params}
-    place = {"pid": pid_from_modes, "ctc": ctc_from_modes, "lqr": lqr_weights_from_modes}[rung]
+    place = {"pid": pid_from_modes, "lqr": lqr_weights_from_modes}[rung]
     assert placed == {key: list(value) for key, value in dataclasses.asdict(place(**poles)).items() if key in placed}
     assert set(placed) == set(start[rung])
-
-
-@pytest.mark.parametrize("rung", ["mpc", "mpc_ndo"])
-def test_an_mpc_starts_at_its_design_rule_weights_and_its_poles_place_them(rung: str) -> None:
-    dims = search_space(rung, TINY)
-    start = gains_of({d.name: d.start for d in dims}, rung)["mpc"]
-    defaults = MpcGains()
-    for key in ("position", "velocity", "torque"):
-        np.testing.assert_allclose(start[key], getattr(defaults, key), rtol=1e-12)
-    assert start["horizon"] == defaults.horizon
-    params = {d.name: d.value_at(0.3 + 0.1 * k) for k, d in enumerate(dims)}
-    placed = gains_of(params, rung)["mpc"]
-    expected = mpc_from_modes(params["mpc.horizon"], (params["mpc.omega.0"], params["mpc.omega.1"]),
-                              (params["mpc.zeta.0"], params["mpc.zeta.1"]), params["mpc.arm_torque"])
-    assert placed == {key: list(v) if isinstance(v, tuple) else v
-                      for key, v in dataclasses.asdict(expected).items() if key in placed}
-    assert placed["torque"][0] == 1.0  # only the weights' ratios matter: the axis's torque is the unit
 
 
 def test_a_study_kept_over_other_coordinates_is_refused_not_resumed(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
@@ -165,7 +147,7 @@ def test_the_last_third_improvement_is_read_off_the_best_so_far() -> None:
 def test_the_rungs_share_the_rules_and_differ_only_in_what_they_read() -> None:
     pairs = {name: len(search_space(name, TINY)) for name in RUNG_COORDINATES}
     assert pairs == {"pid": 7, "ctc": 5, "lqr": 7, "smc": 9, "ntsmc": 13, "ntsmc_ndo": 14, "antsmc_ndo": 13,
-                     "mpc": 7, "mpc_ndo": 8}
+                     "mpc": 8, "mpc_ndo": 9}
 
 
 def _trials(path) -> list[str]:  # type: ignore[no-untyped-def]
@@ -242,8 +224,7 @@ def test_evaluate_takes_gains_files_per_rung(tmp_path, capsys) -> None:  # type:
 
 
 def _toward_fast_axial_pair(rung, gains, scenario, seeds):  # type: ignore[no-untyped-def]
-    """A stand-in objective whose optimum (CTC's axial omega = sqrt(kp) = 1e4) lies past the
-    initial range's top."""
+    """A stand-in objective whose optimum (CTC's axial kp = 1e8) lies past the initial range's top."""
     kp = (gains or {}).get("ctc", {}).get("kp", [1.0])[0]
     value = abs(0.5 * math.log10(kp) - 4.0) + 0.01
     return {"nrmse": value, "chattering": 0.0, "objective": value, "failures": 0}
@@ -263,12 +244,12 @@ def test_a_study_whose_best_binds_widens_that_side_and_keeps_every_trial(tmp_pat
                      for _, start, end in group) for _, group in itertools.groupby(rows, key=lambda r: r[0])]
     assert len(per_stage) >= 2 and summary["trial_seconds"] == pytest.approx(sum(per_stage), rel=1e-9)
     assert summary["widened_at"] and all(21 <= at < 60 for at in summary["widened_at"])  # after the random start
-    top = DESIGN_OMEGA[0] * 100
-    low, high, _ = summary["ranges"]["ctc.omega.0"]
+    top = CtcGains().kp[0] * 100
+    low, high, _ = summary["ranges"]["ctc.kp.0"]
     decades = round(math.log10(high / top))  # other sides may bind too: the objective ignores them
     assert 1 <= decades <= len(summary["widened_at"]) and high == pytest.approx(top * 10**decades)
-    assert summary["best_params"]["ctc.omega.0"] > top  # found past the initial range
-    assert summary["best"]["ctc"]["kp"][0] == pytest.approx(summary["best_params"]["ctc.omega.0"] ** 2)
+    assert summary["best_params"]["ctc.kp.0"] > top  # found past the initial range
+    assert summary["best"]["ctc"]["kp"][0] == summary["best_params"]["ctc.kp.0"]
     assert [int(r.split(",")[0]) for r in _trials(tmp_path / "a")[1:]] == list(range(60))
     # a second run of the same study only reads it; a fresh one of the same seed is the same
     again = tune("ctc", TINY, tmp_path / "a", trials=60, **common)
@@ -287,25 +268,25 @@ def test_a_front_started_from_an_optimum_past_its_ranges_widens_them_and_reaches
     monkeypatch.setattr("evaluation.tuning.evaluate_gains", _toward_fast_axial_pair_chattering)
     single = tmp_path / "single"
     single.mkdir()
-    optimum = {d.name: d.start for d in search_space("ctc", TINY)} | {"ctc.omega.0": 1e4}  # past the top 894
+    optimum = {d.name: d.start for d in search_space("ctc", TINY)} | {"ctc.kp.0": 1e8}  # past the top 8000
     (single / "summary.json").write_text(json.dumps({"best_params": optimum}))
     common = {"seeds": (0,), "holdout": (1,), "progress": False, "pareto": True}
     summary = tune("ctc", TINY, tmp_path / "front", trials=3, start_from=study_best(single), **common)
     rows = _trials(tmp_path / "front")
-    assert float(rows[2].split(",")[5 + list(optimum).index("ctc.omega.0")]) == pytest.approx(1e4, rel=1e-5)
-    assert summary["ranges"]["ctc.omega.0"][1] == pytest.approx(DESIGN_OMEGA[0] * 100 * 100)  # two decades wider
+    assert float(rows[2].split(",")[5 + list(optimum).index("ctc.kp.0")]) == pytest.approx(1e8, rel=1e-5)
+    assert summary["ranges"]["ctc.kp.0"][1] == pytest.approx(CtcGains().kp[0] * 100 * 10**5)  # 5 decades wider
     assert summary["validation"]["objective"] == pytest.approx(0.11)  # the front reaches the optimum
     with pytest.raises(ValueError, match="other settings"):  # a resume from another start is refused
-        tune("ctc", TINY, tmp_path / "front", trials=3, start_from=optimum | {"ctc.omega.0": 1e3}, **common)
+        tune("ctc", TINY, tmp_path / "front", trials=3, start_from=optimum | {"ctc.kp.0": 1e3}, **common)
     with pytest.raises(ValueError, match="applies to --method tpe"):
         tune("ctc", TINY, tmp_path / "cma", trials=3, start_from=optimum, method="cma", seeds=(0,), holdout=())
 
 
 def test_a_start_outside_the_rungs_coordinates_or_limits_is_refused(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
-    dims = search_space("ctc", TINY)
+    dims = search_space("pid", TINY)
     optimum = {d.name: d.start for d in dims}
-    for bad, message in (({"ctc.zeta.0": 20.0}, r"ctc\.zeta\.0 = 20 lies outside its limits \[0\.1, 10\]"),
-                         ({"ctc.omega.1": -1.0}, r"ctc\.omega\.1 must be a finite positive number"),
+    for bad, message in (({"pid.zeta.0": 20.0}, r"pid\.zeta\.0 = 20 lies outside its limits \[0\.1, 10\]"),
+                         ({"pid.omega.1": -1.0}, r"pid\.omega\.1 must be a finite positive number"),
                          ({"pid.kp.0": 1.0}, "not the rung's")):
         with pytest.raises(ValueError, match=message):
             containing(dims, optimum | bad, TINY)

@@ -52,19 +52,22 @@ def test_a_rung_that_passes_then_fails_the_test_is_named() -> None:
 
 def test_the_page_sets_the_search_over_gains_beside_the_one_over_poles(tmp_path: Path,
                                                                        monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(tuning, "OVER_GAINS", tmp_path / "over_gains")
-    (tmp_path / "over_gains").mkdir()
+    for name, folder in (("OVER_GAINS", "over_gains"), ("OVER_POLES", "over_poles")):
+        monkeypatch.setattr(tuning, name, tmp_path / folder)
+        (tmp_path / folder).mkdir()
     (tmp_path / "over_gains" / "pid.csv").write_text("trial,objective\n0,4.0\n1,3.0\n2,2.0\n3,1.0\n")
+    (tmp_path / "over_poles" / "mpc.csv").write_text("trial,objective\n0,4.0\n1,3.5\n2,3.5\n3,3.0\n")
     folders = {}
-    for rung in ("pid", "smc"):  # smc kept no study over other coordinates: it is left out
+    for rung in ("pid", "mpc", "smc"):  # smc kept no study over other coordinates: it is left out
         folders[rung] = tmp_path / rung
         folders[rung].mkdir()
         (folders[rung] / "trials.csv").write_text("trial,objective\n0,4.0\n1,1.0\n2,1.0\n3,1.0\n")
-    gains, poles = tuning.over_gains(list(folders)), tuning.objectives(folders)
-    assert list(gains) == ["pid"]
-    table = tuning.over_gains_or_poles(gains, poles, trials=3)  # the first 3 trials of each
-    assert table == {"pid": pytest.approx((2.0, 1 / 3, 1.0, 0.0))}
+    both = tuning.gains_and_poles(tuning.other_coordinates(list(folders)), tuning.objectives(folders))
+    assert list(both) == ["pid", "mpc"]
+    table = tuning.over_gains_or_poles(both, trials=3)  # the first 3 trials of each
+    # pid ships its poles (the study's trials), mpc its gains (the study's trials)
+    assert table == {"pid": pytest.approx((2.0, 1 / 3, 1.0, 0.0)), "mpc": pytest.approx((1.0, 0.0, 3.5, 0.0))}
     page = tuning.report({"pid": {**SUMMARY, "ranges": {}}}, {}, {}, 3, 0, coordinates=table)
-    assert "| pid | 2, 33% | 1, **0%** |" in page
-    tuning.plot_over_gains_or_poles(gains, poles, 3, tmp_path / "figure.png")
+    assert "| pid | 2, 33% | 1, **0%** | poles |" in page and "| mpc | 1, **0%** | 3.5, **0%** | gains |" in page
+    tuning.plot_over_gains_or_poles(both, 3, tmp_path / "figure.png")
     assert (tmp_path / "figure.png").stat().st_size > 0
