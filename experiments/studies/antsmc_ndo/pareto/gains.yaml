@@ -1,22 +1,22 @@
-# antsmc_ndo tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 0 of 100, objective 1.064 (normalized RMSE 0.6115 + 0.1 x chattering 4.522)
+# antsmc_ndo tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1 of 100, objective 0.8494 (normalized RMSE 0.4961 + 0.1 x chattering 3.533)
 adaptive:
-  eta: 100.0
+  eta: 5.524692295880367
 ndo:
-  gain: 40.0
+  gain: 40.13868646151081
 observer:
-  eps: 0.01
+  eps: 0.013380217412140676
 sliding:
-  gamma: 0.6
+  gamma: 0.7285833483133145
   k1:
-  - 8.0
-  - 10.0
+  - 0.008674394718306463
+  - 34.763261600661366
   k2:
-  - 2.0
-  - 2.0
-  mu: 0.001
+  - 11.207662380656885
+  - 13.775782417871344
+  mu: 0.03608907367439951
   phi:
-  - 0.05
-  - 0.1
+  - 1.912183415674738
+  - 1.4810197852960123
   reaching:
-  - 10.0
-  - 15.0
+  - 44.390190178979196
+  - 63.04438407039576

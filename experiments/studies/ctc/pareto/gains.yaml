@@ -1,10 +1,10 @@
-# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 93 of 100, objective 2.51 (normalized RMSE 2.217 + 0.1 x chattering 2.923)
+# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1 of 100, objective 1.301 (normalized RMSE 0.7428 + 0.1 x chattering 5.582)
 ctc:
   kd:
-  - 104.86684897985093
-  - 125.39640053226782
+  - 35.91406268163637
+  - 57.22399398172202
   kp:
-  - 2202.9374490624837
-  - 5323.37376914308
+  - 4092.9465102340173
+  - 6450.99042762881
 observer:
-  eps: 0.015338146759063259
+  eps: 0.00909614848658883

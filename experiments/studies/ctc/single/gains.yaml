@@ -1,10 +1,10 @@
-# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 352 of 1500, objective 1.31 (normalized RMSE 0.6913 + 0.1 x chattering 6.191)
+# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1122 of 1500, objective 1.301 (normalized RMSE 0.7428 + 0.1 x chattering 5.582)
 ctc:
   kd:
-  - 43.51352416789501
-  - 53.92722312660087
+  - 35.91406268163637
+  - 57.22399398172202
   kp:
-  - 4700.673196363833
-  - 6182.532502177669
+  - 4092.9465102340173
+  - 6450.99042762881
 observer:
-  eps: 0.008260594936667373
+  eps: 0.00909614848658883

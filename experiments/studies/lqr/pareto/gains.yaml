@@ -1,13 +1,13 @@
-# lqr tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 0 of 100, objective 7.529 (normalized RMSE 7.387 + 0.1 x chattering 1.412)
+# lqr tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1 of 100, objective 0.9787 (normalized RMSE 0.5382 + 0.1 x chattering 4.405)
 lqr:
   q_int:
-  - 25600.00000000001
-  - 90000.0
+  - 3605363049.1564636
+  - 13503402260.428247
   q_pos:
-  - 7056.000000000001
-  - 23800.0
+  - 3125682.12027146
+  - 15082103.500891218
   q_vel:
-  - 168.0
-  - 329.00000000000006
+  - 1325.3600059352866
+  - 3805.520670420802
 observer:
-  eps: 0.01
+  eps: 0.01286257172573316

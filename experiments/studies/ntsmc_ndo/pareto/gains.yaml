@@ -1,23 +1,23 @@
-# ntsmc_ndo tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 0 of 100, objective 1.234 (normalized RMSE 0.416 + 0.1 x chattering 8.178)
+# ntsmc_ndo tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1 of 100, objective 0.8472 (normalized RMSE 0.4805 + 0.1 x chattering 3.668)
 ndo:
-  gain: 40.0
+  gain: 44.56299616984585
 observer:
-  eps: 0.01
+  eps: 0.01385672903635973
 sliding:
-  gamma: 0.6
+  gamma: 0.8912999807013386
   k1:
-  - 8.0
-  - 10.0
+  - 14.381784175246798
+  - 17.842216226836886
   k2:
-  - 2.0
-  - 2.0
-  mu: 0.001
+  - 16.175627580646086
+  - 35.46237977392842
+  mu: 0.2554370457037936
   phi:
-  - 0.05
-  - 0.1
+  - 0.8610112433091247
+  - 0.14845726857121214
   reaching:
-  - 10.0
-  - 15.0
+  - 46.3639105003073
+  - 75.16015891400126
   switching:
-  - 3.0
-  - 25.0
+  - 8.450257664852707
+  - 0.11339108999630823

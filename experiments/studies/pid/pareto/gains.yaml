@@ -1,13 +1,13 @@
-# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 68 of 100, objective 2.971 (normalized RMSE 2.797 + 0.1 x chattering 1.737)
+# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1 of 100, objective 0.9582 (normalized RMSE 0.5731 + 0.1 x chattering 3.851)
 observer:
-  eps: 0.024714195170925286
+  eps: 0.013488734604637712
 pid:
   kd:
-  - 543.8730245114481
-  - 1.4354090932217107
+  - 1057.1514063019245
+  - 4.5017846696065735
   ki:
-  - 44766.87544559838
-  - 39.62204220951596
+  - 1001701.5827020571
+  - 5511.709873400501
   kp:
-  - 8906.968218848187
-  - 190.0223805214071
+  - 54966.64952995676
+  - 309.82075840501926
