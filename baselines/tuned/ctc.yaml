@@ -1,10 +1,10 @@
-# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 860 of 900, objective 1.314 (normalized RMSE 0.7263 + 0.1 x chattering 5.875)
+# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1122 of 1500, objective 1.301 (normalized RMSE 0.7428 + 0.1 x chattering 5.582)
 ctc:
   kd:
-  - 35.44710085969884
-  - 49.28205511064861
+  - 35.91406268163637
+  - 57.22399398172202
   kp:
-  - 3749.752743257485
-  - 5387.966171017085
+  - 4092.9465102340173
+  - 6450.99042762881
 observer:
-  eps: 0.007493537154510981
+  eps: 0.00909614848658883

@@ -1,13 +1,13 @@
-# lqr tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 875 of 900, objective 1.452 (normalized RMSE 0.8279 + 0.1 x chattering 6.239)
+# lqr tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 828 of 1500, objective 0.9787 (normalized RMSE 0.5382 + 0.1 x chattering 4.405)
 lqr:
   q_int:
-  - 700.3135613378229
-  - 2719075.9602305465
+  - 3605363049.1564636
+  - 13503402260.428247
   q_pos:
-  - 24333848.58024899
-  - 60690581.35405699
+  - 3125682.12027146
+  - 15082103.500891218
   q_vel:
-  - 156.91906998809614
-  - 374.72581035598466
+  - 1325.3600059352866
+  - 3805.520670420802
 observer:
-  eps: 0.010062480702924034
+  eps: 0.01286257172573316

@@ -1,14 +1,14 @@
-# mpc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 816 of 900, objective 1.452 (normalized RMSE 0.8307 + 0.1 x chattering 6.209)
+# mpc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1497 of 1500, objective 1.397 (normalized RMSE 0.8334 + 0.1 x chattering 5.632)
 mpc:
-  horizon: 0.06974406310651327
+  horizon: 0.013378368614854802
   position:
-  - 239111.8511093261
-  - 943.2382450945722
+  - 134360.14705943115
+  - 2890.5390170793635
   torque:
-  - 2.7180808277103576
-  - 0.6934245715157058
+  - 0.9225227695534037
+  - 1.7815961384413517
   velocity:
-  - 0.8254977263800592
-  - 0.013302611542699225
+  - 0.21063678180483117
+  - 0.00821471248858753
 observer:
-  eps: 0.005856181618308829
+  eps: 0.006191658839683239

@@ -1,4 +1,4 @@
-# ntsmc_ndo tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 889 of 900, objective 0.8472 (normalized RMSE 0.4805 + 0.1 x chattering 3.668)
+# ntsmc_ndo tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 889 of 1500, objective 0.8472 (normalized RMSE 0.4805 + 0.1 x chattering 3.668)
 ndo:
   gain: 44.56299616984585
 observer:

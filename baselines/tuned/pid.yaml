@@ -1,13 +1,13 @@
-# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 896 of 900, objective 1.526 (normalized RMSE 0.8697 + 0.1 x chattering 6.563)
+# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 449 of 1500, objective 0.9582 (normalized RMSE 0.5731 + 0.1 x chattering 3.851)
 observer:
-  eps: 0.015334631239546762
+  eps: 0.013488734604637712
 pid:
   kd:
-  - 627.3506881686461
-  - 7.880962130966105
+  - 1057.1514063019245
+  - 4.5017846696065735
   ki:
-  - 50387.47410617601
-  - 2.564982511288216
+  - 1001701.5827020571
+  - 5511.709873400501
   kp:
-  - 108688.10169754166
-  - 1088.9062384580504
+  - 54966.64952995676
+  - 309.82075840501926

@@ -1,4 +1,4 @@
-# smc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 439 of 900, objective 1.852 (normalized RMSE 1.062 + 0.1 x chattering 7.905)
+# smc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 439 of 1500, objective 1.852 (normalized RMSE 1.062 + 0.1 x chattering 7.905)
 observer:
   eps: 0.01086346098587914
 sliding:
