@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2837392614207401
-    high: 0.2837392614207401
+    low: 0.2993942681921659
+    high: 0.2993942681921659
     kind: relative
   m_arm:
-    low: 0.04462958106663223
-    high: 0.04462958106663223
+    low: 0.0651746857755564
+    high: 0.0651746857755564
     kind: relative
   inertia_arm:
-    low: -0.2559596055108849
-    high: -0.2559596055108849
+    low: 0.0005920441387863851
+    high: 0.0005920441387863851
     kind: relative
   l_com:
-    low: 0.10724991701110514
-    high: 0.10724991701110514
+    low: 0.2998436364107217
+    high: 0.2998436364107217
     kind: relative
   inclination:
-    low: 1.568958000486556
-    high: 1.568958000486556
+    low: 1.5133401883947237
+    high: 1.5133401883947237
     kind: absolute
   inclination_error:
-    low: -0.005437875209978783
-    high: -0.005437875209978783
+    low: -0.0053123944410308
+    high: -0.0053123944410308
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.2121965824343534
-    high: 0.2121965824343534
+    low: -0.16436485736212314
+    high: -0.16436485736212314
     kind: relative
 disturbances:
   constant_x:
-    low: -10.330869382045012
-    high: -10.330869382045012
+    low: -14.367358698714177
+    high: -14.367358698714177
     kind: absolute
   constant_theta:
-    low: 0.29307827787903673
-    high: 0.29307827787903673
+    low: -0.46959154515096374
+    high: -0.46959154515096374
     kind: absolute
   step_x:
-    low: -19.155045629107377
-    high: -19.155045629107377
+    low: -19.96228629207496
+    high: -19.96228629207496
     kind: absolute
   step_theta:
-    low: -0.10672341431483895
-    high: -0.10672341431483895
+    low: -0.47359950842474546
+    high: -0.47359950842474546
     kind: absolute
   step_time:
-    low: 5.4126017065257
-    high: 5.4126017065257
+    low: 4.878674976205291
+    high: 4.878674976205291
     kind: absolute
   sine_x:
-    low: 7.175773925335516
-    high: 7.175773925335516
+    low: 0.884401951665932
+    high: 0.884401951665932
     kind: absolute
   sine_theta:
-    low: 0.03406429983047853
-    high: 0.03406429983047853
+    low: 0.08840466433113268
+    high: 0.08840466433113268
     kind: absolute
   sine_frequency:
-    low: 0.6899096116242402
-    high: 0.6899096116242402
+    low: 0.9170856835208829
+    high: 0.9170856835208829
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 36.92381863580037
-    high: 36.92381863580037
+    low: 35.30089067440637
+    high: 35.30089067440637
     kind: absolute
   impact_theta:
-    low: 1.4934546584646204
-    high: 1.4934546584646204
+    low: 0.8440366331845175
+    high: 0.8440366331845175
     kind: absolute
   impact_duration:
-    low: 0.07812275587667267
-    high: 0.07812275587667267
+    low: 0.07953448882179179
+    high: 0.07953448882179179
     kind: absolute
   cable_base:
-    low: 4.987349813998806
-    high: 4.987349813998806
+    low: 0.10132737188625292
+    high: 0.10132737188625292
     kind: absolute
   cable_gain:
-    low: 19.940084616343395
-    high: 19.940084616343395
+    low: 8.29755499796073
+    high: 8.29755499796073
     kind: absolute
   seam_force:
-    low: 14.937353032954652
-    high: 14.937353032954652
+    low: 12.084266691964025
+    high: 12.084266691964025
     kind: absolute
   seam_spacing:
-    low: 0.27480179360438434
-    high: 0.27480179360438434
+    low: 0.31355877030613427
+    high: 0.31355877030613427
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 3.601581896468139e-05
-    high: 3.601581896468139e-05
+    low: 2.3375518338332624e-07
+    high: 2.3375518338332624e-07
     kind: absolute
   noise_theta:
-    low: 0.0003528696528436781
-    high: 0.0003528696528436781
+    low: 0.00023220906387036607
+    high: 0.00023220906387036607
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.004157992020818275
-    high: 0.004157992020818275
+    low: 0.001461145817974769
+    high: 0.001461145817974769
     kind: absolute
 reference:
-  kind: scan
+  kind: min_jerk
   amplitude_x:
-    low: 0.1307028838720925
-    high: 0.1307028838720925
+    low: 0.19686453804234005
+    high: 0.19686453804234005
     kind: absolute
   amplitude_theta:
-    low: 0.4127548483531539
-    high: 0.4127548483531539
+    low: 0.430656759400711
+    high: 0.430656759400711
     kind: absolute
   frequency_x:
-    low: 0.19918448439264502
-    high: 0.19918448439264502
+    low: 0.2229612057759544
+    high: 0.2229612057759544
     kind: absolute
   frequency_theta:
-    low: 0.6331210661454088
-    high: 0.6331210661454088
+    low: 0.798173442827143
+    high: 0.798173442827143
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.2443223358332163
-    high: 1.2443223358332163
+    low: 1.087708004966019
+    high: 1.087708004966019
     kind: absolute
   scan_step:
-    low: 0.09971408738145564
-    high: 0.09971408738145564
+    low: 0.09978501454817604
+    high: 0.09978501454817604
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 0.002098177704336651
-  high: 0.002098177704336651
+  low: -0.004328836677835457
+  high: -0.004328836677835457
   kind: absolute
 initial_error_theta:
-  low: 0.0467660140314259
-  high: 0.0467660140314259
+  low: 0.03916351387900212
+  high: 0.03916351387900212
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

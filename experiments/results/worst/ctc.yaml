@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.27792495917285814
-    high: 0.27792495917285814
+    low: 0.2894818955639911
+    high: 0.2894818955639911
     kind: relative
   m_arm:
-    low: 0.0772131267976699
-    high: 0.0772131267976699
+    low: 0.2895491270309322
+    high: 0.2895491270309322
     kind: relative
   inertia_arm:
-    low: -0.23651751824101055
-    high: -0.23651751824101055
+    low: -0.2656304938691279
+    high: -0.2656304938691279
     kind: relative
   l_com:
-    low: -0.11652626603101993
-    high: -0.11652626603101993
+    low: -0.045325466465893915
+    high: -0.045325466465893915
     kind: relative
   inclination:
-    low: -1.3710152585509052
-    high: -1.3710152585509052
+    low: -1.5692551546865168
+    high: -1.5692551546865168
     kind: absolute
   inclination_error:
-    low: 0.030243486624915876
-    high: 0.030243486624915876
+    low: -0.00017581393485776448
+    high: -0.00017581393485776448
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.2639533905371347
-    high: 0.2639533905371347
+    low: 0.23747952404541056
+    high: 0.23747952404541056
     kind: relative
 disturbances:
   constant_x:
-    low: 13.322893539143518
-    high: 13.322893539143518
+    low: 13.502774382504157
+    high: 13.502774382504157
     kind: absolute
   constant_theta:
-    low: -0.31121547184441184
-    high: -0.31121547184441184
+    low: -0.16439481121189237
+    high: -0.16439481121189237
     kind: absolute
   step_x:
-    low: 19.882145818572397
-    high: 19.882145818572397
+    low: 11.919549571373459
+    high: 11.919549571373459
     kind: absolute
   step_theta:
-    low: -0.21658830278629765
-    high: -0.21658830278629765
+    low: 0.277191586988941
+    high: 0.277191586988941
     kind: absolute
   step_time:
-    low: 5.777450996394076
-    high: 5.777450996394076
+    low: 6.042120454529508
+    high: 6.042120454529508
     kind: absolute
   sine_x:
-    low: 6.128067522687818
-    high: 6.128067522687818
+    low: 8.833026032903328
+    high: 8.833026032903328
     kind: absolute
   sine_theta:
-    low: 0.21356423090470641
-    high: 0.21356423090470641
+    low: 0.1335156363948582
+    high: 0.1335156363948582
     kind: absolute
   sine_frequency:
-    low: 2.1905755062564207
-    high: 2.1905755062564207
+    low: 2.998270511378226
+    high: 2.998270511378226
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 57.481465313948526
-    high: 57.481465313948526
+    low: 58.92057043501593
+    high: 58.92057043501593
     kind: absolute
   impact_theta:
-    low: 1.3722910432736395
-    high: 1.3722910432736395
+    low: 0.8261223799830635
+    high: 0.8261223799830635
     kind: absolute
   impact_duration:
-    low: 0.07702553689852647
-    high: 0.07702553689852647
+    low: 0.04299150989636566
+    high: 0.04299150989636566
     kind: absolute
   cable_base:
-    low: 4.117690960165564
-    high: 4.117690960165564
+    low: 4.295616809707468
+    high: 4.295616809707468
     kind: absolute
   cable_gain:
-    low: 17.944463923480644
-    high: 17.944463923480644
+    low: 16.456279682443533
+    high: 16.456279682443533
     kind: absolute
   seam_force:
-    low: 17.790646538154185
-    high: 17.790646538154185
+    low: 15.54258987044151
+    high: 15.54258987044151
     kind: absolute
   seam_spacing:
-    low: 0.4600570313296883
-    high: 0.4600570313296883
+    low: 0.3543057067285521
+    high: 0.3543057067285521
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 4.356428686448511e-05
-    high: 4.356428686448511e-05
+    low: 5.2731285405745614e-05
+    high: 5.2731285405745614e-05
     kind: absolute
   noise_theta:
-    low: 0.0008402464140022935
-    high: 0.0008402464140022935
+    low: 2.261612661068138e-06
+    high: 2.261612661068138e-06
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0034389308377074093
-    high: 0.0034389308377074093
+    low: 0.0024869863178397784
+    high: 0.0024869863178397784
     kind: absolute
 reference:
-  kind: multisine
+  kind: sinusoid
   amplitude_x:
-    low: 0.19547539908881212
-    high: 0.19547539908881212
+    low: 0.18504226154153097
+    high: 0.18504226154153097
     kind: absolute
   amplitude_theta:
-    low: 0.5639467183140328
-    high: 0.5639467183140328
+    low: 0.13254106662945622
+    high: 0.13254106662945622
     kind: absolute
   frequency_x:
-    low: 0.35726296725606754
-    high: 0.35726296725606754
+    low: 0.3534311029868342
+    high: 0.3534311029868342
     kind: absolute
   frequency_theta:
-    low: 0.6244925433611763
-    high: 0.6244925433611763
+    low: 0.5585567145653384
+    high: 0.5585567145653384
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.997856212449529
-    high: 2.997856212449529
+    low: 2.2560073594363885
+    high: 2.2560073594363885
     kind: absolute
   scan_step:
-    low: 0.08979117883646416
-    high: 0.08979117883646416
+    low: 0.09976198718824834
+    high: 0.09976198718824834
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: -0.0035394362238139166
-  high: -0.0035394362238139166
+  low: 0.004063672869970089
+  high: 0.004063672869970089
   kind: absolute
 initial_error_theta:
-  low: 0.029111515887384226
-  high: 0.029111515887384226
+  low: -0.038859618451459736
+  high: -0.038859618451459736
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

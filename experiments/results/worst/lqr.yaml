@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.29786878954472856
-    high: 0.29786878954472856
+    low: 0.2922531640297335
+    high: 0.2922531640297335
     kind: relative
   m_arm:
-    low: -0.29279606488253934
-    high: -0.29279606488253934
+    low: 0.10299424442001703
+    high: 0.10299424442001703
     kind: relative
   inertia_arm:
-    low: -0.010899079094361108
-    high: -0.010899079094361108
+    low: -0.2516763486335883
+    high: -0.2516763486335883
     kind: relative
   l_com:
-    low: -0.2175473491245477
-    high: -0.2175473491245477
+    low: -0.18507046678443187
+    high: -0.18507046678443187
     kind: relative
   inclination:
-    low: -1.4936464344451101
-    high: -1.4936464344451101
+    low: -1.5634012886160873
+    high: -1.5634012886160873
     kind: absolute
   inclination_error:
-    low: -0.017038479224063877
-    high: -0.017038479224063877
+    low: 0.010821702376307064
+    high: 0.010821702376307064
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.2923502953219453
-    high: 0.2923502953219453
+    low: 0.23242729402678636
+    high: 0.23242729402678636
     kind: relative
 disturbances:
   constant_x:
-    low: 11.839380015649926
-    high: 11.839380015649926
+    low: 14.93466790553822
+    high: 14.93466790553822
     kind: absolute
   constant_theta:
-    low: -0.1250273511319151
-    high: -0.1250273511319151
+    low: -0.2791707860108039
+    high: -0.2791707860108039
     kind: absolute
   step_x:
-    low: 8.248779760126695
-    high: 8.248779760126695
+    low: 19.749651134241866
+    high: 19.749651134241866
     kind: absolute
   step_theta:
-    low: -0.4553694481707651
-    high: -0.4553694481707651
+    low: -0.287321883488907
+    high: -0.287321883488907
     kind: absolute
   step_time:
-    low: 4.6114562537954065
-    high: 4.6114562537954065
+    low: 2.7833427004365374
+    high: 2.7833427004365374
     kind: absolute
   sine_x:
-    low: 0.07513411513598137
-    high: 0.07513411513598137
+    low: 0.5772878616514199
+    high: 0.5772878616514199
     kind: absolute
   sine_theta:
-    low: 0.2211003969314622
-    high: 0.2211003969314622
+    low: 0.17400393744601322
+    high: 0.17400393744601322
     kind: absolute
   sine_frequency:
-    low: 0.5799881896477832
-    high: 0.5799881896477832
+    low: 0.5457800055322334
+    high: 0.5457800055322334
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 41.278355603135275
-    high: 41.278355603135275
+    low: 58.076551445474195
+    high: 58.076551445474195
     kind: absolute
   impact_theta:
-    low: 1.6162879411824225
-    high: 1.6162879411824225
+    low: 1.3889447744170975
+    high: 1.3889447744170975
     kind: absolute
   impact_duration:
-    low: 0.05257837106886494
-    high: 0.05257837106886494
+    low: 0.044906362421904863
+    high: 0.044906362421904863
     kind: absolute
   cable_base:
-    low: 3.1967269325956837
-    high: 3.1967269325956837
+    low: 3.9385417157943774
+    high: 3.9385417157943774
     kind: absolute
   cable_gain:
-    low: 9.585315008762809
-    high: 9.585315008762809
+    low: 19.004470381659644
+    high: 19.004470381659644
     kind: absolute
   seam_force:
-    low: 5.056583766583768
-    high: 5.056583766583768
+    low: 6.570912645827148
+    high: 6.570912645827148
     kind: absolute
   seam_spacing:
-    low: 0.307645828001907
-    high: 0.307645828001907
+    low: 0.20106288761870783
+    high: 0.20106288761870783
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 3.545912918881164e-05
-    high: 3.545912918881164e-05
+    low: 7.808140955106368e-05
+    high: 7.808140955106368e-05
     kind: absolute
   noise_theta:
-    low: 0.0006122302088599001
-    high: 0.0006122302088599001
+    low: 1.0979843030757391e-05
+    high: 1.0979843030757391e-05
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.001481084074630486
-    high: 0.001481084074630486
+    low: 0.0029447582192873648
+    high: 0.0029447582192873648
     kind: absolute
 reference:
   kind: multisine
   amplitude_x:
-    low: 0.18659902006758144
-    high: 0.18659902006758144
+    low: 0.19946057517384025
+    high: 0.19946057517384025
     kind: absolute
   amplitude_theta:
-    low: 0.5955697627974943
-    high: 0.5955697627974943
+    low: 0.12292431719312258
+    high: 0.12292431719312258
     kind: absolute
   frequency_x:
-    low: 0.34698664720296296
-    high: 0.34698664720296296
+    low: 0.39671868812712097
+    high: 0.39671868812712097
     kind: absolute
   frequency_theta:
-    low: 0.6238885314987672
-    high: 0.6238885314987672
+    low: 0.714897578276156
+    high: 0.714897578276156
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.9769760794179696
-    high: 2.9769760794179696
+    low: 2.305415622417475
+    high: 2.305415622417475
     kind: absolute
   scan_step:
-    low: 0.060687524817375244
-    high: 0.060687524817375244
+    low: 0.07347457634931547
+    high: 0.07347457634931547
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: -0.004803862657362613
-  high: -0.004803862657362613
+  low: -0.0019922373272401616
+  high: -0.0019922373272401616
   kind: absolute
 initial_error_theta:
-  low: -0.03677797865913915
-  high: -0.03677797865913915
+  low: -0.002687557239026292
+  high: -0.002687557239026292
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

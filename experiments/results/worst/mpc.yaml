@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2886092886144717
-    high: 0.2886092886144717
+    low: 0.2496073903896205
+    high: 0.2496073903896205
     kind: relative
   m_arm:
-    low: -0.18337469981950083
-    high: -0.18337469981950083
+    low: -0.048072463156136835
+    high: -0.048072463156136835
     kind: relative
   inertia_arm:
-    low: -0.09624026596192053
-    high: -0.09624026596192053
+    low: 0.2841896542447742
+    high: 0.2841896542447742
     kind: relative
   l_com:
-    low: -0.2571914822749364
-    high: -0.2571914822749364
+    low: -0.16111258065076273
+    high: -0.16111258065076273
     kind: relative
   inclination:
-    low: -1.4985823646640581
-    high: -1.4985823646640581
+    low: -1.5584423308262403
+    high: -1.5584423308262403
     kind: absolute
   inclination_error:
-    low: 0.033142471790660676
-    high: 0.033142471790660676
+    low: 0.008265831760225606
+    high: 0.008265831760225606
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 1.2155941534586212e-05
-    high: 1.2155941534586212e-05
+    low: 0.2508234706283103
+    high: 0.2508234706283103
     kind: relative
 disturbances:
   constant_x:
-    low: 14.767116581316277
-    high: 14.767116581316277
+    low: 14.587834140910399
+    high: 14.587834140910399
     kind: absolute
   constant_theta:
-    low: -0.22077154010298933
-    high: -0.22077154010298933
+    low: -0.11824710113199244
+    high: -0.11824710113199244
     kind: absolute
   step_x:
-    low: 4.427645564051652
-    high: 4.427645564051652
+    low: 15.194080131059842
+    high: 15.194080131059842
     kind: absolute
   step_theta:
-    low: -0.43947533310182374
-    high: -0.43947533310182374
+    low: -0.061849330117296764
+    high: -0.061849330117296764
     kind: absolute
   step_time:
-    low: 1.794903260982417
-    high: 1.794903260982417
+    low: 1.298381598288148
+    high: 1.298381598288148
     kind: absolute
   sine_x:
-    low: 0.6819772170126776
-    high: 0.6819772170126776
+    low: 8.90245215646697
+    high: 8.90245215646697
     kind: absolute
   sine_theta:
-    low: 0.08148922338323251
-    high: 0.08148922338323251
+    low: 0.15643277345050471
+    high: 0.15643277345050471
     kind: absolute
   sine_frequency:
-    low: 2.9536976254178873
-    high: 2.9536976254178873
+    low: 2.4572927032093013
+    high: 2.4572927032093013
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 57.69323586598531
-    high: 57.69323586598531
+    low: 53.63720884554722
+    high: 53.63720884554722
     kind: absolute
   impact_theta:
-    low: 0.5529325823872074
-    high: 0.5529325823872074
+    low: 1.6004229114723632
+    high: 1.6004229114723632
     kind: absolute
   impact_duration:
-    low: 0.03286910879339866
-    high: 0.03286910879339866
+    low: 0.036474092397023296
+    high: 0.036474092397023296
     kind: absolute
   cable_base:
-    low: 4.982297118858126
-    high: 4.982297118858126
+    low: 0.8701856139299355
+    high: 0.8701856139299355
     kind: absolute
   cable_gain:
-    low: 14.941879165008837
-    high: 14.941879165008837
+    low: 6.725183725480509
+    high: 6.725183725480509
     kind: absolute
   seam_force:
-    low: 7.091571620375983
-    high: 7.091571620375983
+    low: 13.545502347651547
+    high: 13.545502347651547
     kind: absolute
   seam_spacing:
-    low: 0.42342380725619516
-    high: 0.42342380725619516
+    low: 0.264787681921061
+    high: 0.264787681921061
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 7.000388909988493e-05
-    high: 7.000388909988493e-05
+    low: 4.0885625399804595e-05
+    high: 4.0885625399804595e-05
     kind: absolute
   noise_theta:
-    low: 0.00027552210095092524
-    high: 0.00027552210095092524
+    low: 0.0003384941086475823
+    high: 0.0003384941086475823
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.004998106773038862
-    high: 0.004998106773038862
+    low: 0.0019960580305878567
+    high: 0.0019960580305878567
     kind: absolute
 reference:
   kind: multisine
   amplitude_x:
-    low: 0.19986021273056453
-    high: 0.19986021273056453
+    low: 0.19826771530310172
+    high: 0.19826771530310172
     kind: absolute
   amplitude_theta:
-    low: 0.288936798727111
-    high: 0.288936798727111
+    low: 0.5920569983513193
+    high: 0.5920569983513193
     kind: absolute
   frequency_x:
-    low: 0.34831562148509204
-    high: 0.34831562148509204
+    low: 0.34374344016637565
+    high: 0.34374344016637565
     kind: absolute
   frequency_theta:
-    low: 0.7973708778989816
-    high: 0.7973708778989816
+    low: 0.48754767592436365
+    high: 0.48754767592436365
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.6808458395079073
-    high: 2.6808458395079073
+    low: 2.973757936824639
+    high: 2.973757936824639
     kind: absolute
   scan_step:
-    low: 0.020129480551101392
-    high: 0.020129480551101392
+    low: 0.04456355954030154
+    high: 0.04456355954030154
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 0.0006723778588665595
-  high: 0.0006723778588665595
+  low: 4.4962984958492325e-05
+  high: 4.4962984958492325e-05
   kind: absolute
 initial_error_theta:
-  low: 0.02034443781221759
-  high: 0.02034443781221759
+  low: 0.021145003180896987
+  high: 0.021145003180896987
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.289929093401227
-    high: 0.289929093401227
+    low: -0.24841846870039894
+    high: -0.24841846870039894
     kind: relative
   m_arm:
-    low: 0.21774015234857397
-    high: 0.21774015234857397
+    low: 0.16935769621772695
+    high: 0.16935769621772695
     kind: relative
   inertia_arm:
-    low: 0.09246639744272045
-    high: 0.09246639744272045
+    low: -0.14092170403294393
+    high: -0.14092170403294393
     kind: relative
   l_com:
-    low: 0.2172909831502257
-    high: 0.2172909831502257
+    low: 0.2635579824856194
+    high: 0.2635579824856194
     kind: relative
   inclination:
-    low: 1.5272958994052748
-    high: 1.5272958994052748
+    low: -1.3651774200759088
+    high: -1.3651774200759088
     kind: absolute
   inclination_error:
-    low: 0.019394601195479685
-    high: 0.019394601195479685
+    low: 0.008909153486508059
+    high: 0.008909153486508059
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.2670990370901772
-    high: 0.2670990370901772
+    low: 0.14675602047612707
+    high: 0.14675602047612707
     kind: relative
 disturbances:
   constant_x:
-    low: -9.249927855654114
-    high: -9.249927855654114
+    low: 13.743156054353307
+    high: 13.743156054353307
     kind: absolute
   constant_theta:
-    low: -0.07750632959199721
-    high: -0.07750632959199721
+    low: 0.47654540996858563
+    high: 0.47654540996858563
     kind: absolute
   step_x:
-    low: 10.603311003336692
-    high: 10.603311003336692
+    low: -7.39333904821121
+    high: -7.39333904821121
     kind: absolute
   step_theta:
-    low: -0.0417494952745292
-    high: -0.0417494952745292
+    low: 0.4642845791818446
+    high: 0.4642845791818446
     kind: absolute
   step_time:
-    low: 3.621040163047152
-    high: 3.621040163047152
+    low: 3.8076305839022178
+    high: 3.8076305839022178
     kind: absolute
   sine_x:
-    low: 6.389733093640083
-    high: 6.389733093640083
+    low: 9.781947822511396
+    high: 9.781947822511396
     kind: absolute
   sine_theta:
-    low: 0.07616134461574918
-    high: 0.07616134461574918
+    low: 0.28655043888506515
+    high: 0.28655043888506515
     kind: absolute
   sine_frequency:
-    low: 2.8525745759178154
-    high: 2.8525745759178154
+    low: 1.7517690024411614
+    high: 1.7517690024411614
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 57.01374746819396
-    high: 57.01374746819396
+    low: 59.76231488376109
+    high: 59.76231488376109
     kind: absolute
   impact_theta:
-    low: 0.533190989894762
-    high: 0.533190989894762
+    low: 0.9111331926731941
+    high: 0.9111331926731941
     kind: absolute
   impact_duration:
-    low: 0.029976511953677884
-    high: 0.029976511953677884
+    low: 0.06763199505714185
+    high: 0.06763199505714185
     kind: absolute
   cable_base:
-    low: 3.6935061207927316
-    high: 3.6935061207927316
+    low: 1.0405364219689117
+    high: 1.0405364219689117
     kind: absolute
   cable_gain:
-    low: 7.094652395833418
-    high: 7.094652395833418
+    low: 8.968981819555971
+    high: 8.968981819555971
     kind: absolute
   seam_force:
-    low: 14.334690866571934
-    high: 14.334690866571934
+    low: 16.257001506540643
+    high: 16.257001506540643
     kind: absolute
   seam_spacing:
-    low: 0.36722611692692986
-    high: 0.36722611692692986
+    low: 0.3619530582078876
+    high: 0.3619530582078876
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 9.276976067318346e-05
-    high: 9.276976067318346e-05
+    low: 3.571114209080412e-05
+    high: 3.571114209080412e-05
     kind: absolute
   noise_theta:
-    low: 0.0001982570457178271
-    high: 0.0001982570457178271
+    low: 2.0680678341578697e-05
+    high: 2.0680678341578697e-05
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.003293491437764374
-    high: 0.003293491437764374
+    low: 0.003361326415637175
+    high: 0.003361326415637175
     kind: absolute
 reference:
-  kind: scan
+  kind: multisine
   amplitude_x:
-    low: 0.07154860585243843
-    high: 0.07154860585243843
+    low: 0.163075703810803
+    high: 0.163075703810803
     kind: absolute
   amplitude_theta:
-    low: 0.5967846012095238
-    high: 0.5967846012095238
+    low: 0.5418753052102749
+    high: 0.5418753052102749
     kind: absolute
   frequency_x:
-    low: 0.2837377373437182
-    high: 0.2837377373437182
+    low: 0.39959134981362465
+    high: 0.39959134981362465
     kind: absolute
   frequency_theta:
-    low: 0.7893379296394976
-    high: 0.7893379296394976
+    low: 0.773702141269949
+    high: 0.773702141269949
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.5752931944750146
-    high: 1.5752931944750146
+    low: 1.4067271619734822
+    high: 1.4067271619734822
     kind: absolute
   scan_step:
-    low: 0.09206800756901193
-    high: 0.09206800756901193
+    low: 0.05557578322779963
+    high: 0.05557578322779963
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: -0.004858430406717356
-  high: -0.004858430406717356
+  low: -0.0024753913835332307
+  high: -0.0024753913835332307
   kind: absolute
 initial_error_theta:
-  low: -0.04332883888795228
-  high: -0.04332883888795228
+  low: 0.0015255107953494468
+  high: 0.0015255107953494468
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

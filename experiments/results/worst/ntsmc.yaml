@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.29536212946640145
-    high: 0.29536212946640145
+    low: 0.29716176716628656
+    high: 0.29716176716628656
     kind: relative
   m_arm:
-    low: 0.07960874400089296
-    high: 0.07960874400089296
+    low: 0.08112231766883315
+    high: 0.08112231766883315
     kind: relative
   inertia_arm:
-    low: 0.23044588424832152
-    high: 0.23044588424832152
+    low: 0.28692251927571527
+    high: 0.28692251927571527
     kind: relative
   l_com:
-    low: -0.16731871755231748
-    high: -0.16731871755231748
+    low: -0.28587192373687204
+    high: -0.28587192373687204
     kind: relative
   inclination:
-    low: -1.3827607161884532
-    high: -1.3827607161884532
+    low: -1.5707954222573124
+    high: -1.5707954222573124
     kind: absolute
   inclination_error:
-    low: -0.03477147653165403
-    high: -0.03477147653165403
+    low: -0.013577419051149939
+    high: -0.013577419051149939
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.2932361883923171
-    high: 0.2932361883923171
+    low: 0.14862118502477206
+    high: 0.14862118502477206
     kind: relative
 disturbances:
   constant_x:
-    low: 11.042473343397752
-    high: 11.042473343397752
+    low: 14.941573807652372
+    high: 14.941573807652372
     kind: absolute
   constant_theta:
-    low: -0.49972745511278327
-    high: -0.49972745511278327
+    low: -0.4850161051072941
+    high: -0.4850161051072941
     kind: absolute
   step_x:
-    low: 12.271939059333612
-    high: 12.271939059333612
+    low: 17.401409099838247
+    high: 17.401409099838247
     kind: absolute
   step_theta:
-    low: -0.43237132631063
-    high: -0.43237132631063
+    low: -0.17109479772961694
+    high: -0.17109479772961694
     kind: absolute
   step_time:
-    low: 6.072073333776538
-    high: 6.072073333776538
+    low: 6.079834406196261
+    high: 6.079834406196261
     kind: absolute
   sine_x:
-    low: 8.335336767046156
-    high: 8.335336767046156
+    low: 4.579985230256253
+    high: 4.579985230256253
     kind: absolute
   sine_theta:
-    low: 0.038060851684520294
-    high: 0.038060851684520294
+    low: 0.15786584247096155
+    high: 0.15786584247096155
     kind: absolute
   sine_frequency:
-    low: 0.638980762850887
-    high: 0.638980762850887
+    low: 0.7657055464259637
+    high: 0.7657055464259637
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 36.436117366886705
-    high: 36.436117366886705
+    low: 41.16299606797932
+    high: 41.16299606797932
     kind: absolute
   impact_theta:
-    low: 0.5349614510528794
-    high: 0.5349614510528794
+    low: 1.622911546541461
+    high: 1.622911546541461
     kind: absolute
   impact_duration:
-    low: 0.06558327830610576
-    high: 0.06558327830610576
+    low: 0.07995444256334745
+    high: 0.07995444256334745
     kind: absolute
   cable_base:
-    low: 1.3731682616667629
-    high: 1.3731682616667629
+    low: 3.622139462025115
+    high: 3.622139462025115
     kind: absolute
   cable_gain:
-    low: 18.585893212055485
-    high: 18.585893212055485
+    low: 10.017437134273136
+    high: 10.017437134273136
     kind: absolute
   seam_force:
-    low: 5.41514354521355
-    high: 5.41514354521355
+    low: 7.984072469503802
+    high: 7.984072469503802
     kind: absolute
   seam_spacing:
-    low: 0.3592634733875988
-    high: 0.3592634733875988
+    low: 0.450181813705097
+    high: 0.450181813705097
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 1.0069861644411167e-05
-    high: 1.0069861644411167e-05
+    low: 6.269439153103208e-05
+    high: 6.269439153103208e-05
     kind: absolute
   noise_theta:
-    low: 0.0005071376325914805
-    high: 0.0005071376325914805
+    low: 0.0005075084930225732
+    high: 0.0005075084930225732
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0009542509696164636
-    high: 0.0009542509696164636
+    low: 0.0019699033678472117
+    high: 0.0019699033678472117
     kind: absolute
 reference:
-  kind: min_jerk
+  kind: sinusoid
   amplitude_x:
-    low: 0.18724669568012003
-    high: 0.18724669568012003
+    low: 0.13612760227171994
+    high: 0.13612760227171994
     kind: absolute
   amplitude_theta:
-    low: 0.4310411530459466
-    high: 0.4310411530459466
+    low: 0.19049380087783566
+    high: 0.19049380087783566
     kind: absolute
   frequency_x:
-    low: 0.39986998098859805
-    high: 0.39986998098859805
+    low: 0.33481893719660183
+    high: 0.33481893719660183
     kind: absolute
   frequency_theta:
-    low: 0.6984325656706114
-    high: 0.6984325656706114
+    low: 0.37083700478193937
+    high: 0.37083700478193937
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.5038817621291436
-    high: 1.5038817621291436
+    low: 2.2919976102287913
+    high: 2.2919976102287913
     kind: absolute
   scan_step:
-    low: 0.02288320666830919
-    high: 0.02288320666830919
+    low: 0.05157750464014882
+    high: 0.05157750464014882
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 0.0022398861511473247
-  high: 0.0022398861511473247
+  low: -0.004981698954718392
+  high: -0.004981698954718392
   kind: absolute
 initial_error_theta:
-  low: -0.012837489764517873
-  high: -0.012837489764517873
+  low: -0.02479425618720334
+  high: -0.02479425618720334
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

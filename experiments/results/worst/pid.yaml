@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.286562448789272
-    high: 0.286562448789272
+    low: 0.2793472695661717
+    high: 0.2793472695661717
     kind: relative
   m_arm:
-    low: -0.10639788428433608
-    high: -0.10639788428433608
+    low: 0.26256766448650953
+    high: 0.26256766448650953
     kind: relative
   inertia_arm:
-    low: -0.15002579080578257
-    high: -0.15002579080578257
+    low: 0.02506194611140178
+    high: 0.02506194611140178
     kind: relative
   l_com:
-    low: -0.10844682077557152
-    high: -0.10844682077557152
+    low: 0.020266949139139623
+    high: 0.020266949139139623
     kind: relative
   inclination:
-    low: -1.5441632449928022
-    high: -1.5441632449928022
+    low: -1.5707960072187557
+    high: -1.5707960072187557
     kind: absolute
   inclination_error:
-    low: 0.021815602513769454
-    high: 0.021815602513769454
+    low: 0.031898106584750334
+    high: 0.031898106584750334
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: -0.09232676077487928
-    high: -0.09232676077487928
+    low: 0.13314928670476522
+    high: 0.13314928670476522
     kind: relative
 disturbances:
   constant_x:
-    low: 5.364785254699786
-    high: 5.364785254699786
+    low: 11.287533754252777
+    high: 11.287533754252777
     kind: absolute
   constant_theta:
-    low: -0.4459890640900301
-    high: -0.4459890640900301
+    low: 0.3521375540901557
+    high: 0.3521375540901557
     kind: absolute
   step_x:
-    low: -3.8581558446850224
-    high: -3.8581558446850224
+    low: 19.890888908392753
+    high: 19.890888908392753
     kind: absolute
   step_theta:
-    low: -0.48478938516603276
-    high: -0.48478938516603276
+    low: -0.4151057269848719
+    high: -0.4151057269848719
     kind: absolute
   step_time:
-    low: 6.508691029502988
-    high: 6.508691029502988
+    low: 3.206723234436402
+    high: 3.206723234436402
     kind: absolute
   sine_x:
-    low: 9.295626783599944
-    high: 9.295626783599944
+    low: 8.244102426520003
+    high: 8.244102426520003
     kind: absolute
   sine_theta:
-    low: 0.0008194396372964431
-    high: 0.0008194396372964431
+    low: 0.19388172007067359
+    high: 0.19388172007067359
     kind: absolute
   sine_frequency:
-    low: 0.5484704433295762
-    high: 0.5484704433295762
+    low: 1.6788705705952087
+    high: 1.6788705705952087
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 35.701751894044705
-    high: 35.701751894044705
+    low: 48.385393465444906
+    high: 48.385393465444906
     kind: absolute
   impact_theta:
-    low: 0.524966488636834
-    high: 0.524966488636834
+    low: 1.8861487622354458
+    high: 1.8861487622354458
     kind: absolute
   impact_duration:
-    low: 0.0629546762951999
-    high: 0.0629546762951999
+    low: 0.07982375029032765
+    high: 0.07982375029032765
     kind: absolute
   cable_base:
-    low: 3.764379037655832
-    high: 3.764379037655832
+    low: 2.3678969524689424
+    high: 2.3678969524689424
     kind: absolute
   cable_gain:
-    low: 16.9646395679881
-    high: 16.9646395679881
+    low: 15.483671704787216
+    high: 15.483671704787216
     kind: absolute
   seam_force:
-    low: 19.951229337766392
-    high: 19.951229337766392
+    low: 9.905079565988302
+    high: 9.905079565988302
     kind: absolute
   seam_spacing:
-    low: 0.49807092882856424
-    high: 0.49807092882856424
+    low: 0.25818998900741635
+    high: 0.25818998900741635
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 9.988416467335145e-05
-    high: 9.988416467335145e-05
+    low: 6.31326658652988e-05
+    high: 6.31326658652988e-05
     kind: absolute
   noise_theta:
-    low: 3.762022286399223e-05
-    high: 3.762022286399223e-05
+    low: 4.6738131035651865e-05
+    high: 4.6738131035651865e-05
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.004986091988563765
-    high: 0.004986091988563765
+    low: 0.0038321739083256607
+    high: 0.0038321739083256607
     kind: absolute
 reference:
-  kind: multisine
+  kind: sinusoid
   amplitude_x:
-    low: 0.18950953649838992
-    high: 0.18950953649838992
+    low: 0.19997328042965778
+    high: 0.19997328042965778
     kind: absolute
   amplitude_theta:
-    low: 0.46102215776552535
-    high: 0.46102215776552535
+    low: 0.4783012181064842
+    high: 0.4783012181064842
     kind: absolute
   frequency_x:
-    low: 0.39633580536088064
-    high: 0.39633580536088064
+    low: 0.3919635548177923
+    high: 0.3919635548177923
     kind: absolute
   frequency_theta:
-    low: 0.49623313811576164
-    high: 0.49623313811576164
+    low: 0.313587853521706
+    high: 0.313587853521706
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.256004932717461
-    high: 1.256004932717461
+    low: 1.069721110610637
+    high: 1.069721110610637
     kind: absolute
   scan_step:
-    low: 0.03351261152813663
-    high: 0.03351261152813663
+    low: 0.05092214713779863
+    high: 0.05092214713779863
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 0.004977534113530842
-  high: 0.004977534113530842
+  low: 0.0010176267448129264
+  high: 0.0010176267448129264
   kind: absolute
 initial_error_theta:
-  low: 0.038197701341016174
-  high: 0.038197701341016174
+  low: 0.042741238123483696
+  high: 0.042741238123483696
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
