@@ -46,6 +46,7 @@ from agents.policy_format import read_description
 from agents.registry import PRETRAINED_DIR
 from agents.train import run_config
 from agents.weights import DESCRIPTION_FILE
+from baselines import default_gains, gains_from_dict, load_gains
 from evaluation.episodes import episode_rows
 from evaluation.metrics import normalized_rmse
 from evaluation.stats import iqm, paired, probability_of_improvement, stratified_bootstrap_ci
@@ -263,6 +264,16 @@ def training_lines(families: dict[str, list[Path]]) -> list[str]:
     return lines
 
 
+def moved_note(moved: list[str]) -> str:
+    """What the page says of the families trained on gains a retuning has moved since."""
+    if not moved:
+        return ""
+    return (f" A retuning has moved antsmc_ndo's gains since {', '.join(moved)} "
+            f"{'was' if len(moved) == 1 else 'were'} trained: {'it builds on' if len(moved) == 1 else 'they build on'} "
+            f"an earlier antsmc_ndo than the one {'it is' if len(moved) == 1 else 'they are'} compared with here: "
+            "the comparison is of the agent a user gets against the controller shipped now.")
+
+
 def base_gains_note(families: dict[str, list[Path]]) -> str:
     """Which families trained on other base gains over the tuned ones (``--base-gains``), which
     they ship with."""
@@ -270,6 +281,30 @@ def base_gains_note(families: dict[str, list[Path]]) -> str:
     named = [f"{name} with `{path}` over them, the base it ships with" for name, path in files.items()
              if path is not None]
     return f" ({'; '.join(named)})" if named else ""
+
+
+def _numbers(tree: object) -> list[float]:
+    if isinstance(tree, dict):
+        return [x for key in sorted(tree) for x in _numbers(tree[key])]
+    if isinstance(tree, (list, tuple)):
+        return [x for item in tree for x in _numbers(item)]
+    return [float(tree)]  # type: ignore[arg-type]
+
+
+def on_earlier_gains(families: dict[str, list[Path]]) -> list[str]:
+    """The families whose base controller's recorded gains are not the shipped ones (with the
+    family's own ``--base-gains`` over them): trained before a retuning moved them."""
+    moved = []
+    for name, folders in families.items():
+        base = description(folders[0]).get("base_controller")
+        if base is None:
+            continue
+        override = run_config(recorded_run(folders[0])).base_gains
+        shipped = default_gains(base["name"]) if override is None else load_gains(override, default_gains(base["name"]))
+        recorded = gains_from_dict(base["gains"], default_gains(base["name"]))
+        if not np.allclose(_numbers(recorded.to_dict()), _numbers(shipped.to_dict()), rtol=1e-9, atol=0.0):
+            moved.append(name)
+    return moved
 
 
 def report(families: dict[str, list[Path]], seeds: list[int], curves: Path | None) -> str:
@@ -284,8 +319,8 @@ def report(families: dict[str, list[Path]], seeds: list[int], curves: Path | Non
              "decision period of its own, 10 or 5 ticks, and holds its action). A failed episode scores the "
              "envelope bound (250 mm, 1000 mrad) from its failure on. antsmc_ndo runs with the shipped tuned "
              "gains (docs/TUNING.md), and the residual and gains agents "
-             f"were trained on top of those gains{base_gains_note(families)}. nRMSE is the mean of RMSE x / 1 mm "
-             "and RMSE θ / 5 mrad.", "",
+             f"were trained on top of the gains shipped when they were trained{base_gains_note(families)}."
+             f"{moved_note(on_earlier_gains(families))} nRMSE is the mean of RMSE x / 1 mm and RMSE θ / 5 mrad.", "",
              "## Every family over its training seeds", "",
              "IQM over (training seeds x test episodes) [95% stratified-bootstrap interval]. P(lower) is the "
              "probability that a run of the family scores lower than antsmc_ndo on an episode (ties count half).",
