@@ -222,8 +222,9 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
         f"joints) plus {CHATTER_WEIGHT:g} s x the mean chattering [1/s]. A failed episode scores the envelope "
         "bound (normalized RMSE 225), so a failure outweighs any accuracy.",
         f"- **Converged**: the last third of the trials improved the best objective by less than {CONVERGED:.0%}.",
-        f"- **Held-out check**: the tuned gains, the start and the gains shipped before this tuning are evaluated "
-        f"again on seeds {first['holdout_seeds'][0]}..{first['holdout_seeds'][1]}, which the search never saw.",
+        f"- **Held-out check**: the tuned gains, the start and the gains shipped when the rung's study began "
+        f"(\"before\": a study resumed to a larger budget keeps them) are evaluated again on seeds "
+        f"{first['holdout_seeds'][0]}..{first['holdout_seeds'][1]}, which the search never saw.",
         "",
         "## Results",
         "",
