@@ -30,7 +30,7 @@ EXAMPLES = {
              "  pipe-robot train --out runs/residual_sac_seeds --seeds 0-4  # OUT/seed_0 ... OUT/seed_4, resumable",
     "tune": "examples:\n"
             "  pipe-robot tune pid --scenario randomized --seeds 30000-30019 --trials 300 --out results/tune/pid\n"
-            "  pipe-robot tune pid --method cma --seeds 32000-32019 --holdout-seeds 33000-33049 --out results/check/pid"
+            "  pipe-robot tune pid --method cma --seeds 32000-32019 --holdout-seeds 33000-33199 --out results/check/pid"
             "  # the second search\n"
             "  pipe-robot tune antsmc_ndo --pareto --out results/tune/antsmc_ndo-pareto\n"
             "  pipe-robot tune smc --out results/tune/smc --storage postgresql://user@host/db  # workers share it\n"

@@ -281,12 +281,23 @@ def score(rows: list[dict[str, Any]]) -> dict[str, float]:
             "failures": int(sum(r["failed"] for r in rows))}
 
 
+def episode_objectives(rows: list[dict[str, Any]]) -> NDArray[np.float64]:
+    """Each episode's objective; their mean is ``score``'s."""
+    return np.array([r["nrmse"] + CHATTER_WEIGHT * r["chattering"] for r in rows])
+
+
+def evaluate_episodes(rung: str, gains: dict[str, Any] | None, scenario: Scenario,
+                      seeds: tuple[int, ...]) -> list[dict[str, Any]]:
+    """The episode rows of ``gains`` (over the design-rule defaults; None: the rung's shipped gains)."""
+    chosen = None if gains is None else gains_from_dict(gains, ControllerGains())
+    rows, _ = episode_rows(rung, scenario, list(seeds), gains=chosen)
+    return rows
+
+
 def evaluate_gains(rung: str, gains: dict[str, Any] | None, scenario: Scenario,
                    seeds: tuple[int, ...]) -> dict[str, float]:
     """The objectives of ``gains`` (over the design-rule defaults; None: the rung's shipped gains)."""
-    chosen = None if gains is None else gains_from_dict(gains, ControllerGains())
-    rows, _ = episode_rows(rung, scenario, list(seeds), gains=chosen)
-    return score(rows)
+    return score(evaluate_episodes(rung, gains, scenario, seeds))
 
 
 METHODS = ("tpe", "cma")

@@ -34,9 +34,11 @@ from evaluation.tuning import (
     RUNG_COORDINATES,
     WIDEN_DECADES,
     ZETA_RANGE,
-    evaluate_gains,
+    episode_objectives,
+    evaluate_episodes,
     last_third_improvement,
     plot_fronts,
+    score,
     study_best,
     tune,
 )
@@ -49,6 +51,8 @@ CONVERGED = 0.01
 """A study converged when its last third of trials improved its best by less than this fraction."""
 BEATEN = 0.05
 """The second search fails the tuning where it beats a shipped rung by more than this fraction."""
+CHANGE_LEVEL = 0.9
+"""The confidence of the interval given beside the second search's change."""
 
 
 def kept(folder: Path, trials: int) -> dict | None:
@@ -288,13 +292,19 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
                   f"{CROSS_CHECK_SEARCH_SEEDS[-1]} --holdout-seeds {CROSS_CHECK_SEEDS[0]}-{CROSS_CHECK_SEEDS[-1]} "
                   "--out results/tuning/RUNG/check` (or all of them: "
                   "`python -m experiments.tuning --check-trials N`).", "",
-                  "| rung | shipped | second search | change | verdict |", "|---|---|---|---|---|"]
+                  f"They are compared on {len(CROSS_CHECK_SEEDS)} seeds because the objective's mean is driven by "
+                  "a rung's worst episodes: one episode near failure moves the mean of 50 by tens of percent. "
+                  f"Beside each change, its paired bootstrap {CHANGE_LEVEL:.0%} interval (episodes paired by "
+                  "seed).", "",
+                  f"| rung | shipped | second search | change | {CHANGE_LEVEL:.0%} interval | verdict |",
+                  "|---|---|---|---|---|---|"]
         for rung, c in checks.items():
             change = c["vs_shipped"]
+            low, high = c["vs_shipped_interval"]
             verdict = "passes" if change > -BEATEN else f"**fails**: beaten by {-change:.1%}"
             lines.append(f"| {rung} | {c['shipped_holdout']['objective']:.3g} | {c['holdout']['objective']:.3g} | "
-                         f"{100 * change:+.1f}% | {verdict} |")
-        lines += [f"| {rung} | – | – | – | not run yet |" for rung in unchecked]
+                         f"{100 * change:+.1f}% | {100 * low:+.1f}% to {100 * high:+.1f}% | {verdict} |")
+        lines += [f"| {rung} | – | – | – | – | not run yet |" for rung in unchecked]
         lines.append("")
     lines += ["## The tuned gains and their ranges", ""]
     for rung, s in single.items():
@@ -337,12 +347,30 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
     return "\n".join(lines)
 
 
+def change_interval(before: NDArray[np.float64], after: NDArray[np.float64],
+                    level: float = CHANGE_LEVEL) -> tuple[float, float]:
+    """The paired bootstrap interval (percentile, seeded) of the relative change of the mean
+    objective from ``before`` to ``after``, their episodes paired by seed."""
+    from scipy.stats import bootstrap
+
+    def change(b: NDArray[np.float64], a: NDArray[np.float64], axis: int) -> NDArray[np.float64]:
+        return a.mean(axis=axis) / b.mean(axis=axis) - 1
+
+    found = bootstrap((before, after), change, paired=True, vectorized=True, confidence_level=level,
+                      n_resamples=5000, method="percentile", rng=np.random.default_rng(0))
+    return float(found.confidence_interval.low), float(found.confidence_interval.high)
+
+
 def with_installed(rung: str, check: dict[str, Any]) -> dict[str, Any]:
-    """The second search's summary, compared with the gains installed now: a check study keeps
-    the gains shipped when it first ran, which a retuning since has replaced."""
-    installed = evaluate_gains(rung, None, resolve_scenario("randomized"), CROSS_CHECK_SEEDS)
-    change = check["holdout"]["objective"] / installed["objective"] - 1
-    return {**check, "shipped_holdout": installed, "vs_shipped": change}
+    """The second search's summary, compared episode by episode with the gains installed now: a
+    check study keeps the gains shipped when it first ran, which a retuning since has replaced."""
+    sc = resolve_scenario("randomized")
+    installed = evaluate_episodes(rung, None, sc, CROSS_CHECK_SEEDS)
+    found = evaluate_episodes(rung, check["best"], sc, CROSS_CHECK_SEEDS)
+    before, after = episode_objectives(installed), episode_objectives(found)
+    return {**check, "shipped_holdout": score(installed), "holdout": score(found),
+            "vs_shipped": float(after.mean() / before.mean() - 1),
+            "vs_shipped_interval": change_interval(before, after)}
 
 
 def main() -> None:

@@ -21,8 +21,9 @@ TUNING_HOLDOUT_SEEDS = tuple(range(31_000, 31_020))
 """Seeds the tuned gains are checked on afterwards, never seen by the search."""
 CROSS_CHECK_SEARCH_SEEDS = tuple(range(32_000, 32_020))
 """The second search's own seeds (a different method, checking that the tuning converged)."""
-CROSS_CHECK_SEEDS = tuple(range(33_000, 33_050))
-"""The seeds the second search's gains and the shipped gains are compared on: seen by neither search."""
+CROSS_CHECK_SEEDS = tuple(range(33_000, 33_200))
+"""The seeds the second search's gains and the shipped gains are compared on: seen by neither
+search, and enough that one episode near failure does not decide the comparison."""
 TUNING_TRIALS = 1500
 """The tuning budget of every rung: trials, each one batch of the tuning seeds."""
 IDENTIFICATION_PLANT_SEED = 40_000

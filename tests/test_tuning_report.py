@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from experiments import tuning
@@ -71,3 +72,30 @@ def test_the_page_sets_the_search_over_gains_beside_the_one_over_poles(tmp_path:
     assert "| pid | 2, 33% | 1, **0%** | poles |" in page and "| mpc | 1, **0%** | 3.5, **0%** | gains |" in page
     tuning.plot_over_gains_or_poles(both, 3, tmp_path / "figure.png")
     assert (tmp_path / "figure.png").stat().st_size > 0
+
+
+def test_the_second_search_is_compared_episode_by_episode() -> None:
+    rng = np.random.default_rng(1)
+    before = rng.lognormal(0.0, 1.0, 200)  # episodes that differ far more than the two gains do
+    low, high = tuning.change_interval(before, 0.95 * before)
+    # paired by seed, a uniform 5% gain is known exactly, whatever the spread between episodes
+    assert low == pytest.approx(-0.05) and high == pytest.approx(-0.05)
+    # one episode near failure among 50 (objective 14 against about 1) leaves a 5% bar undecided
+    calm = np.ones(50)
+    one_bad = calm.copy()
+    one_bad[7] = 14.0
+    low, high = tuning.change_interval(one_bad, calm)
+    assert low < -0.15 < -tuning.BEATEN < high
+
+
+def test_the_check_compares_with_the_gains_installed_now(monkeypatch: pytest.MonkeyPatch) -> None:
+    rows = {None: [{"nrmse": 1.0, "chattering": 10.0, "failed": False}] * 4,
+            "found": [{"nrmse": 0.5, "chattering": 10.0, "failed": False}] * 4}
+    monkeypatch.setattr(tuning, "evaluate_episodes", lambda rung, gains, sc, seeds: rows[gains and "found"])
+    check = tuning.with_installed("pid", {"best": {"pid": {}}, "trials": 150,
+                                          "holdout": {"objective": 9.0}})  # as the check study first scored it
+    assert check["shipped_holdout"]["objective"] == pytest.approx(2.0)
+    assert check["holdout"]["objective"] == pytest.approx(1.5)
+    assert check["vs_shipped"] == pytest.approx(-0.25)
+    page = tuning.report({"pid": SUMMARY}, {}, {"pid": check}, 600, 0)
+    assert "| pid | 2 | 1.5 | -25.0% | -25.0% to -25.0% | **fails**: beaten by 25.0% |" in page
