@@ -14,7 +14,8 @@ def test_a_family_whose_recorded_base_is_not_the_shipped_one_is_named(monkeypatc
     recorded = gains_from_dict(learned.description(families["residual_sac"][0])["base_controller"]["gains"],
                                ControllerGains())
     monkeypatch.setattr(learned, "default_gains", lambda name: recorded)  # shipped = what it was trained on
-    assert learned.on_earlier_gains(families) == [] and learned.moved_note([]) == ""
+    files = learned.base_gains_files(families)
+    assert learned.on_earlier_gains(families, files) == [] and learned.moved_note([]) == ""
     monkeypatch.setattr(learned, "default_gains", lambda name: ControllerGains())  # a retuning moved them
-    assert learned.on_earlier_gains(families) == ["residual_sac"]  # pure_ppo has no base
+    assert learned.on_earlier_gains(families, files) == ["residual_sac"]  # pure_ppo has no base
     assert "since residual_sac was trained: it builds on an earlier antsmc_ndo" in learned.moved_note(["residual_sac"])
