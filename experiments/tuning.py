@@ -127,13 +127,22 @@ def gains_and_poles(other: dict[str, NDArray[np.float64]], shipped: dict[str, ND
             for rung, values in other.items() if rung in shipped}
 
 
+def shared_budget(gains: NDArray[np.float64], poles: NDArray[np.float64], trials: int) -> int:
+    """The budget at which two searches of a rung compare fairly: ``trials``, or the shorter
+    search's length where a search was not resumed that far."""
+    return min(trials, len(gains), len(poles))
+
+
 def over_gains_or_poles(both: dict[str, tuple[NDArray[np.float64], NDArray[np.float64]]],
-                        trials: int) -> dict[str, tuple[float, float, float, float]]:
-    """Per rung searched both ways: (best, last third's improvement) over its gains and over its
-    poles, each at ``trials``."""
-    return {rung: (float(gains[:trials].min()), last_third_improvement(gains[:trials]),
-                   float(poles[:trials].min()), last_third_improvement(poles[:trials]))
-            for rung, (gains, poles) in both.items()}
+                        trials: int) -> dict[str, tuple[int, float, float, float, float]]:
+    """Per rung searched both ways: the budget they share (``shared_budget``), then (best, last
+    third's improvement) over its gains and over its poles, each at that budget."""
+    table = {}
+    for rung, (gains, poles) in both.items():
+        n = shared_budget(gains, poles, trials)
+        table[rung] = (n, float(gains[:n].min()), last_third_improvement(gains[:n]),
+                       float(poles[:n].min()), last_third_improvement(poles[:n]))
+    return table
 
 
 def plot_over_gains_or_poles(both: dict[str, tuple[NDArray[np.float64], NDArray[np.float64]]], trials: int,
@@ -143,14 +152,15 @@ def plot_over_gains_or_poles(both: dict[str, tuple[NDArray[np.float64], NDArray[
     fig, axes = plt.subplots(1, len(both), figsize=(3.2 * len(both), 3.4), squeeze=False)
     for ax, (rung, (gains, poles)) in zip(axes[0], both.items(), strict=True):
         shipped = "poles" if rung in PLACED_GAINS else "gains"
+        n = shared_budget(gains, poles, trials)
         for label, values, style in (("over gains", gains, "C3--"), ("over poles", poles, "C0-")):
-            ax.plot(np.arange(len(values[:trials])), np.minimum.accumulate(values[:trials]), style, lw=1.4,
+            ax.plot(np.arange(n), np.minimum.accumulate(values[:n]), style, lw=1.4,
                     label=label + (" (shipped)" if label.endswith(shipped) else ""))
-        ax.set(title=rung, xlabel="trial", yscale="log")
+        ax.set(title=f"{rung} ({n} trials each)", xlabel="trial", yscale="log")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
     axes[0][0].set_ylabel("best objective so far (log)")
-    fig.suptitle(f"The same search over gains and over poles ({trials} trials each, the same seeds)", fontsize=10)
+    fig.suptitle("The same search over gains and over poles (the same budget and seeds)", fontsize=10)
     save_figure(fig, path, dpi=100)
 
 
@@ -192,7 +202,7 @@ def _gain_cell(value: object) -> str:
 def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, dict], trials: int,
            pareto_trials: int, unchecked: tuple[str, ...] = (),
            by_budget: dict[str, list[tuple[int, float, float]]] | None = None,
-           coordinates: dict[str, tuple[float, float, float, float]] | None = None) -> str:
+           coordinates: dict[str, tuple[int, float, float, float, float]] | None = None) -> str:
     first = next(iter(single.values()))
     lines = [
         "# How the shipped gains were chosen: equal-budget tuning",
@@ -270,12 +280,12 @@ def report(single: dict[str, dict], pareto: dict[str, dict], checks: dict[str, d
                   "their trials: the gains move together along a ridge (kp, ki and kd as powers of one "
                   "frequency). The plan was to search each model-based rung over the poles its gains place "
                   "instead, under the same rules, budget and seeds, and to keep its gains if the poles did no "
-                  "better. Best validation objective and the last third's improvement, at the budget (bold: "
-                  "below 1%):", "",
-                  "| rung | over gains | over poles | ships |", "|---|---|---|---|"]
-        for rung, (g_best, g_gain, p_best, p_gain) in coordinates.items():
+                  "better. Best validation objective and the last third's improvement, at the budget both "
+                  "searches share (bold: below 1%):", "",
+                  "| rung | trials | over gains | over poles | ships |", "|---|---|---|---|---|"]
+        for rung, (n, g_best, g_gain, p_best, p_gain) in coordinates.items():
             ships = "poles" if rung in PLACED_GAINS else "gains"
-            lines.append(f"| {rung} | {g_best:.4g}, {_percent(g_gain)} | {p_best:.4g}, {_percent(p_gain)} | "
+            lines.append(f"| {rung} | {n} | {g_best:.4g}, {_percent(g_gain)} | {p_best:.4g}, {_percent(p_gain)} | "
                          f"{ships} |")
         lines += ["", "![Best objective against trials, over gains and over poles](figures/tuning_coordinates.png)",
                   ""]

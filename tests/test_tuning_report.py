@@ -67,9 +67,15 @@ def test_the_page_sets_the_search_over_gains_beside_the_one_over_poles(tmp_path:
     assert list(both) == ["pid", "mpc"]
     table = tuning.over_gains_or_poles(both, trials=3)  # the first 3 trials of each
     # pid ships its poles (the study's trials), mpc its gains (the study's trials)
-    assert table == {"pid": pytest.approx((2.0, 1 / 3, 1.0, 0.0)), "mpc": pytest.approx((1.0, 0.0, 3.5, 0.0))}
+    assert table == {"pid": pytest.approx((3, 2.0, 1 / 3, 1.0, 0.0)), "mpc": pytest.approx((3, 1.0, 0.0, 3.5, 0.0))}
     page = tuning.report({"pid": {**SUMMARY, "ranges": {}}}, {}, {}, 3, 0, coordinates=table)
-    assert "| pid | 2, 33% | 1, **0%** | poles |" in page and "| mpc | 1, **0%** | 3.5, **0%** | gains |" in page
+    assert "| pid | 3 | 2, 33% | 1, **0%** | poles |" in page
+    assert "| mpc | 3 | 1, **0%** | 3.5, **0%** | gains |" in page
+    # a study resumed past the other search compares at the other's budget, not with its later trials
+    (folders["mpc"] / "trials.csv").write_text("trial,objective\n" + "".join(f"{k},{4.0 if k < 4 else 0.5}\n"
+                                                                             for k in range(6)))
+    both = tuning.gains_and_poles(tuning.other_coordinates(list(folders)), tuning.objectives(folders))
+    assert tuning.over_gains_or_poles(both, trials=6)["mpc"] == pytest.approx((4, 4.0, 0.0, 3.0, 1 - 3.0 / 3.5))
     tuning.plot_over_gains_or_poles(both, 3, tmp_path / "figure.png")
     assert (tmp_path / "figure.png").stat().st_size > 0
 
