@@ -24,7 +24,7 @@ CROSS_CHECK_SEARCH_SEEDS = tuple(range(32_000, 32_020))
 CROSS_CHECK_SEEDS = tuple(range(33_000, 33_200))
 """The seeds the second search's gains and the shipped gains are compared on: seen by neither
 search, and enough that one episode near failure does not decide the comparison."""
-TUNING_TRIALS = 1500
+TUNING_TRIALS = 2500
 """The tuning budget of every rung: trials, each one batch of the tuning seeds."""
 IDENTIFICATION_PLANT_SEED = 40_000
 """First seed of the plants the identification's validation draws from ``randomized``
