@@ -1,10 +1,10 @@
-# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1122 of 1500, objective 1.301 (normalized RMSE 0.7428 + 0.1 x chattering 5.582)
+# ctc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1513 of 2500, objective 1.299 (normalized RMSE 0.7636 + 0.1 x chattering 5.358)
 ctc:
   kd:
-  - 35.91406268163637
-  - 57.22399398172202
+  - 33.39870790899768
+  - 53.00961697283035
   kp:
-  - 4092.9465102340173
-  - 6450.99042762881
+  - 3956.0518878546322
+  - 5996.750475728485
 observer:
-  eps: 0.00909614848658883
+  eps: 0.009185340387349333

@@ -1,4 +1,4 @@
-# lqr tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 828 of 1500, objective 0.9787 (normalized RMSE 0.5382 + 0.1 x chattering 4.405)
+# lqr tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 828 of 2500, objective 0.9787 (normalized RMSE 0.5382 + 0.1 x chattering 4.405)
 lqr:
   q_int:
   - 3605363049.1564636

@@ -1,14 +1,14 @@
-# mpc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1497 of 1500, objective 1.397 (normalized RMSE 0.8334 + 0.1 x chattering 5.632)
+# mpc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1543 of 2500, objective 1.394 (normalized RMSE 0.8498 + 0.1 x chattering 5.44)
 mpc:
-  horizon: 0.013378368614854802
+  horizon: 0.0131747656502427
   position:
-  - 134360.14705943115
-  - 2890.5390170793635
+  - 178947.7272676026
+  - 3759.3456271887435
   torque:
-  - 0.9225227695534037
-  - 1.7815961384413517
+  - 1.6228867378959275
+  - 2.6311209261616644
   velocity:
-  - 0.21063678180483117
-  - 0.00821471248858753
+  - 0.20176844345515688
+  - 0.0037219498144081655
 observer:
-  eps: 0.006191658839683239
+  eps: 0.005908424990990851

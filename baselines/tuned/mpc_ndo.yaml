@@ -1,4 +1,4 @@
-# mpc_ndo tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1397 of 1500, objective 0.7697 (normalized RMSE 0.4472 + 0.1 x chattering 3.225)
+# mpc_ndo tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1397 of 2500, objective 0.7697 (normalized RMSE 0.4472 + 0.1 x chattering 3.225)
 mpc:
   horizon: 0.030317112101692648
   position:

@@ -1,4 +1,4 @@
-# ntsmc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1032 of 1500, objective 1.853 (normalized RMSE 1.128 + 0.1 x chattering 7.255)
+# ntsmc tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1032 of 2500, objective 1.853 (normalized RMSE 1.128 + 0.1 x chattering 7.255)
 observer:
   eps: 0.010489584856109846
 sliding:

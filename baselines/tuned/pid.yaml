@@ -1,13 +1,13 @@
-# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 449 of 1500, objective 0.9582 (normalized RMSE 0.5731 + 0.1 x chattering 3.851)
+# pid tuned by pipe-robot tune on randomized, seeds 30000..30019: trial 1814 of 2500, objective 0.9542 (normalized RMSE 0.5134 + 0.1 x chattering 4.408)
 observer:
-  eps: 0.013488734604637712
+  eps: 0.012148581867549925
 pid:
   kd:
-  - 1057.1514063019245
-  - 4.5017846696065735
+  - 1128.057660466332
+  - 5.428311588402309
   ki:
-  - 1001701.5827020571
-  - 5511.709873400501
+  - 798489.8687567201
+  - 7846.278383775003
   kp:
-  - 54966.64952995676
-  - 309.82075840501926
+  - 54572.49070814947
+  - 370.07750068304676

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2993942681921659
-    high: 0.2993942681921659
+    low: 0.25628970787958344
+    high: 0.25628970787958344
     kind: relative
   m_arm:
-    low: 0.0651746857755564
-    high: 0.0651746857755564
+    low: 0.20442632043023917
+    high: 0.20442632043023917
     kind: relative
   inertia_arm:
-    low: 0.0005920441387863851
-    high: 0.0005920441387863851
+    low: 0.0031006656334781058
+    high: 0.0031006656334781058
     kind: relative
   l_com:
-    low: 0.2998436364107217
-    high: 0.2998436364107217
+    low: 0.2535750591370934
+    high: 0.2535750591370934
     kind: relative
   inclination:
-    low: 1.5133401883947237
-    high: 1.5133401883947237
+    low: -1.4136663301184411
+    high: -1.4136663301184411
     kind: absolute
   inclination_error:
-    low: -0.0053123944410308
-    high: -0.0053123944410308
+    low: -0.014237027017296785
+    high: -0.014237027017296785
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: -0.16436485736212314
-    high: -0.16436485736212314
+    low: 0.2958727719333754
+    high: 0.2958727719333754
     kind: relative
 disturbances:
   constant_x:
-    low: -14.367358698714177
-    high: -14.367358698714177
+    low: 10.46759832707097
+    high: 10.46759832707097
     kind: absolute
   constant_theta:
-    low: -0.46959154515096374
-    high: -0.46959154515096374
+    low: -0.2913792836124104
+    high: -0.2913792836124104
     kind: absolute
   step_x:
-    low: -19.96228629207496
-    high: -19.96228629207496
+    low: 19.92535601044161
+    high: 19.92535601044161
     kind: absolute
   step_theta:
-    low: -0.47359950842474546
-    high: -0.47359950842474546
+    low: 0.028772037738469702
+    high: 0.028772037738469702
     kind: absolute
   step_time:
-    low: 4.878674976205291
-    high: 4.878674976205291
+    low: 4.218793747079776
+    high: 4.218793747079776
     kind: absolute
   sine_x:
-    low: 0.884401951665932
-    high: 0.884401951665932
+    low: 6.155385808161449
+    high: 6.155385808161449
     kind: absolute
   sine_theta:
-    low: 0.08840466433113268
-    high: 0.08840466433113268
+    low: 0.2563104092466527
+    high: 0.2563104092466527
     kind: absolute
   sine_frequency:
-    low: 0.9170856835208829
-    high: 0.9170856835208829
+    low: 1.7176098483639848
+    high: 1.7176098483639848
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 35.30089067440637
-    high: 35.30089067440637
+    low: 21.68497621517033
+    high: 21.68497621517033
     kind: absolute
   impact_theta:
-    low: 0.8440366331845175
-    high: 0.8440366331845175
+    low: 1.6268476168162067
+    high: 1.6268476168162067
     kind: absolute
   impact_duration:
-    low: 0.07953448882179179
-    high: 0.07953448882179179
+    low: 0.04996888051158807
+    high: 0.04996888051158807
     kind: absolute
   cable_base:
-    low: 0.10132737188625292
-    high: 0.10132737188625292
+    low: 1.4617975614633449e-05
+    high: 1.4617975614633449e-05
     kind: absolute
   cable_gain:
-    low: 8.29755499796073
-    high: 8.29755499796073
+    low: 13.767875018293106
+    high: 13.767875018293106
     kind: absolute
   seam_force:
-    low: 12.084266691964025
-    high: 12.084266691964025
+    low: 18.950814057836688
+    high: 18.950814057836688
     kind: absolute
   seam_spacing:
-    low: 0.31355877030613427
-    high: 0.31355877030613427
+    low: 0.440218409791321
+    high: 0.440218409791321
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 2.3375518338332624e-07
-    high: 2.3375518338332624e-07
+    low: 7.990419439855562e-05
+    high: 7.990419439855562e-05
     kind: absolute
   noise_theta:
-    low: 0.00023220906387036607
-    high: 0.00023220906387036607
+    low: 0.0004747189721476101
+    high: 0.0004747189721476101
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.001461145817974769
-    high: 0.001461145817974769
+    low: 0.002447424894834056
+    high: 0.002447424894834056
     kind: absolute
 reference:
-  kind: min_jerk
+  kind: multisine
   amplitude_x:
-    low: 0.19686453804234005
-    high: 0.19686453804234005
+    low: 0.19552290667162286
+    high: 0.19552290667162286
     kind: absolute
   amplitude_theta:
-    low: 0.430656759400711
-    high: 0.430656759400711
+    low: 0.22986106981962964
+    high: 0.22986106981962964
     kind: absolute
   frequency_x:
-    low: 0.2229612057759544
-    high: 0.2229612057759544
+    low: 0.3783566016230452
+    high: 0.3783566016230452
     kind: absolute
   frequency_theta:
-    low: 0.798173442827143
-    high: 0.798173442827143
+    low: 0.6290861660750431
+    high: 0.6290861660750431
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.087708004966019
-    high: 1.087708004966019
+    low: 2.054644513820321
+    high: 2.054644513820321
     kind: absolute
   scan_step:
-    low: 0.09978501454817604
-    high: 0.09978501454817604
+    low: 0.0958977113024901
+    high: 0.0958977113024901
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: -0.004328836677835457
-  high: -0.004328836677835457
+  low: 0.003763500705850394
+  high: 0.003763500705850394
   kind: absolute
 initial_error_theta:
-  low: 0.03916351387900212
-  high: 0.03916351387900212
+  low: 0.03857194680781882
+  high: 0.03857194680781882
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2894818955639911
-    high: 0.2894818955639911
+    low: 0.21642189154306707
+    high: 0.21642189154306707
     kind: relative
   m_arm:
-    low: 0.2895491270309322
-    high: 0.2895491270309322
+    low: 0.11776374765267023
+    high: 0.11776374765267023
     kind: relative
   inertia_arm:
-    low: -0.2656304938691279
-    high: -0.2656304938691279
+    low: -0.03862574495569776
+    high: -0.03862574495569776
     kind: relative
   l_com:
-    low: -0.045325466465893915
-    high: -0.045325466465893915
+    low: -0.26501574551798085
+    high: -0.26501574551798085
     kind: relative
   inclination:
-    low: -1.5692551546865168
-    high: -1.5692551546865168
+    low: -1.5434772955908154
+    high: -1.5434772955908154
     kind: absolute
   inclination_error:
-    low: -0.00017581393485776448
-    high: -0.00017581393485776448
+    low: -0.030447878909971318
+    high: -0.030447878909971318
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.23747952404541056
-    high: 0.23747952404541056
+    low: 0.2466355715916962
+    high: 0.2466355715916962
     kind: relative
 disturbances:
   constant_x:
-    low: 13.502774382504157
-    high: 13.502774382504157
+    low: 14.783056807404389
+    high: 14.783056807404389
     kind: absolute
   constant_theta:
-    low: -0.16439481121189237
-    high: -0.16439481121189237
+    low: -0.35842772449377375
+    high: -0.35842772449377375
     kind: absolute
   step_x:
-    low: 11.919549571373459
-    high: 11.919549571373459
+    low: 17.677452751337768
+    high: 17.677452751337768
     kind: absolute
   step_theta:
-    low: 0.277191586988941
-    high: 0.277191586988941
+    low: 0.0672466100937068
+    high: 0.0672466100937068
     kind: absolute
   step_time:
-    low: 6.042120454529508
-    high: 6.042120454529508
+    low: 1.000592118963219
+    high: 1.000592118963219
     kind: absolute
   sine_x:
-    low: 8.833026032903328
-    high: 8.833026032903328
+    low: 3.447861299872246
+    high: 3.447861299872246
     kind: absolute
   sine_theta:
-    low: 0.1335156363948582
-    high: 0.1335156363948582
+    low: 0.03972172392506102
+    high: 0.03972172392506102
     kind: absolute
   sine_frequency:
-    low: 2.998270511378226
-    high: 2.998270511378226
+    low: 2.4445143314386346
+    high: 2.4445143314386346
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 58.92057043501593
-    high: 58.92057043501593
+    low: 25.55170721457195
+    high: 25.55170721457195
     kind: absolute
   impact_theta:
-    low: 0.8261223799830635
-    high: 0.8261223799830635
+    low: 0.6644251821708242
+    high: 0.6644251821708242
     kind: absolute
   impact_duration:
-    low: 0.04299150989636566
-    high: 0.04299150989636566
+    low: 0.026904415452733373
+    high: 0.026904415452733373
     kind: absolute
   cable_base:
-    low: 4.295616809707468
-    high: 4.295616809707468
+    low: 0.4141902334343331
+    high: 0.4141902334343331
     kind: absolute
   cable_gain:
-    low: 16.456279682443533
-    high: 16.456279682443533
+    low: 10.89966598059311
+    high: 10.89966598059311
     kind: absolute
   seam_force:
-    low: 15.54258987044151
-    high: 15.54258987044151
+    low: 6.526416657572174
+    high: 6.526416657572174
     kind: absolute
   seam_spacing:
-    low: 0.3543057067285521
-    high: 0.3543057067285521
+    low: 0.2900403331431655
+    high: 0.2900403331431655
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 5.2731285405745614e-05
-    high: 5.2731285405745614e-05
+    low: 3.8151573398450616e-05
+    high: 3.8151573398450616e-05
     kind: absolute
   noise_theta:
-    low: 2.261612661068138e-06
-    high: 2.261612661068138e-06
+    low: 0.0009988329897976616
+    high: 0.0009988329897976616
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0024869863178397784
-    high: 0.0024869863178397784
+    low: 0.001253333327418622
+    high: 0.001253333327418622
     kind: absolute
 reference:
-  kind: sinusoid
+  kind: multisine
   amplitude_x:
-    low: 0.18504226154153097
-    high: 0.18504226154153097
+    low: 0.16722185709293957
+    high: 0.16722185709293957
     kind: absolute
   amplitude_theta:
-    low: 0.13254106662945622
-    high: 0.13254106662945622
+    low: 0.14285921315675726
+    high: 0.14285921315675726
     kind: absolute
   frequency_x:
-    low: 0.3534311029868342
-    high: 0.3534311029868342
+    low: 0.37148863734147564
+    high: 0.37148863734147564
     kind: absolute
   frequency_theta:
-    low: 0.5585567145653384
-    high: 0.5585567145653384
+    low: 0.5272117092953413
+    high: 0.5272117092953413
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.2560073594363885
-    high: 2.2560073594363885
+    low: 2.1905254928905027
+    high: 2.1905254928905027
     kind: absolute
   scan_step:
-    low: 0.09976198718824834
-    high: 0.09976198718824834
+    low: 0.09078108970336624
+    high: 0.09078108970336624
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 0.004063672869970089
-  high: 0.004063672869970089
+  low: 0.004342679480133745
+  high: 0.004342679480133745
   kind: absolute
 initial_error_theta:
-  low: -0.038859618451459736
-  high: -0.038859618451459736
+  low: -0.009137393728854339
+  high: -0.009137393728854339
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

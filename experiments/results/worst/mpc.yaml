@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2496073903896205
-    high: 0.2496073903896205
+    low: 0.29960081050884996
+    high: 0.29960081050884996
     kind: relative
   m_arm:
-    low: -0.048072463156136835
-    high: -0.048072463156136835
+    low: 0.2999839685757996
+    high: 0.2999839685757996
     kind: relative
   inertia_arm:
-    low: 0.2841896542447742
-    high: 0.2841896542447742
+    low: -0.01736300588553441
+    high: -0.01736300588553441
     kind: relative
   l_com:
-    low: -0.16111258065076273
-    high: -0.16111258065076273
+    low: 0.11719191038953425
+    high: 0.11719191038953425
     kind: relative
   inclination:
-    low: -1.5584423308262403
-    high: -1.5584423308262403
+    low: -1.5587502897662757
+    high: -1.5587502897662757
     kind: absolute
   inclination_error:
-    low: 0.008265831760225606
-    high: 0.008265831760225606
+    low: -0.004862260928119668
+    high: -0.004862260928119668
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.2508234706283103
-    high: 0.2508234706283103
+    low: 0.09967715070860467
+    high: 0.09967715070860467
     kind: relative
 disturbances:
   constant_x:
-    low: 14.587834140910399
-    high: 14.587834140910399
+    low: 14.844390011966311
+    high: 14.844390011966311
     kind: absolute
   constant_theta:
-    low: -0.11824710113199244
-    high: -0.11824710113199244
+    low: -0.11094929973059664
+    high: -0.11094929973059664
     kind: absolute
   step_x:
-    low: 15.194080131059842
-    high: 15.194080131059842
+    low: 3.2792883156701045
+    high: 3.2792883156701045
     kind: absolute
   step_theta:
-    low: -0.061849330117296764
-    high: -0.061849330117296764
+    low: 0.4490687622636915
+    high: 0.4490687622636915
     kind: absolute
   step_time:
-    low: 1.298381598288148
-    high: 1.298381598288148
+    low: 7.2753061031753665
+    high: 7.2753061031753665
     kind: absolute
   sine_x:
-    low: 8.90245215646697
-    high: 8.90245215646697
+    low: 9.968642061760992
+    high: 9.968642061760992
     kind: absolute
   sine_theta:
-    low: 0.15643277345050471
-    high: 0.15643277345050471
+    low: 0.18123119132240983
+    high: 0.18123119132240983
     kind: absolute
   sine_frequency:
-    low: 2.4572927032093013
-    high: 2.4572927032093013
+    low: 0.5014810684911837
+    high: 0.5014810684911837
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 53.63720884554722
-    high: 53.63720884554722
+    low: 20.01209407347716
+    high: 20.01209407347716
     kind: absolute
   impact_theta:
-    low: 1.6004229114723632
-    high: 1.6004229114723632
+    low: 0.6923390607110288
+    high: 0.6923390607110288
     kind: absolute
   impact_duration:
-    low: 0.036474092397023296
-    high: 0.036474092397023296
+    low: 0.054116679266152434
+    high: 0.054116679266152434
     kind: absolute
   cable_base:
-    low: 0.8701856139299355
-    high: 0.8701856139299355
+    low: 3.19822295179851
+    high: 3.19822295179851
     kind: absolute
   cable_gain:
-    low: 6.725183725480509
-    high: 6.725183725480509
+    low: 19.591183256250638
+    high: 19.591183256250638
     kind: absolute
   seam_force:
-    low: 13.545502347651547
-    high: 13.545502347651547
+    low: 12.647588634453134
+    high: 12.647588634453134
     kind: absolute
   seam_spacing:
-    low: 0.264787681921061
-    high: 0.264787681921061
+    low: 0.30303075288618403
+    high: 0.30303075288618403
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 4.0885625399804595e-05
-    high: 4.0885625399804595e-05
+    low: 9.37858146486483e-05
+    high: 9.37858146486483e-05
     kind: absolute
   noise_theta:
-    low: 0.0003384941086475823
-    high: 0.0003384941086475823
+    low: 0.0005219195133717865
+    high: 0.0005219195133717865
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0019960580305878567
-    high: 0.0019960580305878567
+    low: 0.002524959219092533
+    high: 0.002524959219092533
     kind: absolute
 reference:
-  kind: multisine
+  kind: sinusoid
   amplitude_x:
-    low: 0.19826771530310172
-    high: 0.19826771530310172
+    low: 0.1989362698089443
+    high: 0.1989362698089443
     kind: absolute
   amplitude_theta:
-    low: 0.5920569983513193
-    high: 0.5920569983513193
+    low: 0.5733753738404652
+    high: 0.5733753738404652
     kind: absolute
   frequency_x:
-    low: 0.34374344016637565
-    high: 0.34374344016637565
+    low: 0.3926585741314397
+    high: 0.3926585741314397
     kind: absolute
   frequency_theta:
-    low: 0.48754767592436365
-    high: 0.48754767592436365
+    low: 0.3152400952121893
+    high: 0.3152400952121893
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.973757936824639
-    high: 2.973757936824639
+    low: 2.080241741392876
+    high: 2.080241741392876
     kind: absolute
   scan_step:
-    low: 0.04456355954030154
-    high: 0.04456355954030154
+    low: 0.03015507529058594
+    high: 0.03015507529058594
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 4.4962984958492325e-05
-  high: 4.4962984958492325e-05
+  low: 0.0008926206406730409
+  high: 0.0008926206406730409
   kind: absolute
 initial_error_theta:
-  low: 0.021145003180896987
-  high: 0.021145003180896987
+  low: -0.006675357339444368
+  high: -0.006675357339444368
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

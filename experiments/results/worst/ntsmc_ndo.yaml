@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.299501312776512
-    high: 0.299501312776512
+    low: 0.2938290513819916
+    high: 0.2938290513819916
     kind: relative
   m_arm:
-    low: -0.0707998931428307
-    high: -0.0707998931428307
+    low: 0.042040513382558986
+    high: 0.042040513382558986
     kind: relative
   inertia_arm:
-    low: 0.2489060124749088
-    high: 0.2489060124749088
+    low: 0.21430108610650106
+    high: 0.21430108610650106
     kind: relative
   l_com:
-    low: 0.2853793472654706
-    high: 0.2853793472654706
+    low: 0.282411102318647
+    high: 0.282411102318647
     kind: relative
   inclination:
-    low: 1.4788548443179574
-    high: 1.4788548443179574
+    low: -1.5102498324215803
+    high: -1.5102498324215803
     kind: absolute
   inclination_error:
-    low: 0.022914618000290564
-    high: 0.022914618000290564
+    low: 0.017405403991587187
+    high: 0.017405403991587187
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.12862583655224713
-    high: 0.12862583655224713
+    low: 0.29885545611211267
+    high: 0.29885545611211267
     kind: relative
 disturbances:
   constant_x:
-    low: -14.24259977186526
-    high: -14.24259977186526
+    low: -4.116331942172659
+    high: -4.116331942172659
     kind: absolute
   constant_theta:
-    low: 0.3244381731776972
-    high: 0.3244381731776972
+    low: -0.020462446398549328
+    high: -0.020462446398549328
     kind: absolute
   step_x:
-    low: -19.991675491689513
-    high: -19.991675491689513
+    low: -5.489938652888446
+    high: -5.489938652888446
     kind: absolute
   step_theta:
-    low: 0.010889402665045789
-    high: 0.010889402665045789
+    low: 0.3419654422052659
+    high: 0.3419654422052659
     kind: absolute
   step_time:
-    low: 4.281889649732571
-    high: 4.281889649732571
+    low: 3.422405530977205
+    high: 3.422405530977205
     kind: absolute
   sine_x:
-    low: 0.5994768205624776
-    high: 0.5994768205624776
+    low: 4.8201665783287595
+    high: 4.8201665783287595
     kind: absolute
   sine_theta:
-    low: 0.2502760588731692
-    high: 0.2502760588731692
+    low: 0.09535302268896063
+    high: 0.09535302268896063
     kind: absolute
   sine_frequency:
-    low: 2.0865726771753983
-    high: 2.0865726771753983
+    low: 0.6592060555623964
+    high: 0.6592060555623964
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 50.50760346214515
-    high: 50.50760346214515
+    low: 53.72561162787508
+    high: 53.72561162787508
     kind: absolute
   impact_theta:
-    low: 0.5242396336929055
-    high: 0.5242396336929055
+    low: 1.660807420148395
+    high: 1.660807420148395
     kind: absolute
   impact_duration:
-    low: 0.03388971716576833
-    high: 0.03388971716576833
+    low: 0.04195647306103497
+    high: 0.04195647306103497
     kind: absolute
   cable_base:
-    low: 4.3417863208715834
-    high: 4.3417863208715834
+    low: 0.047496769897319074
+    high: 0.047496769897319074
     kind: absolute
   cable_gain:
-    low: 14.34875841000318
-    high: 14.34875841000318
+    low: 11.370982184976333
+    high: 11.370982184976333
     kind: absolute
   seam_force:
-    low: 13.341599915893838
-    high: 13.341599915893838
+    low: 11.175449267972601
+    high: 11.175449267972601
     kind: absolute
   seam_spacing:
-    low: 0.4911784511042407
-    high: 0.4911784511042407
+    low: 0.217752269239437
+    high: 0.217752269239437
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 3.51599818876204e-05
-    high: 3.51599818876204e-05
+    low: 5.7494673236948736e-05
+    high: 5.7494673236948736e-05
     kind: absolute
   noise_theta:
-    low: 0.0004441406252830539
-    high: 0.0004441406252830539
+    low: 0.00018232808964871832
+    high: 0.00018232808964871832
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.002786102139466285
-    high: 0.002786102139466285
+    low: 0.0031858987532072634
+    high: 0.0031858987532072634
     kind: absolute
 reference:
   kind: multisine
   amplitude_x:
-    low: 0.18929226903085805
-    high: 0.18929226903085805
+    low: 0.1988190968699176
+    high: 0.1988190968699176
     kind: absolute
   amplitude_theta:
-    low: 0.13834294365877256
-    high: 0.13834294365877256
+    low: 0.10533021131549
+    high: 0.10533021131549
     kind: absolute
   frequency_x:
-    low: 0.308945244319475
-    high: 0.308945244319475
+    low: 0.38937295514434456
+    high: 0.38937295514434456
     kind: absolute
   frequency_theta:
-    low: 0.7986839872175089
-    high: 0.7986839872175089
+    low: 0.2043348331582101
+    high: 0.2043348331582101
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.3634749765397087
-    high: 1.3634749765397087
+    low: 2.4821138215877157
+    high: 2.4821138215877157
     kind: absolute
   scan_step:
-    low: 0.09979971757397396
-    high: 0.09979971757397396
+    low: 0.09069586532071607
+    high: 0.09069586532071607
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 0.0017976812045071965
-  high: 0.0017976812045071965
+  low: 0.0008273288936315433
+  high: 0.0008273288936315433
   kind: absolute
 initial_error_theta:
-  low: 0.037624208565898695
-  high: 0.037624208565898695
+  low: 0.013857916145355129
+  high: 0.013857916145355129
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: 0.2793472695661717
-    high: 0.2793472695661717
+    low: 0.2936565191811947
+    high: 0.2936565191811947
     kind: relative
   m_arm:
-    low: 0.26256766448650953
-    high: 0.26256766448650953
+    low: 0.18636241362498435
+    high: 0.18636241362498435
     kind: relative
   inertia_arm:
-    low: 0.02506194611140178
-    high: 0.02506194611140178
+    low: -0.16204283321052235
+    high: -0.16204283321052235
     kind: relative
   l_com:
-    low: 0.020266949139139623
-    high: 0.020266949139139623
+    low: 0.14653545700673315
+    high: 0.14653545700673315
     kind: relative
   inclination:
-    low: -1.5707960072187557
-    high: -1.5707960072187557
+    low: -1.5618334978015356
+    high: -1.5618334978015356
     kind: absolute
   inclination_error:
-    low: 0.031898106584750334
-    high: 0.031898106584750334
+    low: -0.02181193894046105
+    high: -0.02181193894046105
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.13314928670476522
-    high: 0.13314928670476522
+    low: 0.24393061734871307
+    high: 0.24393061734871307
     kind: relative
 disturbances:
   constant_x:
-    low: 11.287533754252777
-    high: 11.287533754252777
+    low: 14.845449492538844
+    high: 14.845449492538844
     kind: absolute
   constant_theta:
-    low: 0.3521375540901557
-    high: 0.3521375540901557
+    low: -0.2896216580302241
+    high: -0.2896216580302241
     kind: absolute
   step_x:
-    low: 19.890888908392753
-    high: 19.890888908392753
+    low: 19.304158327744403
+    high: 19.304158327744403
     kind: absolute
   step_theta:
-    low: -0.4151057269848719
-    high: -0.4151057269848719
+    low: 0.195963255088074
+    high: 0.195963255088074
     kind: absolute
   step_time:
-    low: 3.206723234436402
-    high: 3.206723234436402
+    low: 1.200746532195361
+    high: 1.200746532195361
     kind: absolute
   sine_x:
-    low: 8.244102426520003
-    high: 8.244102426520003
+    low: 4.862735026157298
+    high: 4.862735026157298
     kind: absolute
   sine_theta:
-    low: 0.19388172007067359
-    high: 0.19388172007067359
+    low: 0.020497421522866505
+    high: 0.020497421522866505
     kind: absolute
   sine_frequency:
-    low: 1.6788705705952087
-    high: 1.6788705705952087
+    low: 0.7401066671372459
+    high: 0.7401066671372459
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 48.385393465444906
-    high: 48.385393465444906
+    low: 48.291444649731915
+    high: 48.291444649731915
     kind: absolute
   impact_theta:
-    low: 1.8861487622354458
-    high: 1.8861487622354458
+    low: 1.9754878134378542
+    high: 1.9754878134378542
     kind: absolute
   impact_duration:
-    low: 0.07982375029032765
-    high: 0.07982375029032765
+    low: 0.035612298499640004
+    high: 0.035612298499640004
     kind: absolute
   cable_base:
-    low: 2.3678969524689424
-    high: 2.3678969524689424
+    low: 3.813870391175991
+    high: 3.813870391175991
     kind: absolute
   cable_gain:
-    low: 15.483671704787216
-    high: 15.483671704787216
+    low: 6.9087730809815655
+    high: 6.9087730809815655
     kind: absolute
   seam_force:
-    low: 9.905079565988302
-    high: 9.905079565988302
+    low: 19.58036495989981
+    high: 19.58036495989981
     kind: absolute
   seam_spacing:
-    low: 0.25818998900741635
-    high: 0.25818998900741635
+    low: 0.367129481825633
+    high: 0.367129481825633
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 6.31326658652988e-05
-    high: 6.31326658652988e-05
+    low: 4.915372538111548e-05
+    high: 4.915372538111548e-05
     kind: absolute
   noise_theta:
-    low: 4.6738131035651865e-05
-    high: 4.6738131035651865e-05
+    low: 0.000590074094647596
+    high: 0.000590074094647596
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.0038321739083256607
-    high: 0.0038321739083256607
+    low: 0.004273046139270677
+    high: 0.004273046139270677
     kind: absolute
 reference:
-  kind: sinusoid
+  kind: min_jerk
   amplitude_x:
-    low: 0.19997328042965778
-    high: 0.19997328042965778
+    low: 0.18124083010088365
+    high: 0.18124083010088365
     kind: absolute
   amplitude_theta:
-    low: 0.4783012181064842
-    high: 0.4783012181064842
+    low: 0.5870318498607427
+    high: 0.5870318498607427
     kind: absolute
   frequency_x:
-    low: 0.3919635548177923
-    high: 0.3919635548177923
+    low: 0.38009875169912777
+    high: 0.38009875169912777
     kind: absolute
   frequency_theta:
-    low: 0.313587853521706
-    high: 0.313587853521706
+    low: 0.4044173609360345
+    high: 0.4044173609360345
     kind: absolute
   random_phase: true
   segment_time:
-    low: 1.069721110610637
-    high: 1.069721110610637
+    low: 2.5419617619447905
+    high: 2.5419617619447905
     kind: absolute
   scan_step:
-    low: 0.05092214713779863
-    high: 0.05092214713779863
+    low: 0.057563418109638345
+    high: 0.057563418109638345
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: 0.0010176267448129264
-  high: 0.0010176267448129264
+  low: 0.004694703161419557
+  high: 0.004694703161419557
   kind: absolute
 initial_error_theta:
-  low: 0.042741238123483696
-  high: 0.042741238123483696
+  low: 0.02556655296649192
+  high: 0.02556655296649192
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001

@@ -17,28 +17,28 @@ nominal:
   v_eps: 0.01
 plant:
   m_body:
-    low: -0.2689292444705451
-    high: -0.2689292444705451
+    low: 0.2313661538393536
+    high: 0.2313661538393536
     kind: relative
   m_arm:
-    low: 0.28663616693160116
-    high: 0.28663616693160116
+    low: -0.19480352927168004
+    high: -0.19480352927168004
     kind: relative
   inertia_arm:
-    low: -0.19668954593513394
-    high: -0.19668954593513394
+    low: 0.20651166784569402
+    high: 0.20651166784569402
     kind: relative
   l_com:
-    low: 0.27832626967268376
-    high: 0.27832626967268376
+    low: -0.18277628528562034
+    high: -0.18277628528562034
     kind: relative
   inclination:
-    low: 1.4124885516877637
-    high: 1.4124885516877637
+    low: -1.5700040176698007
+    high: -1.5700040176698007
     kind: absolute
   inclination_error:
-    low: 0.0095246058743901
-    high: 0.0095246058743901
+    low: -0.021879443438567684
+    high: -0.021879443438567684
     kind: absolute
 friction:
   model: lugre
@@ -62,80 +62,80 @@ friction:
   - 47.0
   v_eps: 0.005
   scale:
-    low: 0.1947174414171522
-    high: 0.1947174414171522
+    low: 0.299857176610599
+    high: 0.299857176610599
     kind: relative
 disturbances:
   constant_x:
-    low: 12.827317251077954
-    high: 12.827317251077954
+    low: 13.831879397850557
+    high: 13.831879397850557
     kind: absolute
   constant_theta:
-    low: -0.3949620255850328
-    high: -0.3949620255850328
+    low: -0.49828420276165053
+    high: -0.49828420276165053
     kind: absolute
   step_x:
-    low: 15.756466770216633
-    high: 15.756466770216633
+    low: 19.504129973178557
+    high: 19.504129973178557
     kind: absolute
   step_theta:
-    low: -0.45004173570611095
-    high: -0.45004173570611095
+    low: -0.41493183875809897
+    high: -0.41493183875809897
     kind: absolute
   step_time:
-    low: 1.1263187728656723
-    high: 1.1263187728656723
+    low: 5.476598171135251
+    high: 5.476598171135251
     kind: absolute
   sine_x:
-    low: 2.1433555015710404
-    high: 2.1433555015710404
+    low: 9.124642391879261
+    high: 9.124642391879261
     kind: absolute
   sine_theta:
-    low: 0.28542147999219225
-    high: 0.28542147999219225
+    low: 0.03832954699936204
+    high: 0.03832954699936204
     kind: absolute
   sine_frequency:
-    low: 2.31216243488831
-    high: 2.31216243488831
+    low: 0.5151538753919843
+    high: 0.5151538753919843
     kind: absolute
   impact_rate: 0.5
   impact_x:
-    low: 30.79348669561775
-    high: 30.79348669561775
+    low: 37.018746883056465
+    high: 37.018746883056465
     kind: absolute
   impact_theta:
-    low: 1.5566828906521704
-    high: 1.5566828906521704
+    low: 0.8207256749694014
+    high: 0.8207256749694014
     kind: absolute
   impact_duration:
-    low: 0.0468946394765654
-    high: 0.0468946394765654
+    low: 0.04055617777418749
+    high: 0.04055617777418749
     kind: absolute
   cable_base:
-    low: 0.7376989848179356
-    high: 0.7376989848179356
+    low: 2.5040578036387737
+    high: 2.5040578036387737
     kind: absolute
   cable_gain:
-    low: 9.880119516311577
-    high: 9.880119516311577
+    low: 5.368402355670519
+    high: 5.368402355670519
     kind: absolute
   seam_force:
-    low: 13.796815512630975
-    high: 13.796815512630975
+    low: 8.054086501861988
+    high: 8.054086501861988
     kind: absolute
   seam_spacing:
-    low: 0.3985020494022202
-    high: 0.3985020494022202
+    low: 0.37226490913380395
+    high: 0.37226490913380395
     kind: absolute
   seam_width: 0.005
 sensors:
   noise_x:
-    low: 4.017979461119296e-05
-    high: 4.017979461119296e-05
+    low: 9.729487177088133e-05
+    high: 9.729487177088133e-05
     kind: absolute
   noise_theta:
-    low: 2.2405865134837385e-05
-    high: 2.2405865134837385e-05
+    low: 0.0007958960218409625
+    high: 0.0007958960218409625
     kind: absolute
   resolution_x: 0.0
   resolution_theta: 0.0
@@ -144,35 +144,35 @@ actuators:
   - 250.0
   - 12.0
   time_constant:
-    low: 0.00179172158219856
-    high: 0.00179172158219856
+    low: 0.0006620139639765255
+    high: 0.0006620139639765255
     kind: absolute
 reference:
   kind: multisine
   amplitude_x:
-    low: 0.07286476861965513
-    high: 0.07286476861965513
+    low: 0.10116645515357625
+    high: 0.10116645515357625
     kind: absolute
   amplitude_theta:
-    low: 0.18072620760334385
-    high: 0.18072620760334385
+    low: 0.15260984002329775
+    high: 0.15260984002329775
     kind: absolute
   frequency_x:
-    low: 0.39008191531064784
-    high: 0.39008191531064784
+    low: 0.37695974633490115
+    high: 0.37695974633490115
     kind: absolute
   frequency_theta:
-    low: 0.30884184991818997
-    high: 0.30884184991818997
+    low: 0.2132378022356407
+    high: 0.2132378022356407
     kind: absolute
   random_phase: true
   segment_time:
-    low: 2.9939498857324596
-    high: 2.9939498857324596
+    low: 1.3313487656199858
+    high: 1.3313487656199858
     kind: absolute
   scan_step:
-    low: 0.05393021252927803
-    high: 0.05393021252927803
+    low: 0.0970160375746031
+    high: 0.0970160375746031
     kind: absolute
 reward:
   scale_x: 0.01
@@ -182,12 +182,12 @@ reward:
   torque_variation_weight: 0.0
   quadratic_weight: 0.0
 initial_error_x:
-  low: -0.002386412584340596
-  high: -0.002386412584340596
+  low: -0.0013587512835260074
+  high: -0.0013587512835260074
   kind: absolute
 initial_error_theta:
-  low: -0.042016899006435
-  high: -0.042016899006435
+  low: -0.019634511945805136
+  high: -0.019634511945805136
   kind: absolute
 episode_time: 10.0
 control_dt: 0.001
